@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.20)
+project(codrive VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+option(CODRIVE_BUILD_TESTS "Build the unit tests" ON)
+option(CODRIVE_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Project data shipped with the sources (default track, vehicle, tuning).
+add_compile_definitions(CODRIVE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Layers, dependencies pointing downwards.
+foreach(layer core track model solver planning control sim report)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
+    add_subdirectory(src/${layer})
+  endif()
+endforeach()
+add_subdirectory(apps/codrive)
+
+if(CODRIVE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(CODRIVE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,25 @@
+#pragma once
+// Each sub-command lives in its own file and registers itself on the root CLI11 app.
+// The callback it stores returns the process exit status (0 ok, 2 bad input, 3 failed run).
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+namespace codrive::app {
+
+using Action = std::function<int()>;
+
+/// Paths of the bundled default data (resolved relative to the source tree at build time,
+/// overridable with the CODRIVE_DATA_DIR environment variable).
+std::string dataPath(const std::string& relative);
+std::string defaultTrackPath();
+std::string defaultVehiclePath();
+
+void addOptimizeCommand(CLI::App& root, Action& action);
+void addSimulateCommand(CLI::App& root, Action& action);
+void addManeuverCommand(CLI::App& root, Action& action);
+void addCompareCommand(CLI::App& root, Action& action);
+void addReportCommand(CLI::App& root, Action& action);
+
+}  // namespace codrive::app

@@ -1,0 +1,10 @@
+# Google Benchmark executables; each registered here by the layer that owns it.
+function(codrive_add_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
+endfunction()
+file(GLOB bench_cmake ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(f ${bench_cmake})
+  include(${f})
+endforeach()
