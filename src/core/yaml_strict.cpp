@@ -1,0 +1,135 @@
+#include "core/yaml_strict.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+
+#include "core/error.hpp"
+
+namespace codrive::core {
+
+YAML::Node loadYamlFile(const std::string& path) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) throw InputError(path, 0, "cannot open file (does it exist?)");
+  if (S_ISDIR(st.st_mode)) throw InputError(path, 0, "is a directory, expected a YAML file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, 0, "file is empty");
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == 0 || (c < 0x09) || (c > 0x0d && c < 0x20 && c != 0x1b)) {
+      const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + i, '\n'));
+      throw InputError(path, line, "binary data, expected a YAML text file");
+    }
+  }
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (!root.IsMap()) throw InputError(path, root.Mark().line + 1, "expected a YAML map at the top level");
+    return root;
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
+  }
+}
+
+YamlSection::YamlSection(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.IsMap()) throw InputError(file_, line(), "'" + path_ + "' must be a map of keys");
+  // yaml-cpp keeps duplicate keys as separate pairs: reject them here.
+  std::set<std::string> seen;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (!seen.insert(key).second)
+      throw InputError(file_, kv.first.Mark().line + 1, "duplicate key '" + path_ + "." + key + "'");
+  }
+}
+
+int YamlSection::line() const { return node_.Mark().line + 1; }
+
+int YamlSection::lineOf(const std::string& key) const {
+  for (const auto& kv : node_)
+    if (kv.first.as<std::string>() == key) return kv.first.Mark().line + 1;
+  return line();
+}
+
+bool YamlSection::has(const std::string& key) const {
+  for (const auto& kv : node_)
+    if (kv.first.as<std::string>() == key) return true;
+  return false;
+}
+
+YAML::Node YamlSection::lookup(const std::string& key) const {
+  for (const auto& kv : node_)
+    if (kv.first.as<std::string>() == key) return kv.second;
+  throw InputError(file_, line(), "missing key '" + path_ + "." + key + "'");
+}
+
+double YamlSection::number(const std::string& key, double lo, double hi) {
+  const YAML::Node v = lookup(key);
+  used_.insert(key);
+  const int at = v.Mark().line + 1;
+  const std::string name = path_ + "." + key;
+  if (!v.IsScalar()) throw InputError(file_, at, "'" + name + "' must be a number");
+  double value = 0.0;
+  try {
+    const std::string s = v.as<std::string>();
+    std::size_t used = 0;
+    value = std::stod(s, &used);
+    if (used != s.size()) throw std::invalid_argument(s);
+  } catch (const std::exception&) {
+    throw InputError(file_, at, "'" + name + "' is not a number: '" + v.as<std::string>() + "'");
+  }
+  if (!std::isfinite(value)) throw InputError(file_, at, "'" + name + "' must be finite");
+  if (value < lo || value > hi) {
+    std::ostringstream os;
+    os << "'" << name << "' = " << value << " is outside the physical range [" << lo << ", " << hi << "]";
+    throw InputError(file_, at, os.str());
+  }
+  return value;
+}
+
+double YamlSection::numberOr(const std::string& key, double fallback, double lo, double hi) {
+  return has(key) ? number(key, lo, hi) : fallback;
+}
+
+bool YamlSection::flag(const std::string& key) {
+  const YAML::Node v = lookup(key);
+  used_.insert(key);
+  try {
+    return v.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw InputError(file_, v.Mark().line + 1, "'" + path_ + "." + key + "' must be true or false");
+  }
+}
+
+bool YamlSection::flagOr(const std::string& key, bool fallback) { return has(key) ? flag(key) : fallback; }
+
+std::string YamlSection::text(const std::string& key) {
+  const YAML::Node v = lookup(key);
+  used_.insert(key);
+  if (!v.IsScalar()) throw InputError(file_, v.Mark().line + 1, "'" + path_ + "." + key + "' must be text");
+  return v.as<std::string>();
+}
+
+YamlSection YamlSection::section(const std::string& key) {
+  const YAML::Node v = lookup(key);
+  used_.insert(key);
+  return YamlSection(v, file_, path_.empty() ? key : path_ + "." + key);
+}
+
+void YamlSection::skip(const std::string& key) { used_.insert(key); }
+
+void YamlSection::finish() const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (!used_.count(key))
+      throw InputError(file_, kv.first.Mark().line + 1,
+                       "unknown key '" + (path_.empty() ? key : path_ + "." + key) + "'");
+  }
+}
+
+}  // namespace codrive::core

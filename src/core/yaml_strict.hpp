@@ -1,0 +1,44 @@
+#pragma once
+// Strict YAML access for configuration files: every key is known, appears once, holds a finite
+// number in its physical range; errors name the file, the line and the key.
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <string>
+
+namespace codrive::core {
+
+/// Loads a YAML file; missing file, directory, empty file or syntax error -> InputError.
+YAML::Node loadYamlFile(const std::string& path);
+
+/// A map section that checks each key is read once and no unknown key is left over.
+class YamlSection {
+ public:
+  YamlSection(const YAML::Node& node, std::string file, std::string path);
+  /// A required finite number in [lo, hi].
+  double number(const std::string& key, double lo, double hi);
+  /// An optional number: `fallback` when the key is absent.
+  double numberOr(const std::string& key, double fallback, double lo, double hi);
+  bool flag(const std::string& key);
+  bool flagOr(const std::string& key, bool fallback);
+  std::string text(const std::string& key);
+  bool has(const std::string& key) const;
+  /// A nested map section (required).
+  YamlSection section(const std::string& key);
+  /// Marks a key as handled elsewhere (e.g. a section another loader validates).
+  void skip(const std::string& key);
+  /// Throws for every key not consumed (typo / unknown key).
+  void finish() const;
+  int line() const;
+  int lineOf(const std::string& key) const;
+  const std::string& file() const { return file_; }
+
+ private:
+  YAML::Node lookup(const std::string& key) const;
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+}  // namespace codrive::core

@@ -1,0 +1,72 @@
+#include "model/vehicle_params.hpp"
+
+#include "core/error.hpp"
+#include "core/yaml_strict.hpp"
+
+namespace codrive::model {
+
+VehicleParams loadVehicleParams(const std::string& path) {
+  core::YamlSection root(core::loadYamlFile(path), path, "");
+  VehicleParams p;
+  {
+    auto s = root.section("chassis");
+    p.mass_kg = s.number("mass_kg", 1.0, 1e5);
+    p.yaw_inertia_kgm2 = s.number("yaw_inertia_kgm2", 1e-3, 1e6);
+    p.lf_m = s.number("lf_m", 0.0, 20.0);
+    p.lr_m = s.number("lr_m", 0.0, 20.0);
+    p.corner_length_m = s.number("corner_length_m", 0.0, 20.0);
+    p.corner_width_m = s.number("corner_width_m", 0.0, 10.0);
+    p.wheel_radius_m = s.number("wheel_radius_m", 0.01, 5.0);
+    p.wheel_inertia_kgm2 = s.number("wheel_inertia_kgm2", 0.0, 1e3);
+    p.track_width_m = s.number("track_width_m", 0.05, 10.0);
+    p.cog_height_m = s.number("cog_height_m", 0.0, 10.0);
+    s.finish();
+  }
+  {
+    auto s = root.section("tyre");
+    p.pacejka_b = s.number("pacejka_b_1", 0.01, 1e3);
+    p.pacejka_c = s.number("pacejka_c_1", 0.01, 2.0);
+    p.pacejka_d = s.number("pacejka_d_1", 0.01, 5.0);
+    s.finish();
+  }
+  {
+    auto s = root.section("aero");
+    p.lift_coeff_ns2pm2 = s.number("lift_coeff_ns2pm2", 0.0, 1e3);
+    p.drag_coeff_ns2pm2 = s.number("drag_coeff_ns2pm2", 0.0, 1e3);
+    p.rolling_resistance_n = s.number("rolling_resistance_n", 0.0, 1e5);
+    s.finish();
+  }
+  {
+    auto s = root.section("limits");
+    p.fm_max_n = s.number("fm_max_n", 1.0, 1e6);
+    p.fm_min_n = s.number("fm_min_n", -1e6, 0.0);
+    p.power_max_w = s.number("power_max_w", 1.0, 1e8);
+    p.delta_max_rad = s.number("delta_max_rad", 1e-3, 1.2);
+    p.dfm_max_nps = s.number("dfm_max_nps", 1.0, 1e8);
+    p.ddelta_max_radps = s.number("ddelta_max_radps", 1e-3, 100.0);
+    p.mtv_max_nm = s.number("mtv_max_nm", 0.0, 1e6);
+    s.finish();
+  }
+  {
+    auto s = root.section("friction_ellipse");
+    p.ellipse_rho_long = s.number("rho_long_1", 0.01, 100.0);
+    p.ellipse_lambda = s.number("lambda_1", 0.01, 1.5);
+    s.finish();
+  }
+  root.skip("sim");
+  root.finish();
+  validate(p, path);
+  return p;
+}
+
+void validate(const VehicleParams& p, const std::string& file) {
+  if (p.lf_m + p.lr_m <= 1e-3) throw InputError(file, 0, "chassis.lf_m + chassis.lr_m must be positive");
+  if (p.corner_length_m < p.lf_m * 0.5 && p.corner_length_m < p.lr_m * 0.5)
+    throw InputError(file, 0, "chassis.corner_length_m is shorter than half the axle distance: the body cannot enclose the wheels");
+  if (p.corner_width_m < p.track_width_m * 0.25)
+    throw InputError(file, 0, "chassis.corner_width_m is implausibly small for chassis.track_width_m");
+  const double mu_max_lat_mps2 = p.pacejka_d * VehicleParams::kGravity_mps2;
+  if (mu_max_lat_mps2 > 100.0) throw InputError(file, 0, "tyre.pacejka_d_1 gives an impossible grip");
+}
+
+}  // namespace codrive::model

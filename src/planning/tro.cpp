@@ -1,0 +1,189 @@
+#include "planning/tro.hpp"
+
+#include <cmath>
+
+#include "model/autodiff.hpp"
+#include "planning/speed_profile.hpp"
+
+namespace codrive::planning {
+
+const model::State& stateScale() {
+  static const model::State s = (model::State() << 1.0, 0.2, 10.0, 1.0, 1.0, 1000.0, 0.2).finished();
+  return s;
+}
+const model::Input& inputScale() {
+  static const model::Input s = (model::Input() << 1e4, 1.0, 500.0).finished();
+  return s;
+}
+
+namespace {
+
+using model::kNg;
+using model::kNu;
+using model::kNx;
+using model::kNz;
+using Z = Eigen::Matrix<double, kNz, 1>;
+
+constexpr double kCostScale = 0.1;  // per-stage cost of order one for Ipopt
+
+/// TRO as a stage-wise NLP in scaled variables z = [x / sx; u / su].
+class TroNlp : public solver::OcpNlp {
+ public:
+  TroNlp(const model::VehicleParams& p, const PathSamples& path, const TroSettings& s, const SpeedProfile& guess)
+      : p_(p), path_(path), s_(s), guess_(guess), bounds_(model::boxBounds(p, s.vx_min_mps, std::min(s.vmax_mps, 90.0))) {}
+
+  int stages() const override { return path_.size(); }
+  int nx() const override { return kNx; }
+  int nu() const override { return kNu; }
+  int ng() const override { return kNg; }
+  bool periodic() const override { return true; }
+
+  model::PathPoint point(int k) const {
+    return {path_.kappa_radpm[k], path_.width_left_m[k], path_.width_right_m[k]};
+  }
+
+  template <class T>
+  void unscale(const Eigen::Matrix<T, kNz, 1>& z, model::StateT<T>& x, model::InputT<T>& u) const {
+    for (int i = 0; i < kNx; ++i) x(i) = z(i) * stateScale()(i);
+    for (int i = 0; i < kNu; ++i) u(i) = z(kNx + i) * inputScale()(i);
+  }
+
+  /// [F_k(z) (scaled next state); g_k(z)] and the stage cost, for any scalar type.
+  template <class T>
+  Eigen::Matrix<T, kNx + kNg, 1> stageFunctions(int k, const Eigen::Matrix<T, kNz, 1>& z) const {
+    model::StateT<T> x;
+    model::InputT<T> u;
+    unscale(z, x, u);
+    const model::PathPoint pp = point(k);
+    const model::StateT<T> dxds = model::spatialDerivative(p_, x, u, pp.kappa_radpm);
+    Eigen::Matrix<T, kNx + kNg, 1> out;
+    for (int i = 0; i < kNx; ++i) out(i) = z(i) + path_.ds_m * dxds(i) / stateScale()(i);
+    out.template tail<kNg>() = model::pathConstraints(p_, x, pp);
+    return out;
+  }
+  template <class T>
+  T stageCost(int k, const Eigen::Matrix<T, kNz, 1>& z) const {
+    model::StateT<T> x;
+    model::InputT<T> u;
+    unscale(z, x, u);
+    return kCostScale * model::stageCost(p_, s_.weights, x, u, path_.kappa_radpm[k]);
+  }
+
+  void stageBounds(int k, Eigen::Ref<Eigen::VectorXd> z_lo, Eigen::Ref<Eigen::VectorXd> z_hi,
+                   Eigen::Ref<Eigen::VectorXd> g_lo, Eigen::Ref<Eigen::VectorXd> g_hi) const override {
+    z_lo.head<kNx>() = bounds_.x_lo.cwiseQuotient(stateScale());
+    z_hi.head<kNx>() = bounds_.x_hi.cwiseQuotient(stateScale());
+    z_lo.tail<kNu>() = bounds_.u_lo.cwiseQuotient(inputScale());
+    z_hi.tail<kNu>() = bounds_.u_hi.cwiseQuotient(inputScale());
+    // n also stays between the track edges (implied by the track rows; helps the first steps)
+    z_lo(model::X::kN) = -path_.width_right_m[k];
+    z_hi(model::X::kN) = path_.width_left_m[k];
+    g_lo.setConstant(-1e20);
+    g_hi.setZero();
+  }
+
+  void initialGuess(int k, Eigen::Ref<Eigen::VectorXd> z) const override {
+    const int n = stages(), k1 = (k + 1) % n;
+    const double l = p_.wheelbase_m();
+    const double v = std::max(guess_.vx_mps[k], s_.vx_min_mps), v1 = std::max(guess_.vx_mps[k1], s_.vx_min_mps);
+    auto fm = [&](int i, double vi) {
+      const double f = 0.5 * (p_.mass_kg * guess_.ax_mps2[i] + p_.rolling_resistance_n + p_.drag_coeff_ns2pm2 * vi * vi);
+      return std::clamp(f, p_.fm_min_n, p_.fm_max_n);
+    };
+    auto delta = [&](int i) { return std::clamp(std::atan(l * path_.kappa_radpm[i]), -p_.delta_max_rad, p_.delta_max_rad); };
+    model::State x;
+    x << 0.0, 0.0, v, 0.0, v * path_.kappa_radpm[k], fm(k, v), delta(k);
+    const double dt = path_.ds_m / v;
+    model::Input u;
+    u << std::clamp((fm(k1, v1) - fm(k, v)) / dt, -p_.dfm_max_nps, p_.dfm_max_nps),
+        std::clamp((delta(k1) - delta(k)) / dt, -p_.ddelta_max_radps, p_.ddelta_max_radps), 0.0;
+    z.head<kNx>() = x.cwiseQuotient(stateScale());
+    z.tail<kNu>() = u.cwiseQuotient(inputScale());
+  }
+
+  void evalStage(int k, const Eigen::VectorXd& zv, double& cost, Eigen::Ref<Eigen::VectorXd> next,
+                 Eigen::Ref<Eigen::VectorXd> g) const override {
+    const Z z = zv;
+    const auto out = stageFunctions<double>(k, z);
+    next = out.head<kNx>();
+    g = out.tail<kNg>();
+    cost = stageCost<double>(k, z);
+  }
+
+  void evalStageJacobian(int k, const Eigen::VectorXd& zv, Eigen::Ref<Eigen::VectorXd> cost_grad,
+                         Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g) const override {
+    const Z z = zv;
+    Eigen::Matrix<double, kNx + kNg, 1> val;
+    Eigen::Matrix<double, kNx + kNg, kNz> jac;
+    model::valueAndJacobian<kNz, kNx + kNg>([&](const auto& zz) { return stageFunctions(k, zz); }, z, val, jac);
+    jac_next = jac.topRows<kNx>();
+    jac_g = jac.bottomRows<kNg>();
+    Eigen::Matrix<double, 1, 1> c;
+    Eigen::Matrix<double, 1, kNz> cj;
+    model::valueAndJacobian<kNz, 1>(
+        [&](const auto& zz) {
+          using T = typename std::decay_t<decltype(zz)>::Scalar;
+          return Eigen::Matrix<T, 1, 1>(stageCost(k, zz));
+        },
+        z, c, cj);
+    cost_grad = cj.transpose();
+  }
+
+  void evalStageHessian(int k, const Eigen::VectorXd& zv, double sigma, const Eigen::VectorXd& lam_next,
+                        const Eigen::VectorXd& lam_g, Eigen::Ref<Eigen::MatrixXd> hess) const override {
+    const Z z = zv;
+    double v;
+    Z grad;
+    Eigen::Matrix<double, kNz, kNz> h;
+    model::valueGradientHessian<kNz>(
+        [&](const auto& zz) {
+          using T = typename std::decay_t<decltype(zz)>::Scalar;
+          const auto out = stageFunctions(k, zz);
+          T lag = sigma * stageCost(k, zz);
+          for (int i = 0; i < kNx; ++i) lag += lam_next(i) * out(i);
+          for (int i = 0; i < kNg; ++i) lag += lam_g(i) * out(kNx + i);
+          return lag;
+        },
+        z, v, grad, h);
+    hess = h;
+  }
+
+ private:
+  const model::VehicleParams& p_;
+  const PathSamples& path_;
+  const TroSettings& s_;
+  const SpeedProfile& guess_;
+  model::Bounds bounds_;
+};
+
+}  // namespace
+
+TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path, const TroSettings& settings) {
+  TroResult r;
+  r.path = path;
+  const SpeedProfile guess = centreLineSpeedProfile(vehicle, path, settings.vmax_mps);
+  r.centre_line_lap_time_s = guess.lap_time_s;
+  TroNlp nlp(vehicle, path, settings, guess);
+  const solver::IpoptOcpResult sol = solver::solveWithIpopt(nlp, settings.ipopt);
+  r.status = sol.status;
+  r.optimal = sol.optimal;
+  r.iterations = sol.iterations;
+  r.solve_time_s = sol.solve_time_s;
+  r.max_constraint_violation = sol.max_constraint_violation;
+  const int n = path.size();
+  if (static_cast<int>(sol.z.size()) != n) return r;
+  r.x.resize(n);
+  r.u.resize(n);
+  r.t_s.resize(n);
+  double t = 0.0;
+  for (int k = 0; k < n; ++k) {
+    r.x[k] = sol.z[k].head<kNx>().cwiseProduct(stateScale());
+    r.u[k] = sol.z[k].tail<kNu>().cwiseProduct(inputScale());
+    r.t_s[k] = t;
+    t += path.ds_m / model::progressRate(r.x[k], path.kappa_radpm[k]);
+  }
+  r.lap_time_s = t;
+  return r;
+}
+
+}  // namespace codrive::planning

@@ -1,0 +1,44 @@
+#pragma once
+// Offline trajectory optimisation (the paper's TRO, problem (6)): a periodic lap in the spatial
+// domain, forward Euler with step ds, cost -s_dot + u^T R u + q_beta (beta_dyn - beta_kin)^2,
+// track, friction-ellipse, power and box constraints; solved with Ipopt using exact sparse
+// derivatives of the templated model.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "model/constraints.hpp"
+#include "model/cost.hpp"
+#include "planning/path_samples.hpp"
+#include "solver/nlp/ipopt_ocp_solver.hpp"
+
+namespace codrive::planning {
+
+struct TroSettings {
+  double vmax_mps = std::numeric_limits<double>::infinity();  ///< optional speed limit
+  double vx_min_mps = 3.0;  ///< TRO stays in the dynamic model's range
+  model::CostWeights weights{};
+  solver::IpoptSettings ipopt{};
+};
+
+struct TroResult {
+  std::string status;           ///< Ipopt's status, as reported
+  bool optimal = false;
+  int iterations = 0;
+  double solve_time_s = 0.0;
+  double lap_time_s = 0.0;      ///< sum of ds / s_dot over the stages
+  double centre_line_lap_time_s = 0.0;  ///< the speed profile on the centre line (initial guess)
+  double max_constraint_violation = 0.0;
+  PathSamples path;
+  std::vector<model::State> x;  ///< stage states (x_N = x_0)
+  std::vector<model::Input> u;
+  std::vector<double> t_s;      ///< time along the lap at each stage
+};
+
+TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path, const TroSettings& settings = {});
+
+/// Scales of the physical variables: the optimisers see z = x / scale (order one).
+const model::State& stateScale();
+const model::Input& inputScale();
+
+}  // namespace codrive::planning

@@ -1,0 +1,124 @@
+// Physics of the planning model: signs, straight-line acceleration, standstill, tyre forces.
+#include <gtest/gtest.h>
+
+#include "model/bicycle_model.hpp"
+#include "model/constraints.hpp"
+
+namespace codrive::model {
+namespace {
+
+State straight(double vx) {
+  State x = State::Zero();
+  x(X::kVx) = vx;
+  return x;
+}
+
+TEST(BicycleModel, SteeringLeftTurnsLeft) {
+  const VehicleParams p;
+  State x = straight(10.0);
+  x(X::kDelta) = 0.1;  // left
+  const TyreForcesT<double> f = tyreForces(p, x);
+  EXPECT_LT(f.alpha_front_rad, 0.0);
+  EXPECT_GT(f.fy_front_n, 0.0) << "the front tyre must push the car to the left";
+  const State dx = timeDerivative<double>(p, x, Input::Zero(), 0.0);
+  EXPECT_GT(dx(X::kR), 0.0) << "yaw acceleration must be counter-clockwise (left)";
+  EXPECT_GT(dx(X::kVy), 0.0);
+}
+
+TEST(BicycleModel, LateralForceOpposesSlip) {
+  const VehicleParams p;
+  State x = straight(10.0);
+  x(X::kVy) = 0.5;  // sliding to the left
+  const TyreForcesT<double> f = tyreForces(p, x);
+  EXPECT_GT(f.alpha_rear_rad, 0.0);
+  EXPECT_LT(f.fy_rear_n, 0.0);
+  EXPECT_LT(f.fy_front_n, 0.0);
+}
+
+TEST(BicycleModel, StraightLineAcceleration) {
+  const VehicleParams p;
+  for (double v : {5.0, 12.0, 20.0}) {
+    State x = straight(v);
+    x(X::kFm) = 1000.0;
+    const State dx = timeDerivative<double>(p, x, Input::Zero(), 0.0);
+    const double expected = (2.0 * 1000.0 - p.rolling_resistance_n - p.drag_coeff_ns2pm2 * v * v) / p.mass_kg;
+    EXPECT_NEAR(dx(X::kVx), expected, 1e-12);
+    EXPECT_NEAR(dx(X::kVy), 0.0, 1e-12);
+    EXPECT_NEAR(dx(X::kR), 0.0, 1e-12);
+    EXPECT_NEAR(progressRate(x, 0.0), v, 1e-12);
+  }
+}
+
+TEST(BicycleModel, TorqueVectoringMomentActsOnYaw) {
+  const VehicleParams p;
+  Input u = Input::Zero();
+  u(U::kMtv) = 220.0;
+  const State dx = timeDerivative<double>(p, straight(10.0), u, 0.0);
+  EXPECT_NEAR(dx(X::kR), 220.0 / p.yaw_inertia_kgm2, 1e-12);
+}
+
+TEST(BicycleModel, AxleLoadsIncludeDownforce) {
+  const VehicleParams p;
+  const double v = 20.0;
+  const TyreForcesT<double> f = tyreForces(p, straight(v));
+  EXPECT_NEAR(f.fn_front_n + f.fn_rear_n, p.mass_kg * 9.81 + p.lift_coeff_ns2pm2 * v * v, 1e-9);
+  EXPECT_NEAR(f.fn_front_n / f.fn_rear_n, p.lr_m / p.lf_m, 1e-12);
+}
+
+TEST(BicycleModel, CurvilinearKinematics) {
+  const VehicleParams p;
+  State x = straight(10.0);
+  x(X::kN) = 0.5;
+  x(X::kMu) = 0.1;
+  const double kappa = 0.05;
+  const double sdot = progressRate(x, kappa);
+  EXPECT_NEAR(sdot, 10.0 * std::cos(0.1) / (1.0 - 0.5 * kappa), 1e-12);
+  const State dx = timeDerivative<double>(p, x, Input::Zero(), kappa);
+  EXPECT_NEAR(dx(X::kN), 10.0 * std::sin(0.1), 1e-12);
+  EXPECT_NEAR(dx(X::kMu), -kappa * sdot, 1e-12);
+}
+
+TEST(BicycleModel, StandstillIsFiniteAndAtRest) {
+  const VehicleParams p;
+  const State dx = timeDerivative<double>(p, State::Zero(), Input::Zero(), 0.1);
+  EXPECT_TRUE(dx.allFinite());
+  EXPECT_NEAR(dx.norm(), 0.0, 1e-12) << "no force, no motion at standstill";
+  // Pulling away with the wheels steered follows the kinematic bicycle.
+  State x = straight(0.5);
+  x(X::kDelta) = 0.2;
+  State kin = x;
+  kin(X::kVy) = 0.5 * std::tan(0.2) * p.lr_m / p.wheelbase_m();
+  kin(X::kR) = 0.5 * std::tan(0.2) / p.wheelbase_m();
+  const State dk = timeDerivative<double>(p, kin, Input::Zero(), 0.0);
+  EXPECT_TRUE(dk.allFinite());
+  EXPECT_NEAR(dk(X::kR), dk(X::kVx) * std::tan(0.2) / p.wheelbase_m(), 1e-9);
+}
+
+TEST(Constraints, TrackConstraintUsesBodyCorners) {
+  const VehicleParams p;
+  State x = straight(10.0);
+  const PathPoint pp{0.0, 2.0, 2.0};
+  ConstraintsT<double> g = pathConstraints(p, x, pp);
+  EXPECT_NEAR(g(G::kLeftPlus), p.corner_width_m - 2.0, 1e-12);
+  x(X::kMu) = 0.2;
+  x(X::kN) = 0.3;
+  g = pathConstraints(p, x, pp);
+  const double worst = 0.3 + p.corner_length_m * std::sin(0.2) + p.corner_width_m * std::cos(0.2) - 2.0;
+  EXPECT_NEAR(std::max(g(G::kLeftPlus), g(G::kLeftMinus)), worst, 1e-12);
+  x(X::kMu) = -0.2;
+  g = pathConstraints(p, x, pp);
+  EXPECT_NEAR(std::max(g(G::kLeftPlus), g(G::kLeftMinus)), worst, 1e-12) << "sin|mu| is symmetric";
+}
+
+TEST(Constraints, FrictionEllipse) {
+  const VehicleParams p;
+  State x = straight(10.0);
+  const TyreForcesT<double> f = tyreForces(p, x);
+  x(X::kFm) = p.ellipse_lambda * p.pacejka_d * f.fn_front_n / p.ellipse_rho_long;
+  const ConstraintsT<double> g = pathConstraints(p, x, PathPoint{});
+  EXPECT_NEAR(g(G::kEllipseFront), 0.0, 1e-12);
+  EXPECT_LT(g(G::kEllipseRear), 1e-12);
+}
+
+}  // namespace
+}  // namespace codrive::model

@@ -1,0 +1,104 @@
+// The vehicle file loader: the default file loads; every bad input names file, line and key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "model/vehicle_params.hpp"
+
+namespace codrive::model {
+namespace {
+
+const std::string kDefault = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
+
+std::string readAll(const std::string& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "codrive_vehicle_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+/// Expects an InputError for `path` mentioning `needle` and, when line > 0, that line.
+void expectError(const std::string& path, const std::string& needle, int line = 0) {
+  try {
+    loadVehicleParams(path);
+    FAIL() << "accepted bad input, expected: " << needle;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    if (line > 0) EXPECT_EQ(e.line(), line) << e.what();
+  }
+}
+
+int lineOf(const std::string& text, const std::string& needle) {
+  const auto pos = text.find(needle);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+TEST(VehicleParams, DefaultFileLoads) {
+  const VehicleParams p = loadVehicleParams(kDefault);
+  EXPECT_DOUBLE_EQ(p.mass_kg, 190.0);
+  EXPECT_DOUBLE_EQ(p.lf_m + p.lr_m, 1.53);
+  EXPECT_NEAR(p.fm_max_n, 2.0 * 375.0 / 0.231, 1.0);
+}
+
+TEST(VehicleParams, BadInputsNameFileLineAndKey) {
+  const std::string base = readAll(kDefault);
+  expectError("/nonexistent/vehicle.yaml", "cannot open");
+  expectError(std::filesystem::temp_directory_path().string(), "directory");
+  expectError(writeTemp("empty.yaml", ""), "empty");
+  expectError(writeTemp("junk.yaml", std::string("\x01\x02\x7f\xfe junk", 9)), "binary");
+  {
+    const std::string t = replaced(base, "mass_kg: 190.0", "mass_kg: -3");
+    expectError(writeTemp("neg.yaml", t), "chassis.mass_kg", lineOf(t, "mass_kg"));
+  }
+  {
+    const std::string t = replaced(base, "mass_kg: 190.0", "mass_kg: heavy");
+    expectError(writeTemp("nan.yaml", t), "not a number", lineOf(t, "mass_kg"));
+  }
+  {
+    const std::string t = replaced(base, "mass_kg: 190.0", "mass_kg: nan");
+    expectError(writeTemp("nan2.yaml", t), "finite", lineOf(t, "mass_kg"));
+  }
+  {
+    const std::string t = replaced(base, "mass_kg: 190.0", "mass_kg: 1e300");
+    expectError(writeTemp("huge.yaml", t), "physical range", lineOf(t, "mass_kg"));
+  }
+  {
+    const std::string t = replaced(base, "mass_kg: 190.0", "mass_kg: 190.0\n  masss_kg: 190.0");
+    expectError(writeTemp("unknown.yaml", t), "unknown key 'chassis.masss_kg'", lineOf(t, "masss_kg"));
+  }
+  {
+    const std::string t = replaced(base, "mass_kg: 190.0", "mass_kg: 190.0\n  mass_kg: 200.0");
+    expectError(writeTemp("dup.yaml", t), "duplicate key", lineOf(t, "mass_kg: 200"));
+  }
+  {
+    const std::string t = replaced(base, "  yaw_inertia_kgm2: 110.0", "");
+    expectError(writeTemp("missing.yaml", t), "missing key 'chassis.yaw_inertia_kgm2'");
+  }
+  {
+    const std::string t = replaced(replaced(base, "lf_m: 0.765", "lf_m: 0.0"), "lr_m: 0.765", "lr_m: 0.0");
+    expectError(writeTemp("wheelbase.yaml", t), "lf_m + chassis.lr_m");
+  }
+  {
+    const std::string t = replaced(base, "pacejka_c_1: 1.38", "pacejka_c_1: -1.38");
+    expectError(writeTemp("sign.yaml", t), "tyre.pacejka_c_1", lineOf(t, "pacejka_c_1"));
+  }
+  expectError(writeTemp("syntax.yaml", "chassis: [1, 2\n"), "YAML");
+  expectError(writeTemp("list.yaml", "- 1\n- 2\n"), "map");
+}
+
+}  // namespace
+}  // namespace codrive::model
