@@ -76,8 +76,9 @@ class TroNlp : public solver::OcpNlp {
     z_lo.tail<kNu>() = bounds_.u_lo.cwiseQuotient(inputScale());
     z_hi.tail<kNu>() = bounds_.u_hi.cwiseQuotient(inputScale());
     // n also stays between the track edges (implied by the track rows; helps the first steps)
-    z_lo(model::X::kN) = -path_.width_right_m[k];
-    z_hi(model::X::kN) = path_.width_left_m[k];
+    const double n_band = s_.centre_line_only ? 0.01 : 1e9;
+    z_lo(model::X::kN) = -std::min(path_.width_right_m[k], n_band);
+    z_hi(model::X::kN) = std::min(path_.width_left_m[k], n_band);
     g_lo.setConstant(-1e20);
     g_hi.setZero();
   }

@@ -17,6 +17,9 @@ namespace codrive::planning {
 struct TroSettings {
   double vmax_mps = std::numeric_limits<double>::infinity();  ///< optional speed limit
   double vx_min_mps = 3.0;  ///< TRO stays in the dynamic model's range
+  /// Hold the car on the centre line (|n| <= 1 cm): the reference "centre-line run" of the same
+  /// car and model that the optimised line must beat.
+  bool centre_line_only = false;
   model::CostWeights weights{};
   solver::IpoptSettings ipopt{};
 };

@@ -258,7 +258,7 @@ IpoptOcpResult solveWithIpopt(const OcpNlp& problem, const IpoptSettings& settin
   app->Options()->SetIntegerValue("print_level", settings.print_level);
   app->Options()->SetStringValue("sb", "yes");  // no banner
   if (settings.print_level >= 5) app->Options()->SetStringValue("print_timing_statistics", "yes");
-  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetStringValue("mu_strategy", "monotone");  // robust on the degenerate optima of speed-limited laps
   app->Options()->SetStringValue("nlp_scaling_method", "none");  // problems pass scaled variables
   app->Options()->SetStringValue("fixed_variable_treatment", "make_parameter");
   if (app->Initialize() != Ipopt::Solve_Succeeded) {

@@ -1,0 +1,3 @@
+codrive_add_test(planning_tests
+  SOURCES tro_circle_test.cpp speed_profile_test.cpp
+  LIBS codrive_planning)
