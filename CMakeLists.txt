@@ -19,7 +19,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-find_package(OpenMP REQUIRED)
+find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -32,10 +32,6 @@ foreach(layer core track model solver planning control sim report)
     add_subdirectory(src/${layer})
   endif()
 endforeach()
-# Stage-parallel derivative evaluation in the Ipopt back end.
-if(TARGET codrive_solver)
-  target_link_libraries(codrive_solver PUBLIC OpenMP::OpenMP_CXX)
-endif()
 add_subdirectory(apps/codrive)
 
 if(CODRIVE_BUILD_TESTS)

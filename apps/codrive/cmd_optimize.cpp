@@ -1,12 +1,56 @@
-#include "command.hpp"
+// codrive optimize: the offline trajectory optimisation (TRO) of a track.
+#include <iostream>
 
-#include <stdexcept>
+#include "command.hpp"
+#include "core/error.hpp"
+#include "planning/raceline.hpp"
+#include "report/output_file.hpp"
+#include "report/raceline_writer.hpp"
+#include "track_options.hpp"
 
 namespace codrive::app {
 
+namespace {
+struct OptimizeOptions {
+  TrackVehicleOptions tv;
+  double ds_m = 0.5;
+  std::string out;
+};
+
+int runOptimize(const OptimizeOptions& o) {
+  const model::VehicleParams vehicle = loadVehicleFrom(o.tv);
+  const track::ReferencePath track = loadTrackFrom(o.tv);
+  if (o.ds_m * 8.0 > track.length()) throw InputError("", 0, "--ds is too large for a track of " + std::to_string(track.length()) + " m");
+  report::ensureDirectory(o.out);
+  std::cerr << "codrive optimize: " << track.name() << ", " << track.length() << " m, ds " << o.ds_m << " m\n";
+  planning::TroSettings settings;
+  settings.vmax_mps = o.tv.vmax_mps;
+  const planning::TroResult tro = planning::solveTro(vehicle, planning::samplePath(track, o.ds_m), settings);
+  std::cerr << "codrive optimize: Ipopt " << tro.status << " after " << tro.iterations << " iterations, "
+            << tro.solve_time_s << " s; lap time " << tro.lap_time_s << " s\n";
+  if (tro.x.empty()) {
+    std::cerr << "codrive: error: trajectory optimisation returned no solution (" << tro.status << ")\n";
+    return 3;
+  }
+  const planning::Raceline line = planning::makeRaceline(tro, track);
+  report::writeRacelineCsv(line, o.out + "/raceline.csv");
+  report::writeRacelineTum(line, o.out + "/raceline_tum.csv");
+  report::writeTroJson(tro, line, o.out + "/tro.json");
+  if (!tro.optimal) {
+    std::cerr << "codrive: error: trajectory optimisation did not converge: " << tro.status << "\n";
+    return 3;
+  }
+  return 0;
+}
+}  // namespace
+
 void addOptimizeCommand(CLI::App& root, Action& action) {
-  auto* sub = root.add_subcommand("optimize", "optimize (not yet available)");
-  sub->callback([&action] { action = [] () -> int { throw std::runtime_error("optimize: not yet available"); }; });
+  auto* sub = root.add_subcommand("optimize", "offline trajectory optimisation (TRO) of a track");
+  auto o = std::make_shared<OptimizeOptions>();
+  addTrackVehicleOptions(sub, o->tv);
+  sub->add_option("--ds", o->ds_m, "spatial discretisation [m]")->check(CLI::Range(0.05, 10.0));
+  sub->add_option("--out", o->out, "output directory")->required();
+  sub->callback([&action, o] { action = [o] { return runOptimize(*o); }; });
 }
 
 }  // namespace codrive::app

@@ -4,8 +4,11 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+
+#include "core/parallel_for.hpp"
 
 namespace codrive::solver {
 namespace {
@@ -109,12 +112,11 @@ class OcpTnlp : public Ipopt::TNLP {
     if (!new_x && have_values_) return ok_values_;
     load(x);
     have_jac_ = false;
-    bool ok = true;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(&& : ok)
-    for (int k = 0; k < N_; ++k) {
+    std::atomic<bool> ok{true};
+    core::parallelFor(N_, threads_, [&](int k) {
       p_.evalStage(k, z_[k], cost_[k], next_[k], g_[k]);
-      ok = ok && std::isfinite(cost_[k]) && next_[k].allFinite() && g_[k].allFinite();
-    }
+      if (!(std::isfinite(cost_[k]) && next_[k].allFinite() && g_[k].allFinite())) ok = false;
+    });
     have_values_ = true;
     ok_values_ = ok;
     return ok;
@@ -123,12 +125,11 @@ class OcpTnlp : public Ipopt::TNLP {
     if (new_x) have_values_ = have_jac_ = false;
     if (have_jac_) return ok_jac_;
     if (!have_values_) values(true, x);
-    bool ok = true;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(&& : ok)
-    for (int k = 0; k < N_; ++k) {
+    std::atomic<bool> ok{true};
+    core::parallelFor(N_, threads_, [&](int k) {
       p_.evalStageJacobian(k, z_[k], grad_[k], jnext_[k], jg_[k]);
-      ok = ok && grad_[k].allFinite() && jnext_[k].allFinite() && jg_[k].allFinite();
-    }
+      if (!(grad_[k].allFinite() && jnext_[k].allFinite() && jg_[k].allFinite())) ok = false;
+    });
     have_jac_ = true;
     ok_jac_ = ok;
     return ok;
@@ -201,9 +202,8 @@ class OcpTnlp : public Ipopt::TNLP {
       load(x);
       have_values_ = have_jac_ = false;
     }
-    bool ok = true;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(&& : ok)
-    for (int k = 0; k < N_; ++k) {
+    std::atomic<bool> ok{true};
+    core::parallelFor(N_, threads_, [&](int k) {
       const Index r = k * rowsPerStage();
       // Rows are x_{k+1} - F_k: the Lagrangian holds -lambda^T F_k.
       Eigen::VectorXd lam_next = -Eigen::Map<const Eigen::VectorXd>(lambda + r, nx_);
@@ -213,8 +213,8 @@ class OcpTnlp : public Ipopt::TNLP {
       Index e = k * per;
       for (int i = 0; i < nz_; ++i)
         for (int j = 0; j <= i; ++j) values[e++] = h(i, j);
-      ok = ok && h.allFinite();
-    }
+      if (!h.allFinite()) ok = false;
+    });
     return ok;
   }
 
@@ -261,6 +261,9 @@ IpoptOcpResult solveWithIpopt(const OcpNlp& problem, const IpoptSettings& settin
   app->Options()->SetStringValue("mu_strategy", "monotone");  // robust on the degenerate optima of speed-limited laps
   app->Options()->SetStringValue("nlp_scaling_method", "none");  // problems pass scaled variables
   app->Options()->SetStringValue("fixed_variable_treatment", "make_parameter");
+  // MUMPS' default reserve (+1000 %) makes it clear hundreds of MB per factorisation; Ipopt
+  // enlarges the workspace by itself if a factorisation runs short.
+  app->Options()->SetIntegerValue("mumps_mem_percent", 50);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     result.status = "ipopt_initialisation_failed";
     return result;
