@@ -33,6 +33,7 @@ foreach(layer core track model solver planning control sim report)
   endif()
 endforeach()
 add_subdirectory(apps/codrive)
+add_subdirectory(apps/trackgen)
 
 if(CODRIVE_BUILD_TESTS)
   enable_testing()

@@ -1,3 +1,3 @@
 codrive_add_test(planning_tests
-  SOURCES tro_circle_test.cpp speed_profile_test.cpp
+  SOURCES tro_circle_test.cpp speed_profile_test.cpp tro_track_test.cpp
   LIBS codrive_planning)

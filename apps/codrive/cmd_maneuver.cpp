@@ -1,0 +1,121 @@
+// codrive maneuver: the four-wheel simulator alone on a standard test (full-throttle launch,
+// constant-radius skidpad, coast-down); writes DIR/maneuver.json.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "control/motor_controller.hpp"
+#include "core/error.hpp"
+#include "sim/car/car_params.hpp"
+#include "sim/car/maneuvers.hpp"
+
+namespace codrive::app {
+namespace {
+
+struct ManeuverOptions {
+  std::string type;
+  std::string vehicle;
+  std::string traction_control = "on";
+  std::string out;
+};
+
+nlohmann::json launch(const sim::CarParams& car, bool traction_control, bool& ok) {
+  control::MotorControllerParams mp;
+  mp.traction_control = true;
+  mp.torque_max_nm = car.powertrain.motor_torque_max_nm;
+  mp.wheel_radius_m = car.wheels.radius_m;
+  control::MotorController tc(mp);
+  sim::TorqueFilter filter;
+  if (traction_control)
+    filter = [&tc](const WheelArray& request, const WheelArray& omega, const WheelArray& ground,
+                   double dt) { return tc.step(request, omega, ground, dt); };
+  const sim::LaunchResult r = sim::runLaunch(car, filter);
+  ok = r.reached_100_kmh;
+  std::cerr << "codrive maneuver: launch, traction control " << (traction_control ? "on" : "off")
+            << ": 0-100 km/h " << (ok ? std::to_string(r.time_0_100_kmh_s) + " s" : "not reached")
+            << ", max slip ratio " << r.max_slip_ratio_1 << "\n";
+  return {{"time_0_100_kmh_s", r.time_0_100_kmh_s},
+          {"max_slip_ratio", r.max_slip_ratio_1},
+          {"max_slip_ratio_above_5_mps", r.max_slip_ratio_moving_1},
+          {"reached_100_kmh", r.reached_100_kmh},
+          {"distance_m", r.distance_m},
+          {"max_ax_mps2", r.max_ax_mps2},
+          {"traction_control", traction_control},
+          {"paper_time_0_100_kmh_s", 2.1}};
+}
+
+nlohmann::json skidpad(const sim::CarParams& car, bool& ok) {
+  const sim::SkidpadResult r = sim::runSkidpad(car);
+  ok = r.speed_mps > 0.0;
+  std::cerr << "codrive maneuver: skidpad, radius " << r.radius_m << " m at " << r.speed_mps
+            << " m/s: steady lateral acceleration " << r.steady_ay_mps2 << " m/s^2\n";
+  return {{"radius_m", r.radius_m},
+          {"steady_ay_mps2", r.steady_ay_mps2},
+          {"speed_mps", r.speed_mps},
+          {"target_radius_m", r.target_radius_m},
+          {"path_ay_mps2", r.path_ay_mps2},
+          {"tyre_fy_over_mass_mps2", r.tyre_fy_over_mass_mps2},
+          {"limit_speed_mps", r.limit_speed_mps},
+          {"steering_rad", r.steering_rad},
+          {"sideslip_rad", r.sideslip_rad},
+          {"max_lateral_error_m", r.max_lateral_error_m}};
+}
+
+nlohmann::json coastdown(const sim::CarParams& car, bool& ok) {
+  const sim::CoastdownResult r = sim::runCoastdown(car, 20.0);
+  ok = r.decel_at_v0_mps2 > 0.0;
+  std::cerr << "codrive maneuver: coast-down at " << r.v0_mps << " m/s: " << r.decel_at_v0_mps2
+            << " m/s^2 (expected " << r.expected_decel_mps2 << ")\n";
+  return {{"v0_mps", r.v0_mps},
+          {"decel_at_v0_mps2", r.decel_at_v0_mps2},
+          {"expected_decel_mps2", r.expected_decel_mps2},
+          {"drag_at_v0_n", r.drag_at_v0_n},
+          {"rolling_resistance_n", car.aero.rolling_resistance_n},
+          {"equivalent_mass_kg", r.equivalent_mass_kg}};
+}
+
+int runManeuver(const ManeuverOptions& o) {
+  const std::string vehicle = o.vehicle.empty() ? defaultVehiclePath() : o.vehicle;
+  const sim::CarParams car = sim::loadCarParams(vehicle);
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (!std::filesystem::is_directory(o.out))
+    throw InputError("", 0, "--out: cannot create directory '" + o.out + "'");
+
+  bool ok = false;
+  nlohmann::json result;
+  if (o.type == "launch") result = launch(car, o.traction_control == "on", ok);
+  if (o.type == "skidpad") result = skidpad(car, ok);
+  if (o.type == "coastdown") result = coastdown(car, ok);
+  result["type"] = o.type;
+  result["vehicle"] = vehicle;
+
+  const std::string path = o.out + "/maneuver.json";
+  std::ofstream file(path);
+  if (!(file << result.dump(2) << "\n")) throw InputError(path, 0, "cannot write the result");
+  if (!ok) {
+    std::cerr << "codrive: error: the " << o.type << " maneuver did not complete\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addManeuverCommand(CLI::App& root, Action& action) {
+  auto* sub = root.add_subcommand("maneuver", "run the four-wheel simulator on a standard test");
+  auto o = std::make_shared<ManeuverOptions>();
+  sub->add_option("--type", o->type, "launch (0-100 km/h), skidpad (constant radius) or coastdown")
+      ->required()
+      ->check(CLI::IsMember({"launch", "skidpad", "coastdown"}));
+  sub->add_option("--vehicle", o->vehicle, "vehicle file (default: the bundled car)");
+  sub->add_option("--traction-control", o->traction_control, "launch with traction control")
+      ->check(CLI::IsMember({"on", "off"}));
+  sub->add_option("--out", o->out, "output directory (created if missing)")->required();
+  sub->callback([&action, o] { action = [o] { return runManeuver(*o); }; });
+}
+
+}  // namespace codrive::app

@@ -1,0 +1,48 @@
+# codrive low-level control tuning. Vehicle data (mass, geometry, torque and steering limits)
+# come from the vehicle file; this file holds gains only. Every key is required and carries its
+# unit (_1: dimensionless); all values must be positive except where noted.
+#
+# Sections: full (the paper's LLC, 200 Hz), baseline (the paper's ablation LLC, 200 Hz),
+# motor (motor controller with traction control, 1 kHz).
+
+full:
+  delay_shift_s: 0.02            # >= 0; targets taken at t + shift: estimator latency plus
+                                 # actuator lag, so the car reaches the MPC's state on time
+  fallback_decel_mps2: 5.0       # slow-down past the end of the last MPC trajectory: firm but
+                                 # well inside the grip (about 0.3 of the tyre limit)
+  fallback_stop_speed_mps: 1.0   # the slow-down fades out below this speed: stop, never reverse
+  yaw_kp_nm_per_radps: 2000.0    # tau_z per rad/s of yaw-rate error; with I_z = 110 kg m^2 a
+                                 # time constant near 55 ms before tyre damping: fast against
+                                 # mismatch, slow enough for the 200 Hz loop and yaw-rate noise
+  accel_kp_nm_per_mps2: 20.0     # total torque per m/s^2 error; about 0.4 of m_eq R = 51 N m, so
+                                 # the loop on the noisy IMU a_x stays damped at 200 Hz
+  accel_ki_nm_per_mps: 200.0     # integral time kp/ki = 0.1 s: removes mass/drag mismatch in a
+                                 # fraction of a second
+  accel_kd_nms_per_mps2: 0.1     # small: a_x answers the torque at once, so D adds loop gain;
+                                 # the feed-forward already handles target changes
+  accel_d_filter_time_s: 0.02    # derivative low-pass against IMU noise
+  roll_speed_band_mps: 0.5       # rolling resistance feed-forward fades in over this speed
+  steer_kp_1: 0.5                # steering delay compensation, per rad of shaft-angle error
+  steer_kd_s: 0.02               # per rad/s of rate error; near the steering time constant
+  load_filter_time_s: 0.02       # low-pass on a_x, a_y for the load-transfer estimate
+  min_load_fraction_1: 0.02      # floor of each wheel's estimated load (fraction of static)
+
+baseline:
+  delay_shift_s: 0.0             # >= 0; no delay compensation: that is one of the adaptations
+  fallback_decel_mps2: 5.0
+  fallback_stop_speed_mps: 1.0
+  yaw_kp_nm_per_radps: 2000.0    # same yaw-moment gain as the full LLC: only the target differs
+  understeer_gradient_rads2pm: 0.001  # >= 0; K_us in r = v delta / (L + K_us v^2): a nearly
+                                 # neutral Formula Student car
+  load_filter_time_s: 0.02
+  min_load_fraction_1: 0.02
+
+motor:
+  traction_control: true         # true or false
+  slip_ratio_max_1: 0.12         # band edges near the tyre's force peak (Magic Formula B = 12.56,
+  slip_ratio_min_1: -0.12        # C = 1.38 peaks at a slip ratio of about 0.12); min is negative
+  slip_speed_min_mps: 1.0        # floor of the slip-ratio denominator: band of +-0.12 m/s wheel
+                                 # surface speed at standstill
+  kp_nm_per_mps: 200.0           # torque cut per m/s above the band; with R/I_w = 0.58 1/(N m s)
+                                 # the wheel speed settles in about 10 ms
+  ki_nm_per_m: 4000.0            # integral time 50 ms: holds a spinning wheel on the band edge

@@ -1,0 +1,6 @@
+# codrive_control: low-level controller (200 Hz), motor controller with traction control (1 kHz),
+# baseline low-level controller.
+file(GLOB control_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(codrive_control STATIC ${control_sources})
+target_include_directories(codrive_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(codrive_control PUBLIC codrive_core yaml-cpp Eigen3::Eigen)

@@ -1,0 +1,99 @@
+#include "control/baseline_llc.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/llc.hpp"
+#include "control/wheel_torque_limits.hpp"
+#include "core/error.hpp"
+
+namespace codrive::control {
+
+double steadyStateYawRate_radps(double vx_mps, double delta_rad, double wheelbase_m,
+                                double understeer_gradient_rads2pm) {
+  return vx_mps * delta_rad / (wheelbase_m + understeer_gradient_rads2pm * vx_mps * vx_mps);
+}
+
+BaselineLlc::BaselineLlc(const BaselineLlcGains& gains, const LlcVehicle& vehicle)
+    : gains_(gains),
+      vehicle_(vehicle),
+      sampler_(gains.sampler),
+      loads_(gains.loads, vehicle),
+      allocator_(vehicle.geometry(), vehicle.wheel_radius_m) {
+  validateLlcVehicle(vehicle_);
+  if (!std::isfinite(gains.understeer_gradient_rads2pm) || gains.understeer_gradient_rads2pm < 0.0 ||
+      !std::isfinite(gains.yaw.kp_nm_per_radps) || gains.yaw.kp_nm_per_radps < 0.0) {
+    throw InputError("", 0, "baseline LLC: gains must be finite and >= 0");
+  }
+}
+
+bool BaselineLlc::setTrajectory(const TargetTrajectory& trajectory) {
+  return sampler_.setTrajectory(trajectory);
+}
+
+void BaselineLlc::reset() {
+  sampler_.clear();
+  loads_.reset();
+  has_previous_ = false;
+  diagnostics_ = LlcDiagnostics{};
+}
+
+ActuatorCommand BaselineLlc::step(double t_s, const VehicleState& est) {
+  const double dt = controlStep_s(t_s, previous_t_s_, has_previous_);
+  if (std::isfinite(t_s)) {
+    previous_t_s_ = t_s;
+    has_previous_ = true;
+  }
+  const double vx = std::isfinite(est.vx_mps) ? est.vx_mps : 0.0;
+  const double r = std::isfinite(est.r_radps) ? est.r_radps : 0.0;
+
+  LlcDiagnostics& d = diagnostics_;
+  d.t_s = t_s;
+  const LlcTargets planned = sampler_.sample(t_s, vx);
+  d.targets = planned;
+  d.fallback = planned.fallback;
+  const double delta_target =
+      std::clamp(planned.delta_rad, -vehicle_.delta_max_rad, vehicle_.delta_max_rad);
+  // The yaw-rate target comes from the steering, not from the planner's yaw rate.
+  d.targets.r_radps = steadyStateYawRate_radps(vx, delta_target, vehicle_.wheelbase_m(),
+                                               gains_.understeer_gradient_rads2pm);
+  d.normal_load_n = loads_.update(vx, est.ax_mps2, est.ay_mps2, dt);
+  d.torque_limit_nm = wheelTorqueLimits_nm(vehicle_, est.omega_radps);
+  WheelArray lower{};
+  double total_limit_nm = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    lower[i] = -d.torque_limit_nm[i];
+    total_limit_nm += d.torque_limit_nm[i];
+  }
+
+  d.yaw_moment_demand_nm = yawMomentDemand_nm(gains_.yaw, d.targets.r_radps, r);
+  // The planner's force per axle drives both axles: 2 F_M at radius R. In the slow-down there
+  // is no planned force, so the deceleration target is turned into one.
+  const double fm_n = planned.fallback ? 0.5 * vehicle_.equivalentMass_kg() * planned.ax_mps2
+                                       : planned.fm_n;
+  const double demand_nm = 2.0 * fm_n * vehicle_.wheel_radius_m;
+  d.total_torque_demand_nm = std::clamp(demand_nm, -total_limit_nm, total_limit_nm);
+  d.total_saturated = std::abs(demand_nm) > total_limit_nm;
+  d.feedforward_nm = 0.0;
+  d.feedback_nm = 0.0;
+  d.integral_nm = 0.0;
+
+  const double delta_measured = std::isfinite(est.delta_rad) ? est.delta_rad : delta_target;
+  const TorqueAllocation split =
+      allocator_.allocate(d.total_torque_demand_nm, d.yaw_moment_demand_nm, d.normal_load_n,
+                          delta_measured, lower, d.torque_limit_nm);
+  d.total_torque_nm = split.total_nm;
+  d.yaw_moment_nm = split.yaw_moment_nm;
+  d.wheel_limited = split.limited;
+  d.wheel_at_limit = split.at_limit;
+
+  ActuatorCommand command;
+  command.torque_nm = split.torque_nm;
+  command.steering_rad = delta_target;
+  command.brake_pressure_pa = 0.0;
+  d.steering_command_rad = delta_target;
+  d.steering_saturated = std::abs(delta_target) >= vehicle_.delta_max_rad;
+  return command;
+}
+
+}  // namespace codrive::control

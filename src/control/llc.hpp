@@ -1,0 +1,55 @@
+#pragma once
+// The paper's low-level controller (200 Hz): tracks the a_x, r and delta the MPC predicts.
+//   targets   <- TargetSampler (linear up-sampling, delay shift, slow-down fallback)
+//   tau_z     =  K_P (r_target - r)
+//   tau_total =  PID(a_x_target - a_x) + m a_x_target + q
+//   wheels    <- TorqueAllocator (load-proportional split + torque vectoring, wheel limits)
+//   delta_act =  delta_t + K_P (delta_t - delta) + K_D (ddelta_t - ddelta)
+// Construct once; step() does not allocate and never throws.
+#include "control/acceleration_controller.hpp"
+#include "control/llc_vehicle.hpp"
+#include "control/low_level_controller.hpp"
+#include "control/normal_load_estimator.hpp"
+#include "control/steering_compensator.hpp"
+#include "control/target_sampler.hpp"
+#include "control/torque_allocator.hpp"
+#include "control/yaw_rate_controller.hpp"
+
+namespace codrive::control {
+
+/// Gains of the full LLC (config/llc.yaml, section full:).
+struct LlcGains {
+  TargetSamplerParams sampler;
+  YawRateControllerParams yaw;
+  AccelerationControllerParams acceleration;
+  SteeringCompensatorParams steering;
+  NormalLoadEstimatorParams loads;
+};
+
+class Llc final : public LowLevelController {
+ public:
+  /// Throws InputError for invalid vehicle data or gains.
+  Llc(const LlcGains& gains, const LlcVehicle& vehicle);
+
+  bool setTrajectory(const TargetTrajectory& trajectory) override;
+  ActuatorCommand step(double t_s, const VehicleState& estimate) override;
+  void reset() override;
+  const LlcDiagnostics& diagnostics() const override { return diagnostics_; }
+
+ private:
+  LlcGains gains_;
+  LlcVehicle vehicle_;
+  TargetSampler sampler_;
+  AccelerationController acceleration_;
+  NormalLoadEstimator loads_;
+  TorqueAllocator allocator_;
+  double previous_t_s_ = 0.0;
+  bool has_previous_ = false;
+  LlcDiagnostics diagnostics_;
+};
+
+/// Time since the last tick, bounded so a stall does not dump a large step into integrators;
+/// 0 on the first tick or when time does not advance.
+double controlStep_s(double t_s, double previous_t_s, bool has_previous);
+
+}  // namespace codrive::control

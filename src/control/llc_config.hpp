@@ -1,0 +1,29 @@
+#pragma once
+// Reads config/llc.yaml: sections full: (the paper's LLC), baseline: (the ablation) and motor:
+// (traction control). Every key is required, carries its unit and is range checked; unknown,
+// duplicate or missing keys and bad numbers raise InputError naming the key and its line.
+// Vehicle data (mass, geometry, limits) do not belong here: see LlcVehicle.
+#include <string>
+
+#include "control/baseline_llc.hpp"
+#include "control/llc.hpp"
+#include "control/motor_controller.hpp"
+
+namespace codrive::control {
+
+struct LlcConfig {
+  LlcGains full;
+  BaselineLlcGains baseline;
+  MotorControllerParams motor;  ///< torque_max_nm and wheel_radius_m: see withVehicle()
+};
+
+/// Parses YAML text; file_name is used in error messages only.
+LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file_name);
+/// Reads and parses a file (a missing file is an InputError).
+LlcConfig loadLlcConfig(const std::string& path);
+/// The motor parameters completed with the vehicle's torque limit and wheel radius.
+MotorControllerParams withVehicle(MotorControllerParams params, const LlcVehicle& vehicle);
+/// Path of the bundled config/llc.yaml.
+std::string defaultLlcConfigPath();
+
+}  // namespace codrive::control

@@ -1,0 +1,94 @@
+#pragma once
+// The high-fidelity plant: a planar chassis (x, y, psi, v_x, v_y, r) on four wheels, each with
+// its own spin dynamics and combined-slip tyre, lagged steady-state load transfer, aero drag and
+// downforce, rolling resistance, the powertrain and the steering actuator. Full Ackermann (by
+// default) on the front wheels.
+//
+// Integration (1 kHz calls, optional substeps): chassis velocities explicit, wheel spin
+// linearly implicit in the tyre's longitudinal slope (the stiff part at low speed), resisting
+// torques (brakes, rolling resistance) as friction that stops a wheel but never reverses it, then
+// the pose with the new velocities. Deterministic; step() never allocates or throws.
+#include "core/signals.hpp"
+#include "sim/car/car_params.hpp"
+#include "sim/car/powertrain.hpp"
+#include "sim/car/steering_actuator.hpp"
+#include "sim/car/tyre.hpp"
+
+namespace codrive::sim {
+
+/// The plant's true state.
+struct CarState {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double psi_rad = 0.0;
+  double vx_mps = 0.0;              ///< body frame, at the CoG
+  double vy_mps = 0.0;
+  double r_radps = 0.0;
+  WheelArray omega_radps{};
+  double delta_rad = 0.0;           ///< road-wheel angle (bicycle equivalent, shaft sensor)
+  double ddelta_radps = 0.0;
+  WheelArray fz_n{};                ///< lagged wheel loads
+  WheelArray motor_torque_nm{};     ///< applied motor torques
+  WheelArray brake_torque_nm{};     ///< hydraulic brake torque magnitudes
+};
+
+/// Quantities derived in the last step (wheel frame forces, body-frame IMU accelerations).
+struct CarOutputs {
+  WheelArray slip_ratio_1{};
+  WheelArray slip_angle_rad{};      ///< direction of the contact patch's lateral velocity
+  WheelArray fx_n{};                ///< tyre force along the wheel heading
+  WheelArray fy_n{};                ///< tyre force across the wheel heading (left positive)
+  WheelArray fz_n{};
+  WheelArray wheel_angle_rad{};     ///< steer angle of each wheel (Ackermann)
+  WheelArray wheel_ground_speed_mps{};  ///< wheel-centre speed along the wheel heading
+  double ax_mps2 = 0.0;             ///< body-frame specific force (what an IMU measures)
+  double ay_mps2 = 0.0;
+  double drag_n = 0.0;
+  double downforce_n = 0.0;
+  double drive_power_w = 0.0;       ///< sum of motor torque times wheel speed
+};
+
+class Car {
+ public:
+  explicit Car(const CarParams& params);
+
+  /// Places the car at rest or rolling straight at vx_mps (wheels rolling without slip,
+  /// steady wheel loads, actuators idle).
+  void reset(double x_m, double y_m, double psi_rad, double vx_mps = 0.0);
+  /// Advances by dt_s (nominally 1 ms). Non-finite commands count as zero; a non-positive or
+  /// non-finite dt_s leaves the car unchanged.
+  void step(const ActuatorCommand& cmd, double dt_s = 1e-3);
+
+  const CarState& state() const { return state_; }
+  const CarOutputs& outputs() const { return outputs_; }
+  double time() const { return time_s_; }
+  /// The true state as the estimator's value type (incl. IMU accelerations, steering, wheels).
+  VehicleState truth() const;
+  const CarParams& params() const { return params_; }
+  const Tyre& tyre() const { return tyre_; }
+
+  /// Kinetic energy of the chassis (translation and yaw) and the four wheels' spin.
+  double kineticEnergy_j() const;
+  /// Steady-state wheel loads for body speed vx and tyre force sums (body frame).
+  WheelArray steadyWheelLoads_n(double vx_mps, double tyre_fx_sum_n, double tyre_fy_sum_n) const;
+
+ private:
+  void updateWheelAngles(double delta_rad);
+  void substep(double h_s);
+
+  CarParams params_;
+  Tyre tyre_;
+  Powertrain powertrain_;
+  SteeringActuator steering_;
+  CarState state_;
+  CarOutputs outputs_;
+  double time_s_ = 0.0;
+  double wheel_x_m_[4];
+  double wheel_y_m_[4];
+  double cos_steer_[4] = {1.0, 1.0, 1.0, 1.0};
+  double sin_steer_[4] = {0.0, 0.0, 0.0, 0.0};
+  double tyre_fx_sum_n_ = 0.0;  ///< body-frame sums of the tyre forces, drive the load transfer
+  double tyre_fy_sum_n_ = 0.0;
+};
+
+}  // namespace codrive::sim

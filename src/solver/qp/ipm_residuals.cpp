@@ -1,0 +1,114 @@
+// Residuals of the KKT conditions at the interior-point iterate, and the infeasibility test.
+#include <algorithm>
+#include <cmath>
+
+#include "solver/qp/riccati_qp_solver.hpp"
+
+namespace codrive::solver {
+namespace {
+
+double infNorm(const Eigen::VectorXd& v) { return v.lpNorm<Eigen::Infinity>(); }
+
+}  // namespace
+
+bool RiccatiQpSolver::computeResiduals(const OcpQp& qp) {
+  const int N = dims_.N;
+  double stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0, ray = 0.0, mults = 0.0, gap = 0.0;
+  double mu_sum = 0.0;
+  for (int k = 0; k <= N; ++k) {
+    StageRows& w = rows_[k];
+    const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
+    const bool x_fixed = (k == 0 && dims_.fixed_initial_state);
+    evalRows(qp, k, x_[k], u_[k], w.g);
+    // One side: t = sigma (g - d) + s >= 0, and for soft sides z + zq s - lam - lam_s = 0.
+    const auto side = [&](double value, double d_signed, bool soft, double t, double lam, double sl,
+                          double lams, double z, double zq, double& rt, double& rs) {
+      rt = value + sl - t;
+      ineq = std::max(ineq, std::abs(rt));
+      comp = std::max(comp, lam * t);
+      mu_sum += lam * t;
+      mults = std::max(mults, lam);
+      gap += lam * d_signed;
+      if (soft) {
+        rs = z + zq * sl - lam - lams;
+        stat = std::max(stat, std::abs(rs));
+        comp = std::max(comp, lams * sl);
+        mu_sum += lams * sl;
+        ray = std::max(ray, lam + lams);
+      }
+    };
+    for (int j = 0; j < w.m; ++j) {
+      if (w.on_lo[j])
+        side(w.g[j] - w.d_lo[j], w.d_lo[j], w.soft_lo[j], w.t_lo[j], w.lam_lo[j], w.s_lo[j],
+             w.lams_lo[j], w.z_lo[j], w.zq_lo[j], w.rt_lo[j], w.rs_lo[j]);
+      if (w.on_up[j])
+        side(w.d_up[j] - w.g[j], -w.d_up[j], w.soft_up[j], w.t_up[j], w.lam_up[j], w.s_up[j],
+             w.lams_up[j], w.z_up[j], w.zq_up[j], w.rt_up[j], w.rs_up[j]);
+    }
+    w.lam_row = w.lam_lo - w.lam_up;
+    const auto lam_g = w.lam_row.tail(ng);
+
+    // Multiplier part of the stationarity: E^T pi - G^T lam (alone it is the Farkas ray).
+    Eigen::VectorXd& ray_u = ray_u_[k];
+    Eigen::VectorXd& ray_x = ray_x_[k];
+    ray_u = -w.lam_row.head(nu);
+    ray_x = -w.lam_row.segment(nu, nx);
+    if (ng > 0) {
+      ray_u.noalias() -= qp.D[k].transpose() * lam_g;
+      ray_x.noalias() -= qp.C[k].transpose() * lam_g;
+    }
+    if (k < N) {
+      ray_u.noalias() += qp.B[k].transpose() * pi_[k];
+      ray_x.noalias() += qp.A[k].transpose() * pi_[k];
+    }
+    if (k > 0) ray_x -= pi_[k - 1];
+    rstat_u_[k] = ray_u + qp.r[k];
+    rstat_u_[k].noalias() += qp.R[k] * u_[k];
+    rstat_u_[k].noalias() += qp.S[k] * x_[k];
+    stat = std::max(stat, infNorm(rstat_u_[k]));
+    ray = std::max(ray, infNorm(ray_u));
+    if (!x_fixed) {
+      rstat_x_[k] = ray_x + qp.q[k];
+      rstat_x_[k].noalias() += qp.Q[k] * x_[k];
+      rstat_x_[k].noalias() += qp.S[k].transpose() * u_[k];
+      stat = std::max(stat, infNorm(rstat_x_[k]));
+      ray = std::max(ray, infNorm(ray_x));
+    } else if (ng > 0) {
+      // Constant part of the rows at the given x_0 (dg is scratch until the step is computed).
+      w.dg.tail(ng).noalias() = qp.C[k] * x_[k];
+      gap -= lam_g.dot(w.dg.tail(ng));
+    }
+
+    if (k < N) {
+      Eigen::VectorXd& rd = rdyn_[k];
+      rd = qp.b[k] - x_[k + 1];
+      rd.noalias() += qp.A[k] * x_[k];
+      rd.noalias() += qp.B[k] * u_[k];
+      eq = std::max(eq, infNorm(rd));
+      mults = std::max(mults, infNorm(pi_[k]));
+      gap += pi_[k].dot(qp.b[k]);
+      if (x_fixed) {  // constant A_0 x_0 of the first dynamics (bt is scratch here)
+        bt_[k].noalias() = qp.A[k] * x_[k];
+        gap += pi_[k].dot(bt_[k]);
+      }
+    }
+  }
+  stats_.residuals = QpResiduals{stat, eq, ineq, comp};
+  mu_ = pairs_ > 0 ? mu_sum / pairs_ : 0.0;
+  ray_residual_ = ray;
+  ray_gap_ = gap;
+  multiplier_norm_ = mults;
+  return std::isfinite(stat) && std::isfinite(eq) && std::isfinite(ineq) && std::isfinite(comp) &&
+         std::isfinite(gap);
+}
+
+bool RiccatiQpSolver::infeasibilityCertified() const {
+  // Normalised by the multipliers' size, (pi, lam) must nearly satisfy E^T pi = G^T lam,
+  // lam >= 0 with a positive gap g^T lam - e^T pi: then no primal point is feasible.
+  const double n = multiplier_norm_;
+  if (n < settings_.min_infeasibility_multiplier) return false;
+  const double tol = settings_.tol_infeasibility;
+  return ray_residual_ <= tol * scale_stat_ * n && ray_gap_ >= std::sqrt(tol) * scale_ineq_ * n;
+}
+
+}  // namespace codrive::solver

@@ -1,0 +1,117 @@
+// Checks of the QP data and loading of its inequality rows into the interior-point workspace.
+#include <algorithm>
+#include <cmath>
+
+#include "solver/qp/riccati_qp_solver.hpp"
+
+namespace codrive::solver {
+namespace {
+
+template <class M>
+bool finiteOfSize(const M& m, Eigen::Index rows, Eigen::Index cols) {
+  return m.rows() == rows && m.cols() == cols && m.allFinite();
+}
+
+bool boundOfSize(const Eigen::VectorXd& v, Eigen::Index n) { return v.size() == n && !v.hasNaN(); }
+
+bool penaltyOfSize(const SoftPenalty& p, Eigen::Index n) {
+  for (const Eigen::VectorXd* v : {&p.lin_lower, &p.lin_upper, &p.quad_lower, &p.quad_upper})
+    if (!finiteOfSize(*v, n, 1) || (v->array() < 0.0).any()) return false;
+  return true;
+}
+
+template <class V>
+bool sameSize(const V& v, int n) { return v.size() == static_cast<std::size_t>(n); }
+
+}  // namespace
+
+bool RiccatiQpSolver::checkData(const OcpQp& qp) {
+  const OcpQpDims& d = qp.dims;
+  const int N = dims_.N;
+  if (d.N != N || d.nx != dims_.nx || d.nu != dims_.nu || d.ng != dims_.ng ||
+      d.fixed_initial_state != dims_.fixed_initial_state)
+    return false;
+  if (!sameSize(qp.A, N) || !sameSize(qp.B, N) || !sameSize(qp.b, N)) return false;
+  for (const auto* v : {&qp.Q, &qp.R, &qp.S, &qp.C, &qp.D})
+    if (!sameSize(*v, N + 1)) return false;
+  for (const auto* v : {&qp.q, &qp.r, &qp.lbx, &qp.ubx, &qp.lbu, &qp.ubu, &qp.lg, &qp.ug})
+    if (!sameSize(*v, N + 1)) return false;
+  for (const auto* v : {&qp.soft_x, &qp.soft_u, &qp.soft_g})
+    if (!sameSize(*v, N + 1)) return false;
+  if (!finiteOfSize(qp.x0, dims_.nx[0], 1)) return false;
+  for (int k = 0; k <= N; ++k) {
+    const int nx = dims_.nx[k], nu = dims_.nu[k], ng = dims_.ng[k];
+    if (k < N) {
+      const int nx1 = dims_.nx[k + 1];
+      if (!finiteOfSize(qp.A[k], nx1, nx) || !finiteOfSize(qp.B[k], nx1, nu) ||
+          !finiteOfSize(qp.b[k], nx1, 1))
+        return false;
+    }
+    if (!finiteOfSize(qp.Q[k], nx, nx) || !finiteOfSize(qp.R[k], nu, nu) ||
+        !finiteOfSize(qp.S[k], nu, nx) || !finiteOfSize(qp.q[k], nx, 1) ||
+        !finiteOfSize(qp.r[k], nu, 1) || !finiteOfSize(qp.C[k], ng, nx) ||
+        !finiteOfSize(qp.D[k], ng, nu))
+      return false;
+    if (!boundOfSize(qp.lbx[k], nx) || !boundOfSize(qp.ubx[k], nx) || !boundOfSize(qp.lbu[k], nu) ||
+        !boundOfSize(qp.ubu[k], nu) || !boundOfSize(qp.lg[k], ng) || !boundOfSize(qp.ug[k], ng))
+      return false;
+    if (!penaltyOfSize(qp.soft_x[k], nx) || !penaltyOfSize(qp.soft_u[k], nu) ||
+        !penaltyOfSize(qp.soft_g[k], ng))
+      return false;
+  }
+  return true;
+}
+
+bool RiccatiQpSolver::loadRows(const OcpQp& qp) {
+  const double big = settings_.infinity;
+  pairs_ = 0;
+  scale_ineq_ = 1.0;
+  scale_stat_ = 1.0;
+  scale_eq_ = 1.0 + qp.x0.lpNorm<Eigen::Infinity>();
+  bool consistent = true;
+  for (int k = 0; k <= dims_.N; ++k) {
+    StageRows& w = rows_[k];
+    const int nu = dims_.nu[k], nx = dims_.nx[k];
+    const bool x_fixed = (k == 0 && dims_.fixed_initial_state);
+    const auto load = [&](int offset, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub,
+                          const SoftPenalty& soft, bool enabled) {
+      for (int i = 0; i < lb.size(); ++i) {
+        const int j = offset + i;
+        const double lo = lb[i], up = ub[i];
+        // A lower bound of +inf (upper of -inf) cannot be met, however soft.
+        if (enabled && (lo >= big || up <= -big)) consistent = false;
+        w.d_lo[j] = lo;
+        w.d_up[j] = up;
+        w.on_lo[j] = enabled && std::abs(lo) < big;
+        w.on_up[j] = enabled && std::abs(up) < big;
+        w.z_lo[j] = soft.lin_lower[i];
+        w.z_up[j] = soft.lin_upper[i];
+        w.zq_lo[j] = soft.quad_lower[i];
+        w.zq_up[j] = soft.quad_upper[i];
+        w.soft_lo[j] = w.on_lo[j] && (w.z_lo[j] > 0.0 || w.zq_lo[j] > 0.0);
+        w.soft_up[j] = w.on_up[j] && (w.z_up[j] > 0.0 || w.zq_up[j] > 0.0);
+        if (w.on_lo[j] && w.on_up[j] && !w.soft_lo[j] && !w.soft_up[j] && lo > up)
+          consistent = false;
+        if (w.on_lo[j]) {
+          scale_ineq_ = std::max(scale_ineq_, 1.0 + std::abs(lo));
+          pairs_ += w.soft_lo[j] ? 2 : 1;
+        }
+        if (w.on_up[j]) {
+          scale_ineq_ = std::max(scale_ineq_, 1.0 + std::abs(up));
+          pairs_ += w.soft_up[j] ? 2 : 1;
+        }
+        if (w.soft_lo[j] || w.soft_up[j])
+          scale_stat_ = std::max(scale_stat_, 1.0 + std::max(w.z_lo[j], w.z_up[j]));
+      }
+    };
+    load(0, qp.lbu[k], qp.ubu[k], qp.soft_u[k], true);
+    load(nu, qp.lbx[k], qp.ubx[k], qp.soft_x[k], !x_fixed);  // x_0 given: its box is moot
+    load(nu + nx, qp.lg[k], qp.ug[k], qp.soft_g[k], true);
+    if (!x_fixed) scale_stat_ = std::max(scale_stat_, 1.0 + qp.q[k].lpNorm<Eigen::Infinity>());
+    scale_stat_ = std::max(scale_stat_, 1.0 + qp.r[k].lpNorm<Eigen::Infinity>());
+    if (k < dims_.N) scale_eq_ = std::max(scale_eq_, 1.0 + qp.b[k].lpNorm<Eigen::Infinity>());
+  }
+  return consistent;
+}
+
+}  // namespace codrive::solver

@@ -1,0 +1,58 @@
+#pragma once
+// Settings, outcome and per-call statistics of the OCP-QP interior-point solver.
+#include <limits>
+
+namespace codrive::solver {
+
+struct QpSettings {
+  int max_iterations = 50;        ///< interior-point iterations per solve (30-40 typical worst)
+  double time_limit_s = std::numeric_limits<double>::infinity();  ///< wall time per solve
+  // Termination (inf-norms). Each is relative to 1 + the size of the data it measures: gradients
+  // for stationarity, b and x0 for equality, finite bounds for inequality.
+  double tol_stationarity = 1e-8;
+  double tol_equality = 1e-8;
+  double tol_inequality = 1e-8;
+  double tol_complementarity = 1e-10; ///< on every product multiplier * slack (absolute): a
+                                      ///< spurious multiplier shifts the primal by ~ its size
+  double mu0 = 1.0;               ///< initial barrier parameter: initial multiplier = mu0 / slack
+  double min_initial_slack = 1e-1;///< slacks are at least this far from their bound at the start
+  double fraction_to_boundary = 0.995;  ///< step stays this fraction inside the positive orthant
+  double regularization = 1e-12;  ///< always added to every pivot block of the Riccati recursion
+  double max_regularization = 1e-4;///< raised (x100) up to this when a pivot block is not PD
+  int refinement_steps = 3;       ///< iterative refinement of a step whose linearised KKT
+  double refinement_tolerance = 1e-11;  ///< residual exceeds this (x stationarity scale)
+  double infinity = 1e20;         ///< bounds at or beyond this magnitude are inactive
+  // Infeasibility: the multipliers grow along a ray certifying that no point meets the hard
+  // constraints (Farkas). Declared when, relative to the multiplier size, the ray's residual is
+  // below tol_infeasibility and its bound gap above sqrt(tol_infeasibility), or when primal
+  // feasibility stalls for stall_iterations while the multipliers keep growing.
+  double tol_infeasibility = 1e-8;
+  double min_infeasibility_multiplier = 1e3;
+  int stall_iterations = 10;
+  bool warm_start = false;        ///< start from the primal point held in the solution object
+  double warm_start_mu0 = 1e-3;   ///< barrier parameter of a warm start (slack floor = its root)
+};
+
+enum class QpStatus { Solved, MaxIterations, Infeasible, NumericalFailure, Timeout };
+
+const char* toString(QpStatus status);
+
+struct QpResiduals {  ///< inf-norms at the returned point
+  double stationarity = 0.0;
+  double equality = 0.0;
+  double inequality = 0.0;
+  double complementarity = 0.0;
+};
+
+struct QpStats {
+  QpStatus status = QpStatus::NumericalFailure;
+  int iterations = 0;
+  QpResiduals residuals;
+  double mu = 0.0;               ///< mean complementarity at the returned point
+  double solve_time_s = 0.0;
+  double riccati_time_s = 0.0;   ///< part of solve_time_s spent in factorisations and sweeps
+  double regularization = 0.0;   ///< largest regularisation that was needed
+  const char* message = "";      ///< why it stopped (static text)
+};
+
+}  // namespace codrive::solver

@@ -1,0 +1,94 @@
+#pragma once
+// Primal-dual interior-point solver for OCP-QPs (Mehrotra predictor-corrector). Each Newton step
+// eliminates the inequality multipliers, slacks and soft-constraint slacks stage by stage into
+// diagonal terms of the stage Hessian and gradient, then solves the remaining LQ problem with one
+// Riccati factorisation (shared by predictor and corrector), so an iteration costs
+// O(N (nx + nu)^3). All workspaces are sized at construction; solve() does not allocate.
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "solver/qp/ocp_qp.hpp"
+#include "solver/qp/qp_settings.hpp"
+#include "solver/qp/riccati_recursion.hpp"
+
+namespace codrive::solver {
+
+class RiccatiQpSolver {
+ public:
+  /// Throws std::invalid_argument on inconsistent dimensions.
+  explicit RiccatiQpSolver(const OcpQpDims& dims, const QpSettings& settings = {});
+
+  /// Solves `qp`. With settings.warm_start, `sol` holds on entry the primal point (x, u) and
+  /// dynamics multipliers to start from (e.g. the previous solution, shifted by the caller);
+  /// slacks and inequality multipliers are re-centred from it. Never throws. On return `sol`
+  /// holds the last iterate, except after NumericalFailure, when it is left as it was.
+  QpStatus solve(const OcpQp& qp, OcpQpSolution& sol);
+
+  const QpStats& stats() const { return stats_; }
+  const QpSettings& settings() const { return settings_; }
+  void setSettings(const QpSettings& settings) { settings_ = settings; }
+
+ private:
+  /// Inequality data and iterate of one stage; both sides of every row, layout as OcpQp rows.
+  struct StageRows {
+    int m = 0;
+    Eigen::VectorXd d_lo, d_up;                 ///< bounds
+    std::vector<char> on_lo, on_up;             ///< side active (finite bound)
+    std::vector<char> soft_lo, soft_up;         ///< side soft
+    Eigen::VectorXd z_lo, z_up, zq_lo, zq_up;   ///< soft penalties
+    Eigen::VectorXd t_lo, t_up, lam_lo, lam_up; ///< slack of the inequality and its multiplier
+    Eigen::VectorXd s_lo, s_up, lams_lo, lams_up;  ///< soft slack and multiplier of s >= 0
+    Eigen::VectorXd dt_lo, dt_up, dlam_lo, dlam_up, ds_lo, ds_up, dlams_lo, dlams_up;
+    Eigen::VectorXd rt_lo, rt_up, rs_lo, rs_up; ///< inequality / soft stationarity residuals
+    Eigen::VectorXd rc_lo, rc_up, rcs_lo, rcs_up;  ///< complementarity right-hand sides
+    Eigen::VectorXd invds_lo, invds_up;         ///< 1 / (soft slack Hessian after elimination)
+    Eigen::VectorXd rhos_lo, rhos_up;           ///< soft slack right-hand side
+    Eigen::VectorXd g, dg;                      ///< row values at the iterate / of the step
+    Eigen::VectorXd weight, rho;                ///< condensed row weight and right-hand side
+    Eigen::MatrixXd WC, WD;                     ///< diag(weight_g) C, diag(weight_g) D
+    Eigen::VectorXd lam_row;                    ///< lam_lo - lam_up (and dlam for refinement)
+    Eigen::VectorXd rsl_lo, rsl_up;             ///< soft stationarity residual of the step
+  };
+
+  bool checkData(const OcpQp& qp);
+  bool loadRows(const OcpQp& qp);
+  void initialize(const OcpQp& qp, const OcpQpSolution& sol);
+  void evalRows(const OcpQp& qp, int k, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                Eigen::VectorXd& out) const;
+  /// Residuals at the iterate; returns false when a residual is not finite.
+  bool computeResiduals(const OcpQp& qp);
+  bool infeasibilityCertified() const;
+  bool factorize(const OcpQp& qp);
+  void setComplementarityRhs(double sigma_mu, bool corrector);
+  void computeStep(const OcpQp& qp);
+  /// Residual of the unreduced linearised KKT system at the step; returns its inf-norm.
+  double linearizedResidual(const OcpQp& qp);
+  /// Adds the correction that solves the linearised system for that residual.
+  void refineStep(const OcpQp& qp);
+  double maxStep() const;
+  double complementarityAfter(double alpha) const;
+  void takeStep(double alpha);
+  void writeSolution(const OcpQp& qp, OcpQpSolution& sol) const;
+
+  OcpQpDims dims_;
+  QpSettings settings_;
+  QpStats stats_;
+  RiccatiRecursion riccati_;
+
+  std::vector<StageRows> rows_;
+  std::vector<Eigen::VectorXd> x_, u_, pi_;      ///< primal iterate, dynamics multipliers
+  std::vector<Eigen::VectorXd> dx_, du_, dpi_;   ///< Newton step
+  std::vector<Eigen::MatrixXd> Qt_, Rt_, St_;    ///< condensed stage Hessians
+  std::vector<Eigen::VectorXd> qt_, rt_, bt_;    ///< condensed gradients, dynamics offsets
+  std::vector<Eigen::VectorXd> rstat_x_, rstat_u_, rdyn_;
+  std::vector<Eigen::VectorXd> ray_x_, ray_u_;   ///< multiplier terms of the stationarity
+  std::vector<Eigen::VectorXd> lin_res_x_, lin_res_u_, lin_res_d_;  ///< step refinement
+  std::vector<Eigen::VectorXd> cx_, cu_, cpi_;   ///< refinement corrections
+  int pairs_ = 0;                                ///< complementarity pairs in play
+  double mu_ = 0.0;
+  double scale_stat_ = 1.0, scale_eq_ = 1.0, scale_ineq_ = 1.0;
+  double ray_residual_ = 0.0, ray_gap_ = 0.0, multiplier_norm_ = 0.0;
+};
+
+}  // namespace codrive::solver

@@ -1,0 +1,139 @@
+#include "solver/qp/riccati_recursion.hpp"
+
+#include <algorithm>
+
+#include "solver/qp/dense_cholesky.hpp"
+
+namespace codrive::solver {
+namespace {
+
+// P = (P + P^T) / 2 in place: round-off makes the recursion drift from symmetry otherwise.
+void symmetrize(Eigen::MatrixXd& P) {
+  for (Eigen::Index j = 0; j < P.cols(); ++j)
+    for (Eigen::Index i = j + 1; i < P.rows(); ++i) P(i, j) = P(j, i) = 0.5 * (P(i, j) + P(j, i));
+}
+
+}  // namespace
+
+RiccatiRecursion::RiccatiRecursion(const OcpQpDims& dims) : dims_(dims) {
+  dims_.check();
+  const int N = dims_.N;
+  for (int k = 0; k <= N; ++k) {
+    const int nx = dims_.nx[k], nu = dims_.nu[k];
+    const int nx1 = k < N ? dims_.nx[k + 1] : 0;
+    P_.emplace_back(nx, nx);
+    L_.emplace_back(nu, nu);
+    Lt_.emplace_back(nu, nx);
+    PA_.emplace_back(nx1, nx);
+    PB_.emplace_back(nx1, nu);
+    Re_.emplace_back(nu, nu);
+    p_.emplace_back(nx);
+    l_.emplace_back(nu);
+    v_.emplace_back(nx1);
+    w_.emplace_back(nu);
+  }
+  P0_chol_.resize(dims_.nx[0], dims_.nx[0]);
+}
+
+bool RiccatiRecursion::factorPivot(const Eigen::MatrixXd& block, Eigen::MatrixXd& chol,
+                                   double regularization, double max_regularization) {
+  for (double reg = regularization;; reg = std::max(100.0 * reg, 1e-14)) {
+    chol = block;
+    chol.diagonal().array() += reg;
+    if (choleskyInPlace(chol)) {
+      used_regularization_ = std::max(used_regularization_, reg);
+      return true;
+    }
+    if (reg >= max_regularization) return false;
+  }
+}
+
+bool RiccatiRecursion::factorize(const std::vector<Eigen::MatrixXd>& A,
+                                 const std::vector<Eigen::MatrixXd>& B,
+                                 const std::vector<Eigen::MatrixXd>& Q,
+                                 const std::vector<Eigen::MatrixXd>& R,
+                                 const std::vector<Eigen::MatrixXd>& S, double regularization,
+                                 double max_regularization) {
+  used_regularization_ = 0.0;
+  const int N = dims_.N;
+  for (int k = N; k >= 0; --k) {
+    // Condense stage k onto the cost-to-go of stage k + 1.
+    Eigen::MatrixXd& Re = Re_[k];
+    Eigen::MatrixXd& Lt = Lt_[k];
+    Eigen::MatrixXd& P = P_[k];
+    Re = R[k];
+    Lt = S[k];
+    P = Q[k];
+    if (k < N) {
+      PA_[k].noalias() = P_[k + 1] * A[k];
+      PB_[k].noalias() = P_[k + 1] * B[k];
+      Re.noalias() += B[k].transpose() * PB_[k];
+      Lt.noalias() += B[k].transpose() * PA_[k];
+      P.noalias() += A[k].transpose() * PA_[k];
+    }
+    if (dims_.nu[k] > 0) {
+      if (!factorPivot(Re, L_[k], regularization, max_regularization)) return false;
+      L_[k].triangularView<Eigen::Lower>().solveInPlace(Lt);
+      if (k == 0 && dims_.fixed_initial_state) break;  // P_0 is not needed
+      P.noalias() -= Lt.transpose() * Lt;
+    }
+    symmetrize(P);
+  }
+  if (!dims_.fixed_initial_state)
+    return factorPivot(P_[0], P0_chol_, regularization, max_regularization);
+  return true;
+}
+
+void RiccatiRecursion::solve(const std::vector<Eigen::MatrixXd>& A,
+                             const std::vector<Eigen::MatrixXd>& B,
+                             const std::vector<Eigen::VectorXd>& q,
+                             const std::vector<Eigen::VectorXd>& r,
+                             const std::vector<Eigen::VectorXd>& b, std::vector<Eigen::VectorXd>& dx,
+                             std::vector<Eigen::VectorXd>& du, std::vector<Eigen::VectorXd>& dpi) {
+  const int N = dims_.N;
+  const bool fixed = dims_.fixed_initial_state;
+  // Backward: linear part of the cost-to-go, p_k = qe - Lt^T L^{-1} re.
+  for (int k = N; k >= 0; --k) {
+    Eigen::VectorXd& l = l_[k];
+    Eigen::VectorXd& p = p_[k];
+    l = r[k];
+    p = q[k];
+    if (k < N) {
+      v_[k].noalias() = P_[k + 1] * b[k];
+      v_[k] += p_[k + 1];
+      l.noalias() += B[k].transpose() * v_[k];
+      p.noalias() += A[k].transpose() * v_[k];
+    }
+    if (dims_.nu[k] > 0) {
+      L_[k].triangularView<Eigen::Lower>().solveInPlace(l);
+      if (k == 0 && fixed) break;
+      p.noalias() -= Lt_[k].transpose() * l;
+    }
+  }
+  // Forward: x_0, then u_k = -L^{-T} (Lt x_k + l), x_{k+1} = A x + B u + b.
+  if (fixed) {
+    dx[0].setZero();
+  } else {
+    dx[0] = -p_[0];
+    P0_chol_.triangularView<Eigen::Lower>().solveInPlace(dx[0]);
+    P0_chol_.triangularView<Eigen::Lower>().transpose().solveInPlace(dx[0]);
+  }
+  for (int k = 0; k <= N; ++k) {
+    if (dims_.nu[k] > 0) {
+      Eigen::VectorXd& w = w_[k];
+      w = l_[k];
+      if (!(k == 0 && fixed)) w.noalias() += Lt_[k] * dx[k];
+      L_[k].triangularView<Eigen::Lower>().transpose().solveInPlace(w);
+      du[k] = -w;
+    }
+    if (k < N) {
+      dx[k + 1] = b[k];
+      dx[k + 1].noalias() += A[k] * dx[k];
+      dx[k + 1].noalias() += B[k] * du[k];
+      dpi[k] = p_[k + 1];
+      dpi[k].noalias() += P_[k + 1] * dx[k + 1];
+    }
+  }
+}
+
+}  // namespace codrive::solver

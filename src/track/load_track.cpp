@@ -1,0 +1,37 @@
+// loadTrack / makeReferencePath: the entry points of the track layer.
+#include "core/error.hpp"
+#include "track/centreline_csv.hpp"
+#include "track/cone_centreline.hpp"
+#include "track/cone_map.hpp"
+#include "track/path_builder.hpp"
+#include "track/reference_path.hpp"
+#include "track/track_format.hpp"
+
+namespace codrive::track {
+
+ReferencePath loadTrack(const std::string& path, const TrackOptions& options) {
+  checkOptions(options);
+  const TextFile file = readTextFile(path);
+  switch (detectTrackFormat(file)) {
+    case TrackFormat::kCentreLineCsv:
+      return buildReferencePath(readCentreLineCsv(file), options);
+    case TrackFormat::kConeCsv:
+      return buildReferencePath(centreLineFromCones(readConeCsv(file), options), options);
+    case TrackFormat::kConeYaml:
+      return buildReferencePath(centreLineFromCones(readConeYaml(file), options), options);
+  }
+  throw InputError(path, 0, "unsupported track format");
+}
+
+ReferencePath makeReferencePath(std::vector<Eigen::Vector2d> centre, std::vector<double> wl,
+                                std::vector<double> wr, const std::string& name,
+                                const TrackOptions& options) {
+  RawTrack raw;
+  raw.name = name;
+  raw.centre = std::move(centre);
+  raw.width_left_m = std::move(wl);
+  raw.width_right_m = std::move(wr);
+  return buildReferencePath(raw, options);
+}
+
+}  // namespace codrive::track

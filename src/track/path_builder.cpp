@@ -1,0 +1,265 @@
+#include "track/path_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/angles.hpp"
+#include "core/error.hpp"
+#include "track/planar_spline.hpp"
+#include "track/polyline.hpp"
+#include "track/text_input.hpp"
+
+namespace codrive::track {
+namespace {
+
+constexpr double kDuplicate_m = 1e-3;           // consecutive samples closer than this repeat
+constexpr double kArcLengthTolerance = 1e-7;    // |segment length / knot gap - 1| at the end
+constexpr int kMaxArcLengthIterations = 30;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+/// Where a raw sample came from: its file line, or its index when not from a file.
+class Locator {
+ public:
+  explicit Locator(const RawTrack& raw) : raw_(raw) {}
+  int line(std::size_t i) const {
+    return i < raw_.line.size() ? raw_.line[i] : 0;
+  }
+  std::string point(std::size_t i) const {
+    std::ostringstream s;
+    if (line(i) > 0) s << "point on line " << line(i);
+    else if (raw_.file.empty()) s << "sample " << i;
+    else s << "centre point";  // derived from cones: no single line
+    if (i < raw_.centre.size()) s << " (" << raw_.centre[i].x() << ", " << raw_.centre[i].y() << ")";
+    return s.str();
+  }
+  [[noreturn]] void fail(std::size_t i, const std::string& what) const {
+    throw InputError(raw_.file, line(i), what);
+  }
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(raw_.file, 0, what); }
+
+ private:
+  const RawTrack& raw_;
+};
+
+struct Samples {
+  std::vector<Eigen::Vector2d> p;
+  std::vector<double> wl, wr;
+  std::vector<std::size_t> source;  // index into the raw samples
+};
+
+Samples checkedSamples(const RawTrack& raw, const TrackOptions& options, const Locator& at) {
+  const std::size_t n_raw = raw.centre.size();
+  if (raw.width_left_m.size() != n_raw || raw.width_right_m.size() != n_raw)
+    at.fail("centre line and widths differ in length (" + std::to_string(n_raw) + ", " +
+            std::to_string(raw.width_left_m.size()) + ", " +
+            std::to_string(raw.width_right_m.size()) + ")");
+  for (std::size_t i = 0; i < n_raw; ++i) {
+    const auto& p = raw.centre[i];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) at.fail(i, at.point(i) + ": non-finite coordinate");
+    if (std::abs(p.x()) > kMaxCoordinate_m || std::abs(p.y()) > kMaxCoordinate_m)
+      at.fail(i, at.point(i) + ": absurd coordinate (|x| or |y| > 1e6 m)");
+    for (double w : {raw.width_left_m[i], raw.width_right_m[i]}) {
+      if (!std::isfinite(w)) at.fail(i, at.point(i) + ": non-finite width");
+      if (w <= 0.0) at.fail(i, at.point(i) + ": non-positive width " + fmt(w) + " m");
+      if (w > kMaxWidth_m) at.fail(i, at.point(i) + ": absurd width " + fmt(w) + " m");
+    }
+  }
+  std::size_t n = n_raw;
+  // A repeated closing point is tolerated.
+  while (n > 1 && (raw.centre[n - 1] - raw.centre[0]).norm() < kDuplicate_m) --n;
+  if (n < 4)
+    at.fail("fewer than 4 distinct centre-line points (" + std::to_string(n) + ")");
+  for (std::size_t i = 1; i < n; ++i)
+    if ((raw.centre[i] - raw.centre[i - 1]).norm() < kDuplicate_m)
+      at.fail(i, at.point(i) + " duplicates the previous point");
+
+  Samples s;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.p.push_back(raw.centre[i]);
+    s.wl.push_back(raw.width_left_m[i] - options.safety_margin_m);
+    s.wr.push_back(raw.width_right_m[i] - options.safety_margin_m);
+    s.source.push_back(i);
+    if (s.wl.back() <= 0.0 || s.wr.back() <= 0.0)
+      at.fail(i, at.point(i) + ": width minus the safety margin of " +
+                     fmt(options.safety_margin_m) + " m is not positive");
+  }
+  // Closed loop: the last point must join the first about as closely as neighbours do.
+  std::vector<double> gaps;
+  for (std::size_t i = 0; i + 1 < n; ++i) gaps.push_back((s.p[i + 1] - s.p[i]).norm());
+  const double max_gap = *std::max_element(gaps.begin(), gaps.end());
+  std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+  const double median = gaps[gaps.size() / 2];
+  const double closing = (s.p.back() - s.p.front()).norm();
+  if (closing > std::max(4.0 * median, 1.5 * max_gap))
+    at.fail(n - 1, "loop not closed: the last point is " + fmt(closing) +
+                       " m from the first, neighbouring points are " + fmt(median) + " m apart");
+  if (const auto hit = findSelfIntersection(s.p))
+    at.fail(hit->second, "centre line crosses itself: the segment after the " +
+                             at.point(hit->second) + " crosses the one after the " +
+                             at.point(hit->first));
+  return s;
+}
+
+PlanarSpline fit(const std::vector<double>& t, const std::vector<Eigen::Vector2d>& p, double period,
+                 double lambda) {
+  std::vector<double> x(p.size()), y(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    x[i] = p[i].x();
+    y[i] = p[i].y();
+  }
+  return {core::PeriodicSpline::smooth(t, x, period, lambda),
+          core::PeriodicSpline::smooth(t, y, period, lambda)};
+}
+
+/// Interpolating spline through `points` whose parameter is its arc length: the knots are
+/// moved to the cumulative segment lengths until both agree.
+PlanarSpline arcLengthSpline(const std::vector<Eigen::Vector2d>& points, double length,
+                             const Locator& at) {
+  const std::size_t n = points.size();
+  std::vector<double> knots(n);
+  for (std::size_t j = 0; j < n; ++j) knots[j] = length * static_cast<double>(j) / n;
+  double period = length;
+  for (int it = 0; it < kMaxArcLengthIterations; ++it) {
+    const PlanarSpline curve = fit(knots, points, period, 0.0);
+    std::vector<double> seg(n);
+    double worst = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      seg[j] = curve.segmentLength(j);
+      const double gap = (j + 1 < n ? knots[j + 1] : period) - knots[j];
+      worst = std::max(worst, std::abs(seg[j] / gap - 1.0));
+    }
+    if (worst < kArcLengthTolerance) return curve;
+    for (std::size_t j = 1; j < n; ++j) knots[j] = knots[j - 1] + seg[j - 1];
+    period = knots[n - 1] + seg[n - 1];
+  }
+  at.fail("centre line cannot be parameterised by arc length (degenerate geometry)");
+}
+
+/// Periodic smoothing spline of widths sampled at increasing s.
+core::PeriodicSpline widthSpline(std::vector<double> s, std::vector<double> w, double period,
+                                 double lambda) {
+  return core::PeriodicSpline::smooth(s, w, period, lambda);
+}
+
+}  // namespace
+
+void checkOptions(const TrackOptions& o) {
+  if (!std::isfinite(o.safety_margin_m) || o.safety_margin_m < 0.0 || o.safety_margin_m > 100.0)
+    throw InputError("", 0, "safety_margin_m must be in [0, 100] m, got " + fmt(o.safety_margin_m));
+  if (!std::isfinite(o.smoothing) || o.smoothing < 0.0 || o.smoothing > 1000.0)
+    throw InputError("", 0, "smoothing must be in [0, 1000] m, got " + fmt(o.smoothing));
+  if (!std::isfinite(o.resample_spacing_m) || o.resample_spacing_m < 0.01 ||
+      o.resample_spacing_m > 100.0)
+    throw InputError("", 0,
+                     "resample_spacing_m must be in [0.01, 100] m, got " + fmt(o.resample_spacing_m));
+}
+
+ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& options) {
+  checkOptions(options);
+  const Locator at(raw);
+  const Samples samples = checkedSamples(raw, options, at);
+  const std::size_t n = samples.p.size();
+  const double lambda = core::PeriodicSpline::lambdaForWavelength(options.smoothing);
+
+  // 1. Smoothing spline over the chord-length parameter.
+  std::vector<double> t(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) t[i] = t[i - 1] + (samples.p[i] - samples.p[i - 1]).norm();
+  const double chord_period = t[n - 1] + (samples.p[0] - samples.p[n - 1]).norm();
+  const PlanarSpline smooth = fit(t, samples.p, chord_period, lambda);
+  const std::vector<double> cum = smooth.cumulativeLengths();
+  const double length = cum.back();
+  if (!(length > 0.25 * chord_period))
+    at.fail("smoothing of " + fmt(options.smoothing) + " m collapses the centre line");
+
+  // 2. Start/finish and equal-arc-length samples from it.
+  const double s0 = raw.start ? smooth.arcLengthAt(smooth.closestParameter(*raw.start), cum) : 0.0;
+  const auto count = static_cast<std::size_t>(
+      std::max(8.0, std::round(length / options.resample_spacing_m)));
+  std::vector<Eigen::Vector2d> resampled(count);
+  for (std::size_t j = 0; j < count; ++j) {
+    const double sigma = core::wrapPeriodic(s0 + length * static_cast<double>(j) / count, length);
+    resampled[j] = smooth.position(smooth.parameterAtArcLength(sigma, cum));
+  }
+
+  // 3. Interpolating spline, parameter = arc length.
+  const PlanarSpline centre = arcLengthSpline(resampled, length, at);
+  const double final_length = centre.period();
+  const double scale = final_length / length;
+
+  // 4. Widths at each sample's arc length, corrected for how far smoothing moved the centre
+  //    sideways so that the edges stay where the file puts them.
+  struct WidthSample {
+    double s, wl, wr;
+    std::size_t index;
+  };
+  std::vector<WidthSample> ws;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d c = smooth.position(t[i]);
+    const Eigen::Vector2d tangent = smooth.derivative(t[i]).normalized();
+    const double offset = (samples.p[i] - c).dot(Eigen::Vector2d(-tangent.y(), tangent.x()));
+    const double s = core::wrapPeriodic((cum[i] - s0) * scale, final_length);
+    ws.push_back({s, samples.wl[i] + offset, samples.wr[i] - offset, samples.source[i]});
+    if (ws.back().wl <= 0.0 || ws.back().wr <= 0.0)
+      at.fail(samples.source[i], at.point(samples.source[i]) + " (s = " + fmt(s) +
+                                     " m): smoothing moves the centre line beyond the track edge");
+  }
+  std::sort(ws.begin(), ws.end(), [](const WidthSample& a, const WidthSample& b) { return a.s < b.s; });
+  std::vector<double> ws_s, ws_l, ws_r;
+  for (const auto& w : ws) {
+    if (!ws_s.empty() && w.s - ws_s.back() < 1e-9) continue;
+    ws_s.push_back(w.s);
+    ws_l.push_back(w.wl);
+    ws_r.push_back(w.wr);
+  }
+  if (ws_s.size() < 4 || !(ws_s.back() < final_length))
+    at.fail("too few distinct centre-line points for the widths");
+
+  ReferencePath path(raw.name, centre.x, centre.y, widthSpline(ws_s, ws_l, final_length, lambda),
+                     widthSpline(ws_s, ws_r, final_length, lambda));
+
+  // 5. Geometry checks on the result, located by s (and the nearest input line).
+  auto nearestSource = [&](double s) {
+    std::size_t best = ws.front().index;
+    double best_d = INFINITY;
+    for (const auto& w : ws) {
+      const double d = std::abs(path.deltaS(s, w.s));
+      if (d < best_d) {
+        best_d = d;
+        best = w.index;
+      }
+    }
+    return best;
+  };
+  auto failAt = [&](double s, const std::string& what) {
+    const std::size_t i = nearestSource(s);
+    at.fail(i, "at s = " + fmt(s) + " m (near the " + at.point(i) + "): " + what);
+  };
+  const auto& knots = path.knots();
+  for (std::size_t j = 0; j < knots.size(); ++j) {
+    for (double s : {knots[j], 0.5 * (knots[j] + (j + 1 < knots.size() ? knots[j + 1] : final_length))}) {
+      const double kappa = path.curvature(s), wl = path.widthLeft(s), wr = path.widthRight(s);
+      if (!std::isfinite(kappa)) failAt(s, "curvature is not finite");
+      if (!(wl > 0.0) || !(wr > 0.0)) failAt(s, "width is not positive after smoothing");
+      const double inner = kappa > 0.0 ? wl : wr;
+      if (inner * std::abs(kappa) >= 1.0)
+        failAt(s, std::string(kappa > 0.0 ? "left" : "right") + " width " + fmt(inner) +
+                      " m exceeds the radius of curvature " + fmt(1.0 / std::abs(kappa)) +
+                      " m on the inner side (the normals cross)");
+    }
+  }
+  std::vector<Eigen::Vector2d> polygon;
+  for (double s : knots) polygon.push_back(path.position(s));
+  if (const auto hit = findSelfIntersection(polygon))
+    failAt(knots[hit->second], "centre line crosses itself (again at s = " +
+                                   fmt(knots[hit->first]) + " m)");
+  return path;
+}
+
+}  // namespace codrive::track

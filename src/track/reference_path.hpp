@@ -1,0 +1,72 @@
+#pragma once
+// The track's centre line as a closed, C2, arc-length-parameterised curve with widths, and the
+// Frenet frame on it. Immutable after construction: every query is const, allocation-free and
+// safe to call from several threads.
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "core/periodic_spline.hpp"
+#include "track/frenet_pose.hpp"
+#include "track/track_options.hpp"
+
+namespace codrive::track {
+
+struct RawTrack;
+
+class ReferencePath {
+ public:
+  const std::string& name() const { return name_; }  ///< file stem, e.g. "fsg2019_cones"
+  double length() const { return length_; }           ///< lap length [m]
+  double wrap(double s) const;                        ///< into [0, length)
+  double deltaS(double s_from, double s_to) const;    ///< shortest signed arc distance [m]
+
+  Eigen::Vector2d position(double s) const;
+  double heading(double s) const;              ///< [rad], atan2 of the tangent
+  double curvature(double s) const;            ///< [1/m], > 0 turning left
+  double curvatureDerivative(double s) const;  ///< dkappa/ds [1/m^2]
+  double widthLeft(double s) const;            ///< N_L [m] > 0
+  double widthRight(double s) const;           ///< N_R [m] > 0
+
+  /// Point at arc length s, offset n to the left.
+  Eigen::Vector2d toCartesian(double s, double n) const;
+  /// Global projection: the nearest point of the whole centre line.
+  FrenetPose project(double x, double y, double psi = 0.0) const;
+  /// Local projection: the nearest point in the neighbourhood of s_guess (damped Newton);
+  /// falls back to the global search if the refinement does not converge.
+  FrenetPose project(double x, double y, double psi, double s_guess) const;
+
+  bool clockwise() const { return clockwise_; }
+  /// Arc lengths of the spline knots (about resample_spacing_m apart), starting at 0.
+  const std::vector<double>& knots() const { return x_.knots(); }
+
+ private:
+  friend ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& options);
+  ReferencePath(std::string name, core::PeriodicSpline x, core::PeriodicSpline y,
+                core::PeriodicSpline width_left, core::PeriodicSpline width_right);
+
+  /// Refines the foot point from s; returns false if it does not converge.
+  bool refine(const Eigen::Vector2d& p, double& s) const;
+  FrenetPose frenet(const Eigen::Vector2d& p, double psi, double s) const;
+
+  std::string name_;
+  core::PeriodicSpline x_, y_;                    // centre line, parameter = arc length
+  core::PeriodicSpline width_left_, width_right_;
+  double length_ = 0.0;
+  bool clockwise_ = false;
+  std::vector<Eigen::Vector2d> samples_;          // centre line at the knots (global search)
+  double max_knot_gap_m_ = 0.0;
+};
+
+/// Reads a track file of any supported format (chosen by content): centre-line CSV, cone CSV or
+/// cone YAML (fssim or PacSim layout). Bad input -> codrive::InputError(file, line, what).
+ReferencePath loadTrack(const std::string& path, const TrackOptions& options = {});
+
+/// Builds a path from raw centre-line samples (closed loop in driving order, widths to the
+/// edges). Bad samples -> codrive::InputError("", 0, what) with the sample index and s.
+ReferencePath makeReferencePath(std::vector<Eigen::Vector2d> centre, std::vector<double> wl,
+                                std::vector<double> wr, const std::string& name,
+                                const TrackOptions& options = {});
+
+}  // namespace codrive::track

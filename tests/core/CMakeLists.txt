@@ -1,0 +1,4 @@
+codrive_add_test(core_math_tests
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/periodic_spline_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/angles_test.cpp
+  LIBS codrive_core)

@@ -1,0 +1,148 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "sim/car/car_params.hpp"
+#include "sim_test_util.hpp"
+
+namespace codrive::sim {
+namespace {
+
+std::string readDefault() {
+  std::ifstream in(test::vehiclePath());
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// 1-based line of the first occurrence of `needle` inside the sim section.
+int lineOf(const std::string& text, const std::string& needle) {
+  const std::size_t sim = text.find("\nsim:");
+  const std::size_t at = text.find(needle, sim);
+  if (at == std::string::npos) return -1;
+  int line = 1;
+  for (std::size_t i = 0; i < at; ++i) line += text[i] == '\n';
+  return line;
+}
+
+std::string replaceInSim(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from, text.find("\nsim:"));
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+struct Failure {
+  int line = -2;
+  std::string message;
+};
+
+Failure loadText(const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/sim_vehicle_test.yaml";
+  std::ofstream(path) << text;
+  try {
+    loadCarParams(path);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    return {e.line(), e.message()};
+  }
+  return {};
+}
+
+TEST(CarParams, DefaultFileLoads) {
+  const CarParams& p = test::defaultCar();
+  EXPECT_DOUBLE_EQ(p.chassis.mass_kg, 190.0);
+  EXPECT_DOUBLE_EQ(p.chassis.wheelbase_m(), 1.53);
+  EXPECT_DOUBLE_EQ(p.wheels.radius_m, 0.231);
+  EXPECT_DOUBLE_EQ(p.powertrain.motor_torque_max_nm, 375.0);
+  EXPECT_DOUBLE_EQ(p.powertrain.motor_power_max_w, 38400.0);
+  EXPECT_FALSE(p.powertrain.hydraulic_brakes);
+  EXPECT_DOUBLE_EQ(p.tyre.lateral.b_1, 12.56);
+  EXPECT_DOUBLE_EQ(p.tyre.lateral.c_1, 1.38);
+  EXPECT_DOUBLE_EQ(p.tyre.lateral.e_1, -0.58);
+  EXPECT_TRUE(p.sensors.noise_enabled);
+  EXPECT_EQ(p.integration.substeps_1, 1);
+  EXPECT_NEAR(p.equivalentMass_kg(), 190.0 + 4 * 0.4 / (0.231 * 0.231), 1e-12);
+}
+
+TEST(CarParams, UnknownKeyNamesKeyAndLine) {
+  std::string text = replaceInSim(readDefault(), "    cog_height_m: 0.262",
+                                  "    cog_height_m: 0.262\n    cog_hieght_m: 0.3");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "cog_hieght_m"));
+  EXPECT_NE(f.message.find("sim.chassis.cog_hieght_m"), std::string::npos) << f.message;
+}
+
+TEST(CarParams, DuplicateKeyNamesKeyAndLine) {
+  std::string text = replaceInSim(readDefault(), "    inertia_kgm2: 0.4",
+                                  "    inertia_kgm2: 0.4\n    inertia_kgm2: 0.5");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "inertia_kgm2: 0.5"));
+  EXPECT_NE(f.message.find("duplicate"), std::string::npos) << f.message;
+  EXPECT_NE(f.message.find("sim.wheels.inertia_kgm2"), std::string::npos) << f.message;
+}
+
+TEST(CarParams, MissingKeyIsNamed) {
+  const std::string text = replaceInSim(readDefault(), "    latency_s: 0.01\n", "");
+  const Failure f = loadText(text);
+  // The section that lacks the key: its header or its first line.
+  EXPECT_GE(f.line, lineOf(text, "  sensors:"));
+  EXPECT_LE(f.line, lineOf(text, "  sensors:") + 1);
+  EXPECT_NE(f.message.find("sim.sensors.latency_s"), std::string::npos) << f.message;
+}
+
+TEST(CarParams, NonNumericValueNamesKeyAndLine) {
+  const std::string text = replaceInSim(readDefault(), "drag_coeff_ns2pm2: 0.7", "drag_coeff_ns2pm2: 0.7x");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "drag_coeff_ns2pm2: 0.7x"));
+  EXPECT_NE(f.message.find("sim.aero.drag_coeff_ns2pm2"), std::string::npos) << f.message;
+}
+
+TEST(CarParams, NonPositiveMassIsRejected) {
+  for (const char* bad : {"-190.0", "0.0", ".nan", ".inf", "1e9"}) {
+    const std::string text =
+        replaceInSim(readDefault(), "mass_kg: 190.0", std::string("mass_kg: ") + bad);
+    const Failure f = loadText(text);
+    EXPECT_EQ(f.line, lineOf(text, std::string("mass_kg: ") + bad)) << bad;
+    EXPECT_NE(f.message.find("sim.chassis.mass_kg"), std::string::npos) << f.message;
+  }
+}
+
+TEST(CarParams, FlagMustBeBoolean) {
+  const std::string text =
+      replaceInSim(readDefault(), "hydraulic_brakes: false", "hydraulic_brakes: sometimes");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "hydraulic_brakes: sometimes"));
+  EXPECT_NE(f.message.find("sim.powertrain.hydraulic_brakes"), std::string::npos) << f.message;
+}
+
+TEST(CarParams, FractionalSubstepsAreRejected) {
+  const std::string text = replaceInSim(readDefault(), "substeps_1: 1 ", "substeps_1: 1.5 ");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "substeps_1: 1.5"));
+  EXPECT_NE(f.message.find("sim.integration.substeps_1"), std::string::npos) << f.message;
+}
+
+TEST(CarParams, MissingSectionAndMissingFile) {
+  std::string text = readDefault();
+  text = text.substr(0, text.find("\nsim:") + 1);
+  const Failure f = loadText(text);
+  EXPECT_NE(f.message.find("missing"), std::string::npos) << f.message;
+  EXPECT_NE(f.message.find("sim"), std::string::npos) << f.message;
+  EXPECT_THROW(loadCarParams("/nonexistent/vehicle.yaml"), InputError);
+}
+
+TEST(CarParams, MagicFormulaShapeIsChecked) {
+  // C <= 1 has no force peak; the loader refuses it rather than simulating nonsense.
+  const std::string text = replaceInSim(readDefault(), "c_1: 1.38", "c_1: 0.9");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "c_1: 0.9"));
+  EXPECT_NE(f.message.find("sim.tyre.longitudinal.c_1"), std::string::npos) << f.message;
+}
+
+}  // namespace
+}  // namespace codrive::sim

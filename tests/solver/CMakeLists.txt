@@ -1,0 +1,11 @@
+codrive_add_test(solver_tests
+  SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/random_ocp_qp.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/dense_qp_reference.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/qp_random_vs_ipopt_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/qp_lqr_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/qp_infeasible_soft_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/qp_warm_start_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/qp_failure_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/qp_allocation_test.cpp
+  LIBS codrive_solver)
