@@ -4,8 +4,15 @@
 //    n + L_c sin|mu| + W_c cos(mu) <= N_L is split into the two smooth rows with +sin(mu) and
 //    -sin(mu), which is exact for |mu| < pi/2 and keeps the derivatives continuous;
 //  - the friction ellipses (4) of the front and rear axle, normalised by (lambda D F_N)^2;
-//  - the motors' power limit on the drive force, 2 F_M v_x within +-P_max.
+//  - the motors' power limit on the drive force, 2 F_M v_x within +-P_max;
+//  - the longitudinal extremes of the ellipses, |rho F_M| <= lambda D F_N. They are implied by
+//    the ellipses but, unlike them, stay informative when linearised at F_M = 0 (where the
+//    ellipse's slope in F_M vanishes), which keeps real-time iterations from overshooting;
+//  - the slip angles stay below the tyre's peak, |alpha| <= tan(pi / (2 C)) / B: the ellipse
+//    alone also admits the falling branch of the tyre curve past the peak, where the car is
+//    unstable, and its slope in alpha vanishes at the peak so a linearisation cannot see it.
 #include <array>
+#include <cmath>
 
 #include "model/bicycle_model.hpp"
 
@@ -21,6 +28,12 @@ enum : int {
   kEllipseRear,
   kPowerDrive,     ///< 2 F_M v_x / P_max - 1
   kPowerRegen,     ///< -2 F_M v_x / P_max - 1
+  kTractionDrive,  ///< rho F_M / (lambda D min(F_NF, F_NR)) - 1
+  kTractionBrake,  ///< -rho F_M / (lambda D min(F_NF, F_NR)) - 1
+  kSlipFrontPos,   ///< alpha_F / alpha_peak - 1
+  kSlipFrontNeg,   ///< -alpha_F / alpha_peak - 1
+  kSlipRearPos,    ///< alpha_R / alpha_peak - 1
+  kSlipRearNeg,    ///< -alpha_R / alpha_peak - 1
   kSize
 };
 }
@@ -49,6 +62,9 @@ void trackConstraints(const VehicleParams& p, const StateT<T>& x, const PathPoin
   g[3] = -n - ls + wc - pp.width_right_m;
 }
 
+/// Slip angle of the tyre's force peak: C atan(B alpha) = pi / 2.
+inline double peakSlipAngle(const VehicleParams& p) { return std::tan(M_PI / (2.0 * p.pacejka_c)) / p.pacejka_b; }
+
 template <class T>
 ConstraintsT<T> pathConstraints(const VehicleParams& p, const StateT<T>& x, const PathPoint& pp) {
   ConstraintsT<T> g;
@@ -62,12 +78,22 @@ ConstraintsT<T> pathConstraints(const VehicleParams& p, const StateT<T>& x, cons
   const T power = 2.0 * x(X::kFm) * x(X::kVx) / p.power_max_w;
   g(G::kPowerDrive) = power - 1.0;
   g(G::kPowerRegen) = -power - 1.0;
+  const T cap_min = p.lr_m <= p.lf_m ? cap_f : cap_r;  // the lighter axle
+  g(G::kTractionDrive) = fl / cap_min - 1.0;
+  g(G::kTractionBrake) = -fl / cap_min - 1.0;
+  const double alpha_peak = peakSlipAngle(p);
+  g(G::kSlipFrontPos) = f.alpha_front_rad / alpha_peak - 1.0;
+  g(G::kSlipFrontNeg) = -f.alpha_front_rad / alpha_peak - 1.0;
+  g(G::kSlipRearPos) = f.alpha_rear_rad / alpha_peak - 1.0;
+  g(G::kSlipRearNeg) = -f.alpha_rear_rad / alpha_peak - 1.0;
   return g;
 }
 
 inline const char* constraintName(int i) {
   static const char* names[] = {"track_left(+mu)", "track_left(-mu)", "track_right(+mu)", "track_right(-mu)",
-                                "friction_ellipse_front", "friction_ellipse_rear", "power_drive", "power_regen"};
+                                "friction_ellipse_front", "friction_ellipse_rear", "power_drive", "power_regen",
+                                "traction_drive", "traction_brake", "slip_front(+)", "slip_front(-)",
+                                "slip_rear(+)", "slip_rear(-)"};
   return names[i];
 }
 

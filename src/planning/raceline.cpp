@@ -69,8 +69,15 @@ track::ReferencePath racelinePath(const Raceline& line, const std::string& name)
   std::vector<Eigen::Vector2d> pts;
   for (int k = 0; k < line.size(); ++k) pts.emplace_back(line.x_m[k], line.y_m[k]);
   std::vector<double> wl = line.width_left_m, wr = line.width_right_m;
+  // The frame is valid only where 1 - n kappa > 0: on the inner side of a tight turn of the
+  // line, the room beyond its centre of curvature is unusable anyway.
+  for (int k = 0; k < line.size(); ++k) {
+    const double kappa = line.kappa_radpm[k];
+    if (kappa > 1e-6) wl[k] = std::min(wl[k], 0.8 / kappa);
+    if (kappa < -1e-6) wr[k] = std::min(wr[k], 0.8 / -kappa);
+  }
   track::TrackOptions opt;
-  opt.smoothing = 0.0;  // the line is already smooth
+  opt.smoothing = 2.0;  // removes the stage-to-stage ripple of the Euler solution only
   return track::makeReferencePath(std::move(pts), std::move(wl), std::move(wr), name, opt);
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -16,6 +15,9 @@ constexpr double kDuplicate_m = 1e-3;       // cones closer than this are the sa
 constexpr double kCentreSpacing_m = 1.0;    // spacing of the centre samples handed on
 constexpr int kMaxCentreIterations = 8;
 constexpr double kCentreTolerance_m = 1e-3;
+constexpr double kOutlierLinkFactor = 50.0;  // link / median link marking an outlier cone ...
+constexpr double kOutlierLinkFloor_m = 100.0;  // ... when also longer than this
+constexpr double kMaxBoundarySamples = 20000.0;  // bounds the work on huge cone maps
 
 std::string describe(const std::string& side, const Cone& cone) {
   std::ostringstream s;
@@ -57,9 +59,31 @@ bool isPlausibleLoop(const Loop& loop) {
   return !findSelfIntersection(loop).has_value();
 }
 
+/// A cone far from both neighbours in the ordered loop is an outlier, not a boundary.
+void checkNoOutlier(const std::vector<Cone>& loop, const std::string& file, const std::string& side) {
+  const std::size_t n = loop.size();
+  std::vector<double> links(n);
+  for (std::size_t i = 0; i < n; ++i) links[i] = (loop[(i + 1) % n].position - loop[i].position).norm();
+  std::vector<double> sorted = links;
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const double limit = std::max(kOutlierLinkFactor * sorted[n / 2], kOutlierLinkFloor_m);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t prev = (i + n - 1) % n;
+    if (links[i] > limit && links[prev] > limit) {
+      std::ostringstream msg;
+      msg << describe(side, loop[i]) << " is " << std::min(links[i], links[prev])
+          << " m from its neighbours, cones are " << sorted[n / 2] << " m apart (an outlier?)";
+      throw InputError(file, loop[i].line, msg.str());
+    }
+  }
+}
+
 std::vector<Cone> orderedLoop(const std::vector<Cone>& cones, const std::string& file,
                               const std::string& side) {
-  if (isPlausibleLoop(positions(cones))) return cones;
+  if (isPlausibleLoop(positions(cones))) {
+    checkNoOutlier(cones, file, side);
+    return cones;
+  }
   const std::size_t n = cones.size();
   // Nearest-neighbour chain from the first cone ...
   std::vector<std::size_t> order{0};
@@ -100,6 +124,7 @@ std::vector<Cone> orderedLoop(const std::vector<Cone>& cones, const std::string&
   }
   std::vector<Cone> result;
   for (std::size_t k : order) result.push_back(cones[k]);
+  checkNoOutlier(result, file, side);
   if (const auto hit = findSelfIntersection(positions(result)))
     throw InputError(file, result[hit->first].line,
                      "cannot order the " + side + " cones into a simple loop: the boundary "
@@ -190,7 +215,7 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
 
   // Initial centre: midpoints between the left boundary and its nearest right point.
   Loop centre;
-  for (const auto& p : densify(boundary_left, 0.5))
+  for (const auto& p : densify(boundary_left, std::max(0.5, perimeter(boundary_left) / kMaxBoundarySamples)))
     centre.push_back(0.5 * (p + closestPoint(boundary_right, p).point));
   centre = thinned(centre, 0.25);
   if (centre.size() < 4) throw InputError(file, 0, "cone map too small for a centre line");

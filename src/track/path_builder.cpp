@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/angles.hpp"
 #include "core/error.hpp"
@@ -16,6 +17,9 @@ namespace {
 constexpr double kDuplicate_m = 1e-3;           // consecutive samples closer than this repeat
 constexpr double kArcLengthTolerance = 1e-7;    // |segment length / knot gap - 1| at the end
 constexpr int kMaxArcLengthIterations = 30;
+constexpr double kOutlierGapFactor = 50.0;      // gap / median gap that marks an outlier ...
+constexpr double kOutlierGapFloor_m = 100.0;    // ... when also longer than this
+constexpr double kMaxKnots = 2e6;               // length / resample spacing
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -96,6 +100,13 @@ Samples checkedSamples(const RawTrack& raw, const TrackOptions& options, const L
   const double max_gap = *std::max_element(gaps.begin(), gaps.end());
   std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
   const double median = gaps[gaps.size() / 2];
+  // One point far from its neighbours is an outlier (or the data has a hole), not a track.
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double gap = (s.p[i + 1] - s.p[i]).norm();
+    if (gap > std::max(kOutlierGapFactor * median, kOutlierGapFloor_m))
+      at.fail(i + 1, at.point(i + 1) + " is " + fmt(gap) + " m from the previous point, " +
+                         "neighbouring points are " + fmt(median) + " m apart (an outlier?)");
+  }
   const double closing = (s.p.back() - s.p.front()).norm();
   if (closing > std::max(4.0 * median, 1.5 * max_gap))
     at.fail(n - 1, "loop not closed: the last point is " + fmt(closing) +
@@ -136,16 +147,12 @@ PlanarSpline arcLengthSpline(const std::vector<Eigen::Vector2d>& points, double 
       worst = std::max(worst, std::abs(seg[j] / gap - 1.0));
     }
     if (worst < kArcLengthTolerance) return curve;
+    if (!std::all_of(seg.begin(), seg.end(), [](double l) { return l > 0.0 && std::isfinite(l); }))
+      break;
     for (std::size_t j = 1; j < n; ++j) knots[j] = knots[j - 1] + seg[j - 1];
     period = knots[n - 1] + seg[n - 1];
   }
   at.fail("centre line cannot be parameterised by arc length (degenerate geometry)");
-}
-
-/// Periodic smoothing spline of widths sampled at increasing s.
-core::PeriodicSpline widthSpline(std::vector<double> s, std::vector<double> w, double period,
-                                 double lambda) {
-  return core::PeriodicSpline::smooth(s, w, period, lambda);
 }
 
 }  // namespace
@@ -161,7 +168,8 @@ void checkOptions(const TrackOptions& o) {
                      "resample_spacing_m must be in [0.01, 100] m, got " + fmt(o.resample_spacing_m));
 }
 
-ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& options) {
+// A function-try-block: a spline refusing degenerate geometry becomes an InputError too.
+ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& options) try {
   checkOptions(options);
   const Locator at(raw);
   const Samples samples = checkedSamples(raw, options, at);
@@ -180,6 +188,9 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
 
   // 2. Start/finish and equal-arc-length samples from it.
   const double s0 = raw.start ? smooth.arcLengthAt(smooth.closestParameter(*raw.start), cum) : 0.0;
+  if (length / options.resample_spacing_m > kMaxKnots)
+    at.fail("lap of " + fmt(length) + " m is too long for a resample spacing of " +
+            fmt(options.resample_spacing_m) + " m");
   const auto count = static_cast<std::size_t>(
       std::max(8.0, std::round(length / options.resample_spacing_m)));
   std::vector<Eigen::Vector2d> resampled(count);
@@ -221,8 +232,9 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
   if (ws_s.size() < 4 || !(ws_s.back() < final_length))
     at.fail("too few distinct centre-line points for the widths");
 
-  ReferencePath path(raw.name, centre.x, centre.y, widthSpline(ws_s, ws_l, final_length, lambda),
-                     widthSpline(ws_s, ws_r, final_length, lambda));
+  ReferencePath path(raw.name, centre.x, centre.y,
+                     core::PeriodicSpline::smooth(ws_s, ws_l, final_length, lambda),
+                     core::PeriodicSpline::smooth(ws_s, ws_r, final_length, lambda));
 
   // 5. Geometry checks on the result, located by s (and the nearest input line).
   auto nearestSource = [&](double s) {
@@ -260,6 +272,8 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
     failAt(knots[hit->second], "centre line crosses itself (again at s = " +
                                    fmt(knots[hit->first]) + " m)");
   return path;
+} catch (const std::invalid_argument& e) {
+  throw InputError(raw.file, 0, std::string("degenerate centre line (") + e.what() + ")");
 }
 
 }  // namespace codrive::track

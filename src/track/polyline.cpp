@@ -32,6 +32,12 @@ double signedArea(const Loop& loop) {
   return 0.5 * twice;
 }
 
+double perimeter(const Loop& loop) {
+  double length = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i) length += (loop[(i + 1) % loop.size()] - loop[i]).norm();
+  return length;
+}
+
 bool segmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                        const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
   const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);

@@ -15,6 +15,9 @@ using Loop = std::vector<Eigen::Vector2d>;
 /// Signed area (> 0 counter-clockwise).
 double signedArea(const Loop& loop);
 
+/// Length of the closed loop.
+double perimeter(const Loop& loop);
+
 /// True when the closed segments [a, b] and [c, d] share a point.
 bool segmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                        const Eigen::Vector2d& c, const Eigen::Vector2d& d);

@@ -24,11 +24,16 @@ OcpQp integrator(int N, double x0) {
   return qp;
 }
 
-void expectInfeasible(const OcpQp& qp) {
+// `by_iterating`: found by the interior-point iterations (a Farkas ray of the multipliers),
+// not by the check of single rows before them.
+void expectInfeasible(const OcpQp& qp, bool by_iterating = true) {
   RiccatiQpSolver solver(qp.dims);
   OcpQpSolution sol(qp.dims);
   EXPECT_EQ(solver.solve(qp, sol), QpStatus::Infeasible) << solver.stats().message;
   EXPECT_LT(solver.stats().iterations, solver.settings().max_iterations);
+  if (by_iterating) {
+    EXPECT_GT(solver.stats().iterations, 0);
+  }
   EXPECT_TRUE(allFinite(sol.x) && allFinite(sol.u) && allFinite(sol.pi));
 }
 
@@ -77,7 +82,7 @@ TEST(QpInfeasible, ContradictoryBoundsOfOneRow) {
   OcpQp qp = integrator(3, 0.0);
   qp.lbu[1].setConstant(0.5);
   qp.ubu[1].setConstant(-0.5);
-  expectInfeasible(qp);
+  expectInfeasible(qp, false);
 }
 
 // x_1 >= 2 (box, soft) and x_1 <= 1 (general row, soft), x_1 = u_0 free of cost otherwise:

@@ -32,8 +32,8 @@ OcpQp randomOcpQp(const OcpQpDims& dims, const RandomQpOptions& o) {
     u[k] = 0.5 * randn(nu, 1);
     if (k < N) {
       const int nx1 = dims.nx[k + 1];
-      qp.A[k] = 0.15 * randn(nx1, nx);
-      for (int i = 0; i < std::min(nx, nx1); ++i) qp.A[k](i, i) += 1.0;
+      qp.A[k] = o.dynamics_spread * randn(nx1, nx);
+      for (int i = 0; i < std::min(nx, nx1); ++i) qp.A[k](i, i) += o.dynamics_diagonal;
       qp.B[k] = 0.5 * randn(nx1, nu);
       qp.b[k] = 0.1 * randn(nx1, 1);
       x[k + 1] = qp.A[k] * x[k] + qp.B[k] * u[k] + qp.b[k];

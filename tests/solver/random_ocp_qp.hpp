@@ -14,6 +14,8 @@ struct RandomQpOptions {
   double inactive_fraction = 0.25;  ///< share of bound sides left at +-inf
   double soft_fraction = 0.0;       ///< share of finite sides made soft
   double gradient_scale = 3.0;      ///< size of the linear cost (larger: more active bounds)
+  double dynamics_spread = 0.15;    ///< A = diag + spread * randn: larger is less stable
+  double dynamics_diagonal = 1.0;
   std::uint32_t seed = 1;
 };
 

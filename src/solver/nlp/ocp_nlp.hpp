@@ -36,6 +36,22 @@ class OcpNlp {
   /// Hessian of  sigma l_k + lam_next^T F_k + lam_g^T g_k  with respect to z (nz x nz).
   virtual void evalStageHessian(int k, const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lam_next,
                                 const Eigen::VectorXd& lam_g, Eigen::Ref<Eigen::MatrixXd> hess) const = 0;
+  /// Hessian of the stage cost alone (the SQP's default curvature). Problems with a cheap cost
+  /// should override this; the default differentiates the whole stage.
+  virtual void evalStageCostHessian(int k, const Eigen::VectorXd& z, Eigen::Ref<Eigen::MatrixXd> hess) const {
+    evalStageHessian(k, z, 1.0, Eigen::VectorXd::Zero(nx()), Eigen::VectorXd::Zero(ng()), hess);
+  }
+  /// Soft path constraints for the SQP: per row, linear and quadratic penalty on the violation
+  /// (0, 0 = hard). Ipopt treats every row as hard.
+  virtual void softPenalty(int k, Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const {
+    lin.setZero();
+    quad.setZero();
+  }
+  /// Soft penalties of the bounds on x_N (0, 0 = hard).
+  virtual void terminalSoftPenalty(Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const {
+    lin.setZero();
+    quad.setZero();
+  }
 };
 
 }  // namespace codrive::solver

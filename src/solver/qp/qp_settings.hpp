@@ -30,7 +30,7 @@ struct QpSettings {
   double min_infeasibility_multiplier = 1e3;
   int stall_iterations = 10;
   bool warm_start = false;        ///< start from the primal point held in the solution object
-  double warm_start_mu0 = 1e-3;   ///< barrier parameter of a warm start (slack floor = its root)
+  double warm_start_mu0 = 1e-2;   ///< barrier parameter of a warm start (slack floor = its root)
 };
 
 enum class QpStatus { Solved, MaxIterations, Infeasible, NumericalFailure, Timeout };

@@ -4,8 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 namespace codrive::solver {
 namespace {
@@ -77,16 +75,10 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
     stats_.iterations = it;
     if (!computeResiduals(qp)) return finish(QpStatus::NumericalFailure, "non-finite iterate");
     const QpResiduals& res = stats_.residuals;
-    if (std::getenv("QP_TRACE")) std::fprintf(stderr, "it %d stat %.3e eq %.3e ineq %.3e comp %.3e mu %.3e mults %.3e ray %.3e gap %.3e\n", it, res.stationarity, res.equality, res.inequality, res.complementarity, mu_, multiplier_norm_, ray_residual_, ray_gap_);
     if (res.stationarity <= s.tol_stationarity * scale_stat_ &&
         res.equality <= s.tol_equality * scale_eq_ &&
         res.inequality <= s.tol_inequality * scale_ineq_ &&
         res.complementarity <= s.tol_complementarity) {
-      if (std::getenv("QP_TRACE")) for (int k = 0; k <= dims_.N; ++k) for (int j = 0; j < rows_[k].m; ++j) {
-        const StageRows& w = rows_[k];
-        if (w.on_lo[j] && w.lam_lo[j]*w.t_lo[j] > 1e-10) std::fprintf(stderr, "k %d j %d lo lam %.3e t %.3e soft %d\n", k, j, w.lam_lo[j], w.t_lo[j], w.soft_lo[j]);
-        if (w.on_up[j] && w.lam_up[j]*w.t_up[j] > 1e-10) std::fprintf(stderr, "k %d j %d up lam %.3e t %.3e soft %d\n", k, j, w.lam_up[j], w.t_up[j], w.soft_up[j]);
-      }
       writeSolution(qp, sol);
       return finish(QpStatus::Solved, "converged");
     }

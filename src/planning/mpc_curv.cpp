@@ -1,0 +1,212 @@
+#include "planning/mpc_curv.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planning/tro.hpp"
+
+namespace codrive::planning {
+
+namespace X = model::X;
+namespace U = model::U;
+using model::kNu;
+using model::kNx;
+
+namespace {
+std::string constraintLabel(int row) {
+  if (row >= 0) return model::constraintName(row);
+  const int i = -2 - row;
+  return std::string("bound ") + (i < kNx ? model::stateName(i) : model::inputName(i - kNx));
+}
+}  // namespace
+
+MpcCurv::MpcCurv(const model::VehicleParams& vehicle, const MpcSettings& settings, const Raceline& line,
+                 std::shared_ptr<const track::ReferencePath> line_path)
+    : vehicle_(vehicle),
+      settings_(settings),
+      line_path_(std::move(line_path)),
+      line_(line),
+      problem_(vehicle_, settings_),
+      sqp_(problem_, settings_.sqp),
+      z_(settings.horizon, Eigen::VectorXd::Zero(model::kNz)),
+      z_prev_(z_),
+      xt_(Eigen::VectorXd::Zero(kNx)),
+      xt_prev_(xt_),
+      s_pred_(settings.horizon + 1, 0.0) {
+  std::vector<double> s, v;
+  for (int k = 0; k < line.size(); ++k) {
+    s.push_back(line.arc_m[k]);
+    v.push_back(std::min(line.x[k](X::kVx), settings.vmax_mps));
+  }
+  v_ref_ = SpeedReference(std::move(s), std::move(v), line.length_m);
+}
+
+void MpcCurv::reset() { have_solution_ = false; }
+
+void MpcCurv::initialiseFromLine(const MpcEstimate& e) {
+  // Along the racing line from the current progress, at the line's speed but never faster than
+  // the car can reach from where it is (a standing start ramps up).
+  const int n = settings_.horizon;
+  const double dt = settings_.stageTime_s();
+  const double a_ramp = 8.0;  // [m/s^2] plausible launch acceleration for the guess
+  double s = e.s_m;
+  auto lineIndex = [&](double sq) {
+    const double w = std::fmod(std::fmod(sq, line_.length_m) + line_.length_m, line_.length_m);
+    const auto it = std::upper_bound(line_.arc_m.begin(), line_.arc_m.end(), w);
+    return std::max(0, static_cast<int>(it - line_.arc_m.begin()) - 1);
+  };
+  for (int k = 0; k <= n; ++k) {
+    const int i = lineIndex(s);
+    model::State x = line_.x[i];
+    const double v_line = std::max(line_.x[i](X::kVx), 1.0);
+    const double v = std::min(v_line, std::max(e.x(X::kVx), 0.0) + a_ramp * k * dt);
+    const double ratio = v / v_line;
+    x(X::kN) = 0.0;
+    x(X::kMu) = -std::atan2(line_.x[i](X::kVy), line_.x[i](X::kVx));
+    x(X::kVx) = v;
+    x(X::kVy) *= ratio;
+    x(X::kR) *= ratio;
+    model::Input u = k < n ? line_.u[i] : model::Input::Zero();
+    if (!settings_.torque_vectoring) u(U::kMtv) = 0.0;
+    if (k == 0) x = e.x;
+    if (k < n) z_[k] = MpcProblem::scaleStage(x, u);
+    else xt_ = MpcProblem::scaleState(x);
+    s += std::max(v, 0.5) * dt;
+  }
+}
+
+void MpcCurv::shiftWarmStart(double dt_shift_s, const MpcEstimate& e) {
+  // New stage k sits at fractional index k + dt_shift / dt of the previous solution.
+  const int n = settings_.horizon;
+  const double f = std::max(0.0, dt_shift_s / settings_.stageTime_s());
+  auto prevState = [&](int k) -> Eigen::VectorXd { return k < n ? Eigen::VectorXd(z_prev_[k].head(kNx)) : xt_prev_; };
+  for (int k = 0; k <= n; ++k) {
+    const double q = k + f;
+    const int i = std::min(static_cast<int>(std::floor(q)), n);
+    const double w = std::min(q - i, 1.0);
+    Eigen::VectorXd x;
+    if (i >= n) {
+      x = xt_prev_;
+    } else {
+      x = (1.0 - w) * prevState(i) + w * prevState(i + 1);
+    }
+    if (k < n) {
+      Eigen::VectorXd u;
+      if (i >= n - 1) {
+        u = z_prev_[n - 1].tail(kNu);
+        u(U::kDFm) = u(U::kDDelta) = 0.0;  // hold the lifted states at the end
+      } else {
+        u = (1.0 - w) * z_prev_[i].tail(kNu) + w * z_prev_[i + 1].tail(kNu);
+      }
+      z_[k].head(kNx) = x;
+      z_[k].tail(kNu) = u;
+    } else {
+      xt_ = x;
+    }
+  }
+  z_[0].head(kNx) = MpcProblem::scaleState(e.x);
+}
+
+void MpcCurv::setPathData(const MpcEstimate& e) {
+  const int n = settings_.horizon;
+  const double dt = settings_.stageTime_s();
+  s_pred_[0] = e.s_m;
+  for (int k = 0; k < n; ++k) {
+    const double s = s_pred_[k];
+    const model::PathPoint pp{line_path_->curvature(s), line_path_->widthLeft(s), line_path_->widthRight(s)};
+    problem_.setPath(k, pp);
+    const model::State x = MpcProblem::stateOf(z_[k]);
+    const double sdot = std::clamp(model::progressRate(x, pp.kappa_radpm), 0.0, 100.0);
+    s_pred_[k + 1] = s + sdot * dt;
+  }
+  const double s_end = s_pred_[n];
+  problem_.setTerminalSpeed(v_ref_.at(s_end));
+  problem_.setTerminalWidths(line_path_->widthLeft(s_end), line_path_->widthRight(s_end));
+}
+
+void MpcCurv::writePlan(double t_s) {
+  const int n = settings_.horizon;
+  plan_.t0_s = t_s;
+  plan_.dt_s = settings_.stageTime_s();
+  plan_.s_m = s_pred_;
+  plan_.x.resize(n + 1);
+  plan_.u.resize(n);
+  for (int k = 0; k < n; ++k) {
+    plan_.x[k] = MpcProblem::stateOf(z_[k]);
+    plan_.u[k] = MpcProblem::inputOf(z_[k]);
+  }
+  plan_.x[n] = xt_.cwiseProduct(stateScale());
+}
+
+const MpcPlan& MpcCurv::step(const MpcEstimate& e) {
+  const bool fresh = !have_solution_ || plan_.consecutive_failures >= settings_.reinit_after_failures;
+  plan_.reinitialised = fresh;
+  if (fresh) {
+    initialiseFromLine(e);
+    plan_.consecutive_failures = 0;
+  } else {
+    shiftWarmStart(e.t_s - t_prev_, e);
+  }
+  problem_.setInitialState(e.x);
+  // the progress grid comes from the warm start; one refinement after the shift
+  setPathData(e);
+  z_prev_ = z_;  // the shifted plan is the fallback
+  xt_prev_ = xt_;
+
+  const solver::SqpStatus status = sqp_.solve(problem_, z_, xt_);
+  const solver::SqpStats& st = sqp_.stats();
+  plan_.status = std::string(solver::toString(status)) + "/" + solver::toString(st.qp_status);
+  plan_.solve_time_s = st.solve_time_s;
+  plan_.sqp_iterations = st.iterations;
+  plan_.qp_iterations = st.qp_iterations;
+  plan_.max_violation = st.max_violation;
+  plan_.violation_stage = st.violated_stage;
+  plan_.violation = st.violated_stage >= 0 ? constraintLabel(st.violated_row) : "";
+
+  bool finite = true;
+  for (const auto& zk : z_) finite = finite && zk.allFinite();
+  finite = finite && xt_.allFinite();
+  plan_.ok = finite && (status == solver::SqpStatus::Converged || status == solver::SqpStatus::IterationLimit);
+  plan_.fallback = !plan_.ok;
+  if (plan_.ok) {
+    plan_.consecutive_failures = 0;
+  } else {
+    ++plan_.consecutive_failures;
+    z_ = z_prev_;
+    xt_ = xt_prev_;
+  }
+  // progress along the new solution, for the outputs and the next tick's path data
+  const double dt = settings_.stageTime_s();
+  for (int k = 0; k < settings_.horizon; ++k) {
+    const model::State x = MpcProblem::stateOf(z_[k]);
+    s_pred_[k + 1] = s_pred_[k] + std::clamp(model::progressRate(x, problem_.path(k).kappa_radpm), 0.0, 100.0) * dt;
+  }
+  writePlan(e.t_s);
+  z_prev_ = z_;
+  xt_prev_ = xt_;
+  t_prev_ = e.t_s;
+  have_solution_ = true;
+  return plan_;
+}
+
+TargetTrajectory MpcCurv::targets(const model::VehicleParams& vehicle, const MpcSettings& settings, const MpcPlan& plan) {
+  TargetTrajectory t;
+  const int n = static_cast<int>(plan.u.size());
+  for (int k = 0; k <= n; ++k) {
+    const model::State& x = plan.x[k];
+    const model::Input u = k < n ? plan.u[k] : plan.u[n - 1];
+    const model::State dx = model::timeDerivative<double>(vehicle, x, u, 0.0, settings.low_speed);
+    t.t_s.push_back(plan.t0_s + k * plan.dt_s);
+    // accelerometer reading in the body frame: v_x_dot - r v_y
+    t.ax_mps2.push_back(dx(X::kVx) - x(X::kR) * x(X::kVy));
+    t.vx_mps.push_back(x(X::kVx));
+    t.r_radps.push_back(x(X::kR));
+    t.delta_rad.push_back(x(X::kDelta));
+    t.ddelta_radps.push_back(u(U::kDDelta));
+    t.fm_n.push_back(x(X::kFm));
+    t.mtv_nm.push_back(u(U::kMtv));
+  }
+  return t;
+}
+
+}  // namespace codrive::planning

@@ -1,0 +1,87 @@
+#pragma once
+// MPC-Curv, the online planner: follows the TRO racing line in curvilinear coordinates relative
+// to it, solved by codrive's real-time SQP every tick, warm-started by shifting the previous
+// solution (interpolated, since a stage lasts sigma ticks).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/signals.hpp"
+#include "planning/mpc_problem.hpp"
+#include "planning/raceline.hpp"
+#include "planning/speed_reference.hpp"
+#include "solver/sqp/sqp_solver.hpp"
+
+namespace codrive::planning {
+
+/// The state MPC-Curv starts from: progress along the racing line and the reduced state
+/// [n, mu, vx, vy, r, F_M, delta] relative to it.
+struct MpcEstimate {
+  double t_s = 0.0;
+  double s_m = 0.0;
+  model::State x = model::State::Zero();
+};
+
+struct MpcPlan {
+  double t0_s = 0.0;               ///< time of the first stage
+  double dt_s = 0.0;               ///< stage length
+  std::vector<double> s_m;         ///< predicted progress, N + 1
+  std::vector<model::State> x;     ///< predicted states, N + 1
+  std::vector<model::Input> u;     ///< inputs, N
+  bool ok = false;                 ///< this tick's solve succeeded
+  bool fallback = false;           ///< the plan is the shifted previous one
+  bool reinitialised = false;      ///< the warm start came from the TRO line
+  std::string status;              ///< SQP / QP outcome
+  std::string violation;           ///< worst constraint after the solve, "" if none
+  int violation_stage = -1;
+  double max_violation = 0.0;
+  double solve_time_s = 0.0;
+  int sqp_iterations = 0, qp_iterations = 0;
+  int consecutive_failures = 0;
+};
+
+class MpcCurv {
+ public:
+  MpcCurv(const model::VehicleParams& vehicle, const MpcSettings& settings, const Raceline& line,
+          std::shared_ptr<const track::ReferencePath> line_path);
+
+  /// One controller tick. Never throws; a failed solve returns the shifted previous plan.
+  const MpcPlan& step(const MpcEstimate& estimate);
+  /// Forget the warm start: the next tick starts from the TRO line.
+  void reset();
+
+  const MpcPlan& plan() const { return plan_; }
+  const track::ReferencePath& linePath() const { return *line_path_; }
+  const SpeedReference& speedReference() const { return v_ref_; }
+  const MpcSettings& settings() const { return settings_; }
+  /// The problem as set up by the last step() (for the Ipopt reference and diagnostics).
+  const MpcProblem& problem() const { return problem_; }
+  const std::vector<Eigen::VectorXd>& warmStart() const { return z_; }
+  const Eigen::VectorXd& warmStartTerminal() const { return xt_; }
+  solver::SqpSolver& sqp() { return sqp_; }
+
+  /// The LLC's targets from a plan (a_x, r, delta, delta_dot, ... at the stage times).
+  static TargetTrajectory targets(const model::VehicleParams& vehicle, const MpcSettings& settings, const MpcPlan& plan);
+
+ private:
+  void initialiseFromLine(const MpcEstimate& e);
+  void shiftWarmStart(double dt_shift_s, const MpcEstimate& e);
+  void setPathData(const MpcEstimate& e);
+  void writePlan(double t_s);
+
+  model::VehicleParams vehicle_;
+  MpcSettings settings_;
+  std::shared_ptr<const track::ReferencePath> line_path_;
+  const Raceline& line_;
+  SpeedReference v_ref_;
+  MpcProblem problem_;
+  solver::SqpSolver sqp_;
+  std::vector<Eigen::VectorXd> z_, z_prev_;  ///< scaled stage variables, warm start / previous
+  Eigen::VectorXd xt_, xt_prev_;
+  std::vector<double> s_pred_;
+  bool have_solution_ = false;
+  double t_prev_ = 0.0;
+  MpcPlan plan_;
+};
+
+}  // namespace codrive::planning

@@ -1,0 +1,172 @@
+#include "planning/mpc_problem.hpp"
+
+#include "model/autodiff.hpp"
+#include "planning/tro.hpp"
+
+namespace codrive::planning {
+
+using model::kNg;
+using model::kNu;
+using model::kNx;
+using model::kNz;
+namespace X = model::X;
+namespace U = model::U;
+using Z = Eigen::Matrix<double, kNz, 1>;
+
+namespace {
+constexpr double kCostScale = 0.1;  // per-stage cost of order one, as in TRO
+}
+
+MpcProblem::MpcProblem(const model::VehicleParams& vehicle, const MpcSettings& settings)
+    : p_(vehicle),
+      settings_(settings),
+      dt_(settings.stageTime_s()),
+      bounds_(model::boxBounds(vehicle, -1.0, std::min(settings.vmax_mps, 90.0))),
+      path_(settings.horizon) {
+  if (!settings_.torque_vectoring) bounds_.u_lo(U::kMtv) = bounds_.u_hi(U::kMtv) = 0.0;
+}
+
+Eigen::VectorXd MpcProblem::scaleState(const model::State& x) { return x.cwiseQuotient(stateScale()); }
+Eigen::VectorXd MpcProblem::scaleStage(const model::State& x, const model::Input& u) {
+  Eigen::VectorXd z(kNz);
+  z.head<kNx>() = x.cwiseQuotient(stateScale());
+  z.tail<kNu>() = u.cwiseQuotient(inputScale());
+  return z;
+}
+model::State MpcProblem::stateOf(const Eigen::VectorXd& z) { return z.head<kNx>().cwiseProduct(stateScale()); }
+model::Input MpcProblem::inputOf(const Eigen::VectorXd& z) { return z.segment<kNu>(kNx).cwiseProduct(inputScale()); }
+
+template <class T>
+Eigen::Matrix<T, kNx + kNg, 1> MpcProblem::stageFunctions(int k, const Eigen::Matrix<T, kNz, 1>& z) const {
+  model::StateT<T> x;
+  model::InputT<T> u;
+  for (int i = 0; i < kNx; ++i) x(i) = z(i) * stateScale()(i);
+  for (int i = 0; i < kNu; ++i) u(i) = z(kNx + i) * inputScale()(i);
+  const model::PathPoint& pp = path_[k];
+  // explicit midpoint rule (RK2)
+  const model::StateT<T> k1 = model::timeDerivative(p_, x, u, pp.kappa_radpm, settings_.low_speed);
+  model::StateT<T> xm;
+  for (int i = 0; i < kNx; ++i) xm(i) = x(i) + (0.5 * dt_) * k1(i);
+  const model::StateT<T> k2 = model::timeDerivative(p_, xm, u, pp.kappa_radpm, settings_.low_speed);
+  Eigen::Matrix<T, kNx + kNg, 1> out;
+  for (int i = 0; i < kNx; ++i) out(i) = (x(i) + dt_ * k2(i)) / stateScale()(i);
+  out.template tail<kNg>() = model::pathConstraints(p_, x, pp);
+  return out;
+}
+
+template <class T>
+T MpcProblem::stageCost(int k, const Eigen::Matrix<T, kNz, 1>& z) const {
+  model::StateT<T> x;
+  model::InputT<T> u;
+  for (int i = 0; i < kNx; ++i) x(i) = z(i) * stateScale()(i);
+  for (int i = 0; i < kNu; ++i) u(i) = z(kNx + i) * inputScale()(i);
+  return kCostScale * model::stageCost(p_, settings_.weights, x, u, path_[k].kappa_radpm);
+}
+
+void MpcProblem::stageBounds(int k, Eigen::Ref<Eigen::VectorXd> z_lo, Eigen::Ref<Eigen::VectorXd> z_hi,
+                             Eigen::Ref<Eigen::VectorXd> g_lo, Eigen::Ref<Eigen::VectorXd> g_hi) const {
+  if (k == 0) {
+    z_lo.head<kNx>() = z_hi.head<kNx>() = x0_.cwiseQuotient(stateScale());
+  } else {
+    z_lo.head<kNx>() = bounds_.x_lo.cwiseQuotient(stateScale());
+    z_hi.head<kNx>() = bounds_.x_hi.cwiseQuotient(stateScale());
+  }
+  z_lo.tail<kNu>() = bounds_.u_lo.cwiseQuotient(inputScale());
+  z_hi.tail<kNu>() = bounds_.u_hi.cwiseQuotient(inputScale());
+  g_lo.setConstant(-1e20);
+  g_hi.setZero();
+}
+
+void MpcProblem::terminalBounds(Eigen::Ref<Eigen::VectorXd> x_lo, Eigen::Ref<Eigen::VectorXd> x_hi) const {
+  x_lo = bounds_.x_lo.cwiseQuotient(stateScale());
+  x_hi = bounds_.x_hi.cwiseQuotient(stateScale());
+  x_hi(X::kVx) = std::min(x_hi(X::kVx), v_terminal_ / stateScale()(X::kVx));
+  x_lo(X::kN) = std::max(x_lo(X::kN), (-terminal_right_ + p_.corner_width_m) / stateScale()(X::kN));
+  x_hi(X::kN) = std::min(x_hi(X::kN), (terminal_left_ - p_.corner_width_m) / stateScale()(X::kN));
+}
+
+void MpcProblem::initialGuess(int k, Eigen::Ref<Eigen::VectorXd> z) const {
+  if (guess_) {
+    z = (*guess_)[k];
+  } else {
+    z = scaleStage(x0_, model::Input::Zero());
+  }
+  if (k == 0) z.head<kNx>() = scaleState(x0_);
+}
+void MpcProblem::initialTerminalGuess(Eigen::Ref<Eigen::VectorXd> x) const {
+  x = guess_terminal_ ? *guess_terminal_ : scaleState(x0_);
+}
+
+void MpcProblem::evalStage(int k, const Eigen::VectorXd& zv, double& cost, Eigen::Ref<Eigen::VectorXd> next,
+                           Eigen::Ref<Eigen::VectorXd> g) const {
+  const Z z = zv;
+  const auto out = stageFunctions<double>(k, z);
+  next = out.head<kNx>();
+  g = out.tail<kNg>();
+  cost = stageCost<double>(k, z);
+}
+
+void MpcProblem::evalStageJacobian(int k, const Eigen::VectorXd& zv, Eigen::Ref<Eigen::VectorXd> cost_grad,
+                                   Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g) const {
+  const Z z = zv;
+  Eigen::Matrix<double, kNx + kNg, 1> val;
+  Eigen::Matrix<double, kNx + kNg, kNz> jac;
+  model::valueAndJacobian<kNz, kNx + kNg>([&](const auto& zz) { return stageFunctions(k, zz); }, z, val, jac);
+  jac_next = jac.topRows<kNx>();
+  jac_g = jac.bottomRows<kNg>();
+  Eigen::Matrix<double, 1, 1> c;
+  Eigen::Matrix<double, 1, kNz> cj;
+  model::valueAndJacobian<kNz, 1>(
+      [&](const auto& zz) {
+        using T = typename std::decay_t<decltype(zz)>::Scalar;
+        return Eigen::Matrix<T, 1, 1>(stageCost(k, zz));
+      },
+      z, c, cj);
+  cost_grad = cj.transpose();
+}
+
+void MpcProblem::evalStageHessian(int k, const Eigen::VectorXd& zv, double sigma, const Eigen::VectorXd& lam_next,
+                                  const Eigen::VectorXd& lam_g, Eigen::Ref<Eigen::MatrixXd> hess) const {
+  const Z z = zv;
+  double v;
+  Z grad;
+  Eigen::Matrix<double, kNz, kNz> h;
+  model::valueGradientHessian<kNz>(
+      [&](const auto& zz) {
+        using T = typename std::decay_t<decltype(zz)>::Scalar;
+        const auto out = stageFunctions(k, zz);
+        T lag = sigma * stageCost(k, zz);
+        for (int i = 0; i < kNx; ++i) lag += lam_next(i) * out(i);
+        for (int i = 0; i < kNg; ++i) lag += lam_g(i) * out(kNx + i);
+        return lag;
+      },
+      z, v, grad, h);
+  hess = h;
+}
+
+void MpcProblem::evalStageCostHessian(int k, const Eigen::VectorXd& zv, Eigen::Ref<Eigen::MatrixXd> hess) const {
+  const Z z = zv;
+  double v;
+  Z grad;
+  Eigen::Matrix<double, kNz, kNz> h;
+  model::valueGradientHessian<kNz>([&](const auto& zz) { return stageCost(k, zz); }, z, v, grad, h);
+  hess = h;
+}
+
+void MpcProblem::softPenalty(int k, Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const {
+  namespace G = model::G;
+  for (int i = G::kLeftPlus; i <= G::kRightMinus; ++i) lin(i) = settings_.soft_track_lin, quad(i) = settings_.soft_track_quad;
+  for (int i = G::kEllipseFront; i < G::kSize; ++i)
+    lin(i) = settings_.soft_ellipse_lin, quad(i) = settings_.soft_ellipse_quad;
+}
+
+void MpcProblem::terminalSoftPenalty(Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const {
+  lin.setZero();
+  quad.setZero();
+  lin(X::kVx) = settings_.soft_terminal_lin;
+  quad(X::kVx) = settings_.soft_terminal_quad;
+  lin(X::kN) = settings_.soft_track_lin;
+  quad(X::kN) = settings_.soft_track_quad;
+}
+
+}  // namespace codrive::planning

@@ -1,0 +1,74 @@
+#pragma once
+// MPC-Curv's optimal-control problem (the paper's problem (7)) as a stage-wise NLP: time domain,
+// RK2 over stages of sigma / rate seconds, the path data kappa(s), N_L(s), N_R(s) evaluated
+// outside at the progress predicted by the previous solution, cost -s_dot + q_n n^2 + u^T R u +
+// q_beta (beta_dyn - beta_kin)^2, track / friction-ellipse / power rows (soft for the SQP), box
+// constraints, and the terminal speed constraint v_x,T <= V_x(s_T) from TRO.
+#include <vector>
+
+#include "model/constraints.hpp"
+#include "planning/mpc_settings.hpp"
+#include "solver/nlp/ocp_nlp.hpp"
+
+namespace codrive::planning {
+
+class MpcProblem : public solver::OcpNlp {
+ public:
+  MpcProblem(const model::VehicleParams& vehicle, const MpcSettings& settings);
+
+  // -- data set every tick --
+  void setInitialState(const model::State& x0) { x0_ = x0; }
+  void setPath(int k, const model::PathPoint& pp) { path_[k] = pp; }
+  void setTerminalSpeed(double v_mps) { v_terminal_ = v_mps; }
+  void setTerminalWidths(double left_m, double right_m) { terminal_left_ = left_m, terminal_right_ = right_m; }
+  void setInitialGuess(const std::vector<Eigen::VectorXd>* z, const Eigen::VectorXd* xt) { guess_ = z, guess_terminal_ = xt; }
+
+  double dt() const { return dt_; }
+  const model::PathPoint& path(int k) const { return path_[k]; }
+  const model::VehicleParams& vehicle() const { return p_; }
+
+  // -- OcpNlp --
+  int stages() const override { return settings_.horizon; }
+  int nx() const override { return model::kNx; }
+  int nu() const override { return model::kNu; }
+  int ng() const override { return model::kNg; }
+  bool periodic() const override { return false; }
+  void stageBounds(int k, Eigen::Ref<Eigen::VectorXd> z_lo, Eigen::Ref<Eigen::VectorXd> z_hi,
+                   Eigen::Ref<Eigen::VectorXd> g_lo, Eigen::Ref<Eigen::VectorXd> g_hi) const override;
+  void terminalBounds(Eigen::Ref<Eigen::VectorXd> x_lo, Eigen::Ref<Eigen::VectorXd> x_hi) const override;
+  void initialGuess(int k, Eigen::Ref<Eigen::VectorXd> z) const override;
+  void initialTerminalGuess(Eigen::Ref<Eigen::VectorXd> x) const override;
+  void evalStage(int k, const Eigen::VectorXd& z, double& cost, Eigen::Ref<Eigen::VectorXd> next,
+                 Eigen::Ref<Eigen::VectorXd> g) const override;
+  void evalStageJacobian(int k, const Eigen::VectorXd& z, Eigen::Ref<Eigen::VectorXd> cost_grad,
+                         Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g) const override;
+  void evalStageHessian(int k, const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lam_next,
+                        const Eigen::VectorXd& lam_g, Eigen::Ref<Eigen::MatrixXd> hess) const override;
+  void evalStageCostHessian(int k, const Eigen::VectorXd& z, Eigen::Ref<Eigen::MatrixXd> hess) const override;
+  void softPenalty(int k, Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const override;
+  void terminalSoftPenalty(Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const override;
+
+  /// Physical <-> scaled variables (the solvers see z = [x / sx; u / su]).
+  static Eigen::VectorXd scaleStage(const model::State& x, const model::Input& u);
+  static model::State stateOf(const Eigen::VectorXd& z);
+  static model::Input inputOf(const Eigen::VectorXd& z);
+  static Eigen::VectorXd scaleState(const model::State& x);
+
+  template <class T>
+  Eigen::Matrix<T, model::kNx + model::kNg, 1> stageFunctions(int k, const Eigen::Matrix<T, model::kNz, 1>& z) const;
+  template <class T>
+  T stageCost(int k, const Eigen::Matrix<T, model::kNz, 1>& z) const;
+
+ private:
+  const model::VehicleParams& p_;
+  const MpcSettings& settings_;
+  double dt_;
+  model::Bounds bounds_;
+  std::vector<model::PathPoint> path_;
+  model::State x0_ = model::State::Zero();
+  double v_terminal_ = 1e9, terminal_left_ = 1e9, terminal_right_ = 1e9;
+  const std::vector<Eigen::VectorXd>* guess_ = nullptr;
+  const Eigen::VectorXd* guess_terminal_ = nullptr;
+};
+
+}  // namespace codrive::planning

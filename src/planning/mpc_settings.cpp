@@ -1,0 +1,57 @@
+#include "planning/mpc_settings.hpp"
+
+#include "core/error.hpp"
+#include "core/yaml_strict.hpp"
+
+namespace codrive::planning {
+
+MpcSettings loadMpcSettings(const std::string& path) {
+  core::YamlSection root(core::loadYamlFile(path), path, "");
+  MpcSettings s;
+  {
+    auto h = root.section("horizon");
+    s.horizon = static_cast<int>(h.number("stages_1", 2, 400));
+    s.rate_hz = h.number("rate_hz", 1.0, 1000.0);
+    s.time_scaling = h.number("time_scaling_1", 0.1, 10.0);
+    h.finish();
+  }
+  {
+    auto c = root.section("cost");
+    s.weights.r_dfm = c.number("r_dfm_s2pn2", 0.0, 1e3);
+    s.weights.r_ddelta = c.number("r_ddelta_s2prad2", 0.0, 1e3);
+    s.weights.r_mtv = c.number("r_mtv_pn2m2", 0.0, 1e3);
+    s.weights.q_beta = c.number("q_beta_prad2", 0.0, 1e6);
+    s.weights.q_n = c.number("q_n_pm2", 0.0, 1e6);
+    c.finish();
+  }
+  {
+    auto c = root.section("soft_constraints");
+    s.soft_track_lin = c.number("track_lin_pm", 0.0, 1e9);
+    s.soft_track_quad = c.number("track_quad_pm2", 0.0, 1e9);
+    s.soft_ellipse_lin = c.number("ellipse_lin_1", 0.0, 1e9);
+    s.soft_ellipse_quad = c.number("ellipse_quad_1", 0.0, 1e9);
+    s.soft_terminal_lin = c.number("terminal_speed_lin_spm", 0.0, 1e9);
+    s.soft_terminal_quad = c.number("terminal_speed_quad_s2pm2", 0.0, 1e9);
+    c.finish();
+  }
+  {
+    auto c = root.section("low_speed");
+    s.low_speed.v_kinematic_mps = c.number("kinematic_below_mps", 0.0, 20.0);
+    s.low_speed.v_dynamic_mps = c.number("dynamic_above_mps", 0.0, 30.0);
+    c.finish();
+    if (s.low_speed.v_dynamic_mps <= s.low_speed.v_kinematic_mps)
+      throw InputError(path, c.line(), "low_speed.dynamic_above_mps must exceed low_speed.kinematic_below_mps");
+  }
+  {
+    auto c = root.section("solver");
+    s.sqp.max_iterations = static_cast<int>(c.number("sqp_iterations_1", 1, 100));
+    s.sqp.time_limit_s = c.number("time_limit_s", 1e-4, 1.0);
+    s.sqp.qp.max_iterations = static_cast<int>(c.number("qp_iterations_1", 1, 1000));
+    s.reinit_after_failures = static_cast<int>(c.number("reinit_after_failures_1", 1, 1000));
+    c.finish();
+  }
+  root.finish();
+  return s;
+}
+
+}  // namespace codrive::planning

@@ -1,0 +1,48 @@
+#pragma once
+// Tuning of MPC-Curv (config/mpc.yaml; every key carries its unit).
+#include <string>
+
+#include "model/bicycle_model.hpp"
+#include "model/cost.hpp"
+#include "solver/sqp/sqp_solver.hpp"
+
+namespace codrive::planning {
+
+inline solver::SqpSettings defaultSqp();
+
+struct MpcSettings {
+  int horizon = 40;                 ///< T, stages
+  double rate_hz = 40.0;            ///< controller update rate
+  double time_scaling = 1.5;        ///< sigma: stage length = sigma / rate_hz
+  model::CostWeights weights{1e-9, 0.05, 1e-8, 1.0, 0.5};
+  double soft_track_lin = 100.0;    ///< penalty per metre of track violation (scaled cost units)
+  double soft_track_quad = 1000.0;
+  double soft_ellipse_lin = 100.0;  ///< per unit of friction-ellipse excess
+  double soft_ellipse_quad = 1000.0;
+  double soft_terminal_lin = 10.0;  ///< per (10 m/s) above the TRO speed at the horizon's end
+  double soft_terminal_quad = 100.0;
+  bool torque_vectoring = true;     ///< false: M_tv = 0 (the paper's baseline)
+  double vmax_mps = 1e9;            ///< speed limit
+  model::LowSpeedBlend low_speed{};
+  int reinit_after_failures = 3;    ///< consecutive failures before re-initialising from TRO
+  solver::SqpSettings sqp = defaultSqp();
+  double stageTime_s() const { return time_scaling / rate_hz; }
+};
+
+/// QP tolerances suited to a real-time loop (a tick's model error is far above 1e-6), and an
+/// infeasibility test that tolerates the large multipliers of heavily penalised soft rows.
+inline solver::SqpSettings defaultSqp() {
+  solver::SqpSettings s;
+  s.max_iterations = 2;
+  s.qp.tol_stationarity = s.qp.tol_equality = s.qp.tol_inequality = 1e-6;
+  s.qp.tol_complementarity = 1e-7;
+  s.qp.refinement_steps = 1;
+  s.qp.min_infeasibility_multiplier = 1e9;
+  s.qp.max_iterations = 50;
+  return s;
+}
+
+/// Reads config/mpc.yaml (InputError naming file, line and key on bad input).
+MpcSettings loadMpcSettings(const std::string& path);
+
+}  // namespace codrive::planning

@@ -1,0 +1,169 @@
+#include "sim/closed_loop/model_loop.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "planning/mpc_curv.hpp"
+
+namespace codrive::sim {
+
+namespace X = model::X;
+namespace U = model::U;
+
+namespace {
+
+/// Planar bicycle-model state: the reduced model state read as (Y, psi, vx, vy, r, F_M, delta)
+/// plus X.
+struct PlanarState {
+  double x_m = 0.0;
+  model::State q = model::State::Zero();  // q(kN) = y, q(kMu) = psi
+};
+
+PlanarState derivative(const model::VehicleParams& p, const model::LowSpeedBlend& blend, const PlanarState& s,
+                       const model::Input& u) {
+  PlanarState d;
+  d.q = model::timeDerivative<double>(p, s.q, u, 0.0, blend);
+  d.x_m = model::progressRate<double>(s.q, 0.0);
+  return d;
+}
+
+PlanarState rk4(const model::VehicleParams& p, const model::LowSpeedBlend& blend, const PlanarState& s,
+                const model::Input& u, double h) {
+  auto add = [](const PlanarState& a, const PlanarState& b, double w) {
+    PlanarState r;
+    r.x_m = a.x_m + w * b.x_m;
+    r.q = a.q + w * b.q;
+    return r;
+  };
+  const PlanarState k1 = derivative(p, blend, s, u);
+  const PlanarState k2 = derivative(p, blend, add(s, k1, 0.5 * h), u);
+  const PlanarState k3 = derivative(p, blend, add(s, k2, 0.5 * h), u);
+  const PlanarState k4 = derivative(p, blend, add(s, k3, h), u);
+  PlanarState r;
+  r.x_m = s.x_m + h / 6.0 * (k1.x_m + 2.0 * k2.x_m + 2.0 * k3.x_m + k4.x_m);
+  r.q = s.q + h / 6.0 * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
+  return r;
+}
+
+}  // namespace
+
+RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
+  using Clock = std::chrono::steady_clock;
+  const auto wall0 = Clock::now();
+  const model::VehicleParams& p = race.vehicle;
+  planning::MpcSettings mpc_settings = race.mpc;
+  mpc_settings.torque_vectoring = opt.stack != "baseline";
+  planning::MpcCurv mpc(p, mpc_settings, race.line, race.line_path);
+
+  RunSummary sum;
+  sum.stack = opt.stack;
+  sum.track = race.track_name;
+  sum.plant = "model";
+  sum.tro_lap_time_s = race.tro.lap_time_s;
+
+  // standing start on the start/finish line, on the centre line, along the track
+  PlanarState s;
+  const Eigen::Vector2d p0 = race.track->position(0.0);
+  s.x_m = p0.x();
+  s.q(X::kN) = p0.y();
+  s.q(X::kMu) = race.track->heading(0.0);
+
+  LapMonitor laps(*race.track, race.track_margin_m, p.corner_length_m, p.corner_width_m);
+  const double dt_plant = 1e-3;
+  const int plant_per_mpc = static_cast<int>(std::lround(1.0 / (mpc_settings.rate_hz * dt_plant)));
+  const double t_max = 60.0 + 4.0 * opt.laps * std::max(race.tro.lap_time_s, 5.0);
+  std::vector<double> mpc_times;
+  model::Input u = model::Input::Zero();
+  double s_line = race.line_path->project(s.x_m, s.q(X::kN), s.q(X::kMu)).s_m;
+  double t = 0.0;
+  laps.update(t, s.x_m, s.q(X::kN), s.q(X::kMu));
+  const planning::MpcPlan* plan = nullptr;
+  for (long step = 0;; ++step) {
+    t = step * dt_plant;
+    if (step % plant_per_mpc == 0) {
+      const track::FrenetPose f = race.line_path->project(s.x_m, s.q(X::kN), s.q(X::kMu), s_line);
+      s_line = f.s_m;
+      planning::MpcEstimate e;
+      e.t_s = t;
+      e.s_m = f.s_m;
+      e.x = s.q;
+      e.x(X::kN) = f.n_m;
+      e.x(X::kMu) = f.mu_rad;
+      plan = &mpc.step(e);
+      mpc_times.push_back(plan->solve_time_s);
+      if (!plan->ok) ++sum.mpc_failures;
+      if (std::getenv("CODRIVE_DEBUG_MPC"))
+        std::fprintf(stderr, "t %.3f s %.2f n %.2f mu %.3f vx %.2f: %s viol %.3g %s@%d it %d/%d %.2f ms\n", t, e.s_m, e.x(X::kN),
+                     e.x(X::kMu), e.x(X::kVx), plan->status.c_str(), plan->max_violation, plan->violation.c_str(),
+                     plan->violation_stage, plan->sqp_iterations, plan->qp_iterations, 1e3 * plan->solve_time_s);
+      u = plan->u.front();
+      if (opt.progress && step % (plant_per_mpc * 40) == 0)
+        opt.progress(std::min(1.0, (laps.laps().size() + laps.s() / race.track->length()) / opt.laps));
+    }
+    const PlanarState next = rk4(p, mpc_settings.low_speed, s, u, dt_plant);
+    const PlanarState d = derivative(p, mpc_settings.low_speed, s, u);
+    s = next;
+    s.q(X::kFm) = std::clamp(s.q(X::kFm), p.fm_min_n, p.fm_max_n);
+    s.q(X::kDelta) = std::clamp(s.q(X::kDelta), -p.delta_max_rad, p.delta_max_rad);
+    t = (step + 1) * dt_plant;
+    if (!s.q.allFinite() || !std::isfinite(s.x_m)) {
+      sum.failure = "plant state became non-finite";
+      break;
+    }
+    const double ax = d.q(X::kVx) - s.q(X::kR) * s.q(X::kVy);
+    const double ay = d.q(X::kVy) + s.q(X::kR) * s.q(X::kVx);
+    if (s.q(X::kVx) > 3.0) {
+      sum.max_ax_mps2 = std::max(sum.max_ax_mps2, ax);
+      sum.min_ax_mps2 = std::min(sum.min_ax_mps2, ax);
+      sum.max_ay_mps2 = std::max(sum.max_ay_mps2, std::abs(ay));
+    }
+    laps.update(t, s.x_m, s.q(X::kN), s.q(X::kMu));
+    if (opt.keep_log && (step + 1) % 5 == 0) {
+      LogRow r{};
+      r.t_s = t;
+      r.x_m = s.x_m;
+      r.y_m = s.q(X::kN);
+      r.psi_rad = s.q(X::kMu);
+      r.vx_mps = s.q(X::kVx);
+      r.vy_mps = s.q(X::kVy);
+      r.r_radps = s.q(X::kR);
+      r.ax_mps2 = ax;
+      r.ay_mps2 = ay;
+      r.s_m = laps.s();
+      r.n_m = laps.n();
+      r.mu_rad = laps.mu();
+      r.excess_m = laps.excess();
+      r.delta_rad = r.delta_cmd_rad = r.target_delta_rad = s.q(X::kDelta);
+      r.target_r_radps = plan ? plan->x.front()(X::kR) : 0.0;
+      r.mtv_plan_nm = r.yaw_moment_nm = u(U::kMtv);
+      r.fm_plan_n = s.q(X::kFm);
+      r.lap = static_cast<int>(laps.laps().size()) + 1;
+      sum.log.push_back(r);
+    }
+    if (static_cast<int>(laps.laps().size()) >= opt.laps) {
+      sum.completed = true;
+      break;
+    }
+    if (laps.excess() > opt.abort_excess_m) {
+      sum.failure = "the car left the track";
+      break;
+    }
+    if (t > t_max) {
+      sum.failure = "time limit reached before the laps were driven";
+      break;
+    }
+  }
+  sum.laps = laps.laps();
+  sum.mpc = TimingStats::of(mpc_times);
+  sum.sim_time_s = t;
+  sum.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  sum.realtime_factor = sum.sim_time_s / std::max(sum.wall_time_s, 1e-9);
+  sum.finalise();
+  sum.left_track = sum.left_track || laps.maxExcess() > 0.0;
+  sum.max_abs_n_excess_m = std::max(sum.max_abs_n_excess_m, laps.maxExcess());
+  return sum;
+}
+
+}  // namespace codrive::sim

@@ -1,0 +1,26 @@
+#include "sim/closed_loop/race_setup.hpp"
+
+#include <stdexcept>
+
+namespace codrive::sim {
+
+RaceSetup prepareRace(const RaceInputs& in) {
+  RaceSetup r;
+  r.vehicle = model::loadVehicleParams(in.vehicle_file);
+  r.mpc = planning::loadMpcSettings(in.mpc_file);
+  r.mpc.vmax_mps = in.vmax_mps;
+  track::TrackOptions opt;
+  opt.safety_margin_m = in.track_margin_m;
+  r.track = std::make_shared<const track::ReferencePath>(track::loadTrack(in.track_file, opt));
+  r.track_name = r.track->name();
+  r.track_margin_m = in.track_margin_m;
+  planning::TroSettings tro;
+  tro.vmax_mps = in.vmax_mps;
+  r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
+  if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + r.tro.status);
+  r.line = planning::makeRaceline(r.tro, *r.track);
+  r.line_path = std::make_shared<const track::ReferencePath>(planning::racelinePath(r.line, r.track_name + "_raceline"));
+  return r;
+}
+
+}  // namespace codrive::sim

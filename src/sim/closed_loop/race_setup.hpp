@@ -1,0 +1,35 @@
+#pragma once
+// Everything a closed-loop run needs before the car moves: track, planning model, the TRO line
+// (offline), the racing line as MPC-Curv's reference path, and the MPC tuning.
+#include <memory>
+#include <string>
+
+#include "planning/mpc_settings.hpp"
+#include "planning/raceline.hpp"
+
+namespace codrive::sim {
+
+struct RaceInputs {
+  std::string track_file;
+  std::string vehicle_file;
+  std::string mpc_file;
+  double track_margin_m = 0.15;
+  double vmax_mps = 1e9;
+  double ds_m = 0.5;
+};
+
+struct RaceSetup {
+  std::string track_name;
+  double track_margin_m = 0.0;
+  model::VehicleParams vehicle;
+  std::shared_ptr<const track::ReferencePath> track;      ///< centre line, widths less margin
+  planning::TroResult tro;
+  planning::Raceline line;
+  std::shared_ptr<const track::ReferencePath> line_path;  ///< MPC-Curv's curvilinear frame
+  planning::MpcSettings mpc;
+};
+
+/// Loads and solves TRO. Bad input -> InputError; a failed TRO -> std::runtime_error.
+RaceSetup prepareRace(const RaceInputs& in);
+
+}  // namespace codrive::sim

@@ -1,0 +1,41 @@
+#include "sim/closed_loop/run_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace codrive::sim {
+
+TimingStats TimingStats::of(std::vector<double> s) {
+  TimingStats t;
+  t.count = static_cast<int>(s.size());
+  if (s.empty()) return t;
+  std::sort(s.begin(), s.end());
+  auto pct = [&](double q) { return 1e3 * s[std::min(s.size() - 1, static_cast<std::size_t>(q * (s.size() - 1) + 0.5))]; };
+  t.median_ms = pct(0.5);
+  t.p99_ms = pct(0.99);
+  t.max_ms = 1e3 * s.back();
+  double sum = 0.0;
+  for (double v : s) sum += v;
+  t.mean_ms = 1e3 * sum / s.size();
+  return t;
+}
+
+void RunSummary::finalise() {
+  left_track = false;
+  max_abs_n_excess_m = 0.0;
+  double sum = 0.0;
+  int flying = 0;
+  best_lap_s = 0.0;
+  for (const LapRecord& l : laps) {
+    left_track = left_track || l.left_track;
+    max_abs_n_excess_m = std::max(max_abs_n_excess_m, l.max_abs_n_excess_m);
+    if (l.lap >= 2) {
+      sum += l.time_s;
+      ++flying;
+      best_lap_s = (flying == 1) ? l.time_s : std::min(best_lap_s, l.time_s);
+    }
+  }
+  mean_lap_s = flying ? sum / flying : 0.0;
+}
+
+}  // namespace codrive::sim

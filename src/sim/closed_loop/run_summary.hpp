@@ -1,0 +1,52 @@
+#pragma once
+// What a closed-loop run reports (summary.json of the design contract) and logs (log.csv).
+#include <string>
+#include <vector>
+
+#include "sim/closed_loop/lap_monitor.hpp"
+
+namespace codrive::sim {
+
+struct TimingStats {
+  int count = 0;
+  double median_ms = 0.0, p99_ms = 0.0, max_ms = 0.0, mean_ms = 0.0;
+  static TimingStats of(std::vector<double> samples_s);
+};
+
+/// One row per LLC tick (200 Hz).
+struct LogRow {
+  double t_s, x_m, y_m, psi_rad, vx_mps, vy_mps, r_radps, ax_mps2, ay_mps2, s_m, n_m, mu_rad, excess_m;
+  double target_ax_mps2, target_r_radps, target_delta_rad, delta_rad, delta_cmd_rad;
+  double torque_fl_nm, torque_fr_nm, torque_rl_nm, torque_rr_nm, yaw_moment_nm, mtv_plan_nm, fm_plan_n;
+  double slip_fl_1, slip_fr_1, slip_rl_1, slip_rr_1;
+  int lap;
+  bool emergency;
+};
+
+struct RunSummary {
+  std::string stack;   ///< "full", "baseline" or "model"
+  std::string track;
+  std::string plant;   ///< "car" or "model"
+  std::vector<LapRecord> laps;
+  double best_lap_s = 0.0, mean_lap_s = 0.0;
+  bool left_track = false;
+  bool completed = false;       ///< all requested laps driven
+  std::string failure;          ///< why the run stopped early ("" if it did not)
+  double tro_lap_time_s = 0.0;
+  TimingStats mpc;
+  int mpc_failures = 0;
+  TimingStats llc;
+  int emergency_activations = 0;   ///< times the safety layer took over
+  double emergency_time_s = 0.0;
+  double sim_time_s = 0.0, wall_time_s = 0.0, realtime_factor = 0.0;
+  double max_ay_mps2 = 0.0, max_ax_mps2 = 0.0, min_ax_mps2 = 0.0;
+  double yaw_rate_rms_error_radps = 0.0;     ///< |r_target - r| over the run
+  double yaw_rate_rms_relative_1 = 0.0;      ///< relative to the RMS of the target
+  double max_slip_ratio_1 = 0.0;             ///< above 3 m/s
+  double slip_band_fraction_1 = 0.0;         ///< share of wheel samples inside the TC band
+  double max_abs_n_excess_m = 0.0;
+  std::vector<LogRow> log;
+  void finalise();  ///< best/mean over the flying laps (2..N), left_track
+};
+
+}  // namespace codrive::sim

@@ -1,0 +1,75 @@
+#pragma once
+// Real-time SQP for a non-periodic OcpNlp whose first state is fixed by equal bounds (the MPC
+// case). Each iteration linearises dynamics and path constraints (exact Jacobians from the
+// problem), builds a convex QP in the deviations and solves it with the Riccati interior-point
+// solver. One iteration per call is the real-time iteration (as acados' SQP-RTI); more are run
+// while the step is large and time remains.
+//
+// Hessian: the exact Hessian of the stage cost, projected onto the positive semi-definite cone
+// per stage (the dynamics' and constraints' curvature is left out). The cost's -s_dot term is
+// indefinite, and the constraint curvature needs multipliers that a warm-started real-time loop
+// does not have reliably: the cost-only, convexified Hessian keeps every QP convex and well
+// posed, at the price of slower (superlinear-free) convergence, which RTI does not use anyway.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "solver/nlp/ocp_nlp.hpp"
+#include "solver/qp/ocp_qp.hpp"
+#include "solver/qp/riccati_qp_solver.hpp"
+
+namespace codrive::solver {
+
+struct SqpSettings {
+  int max_iterations = 1;          ///< 1 = real-time iteration
+  double time_limit_s = 0.010;     ///< no new iteration starts after this
+  double step_tolerance = 1e-6;    ///< stop when the largest scaled step is below this
+  double hessian_floor = 0.1;      ///< smallest eigenvalue kept in the convexified Hessian (scaled units)
+  QpSettings qp{};
+};
+
+enum class SqpStatus { Converged, IterationLimit, QpFailure, NonFinite };
+const char* toString(SqpStatus s);
+
+struct SqpStats {
+  SqpStatus status = SqpStatus::NonFinite;
+  QpStatus qp_status = QpStatus::NumericalFailure;
+  int iterations = 0;
+  int qp_iterations = 0;
+  double step_norm = 0.0;           ///< largest scaled step of the last iteration
+  double max_violation = 0.0;       ///< largest path-constraint or bound violation after the step
+  int violated_stage = -1;          ///< where it is (-1 none)
+  int violated_row = -1;            ///< path-constraint row, or -2 - i for bound i of z
+  double solve_time_s = 0.0;
+  double linearization_time_s = 0.0;
+  double qp_time_s = 0.0;
+};
+
+class SqpSolver {
+ public:
+  /// Sizes are taken from `shape` (stages, nx, nu, ng) and fixed.
+  explicit SqpSolver(const OcpNlp& shape, const SqpSettings& settings = {});
+
+  /// Improves the trajectory (z_0..z_{N-1}, x_N) in place. The first state z_0[0:nx] must be
+  /// fixed by equal bounds (the measured state). Never throws.
+  SqpStatus solve(const OcpNlp& problem, std::vector<Eigen::VectorXd>& z, Eigen::VectorXd& x_terminal);
+  const SqpStats& stats() const { return stats_; }
+  SqpSettings& settings() { return settings_; }
+
+ private:
+  void linearize(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt);
+  void measureViolation(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt);
+
+  int N_, nx_, nu_, ng_;
+  SqpSettings settings_;
+  SqpStats stats_;
+  OcpQp qp_;
+  OcpQpSolution sol_;
+  RiccatiQpSolver qp_solver_;
+  // workspaces
+  Eigen::VectorXd zlo_, zhi_, glo_, ghi_, next_, g_, grad_, lin_, quad_;
+  Eigen::MatrixXd jn_, jg_, hess_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
+};
+
+}  // namespace codrive::solver
