@@ -3,21 +3,22 @@ horizon:
   stages_1: 40          # T = 40 (the paper)
   rate_hz: 40.0         # 40 Hz update
   time_scaling_1: 1.5   # sigma: stage = 1.5 / 40 s, horizon 1.5 s (the paper)
+  rk2_substeps_1: 2     # RK2 steps per stage: one 37.5 ms step is unstable on the fast lateral modes
 
 cost:                   # J = -s_dot + q_n n^2 + u^T R u + q_beta (beta_dyn - beta_kin)^2
   r_dfm_s2pn2: 1.0e-9       # motor-force rate, (N/s)^-2
   r_ddelta_s2prad2: 0.05    # steering rate
   r_mtv_pn2m2: 1.0e-8       # torque-vectoring moment
   q_beta_prad2: 1.0         # side-slip regulariser
-  q_n_pm2: 0.5              # path cost on n, the deviation from the TRO line
+  q_n_pm2: 2.0              # path cost on n, the deviation from the TRO line
 
 soft_constraints:       # penalties on violations, so an infeasible linearisation still steers
   track_lin_pm: 100.0
   track_quad_pm2: 1000.0
   ellipse_lin_1: 100.0
   ellipse_quad_1: 1000.0
-  terminal_speed_lin_spm: 10.0
-  terminal_speed_quad_s2pm2: 100.0
+  terminal_speed_lin_spm: 1000.0
+  terminal_speed_quad_s2pm2: 10000.0
 
 low_speed:              # kinematic blend of the v_y and r equations for a standing start
   kinematic_below_mps: 1.5

@@ -47,6 +47,7 @@ struct PathPoint {
   double kappa_radpm = 0.0;
   double width_left_m = 1.0;   ///< N_L
   double width_right_m = 1.0;  ///< N_R
+  double n_ref_m = 0.0;        ///< lateral offset the path cost q_n pulls towards (MPC)
 };
 
 template <class T>

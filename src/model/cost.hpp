@@ -1,6 +1,6 @@
 #pragma once
 // Stage cost shared by TRO (6) and MPC-Curv (7):
-//   J = -s_dot + u^T R u + q_beta (beta_dyn - beta_kin)^2 [+ q_n n^2 for MPC-Curv]
+//   J = -s_dot + u^T R u + q_beta (beta_dyn - beta_kin)^2 [+ q_n (n - n_ref)^2 for MPC-Curv]
 #include "model/bicycle_model.hpp"
 
 namespace codrive::model {
@@ -13,11 +13,14 @@ struct CostWeights {
   double q_n = 0.0;         ///< path-following weight on n^2 [m^-2] (MPC only)
 };
 
+/// n_ref_m: the offset the path cost pulls towards (MPC-Curv: the TRO line's n at this s).
 template <class T>
-T stageCost(const VehicleParams& p, const CostWeights& w, const StateT<T>& x, const InputT<T>& u, double kappa) {
+T stageCost(const VehicleParams& p, const CostWeights& w, const StateT<T>& x, const InputT<T>& u, double kappa,
+            double n_ref_m = 0.0) {
   const T beta = sideSlipDifference(p, x);
+  const T dn = x(X::kN) - n_ref_m;
   return -progressRate(x, kappa) + w.r_dfm * u(U::kDFm) * u(U::kDFm) + w.r_ddelta * u(U::kDDelta) * u(U::kDDelta) +
-         w.r_mtv * u(U::kMtv) * u(U::kMtv) + w.q_beta * beta * beta + w.q_n * x(X::kN) * x(X::kN);
+         w.r_mtv * u(U::kMtv) * u(U::kMtv) + w.q_beta * beta * beta + w.q_n * dn * dn;
 }
 
 }  // namespace codrive::model

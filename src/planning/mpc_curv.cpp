@@ -21,10 +21,10 @@ std::string constraintLabel(int row) {
 }  // namespace
 
 MpcCurv::MpcCurv(const model::VehicleParams& vehicle, const MpcSettings& settings, const Raceline& line,
-                 std::shared_ptr<const track::ReferencePath> line_path)
+                 std::shared_ptr<const track::ReferencePath> track)
     : vehicle_(vehicle),
       settings_(settings),
-      line_path_(std::move(line_path)),
+      track_(std::move(track)),
       line_(line),
       problem_(vehicle_, settings_),
       sqp_(problem_, settings_.sqp),
@@ -33,12 +33,13 @@ MpcCurv::MpcCurv(const model::VehicleParams& vehicle, const MpcSettings& setting
       xt_(Eigen::VectorXd::Zero(kNx)),
       xt_prev_(xt_),
       s_pred_(settings.horizon + 1, 0.0) {
-  std::vector<double> s, v;
+  std::vector<double> v, n;
   for (int k = 0; k < line.size(); ++k) {
-    s.push_back(line.arc_m[k]);
     v.push_back(std::min(line.x[k](X::kVx), settings.vmax_mps));
+    n.push_back(line.x[k](X::kN));
   }
-  v_ref_ = SpeedReference(std::move(s), std::move(v), line.length_m);
+  v_ref_ = PeriodicProfile(line.s_m, std::move(v), track_->length());
+  n_ref_ = PeriodicProfile(line.s_m, std::move(n), track_->length());
 }
 
 void MpcCurv::reset() { have_solution_ = false; }
@@ -51,9 +52,9 @@ void MpcCurv::initialiseFromLine(const MpcEstimate& e) {
   const double a_ramp = 8.0;  // [m/s^2] plausible launch acceleration for the guess
   double s = e.s_m;
   auto lineIndex = [&](double sq) {
-    const double w = std::fmod(std::fmod(sq, line_.length_m) + line_.length_m, line_.length_m);
-    const auto it = std::upper_bound(line_.arc_m.begin(), line_.arc_m.end(), w);
-    return std::max(0, static_cast<int>(it - line_.arc_m.begin()) - 1);
+    const double w = track_->wrap(sq);
+    const auto it = std::upper_bound(line_.s_m.begin(), line_.s_m.end(), w);
+    return std::max(0, static_cast<int>(it - line_.s_m.begin()) - 1);
   };
   for (int k = 0; k <= n; ++k) {
     const int i = lineIndex(s);
@@ -61,8 +62,6 @@ void MpcCurv::initialiseFromLine(const MpcEstimate& e) {
     const double v_line = std::max(line_.x[i](X::kVx), 1.0);
     const double v = std::min(v_line, std::max(e.x(X::kVx), 0.0) + a_ramp * k * dt);
     const double ratio = v / v_line;
-    x(X::kN) = 0.0;
-    x(X::kMu) = -std::atan2(line_.x[i](X::kVy), line_.x[i](X::kVx));
     x(X::kVx) = v;
     x(X::kVy) *= ratio;
     x(X::kR) *= ratio;
@@ -71,7 +70,7 @@ void MpcCurv::initialiseFromLine(const MpcEstimate& e) {
     if (k == 0) x = e.x;
     if (k < n) z_[k] = MpcProblem::scaleStage(x, u);
     else xt_ = MpcProblem::scaleState(x);
-    s += std::max(v, 0.5) * dt;
+    s += std::max(model::progressRate(x, track_->curvature(s)), 0.5) * dt;
   }
 }
 
@@ -113,7 +112,7 @@ void MpcCurv::setPathData(const MpcEstimate& e) {
   s_pred_[0] = e.s_m;
   for (int k = 0; k < n; ++k) {
     const double s = s_pred_[k];
-    const model::PathPoint pp{line_path_->curvature(s), line_path_->widthLeft(s), line_path_->widthRight(s)};
+    const model::PathPoint pp{track_->curvature(s), track_->widthLeft(s), track_->widthRight(s), n_ref_.at(s)};
     problem_.setPath(k, pp);
     const model::State x = MpcProblem::stateOf(z_[k]);
     const double sdot = std::clamp(model::progressRate(x, pp.kappa_radpm), 0.0, 100.0);
@@ -121,7 +120,7 @@ void MpcCurv::setPathData(const MpcEstimate& e) {
   }
   const double s_end = s_pred_[n];
   problem_.setTerminalSpeed(v_ref_.at(s_end));
-  problem_.setTerminalWidths(line_path_->widthLeft(s_end), line_path_->widthRight(s_end));
+  problem_.setTerminalWidths(track_->widthLeft(s_end), track_->widthRight(s_end));
 }
 
 void MpcCurv::writePlan(double t_s) {

@@ -1,7 +1,9 @@
 #pragma once
-// MPC-Curv, the online planner: follows the TRO racing line in curvilinear coordinates relative
-// to it, solved by codrive's real-time SQP every tick, warm-started by shifting the previous
-// solution (interpolated, since a stage lasts sigma ticks).
+// MPC-Curv, the online planner: follows the TRO racing line, solved by codrive's real-time SQP
+// every tick, warm-started by shifting the previous solution (interpolated, since a stage lasts
+// sigma ticks). Its curvilinear frame is the track's centre line, the frame TRO solved in: there
+// the heading-dependent track constraint (3) is exact (the edges run parallel to the frame), and
+// the path cost q_n (n - n_TRO(s))^2 keeps the car on the TRO line.
 #include <memory>
 #include <string>
 #include <vector>
@@ -9,12 +11,12 @@
 #include "core/signals.hpp"
 #include "planning/mpc_problem.hpp"
 #include "planning/raceline.hpp"
-#include "planning/speed_reference.hpp"
+#include "planning/periodic_profile.hpp"
 #include "solver/sqp/sqp_solver.hpp"
 
 namespace codrive::planning {
 
-/// The state MPC-Curv starts from: progress along the racing line and the reduced state
+/// The state MPC-Curv starts from: progress along the centre line and the reduced state
 /// [n, mu, vx, vy, r, F_M, delta] relative to it.
 struct MpcEstimate {
   double t_s = 0.0;
@@ -43,7 +45,7 @@ struct MpcPlan {
 class MpcCurv {
  public:
   MpcCurv(const model::VehicleParams& vehicle, const MpcSettings& settings, const Raceline& line,
-          std::shared_ptr<const track::ReferencePath> line_path);
+          std::shared_ptr<const track::ReferencePath> track);
 
   /// One controller tick. Never throws; a failed solve returns the shifted previous plan.
   const MpcPlan& step(const MpcEstimate& estimate);
@@ -51,8 +53,8 @@ class MpcCurv {
   void reset();
 
   const MpcPlan& plan() const { return plan_; }
-  const track::ReferencePath& linePath() const { return *line_path_; }
-  const SpeedReference& speedReference() const { return v_ref_; }
+  const track::ReferencePath& track() const { return *track_; }
+  const PeriodicProfile& speedReference() const { return v_ref_; }
   const MpcSettings& settings() const { return settings_; }
   /// The problem as set up by the last step() (for the Ipopt reference and diagnostics).
   const MpcProblem& problem() const { return problem_; }
@@ -71,9 +73,10 @@ class MpcCurv {
 
   model::VehicleParams vehicle_;
   MpcSettings settings_;
-  std::shared_ptr<const track::ReferencePath> line_path_;
+  std::shared_ptr<const track::ReferencePath> track_;
   const Raceline& line_;
-  SpeedReference v_ref_;
+  PeriodicProfile v_ref_;  ///< TRO v_x(s)
+  PeriodicProfile n_ref_;  ///< TRO n(s)
   MpcProblem problem_;
   solver::SqpSolver sqp_;
   std::vector<Eigen::VectorXd> z_, z_prev_;  ///< scaled stage variables, warm start / previous

@@ -43,13 +43,20 @@ Eigen::Matrix<T, kNx + kNg, 1> MpcProblem::stageFunctions(int k, const Eigen::Ma
   for (int i = 0; i < kNx; ++i) x(i) = z(i) * stateScale()(i);
   for (int i = 0; i < kNu; ++i) u(i) = z(kNx + i) * inputScale()(i);
   const model::PathPoint& pp = path_[k];
-  // explicit midpoint rule (RK2)
-  const model::StateT<T> k1 = model::timeDerivative(p_, x, u, pp.kappa_radpm, settings_.low_speed);
-  model::StateT<T> xm;
-  for (int i = 0; i < kNx; ++i) xm(i) = x(i) + (0.5 * dt_) * k1(i);
-  const model::StateT<T> k2 = model::timeDerivative(p_, xm, u, pp.kappa_radpm, settings_.low_speed);
+  // explicit midpoint rule (RK2), in sub-steps: a stage (37.5 ms) is close to the lateral
+  // dynamics' time constant at low speed, beyond one RK2 step's stability region
+  const int m = settings_.rk2_substeps;
+  const double h = dt_ / m;
+  model::StateT<T> xs = x;
+  for (int j = 0; j < m; ++j) {
+    const model::StateT<T> k1 = model::timeDerivative(p_, xs, u, pp.kappa_radpm, settings_.low_speed);
+    model::StateT<T> xm;
+    for (int i = 0; i < kNx; ++i) xm(i) = xs(i) + (0.5 * h) * k1(i);
+    const model::StateT<T> k2 = model::timeDerivative(p_, xm, u, pp.kappa_radpm, settings_.low_speed);
+    for (int i = 0; i < kNx; ++i) xs(i) = xs(i) + h * k2(i);
+  }
   Eigen::Matrix<T, kNx + kNg, 1> out;
-  for (int i = 0; i < kNx; ++i) out(i) = (x(i) + dt_ * k2(i)) / stateScale()(i);
+  for (int i = 0; i < kNx; ++i) out(i) = xs(i) / stateScale()(i);
   out.template tail<kNg>() = model::pathConstraints(p_, x, pp);
   return out;
 }
@@ -60,7 +67,7 @@ T MpcProblem::stageCost(int k, const Eigen::Matrix<T, kNz, 1>& z) const {
   model::InputT<T> u;
   for (int i = 0; i < kNx; ++i) x(i) = z(i) * stateScale()(i);
   for (int i = 0; i < kNu; ++i) u(i) = z(kNx + i) * inputScale()(i);
-  return kCostScale * model::stageCost(p_, settings_.weights, x, u, path_[k].kappa_radpm);
+  return kCostScale * model::stageCost(p_, settings_.weights, x, u, path_[k].kappa_radpm, path_[k].n_ref_m);
 }
 
 void MpcProblem::stageBounds(int k, Eigen::Ref<Eigen::VectorXd> z_lo, Eigen::Ref<Eigen::VectorXd> z_hi,
@@ -150,6 +157,27 @@ void MpcProblem::evalStageCostHessian(int k, const Eigen::VectorXd& zv, Eigen::R
   Z grad;
   Eigen::Matrix<double, kNz, kNz> h;
   model::valueGradientHessian<kNz>([&](const auto& zz) { return stageCost(k, zz); }, z, v, grad, h);
+  hess = h;
+}
+
+void MpcProblem::evalStageCurvature(int k, const Eigen::VectorXd& zv, const Eigen::VectorXd& lam_g,
+                                    Eigen::Ref<Eigen::MatrixXd> hess) const {
+  const Z z = zv;
+  double v;
+  Z grad;
+  Eigen::Matrix<double, kNz, kNz> h;
+  model::valueGradientHessian<kNz>(
+      [&](const auto& zz) {
+        using T = typename std::decay_t<decltype(zz)>::Scalar;
+        model::StateT<T> x;
+        for (int i = 0; i < kNx; ++i) x(i) = zz(i) * stateScale()(i);
+        const model::ConstraintsT<T> g = model::pathConstraints(p_, x, path_[k]);
+        T lag = stageCost(k, zz);
+        for (int i = 0; i < kNg; ++i)
+          if (lam_g(i) != 0.0) lag += lam_g(i) * g(i);
+        return lag;
+      },
+      z, v, grad, h);
   hess = h;
 }
 

@@ -45,6 +45,8 @@ class MpcProblem : public solver::OcpNlp {
   void evalStageHessian(int k, const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lam_next,
                         const Eigen::VectorXd& lam_g, Eigen::Ref<Eigen::MatrixXd> hess) const override;
   void evalStageCostHessian(int k, const Eigen::VectorXd& z, Eigen::Ref<Eigen::MatrixXd> hess) const override;
+  void evalStageCurvature(int k, const Eigen::VectorXd& z, const Eigen::VectorXd& lam_g,
+                          Eigen::Ref<Eigen::MatrixXd> hess) const override;
   void softPenalty(int k, Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const override;
   void terminalSoftPenalty(Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const override;
 

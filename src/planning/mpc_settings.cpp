@@ -13,6 +13,7 @@ MpcSettings loadMpcSettings(const std::string& path) {
     s.horizon = static_cast<int>(h.number("stages_1", 2, 400));
     s.rate_hz = h.number("rate_hz", 1.0, 1000.0);
     s.time_scaling = h.number("time_scaling_1", 0.1, 10.0);
+    s.rk2_substeps = static_cast<int>(h.number("rk2_substeps_1", 1, 20));
     h.finish();
   }
   {

@@ -41,8 +41,6 @@ Raceline makeRaceline(const TroResult& tro, const track::ReferencePath& centre) 
     r.psi_rad.push_back(wrapAngle(centre.heading(s) + x(X::kMu)));
     r.course_rad.push_back(wrapAngle(r.psi_rad.back() + std::atan2(x(X::kVy), x(X::kVx))));
     r.speed_mps.push_back(std::hypot(x(X::kVx), x(X::kVy)));
-    r.width_left_m.push_back(tro.path.width_left_m[k] - x(X::kN));
-    r.width_right_m.push_back(tro.path.width_right_m[k] + x(X::kN));
   }
   r.arc_m.assign(n, 0.0);
   for (int k = 1; k <= n; ++k) {
@@ -63,22 +61,6 @@ Raceline makeRaceline(const TroResult& tro, const track::ReferencePath& centre) 
     r.ax_mps2[k] = (r.speed_mps[kp] - r.speed_mps[k]) / dt;
   }
   return r;
-}
-
-track::ReferencePath racelinePath(const Raceline& line, const std::string& name) {
-  std::vector<Eigen::Vector2d> pts;
-  for (int k = 0; k < line.size(); ++k) pts.emplace_back(line.x_m[k], line.y_m[k]);
-  std::vector<double> wl = line.width_left_m, wr = line.width_right_m;
-  // The frame is valid only where 1 - n kappa > 0: on the inner side of a tight turn of the
-  // line, the room beyond its centre of curvature is unusable anyway.
-  for (int k = 0; k < line.size(); ++k) {
-    const double kappa = line.kappa_radpm[k];
-    if (kappa > 1e-6) wl[k] = std::min(wl[k], 0.8 / kappa);
-    if (kappa < -1e-6) wr[k] = std::min(wr[k], 0.8 / -kappa);
-  }
-  track::TrackOptions opt;
-  opt.smoothing = 2.0;  // removes the stage-to-stage ripple of the Euler solution only
-  return track::makeReferencePath(std::move(pts), std::move(wl), std::move(wr), name, opt);
 }
 
 }  // namespace codrive::planning

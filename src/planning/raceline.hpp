@@ -17,8 +17,6 @@ struct Raceline {
   std::vector<double> arc_m;        ///< arc length along the driven line
   std::vector<double> speed_mps;    ///< |v|
   std::vector<double> ax_mps2;      ///< d|v|/dt along the line
-  std::vector<double> width_left_m; ///< room to the left track edge from the line, N_L - n
-  std::vector<double> width_right_m;///< room to the right track edge from the line, N_R + n
   std::vector<model::State> x;
   std::vector<model::Input> u;
   std::vector<double> t_s;
@@ -31,9 +29,5 @@ struct Raceline {
 PathSamples samplePath(const track::ReferencePath& path, double ds_m);
 
 Raceline makeRaceline(const TroResult& tro, const track::ReferencePath& centre);
-
-/// The racing line as a reference path of its own (MPC-Curv's curvilinear frame), with the
-/// track edges re-measured from it: N_L' = N_L - n, N_R' = N_R + n.
-track::ReferencePath racelinePath(const Raceline& line, const std::string& name);
 
 }  // namespace codrive::planning

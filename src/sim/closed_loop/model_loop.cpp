@@ -55,7 +55,7 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
   const model::VehicleParams& p = race.vehicle;
   planning::MpcSettings mpc_settings = race.mpc;
   mpc_settings.torque_vectoring = opt.stack != "baseline";
-  planning::MpcCurv mpc(p, mpc_settings, race.line, race.line_path);
+  planning::MpcCurv mpc(p, mpc_settings, race.line, race.track);
 
   RunSummary sum;
   sum.stack = opt.stack;
@@ -76,15 +76,15 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
   const double t_max = 60.0 + 4.0 * opt.laps * std::max(race.tro.lap_time_s, 5.0);
   std::vector<double> mpc_times;
   model::Input u = model::Input::Zero();
-  double s_line = race.line_path->project(s.x_m, s.q(X::kN), s.q(X::kMu)).s_m;
+  double s_track = 0.0;
   double t = 0.0;
   laps.update(t, s.x_m, s.q(X::kN), s.q(X::kMu));
   const planning::MpcPlan* plan = nullptr;
   for (long step = 0;; ++step) {
     t = step * dt_plant;
     if (step % plant_per_mpc == 0) {
-      const track::FrenetPose f = race.line_path->project(s.x_m, s.q(X::kN), s.q(X::kMu), s_line);
-      s_line = f.s_m;
+      const track::FrenetPose f = race.track->project(s.x_m, s.q(X::kN), s.q(X::kMu), s_track);
+      s_track = f.s_m;
       planning::MpcEstimate e;
       e.t_s = t;
       e.s_m = f.s_m;

@@ -19,7 +19,6 @@ RaceSetup prepareRace(const RaceInputs& in) {
   r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
   if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + r.tro.status);
   r.line = planning::makeRaceline(r.tro, *r.track);
-  r.line_path = std::make_shared<const track::ReferencePath>(planning::racelinePath(r.line, r.track_name + "_raceline"));
   return r;
 }
 

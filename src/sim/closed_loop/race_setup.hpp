@@ -25,7 +25,6 @@ struct RaceSetup {
   std::shared_ptr<const track::ReferencePath> track;      ///< centre line, widths less margin
   planning::TroResult tro;
   planning::Raceline line;
-  std::shared_ptr<const track::ReferencePath> line_path;  ///< MPC-Curv's curvilinear frame
   planning::MpcSettings mpc;
 };
 

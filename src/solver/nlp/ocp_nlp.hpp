@@ -41,6 +41,12 @@ class OcpNlp {
   virtual void evalStageCostHessian(int k, const Eigen::VectorXd& z, Eigen::Ref<Eigen::MatrixXd> hess) const {
     evalStageHessian(k, z, 1.0, Eigen::VectorXd::Zero(nx()), Eigen::VectorXd::Zero(ng()), hess);
   }
+  /// Hessian of the stage cost plus lam_g^T g_k (the path constraints' curvature, without the
+  /// dynamics'): the SQP's curvature when multipliers are at hand.
+  virtual void evalStageCurvature(int k, const Eigen::VectorXd& z, const Eigen::VectorXd& lam_g,
+                                  Eigen::Ref<Eigen::MatrixXd> hess) const {
+    evalStageHessian(k, z, 1.0, Eigen::VectorXd::Zero(nx()), lam_g, hess);
+  }
   /// Soft path constraints for the SQP: per row, linear and quadratic penalty on the violation
   /// (0, 0 = hard). Ipopt treats every row as hard.
   virtual void softPenalty(int k, Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const {

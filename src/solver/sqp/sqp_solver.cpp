@@ -50,7 +50,8 @@ SqpSolver::SqpSolver(const OcpNlp& shape, const SqpSettings& settings)
       jn_(nx_, shape.nz()),
       jg_(ng_, shape.nz()),
       hess_(shape.nz(), shape.nz()),
-      eig_(shape.nz()) {
+      eig_(shape.nz()),
+      lam_g_(shape.stages(), Eigen::VectorXd::Zero(shape.ng())) {
   for (int k = 0; k < N_; ++k) {
     qp_.soft_g[k].lin_lower.setZero(ng_);
     qp_.soft_g[k].lin_upper.setZero(ng_);
@@ -70,7 +71,10 @@ void SqpSolver::linearize(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z
     double cost;
     p.evalStage(k, zk, cost, next_, g_);
     p.evalStageJacobian(k, zk, grad_, jn_, jg_);
-    p.evalStageCostHessian(k, zk, hess_);
+    if (settings_.constraint_curvature)
+      p.evalStageCurvature(k, zk, lam_g_[k], hess_);
+    else
+      p.evalStageCostHessian(k, zk, hess_);
     // convexify: clip the eigenvalues of the symmetric stage Hessian from below
     eig_.compute(0.5 * (hess_ + hess_.transpose()));
     Eigen::VectorXd ev = eig_.eigenvalues().cwiseMax(settings_.hessian_floor);
@@ -198,6 +202,8 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
       }
       return finish(SqpStatus::QpFailure);
     }
+    for (int k = 0; k < N_; ++k)  // multipliers of the general rows g <= 0 (upper side)
+      lam_g_[k] = sol_.lam_upper[k].tail(ng_) - sol_.lam_lower[k].tail(ng_);
     double step = 0.0;
     for (int k = 0; k < N_; ++k) {
       const Eigen::VectorXd& dx = (k == 0) ? qp_.x0 : sol_.x[k];

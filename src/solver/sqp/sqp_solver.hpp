@@ -5,11 +5,12 @@
 // solver. One iteration per call is the real-time iteration (as acados' SQP-RTI); more are run
 // while the step is large and time remains.
 //
-// Hessian: the exact Hessian of the stage cost, projected onto the positive semi-definite cone
-// per stage (the dynamics' and constraints' curvature is left out). The cost's -s_dot term is
-// indefinite, and the constraint curvature needs multipliers that a warm-started real-time loop
-// does not have reliably: the cost-only, convexified Hessian keeps every QP convex and well
-// posed, at the price of slower (superlinear-free) convergence, which RTI does not use anyway.
+// Hessian: the exact Hessian of the stage cost plus the path constraints' curvature weighted by
+// the multipliers of the previous QP (the dynamics' curvature is left out: it costs most to
+// differentiate twice and matters least), projected per stage onto the matrices whose
+// eigenvalues are at least `hessian_floor`. Without the constraint curvature the iteration is a
+// sequential *linear* program along the friction ellipse, and its steps jump between vertices;
+// the floor is a proximal term that keeps each real-time step near the shifted warm start.
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@ struct SqpSettings {
   int max_iterations = 1;          ///< 1 = real-time iteration
   double time_limit_s = 0.010;     ///< no new iteration starts after this
   double step_tolerance = 1e-6;    ///< stop when the largest scaled step is below this
+  bool constraint_curvature = true; ///< add lam^T d2g (else the cost Hessian only)
   double hessian_floor = 0.1;      ///< smallest eigenvalue kept in the convexified Hessian (scaled units)
   QpSettings qp{};
 };
@@ -70,6 +72,7 @@ class SqpSolver {
   Eigen::VectorXd zlo_, zhi_, glo_, ghi_, next_, g_, grad_, lin_, quad_;
   Eigen::MatrixXd jn_, jg_, hess_;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
+  std::vector<Eigen::VectorXd> lam_g_;  ///< path-constraint multipliers of the last QP
 };
 
 }  // namespace codrive::solver

@@ -1,14 +1,14 @@
-#include "planning/speed_reference.hpp"
+#include "planning/periodic_profile.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace codrive::planning {
 
-SpeedReference::SpeedReference(std::vector<double> s_m, std::vector<double> v_mps, double length_m)
-    : s_(std::move(s_m)), v_(std::move(v_mps)), length_(length_m) {}
+PeriodicProfile::PeriodicProfile(std::vector<double> s_m, std::vector<double> values, double length_m)
+    : s_(std::move(s_m)), v_(std::move(values)), length_(length_m) {}
 
-double SpeedReference::at(double s) const {
+double PeriodicProfile::at(double s) const {
   if (s_.empty()) return 1e9;
   s = std::fmod(s, length_);
   if (s < 0.0) s += length_;
