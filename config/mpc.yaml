@@ -4,13 +4,14 @@ horizon:
   rate_hz: 40.0         # 40 Hz update
   time_scaling_1: 1.5   # sigma: stage = 1.5 / 40 s, horizon 1.5 s (the paper)
   rk2_substeps_1: 2     # RK2 steps per stage: one 37.5 ms step is unstable on the fast lateral modes
+  terminal_n_band_m: 0.0  # the horizon ends within this band around the TRO line (soft)
 
 cost:                   # J = -s_dot + q_n n^2 + u^T R u + q_beta (beta_dyn - beta_kin)^2
   r_dfm_s2pn2: 1.0e-9       # motor-force rate, (N/s)^-2
   r_ddelta_s2prad2: 0.05    # steering rate
   r_mtv_pn2m2: 1.0e-8       # torque-vectoring moment
   q_beta_prad2: 1.0         # side-slip regulariser
-  q_n_pm2: 2.0              # path cost on n, the deviation from the TRO line
+  q_n_pm2: 5.0              # path cost on n, the deviation from the TRO line
 
 soft_constraints:       # penalties on violations, so an infeasible linearisation still steers
   track_lin_pm: 100.0
@@ -27,5 +28,6 @@ low_speed:              # kinematic blend of the v_y and r equations for a stand
 solver:
   sqp_iterations_1: 1       # real-time iterations per tick (1 = SQP-RTI)
   time_limit_s: 0.010       # no new SQP iteration after 10 ms of the 25 ms budget
+  hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
   qp_iterations_1: 50
   reinit_after_failures_1: 3

@@ -121,6 +121,7 @@ void MpcCurv::setPathData(const MpcEstimate& e) {
   const double s_end = s_pred_[n];
   problem_.setTerminalSpeed(v_ref_.at(s_end));
   problem_.setTerminalWidths(track_->widthLeft(s_end), track_->widthRight(s_end));
+  problem_.setTerminalOffset(n_ref_.at(s_end));
 }
 
 void MpcCurv::writePlan(double t_s) {

@@ -88,8 +88,9 @@ void MpcProblem::terminalBounds(Eigen::Ref<Eigen::VectorXd> x_lo, Eigen::Ref<Eig
   x_lo = bounds_.x_lo.cwiseQuotient(stateScale());
   x_hi = bounds_.x_hi.cwiseQuotient(stateScale());
   x_hi(X::kVx) = std::min(x_hi(X::kVx), v_terminal_ / stateScale()(X::kVx));
-  x_lo(X::kN) = std::max(x_lo(X::kN), (-terminal_right_ + p_.corner_width_m) / stateScale()(X::kN));
-  x_hi(X::kN) = std::min(x_hi(X::kN), (terminal_left_ - p_.corner_width_m) / stateScale()(X::kN));
+  const double band = settings_.terminal_n_band_m;
+  x_lo(X::kN) = std::max(-terminal_right_ + p_.corner_width_m, terminal_n_ref_ - band) / stateScale()(X::kN);
+  x_hi(X::kN) = std::min(terminal_left_ - p_.corner_width_m, terminal_n_ref_ + band) / stateScale()(X::kN);
 }
 
 void MpcProblem::initialGuess(int k, Eigen::Ref<Eigen::VectorXd> z) const {

@@ -21,6 +21,8 @@ class MpcProblem : public solver::OcpNlp {
   void setPath(int k, const model::PathPoint& pp) { path_[k] = pp; }
   void setTerminalSpeed(double v_mps) { v_terminal_ = v_mps; }
   void setTerminalWidths(double left_m, double right_m) { terminal_left_ = left_m, terminal_right_ = right_m; }
+  /// The TRO line's offset at the horizon's end: x_N is kept within terminal_n_band_m of it.
+  void setTerminalOffset(double n_ref_m) { terminal_n_ref_ = n_ref_m; }
   void setInitialGuess(const std::vector<Eigen::VectorXd>* z, const Eigen::VectorXd* xt) { guess_ = z, guess_terminal_ = xt; }
 
   double dt() const { return dt_; }
@@ -68,7 +70,7 @@ class MpcProblem : public solver::OcpNlp {
   model::Bounds bounds_;
   std::vector<model::PathPoint> path_;
   model::State x0_ = model::State::Zero();
-  double v_terminal_ = 1e9, terminal_left_ = 1e9, terminal_right_ = 1e9;
+  double v_terminal_ = 1e9, terminal_left_ = 1e9, terminal_right_ = 1e9, terminal_n_ref_ = 0.0;
   const std::vector<Eigen::VectorXd>* guess_ = nullptr;
   const Eigen::VectorXd* guess_terminal_ = nullptr;
 };

@@ -14,6 +14,7 @@ MpcSettings loadMpcSettings(const std::string& path) {
     s.rate_hz = h.number("rate_hz", 1.0, 1000.0);
     s.time_scaling = h.number("time_scaling_1", 0.1, 10.0);
     s.rk2_substeps = static_cast<int>(h.number("rk2_substeps_1", 1, 20));
+    s.terminal_n_band_m = h.number("terminal_n_band_m", 0.0, 100.0);
     h.finish();
   }
   {
@@ -47,6 +48,7 @@ MpcSettings loadMpcSettings(const std::string& path) {
     auto c = root.section("solver");
     s.sqp.max_iterations = static_cast<int>(c.number("sqp_iterations_1", 1, 100));
     s.sqp.time_limit_s = c.number("time_limit_s", 1e-4, 1.0);
+    s.sqp.hessian_floor = c.number("hessian_floor_1", 0.0, 1e6);
     s.sqp.qp.max_iterations = static_cast<int>(c.number("qp_iterations_1", 1, 1000));
     s.reinit_after_failures = static_cast<int>(c.number("reinit_after_failures_1", 1, 1000));
     c.finish();

@@ -15,6 +15,9 @@ struct MpcSettings {
   double rate_hz = 40.0;            ///< controller update rate
   double time_scaling = 1.5;        ///< sigma: stage length = sigma / rate_hz
   int rk2_substeps = 2;             ///< RK2 steps per stage
+  /// The horizon ends within this band around the TRO line (soft): with the terminal speed it
+  /// hands over to the TRO solution beyond the horizon, e.g. the set-up for a hairpin.
+  double terminal_n_band_m = 0.3;
   model::CostWeights weights{1e-9, 0.05, 1e-8, 1.0, 0.5};
   double soft_track_lin = 100.0;    ///< penalty per metre of track violation (scaled cost units)
   double soft_track_quad = 1000.0;

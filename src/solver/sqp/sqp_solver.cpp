@@ -171,6 +171,10 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
     QpSettings qs = settings_.qp;
     qs.time_limit_s = std::max(1e-3, settings_.time_limit_s - since(t0));
     qp_solver_.setSettings(qs);
+    if (const char* dir = std::getenv("CODRIVE_DUMP_QP")) {  // reproduction of real QPs
+      static int calls = 0;
+      if (calls++ % 100 == 0) writeOcpQp(qp_, std::string(dir) + "/mpc_qp_" + std::to_string(calls / 100) + ".txt");
+    }
     const QpStatus qs_status = qp_solver_.solve(qp_, sol_);
     stats_.qp_status = qs_status;
     stats_.qp_iterations += qp_solver_.stats().iterations;
