@@ -11,7 +11,7 @@ full:
   fallback_decel_mps2: 5.0       # slow-down past the end of the last MPC trajectory: firm but
                                  # well inside the grip (about 0.3 of the tyre limit)
   fallback_stop_speed_mps: 1.0   # the slow-down fades out below this speed: stop, never reverse
-  yaw_kp_nm_per_radps: 2000.0    # tau_z per rad/s of yaw-rate error; with I_z = 110 kg m^2 a
+  yaw_kp_nm_per_radps: 5000.0    # tau_z per rad/s of yaw-rate error; with I_z = 110 kg m^2 a
                                  # time constant near 55 ms before tyre damping: fast against
                                  # mismatch, slow enough for the 200 Hz loop and yaw-rate noise
   accel_kp_nm_per_mps2: 20.0     # total torque per m/s^2 error; about 0.4 of m_eq R = 51 N m, so

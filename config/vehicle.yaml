@@ -36,6 +36,7 @@ limits:
   fm_max_n: 3246.0            # motor force per axle: 2 x 375 N m / 0.231 m
   fm_min_n: -3246.0           # regenerative braking at the same torque
   power_max_w: 80000.0        # FS accumulator limit (80 kW) below the motors' 4 x 38.4 kW
+  motor_power_max_w: 38400.0  # per wheel-hub motor (pilatus), e.g. in regenerative braking
   delta_max_rad: 0.5          # road-wheel steering angle
   dfm_max_nps: 30000.0        # motor force rate per axle
   ddelta_max_radps: 1.0       # steering rate (FS steering rack)
@@ -43,7 +44,8 @@ limits:
 
 friction_ellipse:             # (rho_long F_M)^2 + F_y^2 <= (lambda D F_N)^2, front and rear
   rho_long_1: 1.0
-  lambda_1: 0.95
+  lambda_1: 0.88              # usable share of the peak: matched to the car's skidpad (about 21 m/s^2
+                              # at 23 m/s with load transfer and combined slip)
 
 # The four-wheel simulator's own parameter set (read only by the simulator, src/sim). It repeats
 # the chassis figures on purpose: the plant and the planning model are separate descriptions of
@@ -66,7 +68,7 @@ sim:
   aero:
     drag_coeff_ns2pm2: 0.7      # drag = C_d v_x^2 (gotthard), acting at the CoG
     lift_coeff_ns2pm2: 1.9032   # downforce = C_l v_x^2 (1.22 * 2.6 * 0.6, gotthard)
-    balance_front_1: 0.55       # downforce share on the front axle (offsets the rearward pitch)
+    balance_front_1: 0.45       # downforce share on the front axle: rear-biased, a stable car under braking
     rolling_resistance_n: 180.0 # C_r0 (gotthard), a resisting moment split over the four wheels
   tyre:                         # Magic Formula per wheel, normalised by load
     longitudinal:               # slip ratio

@@ -41,6 +41,7 @@ VehicleParams loadVehicleParams(const std::string& path) {
     p.fm_max_n = s.number("fm_max_n", 1.0, 1e6);
     p.fm_min_n = s.number("fm_min_n", -1e6, 0.0);
     p.power_max_w = s.number("power_max_w", 1.0, 1e8);
+    p.motor_power_max_w = s.number("motor_power_max_w", 1.0, 1e8);
     p.delta_max_rad = s.number("delta_max_rad", 1e-3, 1.2);
     p.dfm_max_nps = s.number("dfm_max_nps", 1.0, 1e8);
     p.ddelta_max_radps = s.number("ddelta_max_radps", 1e-3, 100.0);

@@ -27,7 +27,8 @@ struct VehicleParams {
   // limits (box constraints A of the paper)
   double fm_max_n = 3246.0;           ///< motor force per axle
   double fm_min_n = -3246.0;
-  double power_max_w = 153600.0;      ///< all four motors
+  double power_max_w = 80000.0;       ///< all four motors together (accumulator)
+  double motor_power_max_w = 38400.0; ///< one motor
   double delta_max_rad = 0.5;
   double dfm_max_nps = 30000.0;
   double ddelta_max_radps = 1.0;

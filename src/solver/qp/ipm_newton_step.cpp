@@ -14,6 +14,7 @@
 #include "solver/qp/riccati_qp_solver.hpp"
 
 namespace codrive::solver {
+int g_refines = 0;
 
 bool RiccatiQpSolver::factorize(const OcpQp& qp) {
   for (int k = 0; k <= dims_.N; ++k) {
@@ -138,7 +139,7 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp) {
   // such weights) removes that error with the same factorisation.
   for (int i = 0; i < settings_.refinement_steps; ++i) {
     if (linearizedResidual(qp) <= settings_.refinement_tolerance * scale_stat_) break;
-    refineStep(qp);
+    refineStep(qp); ++g_refines;
   }
 }
 

@@ -1,8 +1,10 @@
 #include "solver/qp/ocp_qp_io.hpp"
 
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace codrive::solver {
 
@@ -13,12 +15,21 @@ void put(std::ofstream& o, const Eigen::MatrixXd& m) {
     for (int j = 0; j < m.cols(); ++j) o << ' ' << m(i, j);
   o << '\n';
 }
+// One number; strtod because operator>> rejects the "inf" / "-inf" the writer emits for
+// inactive bounds.
+double number(std::ifstream& in) {
+  std::string token;
+  if (!(in >> token)) throw std::runtime_error("OCP-QP dump: truncated");
+  char* end = nullptr;
+  const double value = std::strtod(token.c_str(), &end);
+  if (end != token.c_str() + token.size()) throw std::runtime_error("OCP-QP dump: bad number " + token);
+  return value;
+}
 void get(std::ifstream& in, Eigen::MatrixXd& m) {
   int r = 0, c = 0;
   if (!(in >> r >> c) || r != m.rows() || c != m.cols()) throw std::runtime_error("OCP-QP dump: size mismatch");
   for (int i = 0; i < r; ++i)
-    for (int j = 0; j < c; ++j)
-      if (!(in >> m(i, j))) throw std::runtime_error("OCP-QP dump: truncated");
+    for (int j = 0; j < c; ++j) m(i, j) = number(in);
 }
 void get(std::ifstream& in, Eigen::VectorXd& v) {
   Eigen::MatrixXd m(v.size(), 1);

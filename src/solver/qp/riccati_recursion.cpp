@@ -3,11 +3,12 @@
 #include <algorithm>
 
 #include "solver/qp/dense_cholesky.hpp"
+#include "solver/qp/small_dense_kernels.hpp"
 
 namespace codrive::solver {
 namespace {
 
-// P = (P + P^T) / 2 in place: round-off makes the recursion drift from symmetry otherwise.
+// P = (P + P^T) / 2 in place: the recursion below reads only the lower triangle.
 void symmetrize(Eigen::MatrixXd& P) {
   for (Eigen::Index j = 0; j < P.cols(); ++j)
     for (Eigen::Index i = j + 1; i < P.rows(); ++i) P(i, j) = P(j, i) = 0.5 * (P(i, j) + P(j, i));
@@ -54,30 +55,32 @@ bool RiccatiRecursion::factorize(const std::vector<Eigen::MatrixXd>& A,
                                  const std::vector<Eigen::MatrixXd>& R,
                                  const std::vector<Eigen::MatrixXd>& S, double regularization,
                                  double max_regularization) {
+  using namespace kernels;
   used_regularization_ = 0.0;
   const int N = dims_.N;
   for (int k = N; k >= 0; --k) {
-    // Condense stage k onto the cost-to-go of stage k + 1.
+    // Condense stage k onto the cost-to-go of stage k + 1. Symmetric products fill the lower
+    // triangle and mirror it, so every P_k is exactly symmetric.
     Eigen::MatrixXd& Re = Re_[k];
     Eigen::MatrixXd& Lt = Lt_[k];
     Eigen::MatrixXd& P = P_[k];
     Re = R[k];
     Lt = S[k];
     P = Q[k];
+    symmetrize(P);
     if (k < N) {
-      PA_[k].noalias() = P_[k + 1] * A[k];
-      PB_[k].noalias() = P_[k + 1] * B[k];
-      Re.noalias() += B[k].transpose() * PB_[k];
-      Lt.noalias() += B[k].transpose() * PA_[k];
-      P.noalias() += A[k].transpose() * PA_[k];
+      gemm(P_[k + 1], A[k], PA_[k]);
+      gemm(P_[k + 1], B[k], PB_[k]);
+      symTN(B[k], PB_[k], Re);
+      gemmTN(B[k], PA_[k], Lt);
+      symTN(A[k], PA_[k], P);
     }
     if (dims_.nu[k] > 0) {
       if (!factorPivot(Re, L_[k], regularization, max_regularization)) return false;
-      L_[k].triangularView<Eigen::Lower>().solveInPlace(Lt);
+      for (Eigen::Index j = 0; j < Lt.cols(); ++j) lowerSolve(L_[k], Lt.data() + j * Lt.rows());
       if (k == 0 && dims_.fixed_initial_state) break;  // P_0 is not needed
-      P.noalias() -= Lt.transpose() * Lt;
+      symTN(Lt, Lt, P, -1.0);
     }
-    symmetrize(P);
   }
   if (!dims_.fixed_initial_state)
     return factorPivot(P_[0], P0_chol_, regularization, max_regularization);
@@ -90,6 +93,7 @@ void RiccatiRecursion::solve(const std::vector<Eigen::MatrixXd>& A,
                              const std::vector<Eigen::VectorXd>& r,
                              const std::vector<Eigen::VectorXd>& b, std::vector<Eigen::VectorXd>& dx,
                              std::vector<Eigen::VectorXd>& du, std::vector<Eigen::VectorXd>& dpi) {
+  using namespace kernels;
   const int N = dims_.N;
   const bool fixed = dims_.fixed_initial_state;
   // Backward: linear part of the cost-to-go, p_k = qe - Lt^T L^{-1} re.
@@ -99,15 +103,16 @@ void RiccatiRecursion::solve(const std::vector<Eigen::MatrixXd>& A,
     l = r[k];
     p = q[k];
     if (k < N) {
-      v_[k].noalias() = P_[k + 1] * b[k];
-      v_[k] += p_[k + 1];
-      l.noalias() += B[k].transpose() * v_[k];
-      p.noalias() += A[k].transpose() * v_[k];
+      Eigen::VectorXd& v = v_[k];
+      v = p_[k + 1];
+      gemv(P_[k + 1], b[k].data(), v.data());
+      gemvT(B[k], v.data(), l.data());
+      gemvT(A[k], v.data(), p.data());
     }
     if (dims_.nu[k] > 0) {
-      L_[k].triangularView<Eigen::Lower>().solveInPlace(l);
+      lowerSolve(L_[k], l.data());
       if (k == 0 && fixed) break;
-      p.noalias() -= Lt_[k].transpose() * l;
+      gemvT(Lt_[k], l.data(), p.data(), -1.0);
     }
   }
   // Forward: x_0, then u_k = -L^{-T} (Lt x_k + l), x_{k+1} = A x + B u + b.
@@ -115,23 +120,23 @@ void RiccatiRecursion::solve(const std::vector<Eigen::MatrixXd>& A,
     dx[0].setZero();
   } else {
     dx[0] = -p_[0];
-    P0_chol_.triangularView<Eigen::Lower>().solveInPlace(dx[0]);
-    P0_chol_.triangularView<Eigen::Lower>().transpose().solveInPlace(dx[0]);
+    lowerSolve(P0_chol_, dx[0].data());
+    lowerTransposeSolve(P0_chol_, dx[0].data());
   }
   for (int k = 0; k <= N; ++k) {
     if (dims_.nu[k] > 0) {
       Eigen::VectorXd& w = w_[k];
       w = l_[k];
-      if (!(k == 0 && fixed)) w.noalias() += Lt_[k] * dx[k];
-      L_[k].triangularView<Eigen::Lower>().transpose().solveInPlace(w);
+      if (!(k == 0 && fixed)) gemv(Lt_[k], dx[k].data(), w.data());
+      lowerTransposeSolve(L_[k], w.data());
       du[k] = -w;
     }
     if (k < N) {
       dx[k + 1] = b[k];
-      dx[k + 1].noalias() += A[k] * dx[k];
-      dx[k + 1].noalias() += B[k] * du[k];
+      gemv(A[k], dx[k].data(), dx[k + 1].data());
+      gemv(B[k], du[k].data(), dx[k + 1].data());
       dpi[k] = p_[k + 1];
-      dpi[k].noalias() += P_[k + 1] * dx[k + 1];
+      gemv(P_[k + 1], dx[k + 1].data(), dpi[k].data());
     }
   }
 }

@@ -1,0 +1,20 @@
+#pragma once
+// The full closed loop on the four-wheel simulator, multi-rate as on the car:
+//   MPC-Curv 40 Hz -> LLC 200 Hz -> motor controller with traction control 1 kHz -> car 1 kHz,
+// the controllers seeing the estimator's delayed, noisy state; a safety layer hands the LLC a
+// slow-down when the MPC fails or plans to leave the track. stack "baseline" is the paper's
+// ablation: MPC-Curv without M_tv and the steering-based LLC.
+#include "sim/closed_loop/loop_options.hpp"
+#include "sim/closed_loop/race_setup.hpp"
+#include "sim/closed_loop/run_summary.hpp"
+
+namespace codrive::sim {
+
+struct CarLoopFiles {
+  std::string vehicle_file;  ///< its sim: section configures the plant
+  std::string llc_file;      ///< LLC gains
+};
+
+RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const LoopOptions& options);
+
+}  // namespace codrive::sim
