@@ -1,12 +1,63 @@
-#include "command.hpp"
+// codrive compare: TRO, the full stack and the baseline on one track; the paper's table.
+#include <cstdio>
+#include <iostream>
 
-#include <stdexcept>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "race_run.hpp"
+#include "report/output_file.hpp"
+#include "report/raceline_writer.hpp"
 
 namespace codrive::app {
 
+namespace {
+struct CompareOptions {
+  RunOptions run;
+  std::string out;
+};
+
+int runCompare(const CompareOptions& o) {
+  report::ensureDirectory(o.out);
+  const sim::RaceSetup race = prepareRaceFrom(o.run);
+  report::ensureDirectory(o.out + "/tro");
+  report::writeRacelineCsv(race.line, o.out + "/tro/raceline.csv");
+  report::writeRacelineTum(race.line, o.out + "/tro/raceline_tum.csv");
+  report::writeTroJson(race.tro, race.line, o.out + "/tro/tro.json");
+  const sim::RunSummary full = runAndWrite(race, o.run, "full", "car", o.out + "/full");
+  const sim::RunSummary base = runAndWrite(race, o.run, "baseline", "car", o.out + "/baseline");
+
+  nlohmann::json j;
+  j["track"] = race.track_name;
+  j["tro_lap_time_s"] = race.tro.lap_time_s;
+  auto entry = [](const sim::RunSummary& s) {
+    return nlohmann::json{{"best_lap_s", s.best_lap_s}, {"mean_lap_s", s.mean_lap_s}, {"left_track", s.left_track},
+                          {"completed", s.completed}, {"flying_laps", std::max(0, static_cast<int>(s.laps.size()) - 1)}};
+  };
+  j["full"] = entry(full);
+  j["baseline"] = entry(base);
+  report::openOutput(o.out + "/compare.json") << j.dump(2) << '\n';
+
+  std::printf("\n%-28s %10s %10s\n", race.track_name.c_str(), "best [s]", "mean [s]");
+  std::printf("%-28s %10.2f %10s\n", "TRO (upper bound)", race.tro.lap_time_s, "-");
+  auto row = [](const char* name, const sim::RunSummary& s) {
+    if (s.laps.size() >= 2)
+      std::printf("%-28s %10.2f %10.2f%s\n", name, s.best_lap_s, s.mean_lap_s, s.left_track ? "  (left the track)" : "");
+    else
+      std::printf("%-28s %10s %10s  (%s)\n", name, "-", "-", s.failure.empty() ? "no flying lap" : s.failure.c_str());
+  };
+  row("full stack", full);
+  row("baseline (no M_tv, basic LLC)", base);
+  return std::max(runStatus(full), runStatus(base));
+}
+}  // namespace
+
 void addCompareCommand(CLI::App& root, Action& action) {
-  auto* sub = root.add_subcommand("compare", "compare (not yet available)");
-  sub->callback([&action] { action = [] () -> int { throw std::runtime_error("compare: not yet available"); }; });
+  auto* sub = root.add_subcommand("compare", "TRO, full stack and baseline on one track: the paper's lap-time table");
+  auto o = std::make_shared<CompareOptions>();
+  addRunOptions(sub, o->run);
+  sub->add_option("--out", o->out, "output directory")->required();
+  sub->callback([&action, o] { action = [o] { return runCompare(*o); }; });
 }
 
 }  // namespace codrive::app

@@ -12,9 +12,9 @@
 #include <limits>
 
 #include "solver/qp/riccati_qp_solver.hpp"
+#include "solver/qp/small_dense_kernels.hpp"
 
 namespace codrive::solver {
-int g_refines = 0;
 
 bool RiccatiQpSolver::factorize(const OcpQp& qp) {
   for (int k = 0; k <= dims_.N; ++k) {
@@ -38,18 +38,24 @@ bool RiccatiQpSolver::factorize(const OcpQp& qp) {
                      w.invds_up[j]);
       w.weight[j] = wj;
     }
-    Rt_[k] = qp.R[k];
-    Rt_[k].diagonal() += w.weight.head(nu);
-    Qt_[k] = qp.Q[k];
-    Qt_[k].diagonal() += w.weight.segment(nu, nx);
+    // Stage Hessian plus G^T diag(weight) G: the box rows add to the diagonal, the general rows
+    // C, D through the symmetric products (lower triangle, mirrored).
+    Eigen::MatrixXd& Qt = Qt_[k];
+    Eigen::MatrixXd& Rt = Rt_[k];
+    Qt = qp.Q[k];
+    Rt = qp.R[k];
     St_[k] = qp.S[k];
+    for (int i = 0; i < nu; ++i) Rt(i, i) += w.weight[i];
+    for (int i = 0; i < nx; ++i) Qt(i, i) += w.weight[nu + i];
     if (ng > 0) {
-      const auto wg = w.weight.tail(ng);
-      w.WC.noalias() = wg.asDiagonal() * qp.C[k];
-      w.WD.noalias() = wg.asDiagonal() * qp.D[k];
-      Qt_[k].noalias() += qp.C[k].transpose() * w.WC;
-      St_[k].noalias() += qp.D[k].transpose() * w.WC;
-      Rt_[k].noalias() += qp.D[k].transpose() * w.WD;
+      const double* wg = w.weight.data() + nu + nx;
+      for (int j = 0; j < nx; ++j)
+        for (int i = 0; i < ng; ++i) w.WC(i, j) = wg[i] * qp.C[k](i, j);
+      for (int j = 0; j < nu; ++j)
+        for (int i = 0; i < ng; ++i) w.WD(i, j) = wg[i] * qp.D[k](i, j);
+      kernels::symTN(qp.C[k], w.WC, Qt);
+      kernels::gemmTN(qp.D[k], w.WC, St_[k]);
+      kernels::symTN(qp.D[k], w.WD, Rt);
     }
   }
   return riccati_.factorize(qp.A, qp.B, Qt_, Rt_, St_, settings_.regularization,
@@ -75,7 +81,7 @@ void RiccatiQpSolver::setComplementarityRhs(double sigma_mu, bool corrector) {
   }
 }
 
-void RiccatiQpSolver::computeStep(const OcpQp& qp) {
+void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine) {
   const int N = dims_.N;
   // Condensed right-hand side of every stage.
   for (int k = 0; k <= N; ++k) {
@@ -98,13 +104,14 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp) {
                   w.rs_up[j], w.rc_up[j], w.rcs_up[j], w.invds_up[j], w.rhos_up[j]);
       w.rho[j] = rj;
     }
+    const double* rho_g = w.rho.data() + nu + nx;
     rt_[k] = rstat_u_[k] - w.rho.head(nu);
-    if (ng > 0) rt_[k].noalias() -= qp.D[k].transpose() * w.rho.tail(ng);
+    kernels::gemvT(qp.D[k], rho_g, rt_[k].data(), -1.0);
     if (k == 0 && dims_.fixed_initial_state) {
       qt_[k].setZero();  // x_0 is not a variable
     } else {
       qt_[k] = rstat_x_[k] - w.rho.segment(nu, nx);
-      if (ng > 0) qt_[k].noalias() -= qp.C[k].transpose() * w.rho.tail(ng);
+      kernels::gemvT(qp.C[k], rho_g, qt_[k].data(), -1.0);
     }
     if (k < N) bt_[k] = rdyn_[k];  // dx_{k+1} = A dx + B du + (A x + B u + b - x_{k+1})
   }
@@ -137,9 +144,10 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp) {
   // Late iterations weigh active rows by lam / t ~ 1e12 and more; the rounding of G dw is then
   // amplified into dlam. Refinement on the unreduced Newton system (whose residual involves no
   // such weights) removes that error with the same factorisation.
-  for (int i = 0; i < settings_.refinement_steps; ++i) {
+  // The predictor only sets the centring and the second-order term: it needs no refinement.
+  for (int i = 0; refine && i < settings_.refinement_steps; ++i) {
     if (linearizedResidual(qp) <= settings_.refinement_tolerance * scale_stat_) break;
-    refineStep(qp); ++g_refines;
+    refineStep(qp);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "solver/qp/riccati_qp_solver.hpp"
+#include "solver/qp/small_dense_kernels.hpp"
 
 namespace codrive::solver {
 namespace {
@@ -51,26 +52,25 @@ bool RiccatiQpSolver::computeResiduals(const OcpQp& qp) {
     // Multiplier part of the stationarity: E^T pi - G^T lam (alone it is the Farkas ray).
     Eigen::VectorXd& ray_u = ray_u_[k];
     Eigen::VectorXd& ray_x = ray_x_[k];
+    using namespace kernels;
     ray_u = -w.lam_row.head(nu);
     ray_x = -w.lam_row.segment(nu, nx);
-    if (ng > 0) {
-      ray_u.noalias() -= qp.D[k].transpose() * lam_g;
-      ray_x.noalias() -= qp.C[k].transpose() * lam_g;
-    }
+    gemvT(qp.D[k], lam_g.data(), ray_u.data(), -1.0);
+    gemvT(qp.C[k], lam_g.data(), ray_x.data(), -1.0);
     if (k < N) {
-      ray_u.noalias() += qp.B[k].transpose() * pi_[k];
-      ray_x.noalias() += qp.A[k].transpose() * pi_[k];
+      gemvT(qp.B[k], pi_[k].data(), ray_u.data());
+      gemvT(qp.A[k], pi_[k].data(), ray_x.data());
     }
     if (k > 0) ray_x -= pi_[k - 1];
     rstat_u_[k] = ray_u + qp.r[k];
-    rstat_u_[k].noalias() += qp.R[k] * u_[k];
-    rstat_u_[k].noalias() += qp.S[k] * x_[k];
+    gemv(qp.R[k], u_[k].data(), rstat_u_[k].data());
+    gemv(qp.S[k], x_[k].data(), rstat_u_[k].data());
     stat = std::max(stat, infNorm(rstat_u_[k]));
     ray = std::max(ray, infNorm(ray_u));
     if (!x_fixed) {
       rstat_x_[k] = ray_x + qp.q[k];
-      rstat_x_[k].noalias() += qp.Q[k] * x_[k];
-      rstat_x_[k].noalias() += qp.S[k].transpose() * u_[k];
+      gemv(qp.Q[k], x_[k].data(), rstat_x_[k].data());
+      gemvT(qp.S[k], u_[k].data(), rstat_x_[k].data());
       stat = std::max(stat, infNorm(rstat_x_[k]));
       ray = std::max(ray, infNorm(ray_x));
     } else if (ng > 0) {
@@ -82,8 +82,8 @@ bool RiccatiQpSolver::computeResiduals(const OcpQp& qp) {
     if (k < N) {
       Eigen::VectorXd& rd = rdyn_[k];
       rd = qp.b[k] - x_[k + 1];
-      rd.noalias() += qp.A[k] * x_[k];
-      rd.noalias() += qp.B[k] * u_[k];
+      gemv(qp.A[k], x_[k].data(), rd.data());
+      gemv(qp.B[k], u_[k].data(), rd.data());
       eq = std::max(eq, infNorm(rd));
       mults = std::max(mults, infNorm(pi_[k]));
       gap += pi_[k].dot(qp.b[k]);

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "solver/qp/riccati_qp_solver.hpp"
+#include "solver/qp/small_dense_kernels.hpp"
 
 namespace codrive::solver {
 
@@ -38,30 +39,32 @@ double RiccatiQpSolver::linearizedResidual(const OcpQp& qp) {
       }
       w.lam_row[j] = dl;  // scratch: the multiplier step per row
     }
+    using namespace kernels;
+    const double* dlam_g = w.lam_row.data() + nu + nx;
     Eigen::VectorXd& ru = lin_res_u_[k];
     Eigen::VectorXd& rx = lin_res_x_[k];
     ru = rstat_u_[k] - w.lam_row.head(nu);
-    ru.noalias() += qp.R[k] * du_[k];
-    ru.noalias() += qp.S[k] * dx_[k];
-    if (ng > 0) ru.noalias() -= qp.D[k].transpose() * w.lam_row.tail(ng);
-    if (k < N) ru.noalias() += qp.B[k].transpose() * dpi_[k];
+    gemv(qp.R[k], du_[k].data(), ru.data());
+    gemv(qp.S[k], dx_[k].data(), ru.data());
+    gemvT(qp.D[k], dlam_g, ru.data(), -1.0);
+    if (k < N) gemvT(qp.B[k], dpi_[k].data(), ru.data());
     norm = std::max(norm, ru.lpNorm<Eigen::Infinity>());
     if (k == 0 && fixed) {
       rx.setZero();
     } else {
       rx = rstat_x_[k] - w.lam_row.segment(nu, nx);
-      rx.noalias() += qp.Q[k] * dx_[k];
-      rx.noalias() += qp.S[k].transpose() * du_[k];
-      if (ng > 0) rx.noalias() -= qp.C[k].transpose() * w.lam_row.tail(ng);
-      if (k < N) rx.noalias() += qp.A[k].transpose() * dpi_[k];
+      gemv(qp.Q[k], dx_[k].data(), rx.data());
+      gemvT(qp.S[k], du_[k].data(), rx.data());
+      gemvT(qp.C[k], dlam_g, rx.data(), -1.0);
+      if (k < N) gemvT(qp.A[k], dpi_[k].data(), rx.data());
       if (k > 0) rx -= dpi_[k - 1];
       norm = std::max(norm, rx.lpNorm<Eigen::Infinity>());
     }
     if (k < N) {
       Eigen::VectorXd& rd = lin_res_d_[k];
       rd = rdyn_[k] - dx_[k + 1];
-      rd.noalias() += qp.A[k] * dx_[k];
-      rd.noalias() += qp.B[k] * du_[k];
+      kernels::gemv(qp.A[k], dx_[k].data(), rd.data());
+      kernels::gemv(qp.B[k], du_[k].data(), rd.data());
       norm = std::max(norm, rd.lpNorm<Eigen::Infinity>());
     }
   }
@@ -81,9 +84,9 @@ void RiccatiQpSolver::refineStep(const OcpQp& qp) {
       w.rho[j] = rj;
     }
     rt_[k] = lin_res_u_[k] - w.rho.head(nu);
-    if (ng > 0) rt_[k].noalias() -= qp.D[k].transpose() * w.rho.tail(ng);
+    kernels::gemvT(qp.D[k], w.rho.data() + nu + nx, rt_[k].data(), -1.0);
     qt_[k] = lin_res_x_[k] - w.rho.segment(nu, nx);
-    if (ng > 0) qt_[k].noalias() -= qp.C[k].transpose() * w.rho.tail(ng);
+    kernels::gemvT(qp.C[k], w.rho.data() + nu + nx, qt_[k].data(), -1.0);
     if (k < N) bt_[k] = lin_res_d_[k];
   }
   riccati_.solve(qp.A, qp.B, qt_, rt_, bt_, cx_, cu_, cpi_);

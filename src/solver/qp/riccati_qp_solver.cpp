@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "solver/qp/small_dense_kernels.hpp"
+
 namespace codrive::solver {
 namespace {
 
@@ -112,17 +114,17 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
     if (pairs_ > 0) {
       // Predictor (affine) step, then Mehrotra's centring and second-order correction.
       setComplementarityRhs(0.0, false);
-      computeStep(qp);
+      computeStep(qp, false);
       const double alpha_aff = std::min(1.0, maxStep());
       const double mu_aff = complementarityAfter(alpha_aff);
       const double sigma = std::clamp(std::pow(mu_aff / mu_, 3.0), 0.0, 1.0);
       // Never aim far below the tolerance: products pushed to 1e-15 would make lam / t too
       // large for the factorisation while nothing is gained for termination.
       setComplementarityRhs(std::max(sigma * mu_, 0.1 * s.tol_complementarity), true);
-      computeStep(qp);
+      computeStep(qp, true);
       alpha = std::min(1.0, s.fraction_to_boundary * maxStep());
     } else {
-      computeStep(qp);  // equality-constrained: one Newton step is exact
+      computeStep(qp, true);  // equality-constrained: one Newton step is exact
     }
     stats_.riccati_time_s += secondsSince(linear_algebra);
     takeStep(alpha);
@@ -186,8 +188,10 @@ void RiccatiQpSolver::evalRows(const OcpQp& qp, int k, const Eigen::VectorXd& x,
   out.head(nu) = u;
   out.segment(nu, nx) = x;
   if (ng > 0) {
-    out.tail(ng).noalias() = qp.C[k] * x;
-    out.tail(ng).noalias() += qp.D[k] * u;
+    double* g = out.data() + nu + nx;
+    for (int i = 0; i < ng; ++i) g[i] = 0.0;
+    kernels::gemv(qp.C[k], x.data(), g);
+    kernels::gemv(qp.D[k], u.data(), g);
   }
 }
 

@@ -61,7 +61,8 @@ class RiccatiQpSolver {
   bool infeasibilityCertified() const;
   bool factorize(const OcpQp& qp);
   void setComplementarityRhs(double sigma_mu, bool corrector);
-  void computeStep(const OcpQp& qp);
+  /// Newton step for the current right-hand sides; `refine` allows iterative refinement.
+  void computeStep(const OcpQp& qp, bool refine);
   /// Residual of the unreduced linearised KKT system at the step; returns its inf-norm.
   double linearizedResidual(const OcpQp& qp);
   /// Adds the correction that solves the linearised system for that residual.

@@ -1,0 +1,70 @@
+#include "race_run.hpp"
+
+#include <iostream>
+
+#include "command.hpp"
+#include "core/error.hpp"
+#include "progress.hpp"
+#include "report/output_file.hpp"
+#include "report/summary_writer.hpp"
+
+namespace codrive::app {
+
+void addRunOptions(CLI::App* sub, RunOptions& o, bool) {
+  addTrackVehicleOptions(sub, o.tv);
+  sub->add_option("--laps", o.laps, "laps to drive (lap 1 from standstill)")->check(CLI::Range(1, 1000));
+  sub->add_option("--seed", o.seed, "seed of the sensor noise");
+  sub->add_option("--noise", o.noise, "sensor noise on|off")->check(CLI::IsMember({"on", "off"}));
+  sub->add_option("--mpc-config", o.mpc_file, "MPC-Curv tuning (default: bundled config/mpc.yaml)");
+  sub->add_option("--llc-config", o.llc_file, "LLC tuning (default: bundled config/llc.yaml)");
+}
+
+sim::RaceSetup prepareRaceFrom(const RunOptions& o) {
+  sim::RaceInputs in;
+  in.track_file = o.tv.track_file.empty() ? defaultTrackPath() : o.tv.track_file;
+  in.vehicle_file = vehiclePath(o.tv);
+  in.mpc_file = o.mpc_file.empty() ? dataPath("config/mpc.yaml") : o.mpc_file;
+  in.track_margin_m = o.tv.track_margin_m;
+  in.vmax_mps = o.tv.vmax_mps;
+  std::cerr << "codrive: trajectory optimisation of " << in.track_file << "\n";
+  sim::RaceSetup race = sim::prepareRace(in);
+  std::cerr << "codrive: TRO lap " << race.tro.lap_time_s << " s (" << race.tro.iterations << " Ipopt iterations, "
+            << race.tro.solve_time_s << " s)\n";
+  return race;
+}
+
+sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& stack,
+                            const std::string& plant, const std::string& dir) {
+  report::ensureDirectory(dir);
+  sim::LoopOptions lo;
+  lo.laps = o.laps;
+  lo.stack = stack;
+  lo.noise = o.noise == "on";
+  lo.seed = o.seed;
+  lo.progress = progressPrinter(stack + "/" + plant);
+  sim::RunSummary s;
+  if (plant == "model") {
+    s = sim::runOnModel(race, lo);
+  } else {
+    sim::CarLoopFiles files{vehiclePath(o.tv), o.llc_file.empty() ? dataPath("config/llc.yaml") : o.llc_file};
+    s = sim::runOnCar(race, files, lo);
+  }
+  progressDone();
+  report::writeSummaryJson(s, dir + "/summary.json");
+  report::writeLogCsv(s, dir + "/log.csv");
+  return s;
+}
+
+int runStatus(const sim::RunSummary& s) {
+  if (!s.completed) {
+    std::cerr << "codrive: error: run stopped: " << s.failure << "\n";
+    return 3;
+  }
+  if (s.left_track) {
+    std::cerr << "codrive: error: the car left the track (by " << s.max_abs_n_excess_m << " m)\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace codrive::app

@@ -1,0 +1,29 @@
+#pragma once
+// Shared by `simulate` and `compare`: options of a closed-loop run and running one.
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "sim/closed_loop/car_loop.hpp"
+#include "sim/closed_loop/model_loop.hpp"
+#include "track_options.hpp"
+
+namespace codrive::app {
+
+struct RunOptions {
+  TrackVehicleOptions tv;
+  int laps = 5;
+  std::uint64_t seed = 1;
+  std::string noise = "on";
+  std::string mpc_file, llc_file;
+};
+
+void addRunOptions(CLI::App* sub, RunOptions& o, bool with_laps_default_note = true);
+sim::RaceSetup prepareRaceFrom(const RunOptions& o);
+/// Runs one stack on one plant and writes DIR/summary.json and DIR/log.csv.
+sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& stack,
+                            const std::string& plant, const std::string& dir);
+/// 0 when the run completed on track, 3 otherwise (with a line on stderr saying why).
+int runStatus(const sim::RunSummary& s);
+
+}  // namespace codrive::app

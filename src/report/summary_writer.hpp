@@ -1,0 +1,15 @@
+#pragma once
+// Writers of a closed-loop run's outputs (design contract): summary.json and log.csv.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/closed_loop/run_summary.hpp"
+
+namespace codrive::report {
+
+nlohmann::json summaryJson(const sim::RunSummary& run);
+void writeSummaryJson(const sim::RunSummary& run, const std::string& path);
+void writeLogCsv(const sim::RunSummary& run, const std::string& path);
+
+}  // namespace codrive::report

@@ -1,0 +1,174 @@
+// MPC-Curv: the closed loop on its own planning model, the real-time SQP against Ipopt on the
+// same problem, and robustness against bad warm starts and bad initial states.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "core/error.hpp"
+
+#include "planning/mpc_curv.hpp"
+#include "sim/closed_loop/model_loop.hpp"
+#include "solver/nlp/ipopt_ocp_solver.hpp"
+
+namespace codrive::planning {
+namespace {
+
+namespace X = model::X;
+
+class MpcDefaultTrack : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    sim::RaceInputs in;
+    in.track_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
+    in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
+    in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
+    race_ = new sim::RaceSetup(sim::prepareRace(in));
+  }
+  static void TearDownTestSuite() { delete race_; }
+
+  /// An estimate on the TRO line at sample k, optionally displaced.
+  static MpcEstimate onLine(int k, double dn = 0.0, double dmu = 0.0) {
+    MpcEstimate e;
+    e.s_m = race_->line.s_m[k];
+    e.x = race_->line.x[k];
+    e.x(X::kN) += dn;
+    e.x(X::kMu) += dmu;
+    return e;
+  }
+  static bool finitePlan(const MpcPlan& p) {
+    for (const auto& x : p.x)
+      if (!x.allFinite()) return false;
+    for (const auto& u : p.u)
+      if (!u.allFinite()) return false;
+    return !p.x.empty();
+  }
+  static sim::RaceSetup* race_;
+};
+sim::RaceSetup* MpcDefaultTrack::race_ = nullptr;
+
+TEST_F(MpcDefaultTrack, FiveLapsOnThePlanningModelStayOnTrackNearTheTroLap) {
+  sim::LoopOptions opt;
+  opt.laps = 5;
+  opt.keep_log = false;
+  const sim::RunSummary s = sim::runOnModel(*race_, opt);
+  ASSERT_TRUE(s.completed) << s.failure;
+  ASSERT_EQ(static_cast<int>(s.laps.size()), 5);
+  EXPECT_FALSE(s.left_track) << "body beyond the edge by " << s.max_abs_n_excess_m << " m";
+  EXPECT_EQ(s.mpc_failures, 0);
+  const double tro = race_->tro.lap_time_s;
+  for (const sim::LapRecord& l : s.laps) {
+    if (l.lap < 2) continue;
+    EXPECT_LE(l.time_s, 1.02 * tro) << "flying lap " << l.lap;
+    EXPECT_GE(l.time_s, 0.99 * tro) << "faster than the offline optimum: lap timing is off";
+  }
+  std::cout << "TRO " << tro << " s; flying laps best " << s.best_lap_s << " s, mean " << s.mean_lap_s
+            << " s; MPC median " << s.mpc.median_ms << " ms, max " << s.mpc.max_ms << " ms\n";
+}
+
+TEST_F(MpcDefaultTrack, ConvergedSqpEqualsIpopt) {
+  MpcSettings settings = race_->mpc;
+  settings.sqp.max_iterations = 200;
+  settings.sqp.time_limit_s = 60.0;
+  settings.sqp.step_tolerance = 1e-8;
+  settings.sqp.hessian_floor = 1e-3;
+  settings.sqp.qp.tol_stationarity = settings.sqp.qp.tol_equality = settings.sqp.qp.tol_inequality = 1e-10;
+  settings.sqp.qp.tol_complementarity = 1e-11;
+  settings.sqp.qp.refinement_steps = 3;
+  settings.sqp.qp.time_limit_s = 60.0;
+  for (int k : {60, 300}) {
+    MpcCurv mpc(race_->vehicle, settings, race_->line, race_->track);
+    const MpcPlan& plan = mpc.step(onLine(k, 0.2, 0.0));
+    ASSERT_TRUE(plan.ok) << plan.status;
+    ASSERT_EQ(mpc.sqp().stats().status, solver::SqpStatus::Converged) << "step " << mpc.sqp().stats().step_norm;
+    // Ipopt on the identical problem (same path data), from the SQP's point
+    MpcProblem problem = mpc.problem();
+    std::vector<Eigen::VectorXd> z = mpc.warmStart();
+    Eigen::VectorXd xt = mpc.warmStartTerminal();
+    problem.setInitialGuess(&z, &xt);
+    solver::IpoptSettings is;
+    is.tolerance = 1e-10;
+    is.constraint_tolerance = 1e-10;
+    is.threads = 1;
+    const solver::IpoptOcpResult ref = solver::solveWithIpopt(problem, is);
+    ASSERT_TRUE(ref.optimal) << ref.status;
+    double dz = 0.0;
+    for (std::size_t i = 0; i < z.size(); ++i) dz = std::max(dz, (ref.z[i] - z[i]).cwiseAbs().maxCoeff());
+    dz = std::max(dz, (ref.x_terminal - xt).cwiseAbs().maxCoeff());
+    EXPECT_LT(dz, 1e-4) << "SQP and Ipopt optima differ (scaled variables) at sample " << k;
+  }
+}
+
+TEST_F(MpcDefaultTrack, RecoversFromAZeroWarmStart) {
+  MpcCurv mpc(race_->vehicle, race_->mpc, race_->line, race_->track);
+  MpcEstimate e = onLine(200);
+  mpc.step(e);
+  // overwrite the warm start with zeros (a corrupted solution) and keep ticking
+  auto& ws = const_cast<std::vector<Eigen::VectorXd>&>(mpc.warmStart());
+  for (auto& z : ws) z.setZero();
+  for (int i = 0; i < 10; ++i) {
+    e.t_s += 0.025;
+    const MpcPlan& p = mpc.step(e);
+    EXPECT_TRUE(finitePlan(p)) << "tick " << i;
+  }
+  EXPECT_TRUE(mpc.plan().ok) << mpc.plan().status;
+}
+
+TEST_F(MpcDefaultTrack, StartsOffTheLineByAMetreAndThreeTenthsOfARadian) {
+  MpcCurv mpc(race_->vehicle, race_->mpc, race_->line, race_->track);
+  MpcEstimate e = onLine(150, 1.0, 0.3);
+  for (int i = 0; i < 5; ++i, e.t_s += 0.025) {
+    const MpcPlan& p = mpc.step(e);
+    ASSERT_TRUE(finitePlan(p));
+    EXPECT_TRUE(p.ok) << p.status;
+  }
+  // the plan steers back: |n - n_TRO| and mu shrink along the horizon
+  const MpcPlan& p = mpc.plan();
+  EXPECT_LT(std::abs(p.x.back()(X::kMu)), 0.3);
+}
+
+TEST_F(MpcDefaultTrack, InfeasibleInitialStateOutsideTheTrackGivesAFinitePlan) {
+  MpcCurv mpc(race_->vehicle, race_->mpc, race_->line, race_->track);
+  MpcEstimate e = onLine(100);
+  e.x(X::kN) = race_->track->widthLeft(e.s_m) + 1.0;  // the whole car beyond the left edge
+  for (int i = 0; i < 5; ++i, e.t_s += 0.025) {
+    const MpcPlan& p = mpc.step(e);
+    ASSERT_TRUE(finitePlan(p)) << "tick " << i << ": " << p.status;
+  }
+  EXPECT_GT(mpc.plan().max_violation, 0.0) << "the violated track row is reported";
+  EXPECT_NE(mpc.plan().violation.find("track"), std::string::npos) << mpc.plan().violation;
+}
+
+TEST_F(MpcDefaultTrack, StandingStartMovesOff) {
+  MpcCurv mpc(race_->vehicle, race_->mpc, race_->line, race_->track);
+  MpcEstimate e;
+  e.s_m = 0.0;
+  e.x.setZero();
+  const MpcPlan& p = mpc.step(e);
+  ASSERT_TRUE(finitePlan(p));
+  EXPECT_TRUE(p.ok) << p.status;
+  EXPECT_GT(p.x.back()(X::kVx), 3.0) << "the plan accelerates from standstill";
+  const TargetTrajectory t = MpcCurv::targets(race_->vehicle, race_->mpc, p);
+  EXPECT_EQ(t.size(), p.x.size());
+  EXPECT_GT(*std::max_element(t.ax_mps2.begin(), t.ax_mps2.begin() + 5), 1.0);
+}
+
+TEST(MpcSettingsFile, BadKeysNameFileAndLine) {
+  std::ifstream in(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "  stages_1: 40";
+  text.replace(text.find(key), key.size(), key + "\n  bogus: 1");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find("bogus"), '\n'));
+  const std::string path = ::testing::TempDir() + "/mpc_bad.yaml";
+  std::ofstream(path) << text;
+  try {
+    loadMpcSettings(path);
+    FAIL() << "accepted an unknown key";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), line);
+    EXPECT_NE(std::string(e.what()).find("bogus"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace codrive::planning
