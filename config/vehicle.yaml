@@ -64,7 +64,7 @@ sim:
     inertia_kgm2: 0.4           # per wheel incl. motor and gearbox (gotthard)
   load_transfer:
     time_constant_s: 0.02       # suspension settling of the steady-state load transfer
-    roll_stiffness_front_1: 0.5   # share of the lateral load transfer taken by the front axle
+    roll_stiffness_front_1: 0.4   # share of the lateral load transfer taken by the front axle
   aero:
     drag_coeff_ns2pm2: 0.7      # drag = C_d v_x^2 (gotthard), acting at the CoG
     lift_coeff_ns2pm2: 1.9032   # downforce = C_l v_x^2 (1.22 * 2.6 * 0.6, gotthard)

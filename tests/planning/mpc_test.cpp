@@ -24,6 +24,9 @@ class MpcDefaultTrack : public ::testing::Test {
     in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
     in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
     race_ = new sim::RaceSetup(sim::prepareRace(in));
+    // No wall-clock cut-offs in tests: results must not depend on the machine's load (the
+    // real-time behaviour is measured by bench_mpc).
+    race_->mpc.sqp.time_limit_s = 1.0;
   }
   static void TearDownTestSuite() { delete race_; }
 

@@ -2,8 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "planning/mpc_curv.hpp"
 
@@ -94,10 +92,6 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
       plan = &mpc.step(e);
       mpc_times.push_back(plan->solve_time_s);
       if (!plan->ok) ++sum.mpc_failures;
-      if (std::getenv("CODRIVE_DEBUG_MPC"))
-        std::fprintf(stderr, "t %.3f s %.2f n %.2f mu %.3f vx %.2f: %s viol %.3g %s@%d it %d/%d %.2f ms\n", t, e.s_m, e.x(X::kN),
-                     e.x(X::kMu), e.x(X::kVx), plan->status.c_str(), plan->max_violation, plan->violation.c_str(),
-                     plan->violation_stage, plan->sqp_iterations, plan->qp_iterations, 1e3 * plan->solve_time_s);
       u = plan->u.front();
       if (opt.progress && step % (plant_per_mpc * 40) == 0)
         opt.progress(std::min(1.0, (laps.laps().size() + laps.s() / race.track->length()) / opt.laps));

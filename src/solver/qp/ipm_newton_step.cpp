@@ -86,7 +86,7 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine) {
   // Condensed right-hand side of every stage.
   for (int k = 0; k <= N; ++k) {
     StageRows& w = rows_[k];
-    const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
+    const int nu = dims_.nu[k], nx = dims_.nx[k];
     const auto rhs = [](bool soft, double t, double lam, double sl, double lams, double rt,
                         double rs, double rc, double rcs, double invds, double& rhos) {
       const double rho = (rc - lam * rt) / t;

@@ -20,7 +20,7 @@ double RiccatiQpSolver::linearizedResidual(const OcpQp& qp) {
   double norm = 0.0;
   for (int k = 0; k <= N; ++k) {
     StageRows& w = rows_[k];
-    const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
+    const int nu = dims_.nu[k], nx = dims_.nx[k];
     for (int j = 0; j < w.m; ++j) {
       double dl = 0.0;
       if (w.on_lo[j]) {
@@ -76,7 +76,7 @@ void RiccatiQpSolver::refineStep(const OcpQp& qp) {
   // Condensed right-hand side: only soft sides carry a residual (rho = 0, rho_s = -r_s).
   for (int k = 0; k <= N; ++k) {
     StageRows& w = rows_[k];
-    const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
+    const int nu = dims_.nu[k], nx = dims_.nx[k];
     for (int j = 0; j < w.m; ++j) {
       double rj = 0.0;
       if (w.soft_lo[j]) rj += (w.lam_lo[j] / w.t_lo[j]) * w.rsl_lo[j] * w.invds_lo[j];

@@ -52,6 +52,7 @@ SqpSolver::SqpSolver(const OcpNlp& shape, const SqpSettings& settings)
       hess_(shape.nz(), shape.nz()),
       eig_(shape.nz()),
       lam_g_(shape.stages(), Eigen::VectorXd::Zero(shape.ng())) {
+  if (const char* dir = std::getenv("CODRIVE_DUMP_QP")) dump_dir_ = dir;
   for (int k = 0; k < N_; ++k) {
     qp_.soft_g[k].lin_lower.setZero(ng_);
     qp_.soft_g[k].lin_upper.setZero(ng_);
@@ -171,39 +172,14 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
     QpSettings qs = settings_.qp;
     qs.time_limit_s = std::max(1e-3, settings_.time_limit_s - since(t0));
     qp_solver_.setSettings(qs);
-    if (const char* dir = std::getenv("CODRIVE_DUMP_QP")) {  // reproduction of real QPs
-      static int calls = 0;
-      if (calls++ % 100 == 0) writeOcpQp(qp_, std::string(dir) + "/mpc_qp_" + std::to_string(calls / 100) + ".txt");
-    }
+    if (!dump_dir_.empty() && qp_calls_++ % 100 == 0)  // every 100th QP, for reproduction
+      writeOcpQp(qp_, dump_dir_ + "/mpc_qp_" + std::to_string(qp_calls_ / 100) + ".txt");
     const QpStatus qs_status = qp_solver_.solve(qp_, sol_);
     stats_.qp_status = qs_status;
     stats_.qp_iterations += qp_solver_.stats().iterations;
     stats_.qp_time_s += qp_solver_.stats().solve_time_s;
     ++stats_.iterations;
     if (qs_status != QpStatus::Solved && qs_status != QpStatus::MaxIterations) {
-      if (std::getenv("CODRIVE_DEBUG_QP")) {
-        std::fprintf(stderr, "QP %s: %s\n", toString(qs_status), qp_solver_.stats().message);
-        static int dumps = 0;
-        if (dumps < 5 && qs_status == QpStatus::Infeasible) writeOcpQp(qp_, "/tmp/codrive_qp_" + std::string(toString(qs_status)) + "_" + std::to_string(dumps++) + ".txt");
-        for (int k = 0; k <= N_; ++k) {
-          for (int i = 0; i < nx_; ++i)
-            if (k > 0 && qp_.lbx[k](i) > qp_.ubx[k](i)) std::fprintf(stderr, " x bound %d@%d: %g > %g\n", i, k, qp_.lbx[k](i), qp_.ubx[k](i));
-          if (k < N_)
-            for (int i = 0; i < nu_; ++i)
-              if (qp_.lbu[k](i) > qp_.ubu[k](i)) std::fprintf(stderr, " u bound %d@%d: %g > %g\n", i, k, qp_.lbu[k](i), qp_.ubu[k](i));
-        }
-        std::fprintf(stderr, " x0 dev max %g\n", qp_.x0.cwiseAbs().maxCoeff());
-        for (int k = 1; k <= N_; ++k)
-          for (int i = 0; i < nx_; ++i) {
-            const double v = std::max(qp_.lbx[k](i) - sol_.x[k](i), sol_.x[k](i) - qp_.ubx[k](i));
-            if (v > 1e-3) std::fprintf(stderr, " x%d@%d viol %g (lb %g ub %g x %g)\n", i, k, v, qp_.lbx[k](i), qp_.ubx[k](i), sol_.x[k](i));
-          }
-        for (int k = 0; k < N_; ++k)
-          for (int i = 0; i < nu_; ++i) {
-            const double v = std::max(qp_.lbu[k](i) - sol_.u[k](i), sol_.u[k](i) - qp_.ubu[k](i));
-            if (v > 1e-3) std::fprintf(stderr, " u%d@%d viol %g\n", i, k, v);
-          }
-      }
       return finish(SqpStatus::QpFailure);
     }
     for (int k = 0; k < N_; ++k)  // multipliers of the general rows g <= 0 (upper side)

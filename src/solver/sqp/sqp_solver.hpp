@@ -73,6 +73,8 @@ class SqpSolver {
   Eigen::MatrixXd jn_, jg_, hess_;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
   std::vector<Eigen::VectorXd> lam_g_;  ///< path-constraint multipliers of the last QP
+  std::string dump_dir_;                ///< CODRIVE_DUMP_QP: write QPs there (diagnostics)
+  long qp_calls_ = 0;
 };
 
 }  // namespace codrive::solver

@@ -1,0 +1,127 @@
+// The command line's contract: exit status 2 and one line `codrive: error: FILE:LINE: ...` for
+// bad input, never a crash or a hang; `optimize` writes its three outputs.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string err;
+};
+
+/// Runs the codrive binary with arguments (stderr captured, stdout discarded), 120 s limit.
+Result run(const std::string& args) {
+  const std::string err_file = ::testing::TempDir() + "/codrive_cli_err.txt";
+  const std::string cmd = "timeout 120 " + std::string(CODRIVE_BINARY) + " " + args + " >/dev/null 2>" + err_file;
+  const int raw = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return r;
+}
+
+std::string temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+std::string shared(const std::string& rel) { return std::string(CODRIVE_SHARED_DIR) + "/" + rel; }
+
+/// Exit 2 with a single error line that names the file (and the line when given).
+void expectBadInput(const std::string& args, const std::string& file, int line = 0) {
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_EQ(r.err.rfind("codrive: error: ", 0), 0u) << r.err;
+  if (!file.empty()) EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+  if (line > 0) EXPECT_NE(r.err.find(file + ":" + std::to_string(line) + ":"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+const std::string kOut = " --out " + ::testing::TempDir() + "/cli_out";
+
+TEST(Cli, HelpAndBadOptions) {
+  EXPECT_EQ(run("--help").status, 0);
+  EXPECT_EQ(run("optimize --help").status, 0);
+  EXPECT_EQ(run("simulate --help").status, 0);
+  EXPECT_EQ(run("").status, 2);
+  EXPECT_EQ(run("fly").status, 2);
+  EXPECT_EQ(run("optimize --ds -1" + kOut).status, 2);
+  EXPECT_EQ(run("optimize --ds abc" + kOut).status, 2);
+  EXPECT_EQ(run("optimize").status, 2) << "missing --out";
+  EXPECT_EQ(run("simulate --stack fast" + kOut).status, 2);
+  EXPECT_EQ(run("simulate --plant bike" + kOut).status, 2);
+  EXPECT_EQ(run("maneuver --type wheelie" + kOut).status, 2);
+}
+
+TEST(Cli, BadTrackFiles) {
+  expectBadInput("optimize --track /nonexistent/track.csv" + kOut, "/nonexistent/track.csv");
+  expectBadInput("optimize --track " + ::testing::TempDir() + kOut, "");
+  const std::string header = "# x_m,y_m,w_tr_right_m,w_tr_left_m\n";
+  expectBadInput("optimize --track " + temp("empty.csv", "") + kOut, "empty.csv");
+  expectBadInput("optimize --track " + temp("junk.csv", std::string("\x7f" "ELF\x02\x01\x00\x00\xff\xfe", 10)) + kOut, "junk.csv");
+  std::string square = header;
+  for (int i = 0; i < 40; ++i) square += std::to_string(10.0 * std::cos(i * 0.157)) + "," + std::to_string(10.0 * std::sin(i * 0.157)) + ",2,2\n";
+  expectBadInput("optimize --track " + temp("nonnum.csv", header + "0,0,2,2\n1,abc,2,2\n2,0,2,2\n3,1,2,2\n") + kOut, "nonnum.csv", 3);
+  expectBadInput("optimize --track " + temp("nan.csv", square + "0,nan,2,2\n") + kOut, "nan.csv", 42);
+  expectBadInput("optimize --track " + temp("huge.csv", square + "1e300,0,2,2\n") + kOut, "huge.csv", 42);
+  expectBadInput("optimize --track " + temp("short.csv", square + "1,2\n") + kOut, "short.csv", 42);
+  expectBadInput("optimize --track " + temp("negw.csv", square + "9,1,-2,2\n") + kOut, "negw.csv", 42);
+  expectBadInput("optimize --track " + temp("zerow.csv", square + "9,1,0,2\n") + kOut, "zerow.csv", 42);
+  expectBadInput("optimize --track " + temp("three.csv", header + "0,0,2,2\n10,0,2,2\n5,8,2,2\n") + kOut, "three.csv");
+  std::string eight = header;  // a figure eight crosses itself
+  for (int i = 0; i < 80; ++i) {
+    const double t = i * 2.0 * M_PI / 80;
+    eight += std::to_string(30.0 * std::sin(t)) + "," + std::to_string(15.0 * std::sin(2.0 * t)) + ",1.5,1.5\n";
+  }
+  expectBadInput("optimize --track " + temp("eight.csv", eight) + kOut, "eight.csv");
+  std::string blue = "tag,x,y\n";
+  for (int i = 0; i < 30; ++i) blue += "blue," + std::to_string(10.0 * std::cos(i * 0.21)) + "," + std::to_string(10.0 * std::sin(i * 0.21)) + "\n";
+  expectBadInput("optimize --track " + temp("blue.csv", blue) + kOut, "blue.csv");
+}
+
+TEST(Cli, BadVehicleFiles) {
+  std::ifstream in(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  const std::string unknown = with("  mass_kg: 190.0", "  mass_kg: 190.0\n  masss_kg: 1.0");
+  expectBadInput("optimize --vehicle " + temp("unknown.yaml", unknown) + kOut, "unknown.yaml");
+  const std::string impossible = with("  mass_kg: 190.0", "  mass_kg: -190.0");
+  expectBadInput("optimize --vehicle " + temp("neg.yaml", impossible) + kOut, "neg.yaml");
+  expectBadInput("maneuver --type launch --vehicle " + temp("neg2.yaml", with("    mass_kg: 190.0", "    mass_kg: 0")) + kOut,
+                 "neg2.yaml");
+}
+
+TEST(Cli, OptimizeWritesTheContractOutputs) {
+  const std::string dir = ::testing::TempDir() + "/cli_optimize";
+  const Result r = run("optimize --track " + shared("tracks/fsg2019_cones.csv") + " --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"raceline.csv", "raceline_tum.csv", "tro.json"}) EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+  std::ifstream csv(dir + "/raceline.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "s_m,x_m,y_m,psi_rad,kappa_radpm,n_m,mu_rad,vx_mps,vy_mps,r_radps,fm_n,delta_rad,dfm_nps,ddelta_radps,mtv_nm,t_s");
+  std::ifstream tum(dir + "/raceline_tum.csv");
+  std::getline(tum, header);
+  EXPECT_EQ(header, "# s_m; x_m; y_m; psi_rad; kappa_radpm; vx_mps; ax_mps2");
+  std::ifstream json(dir + "/tro.json");
+  std::string body((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(body.find("\"status\": \"optimal\""), std::string::npos) << body;
+}
+
+}  // namespace
