@@ -9,15 +9,19 @@
 namespace codrive::planning {
 
 struct EmergencySettings {
-  double decel_mps2 = 8.0;          ///< regenerative braking, well inside the grip
-  double lateral_accel_mps2 = 8.0;  ///< yaw-rate targets keep v r below this
+  double decel_mps2 = 9.0;          ///< regenerative braking, well inside the grip
+  /// yaw-rate targets keep v r below this; with the braking about 0.9 of the low-speed grip, so
+  /// the slow-down can still follow a hairpin instead of running straight on
+  double lateral_accel_mps2 = 11.0;
   double min_speed_mps = 3.0;       ///< slows to this, then holds it (keeps steering authority)
   double horizon_s = 1.5;
   double dt_s = 0.025;
   double gain_n_radpm = 0.15;       ///< steering per metre off the centre line
   double gain_mu_1 = 0.8;           ///< steering per radian of heading error
   double predicted_excess_m = 1e9;  ///< MPC plan this far outside the track -> take over
-  int failed_ticks = 2;             ///< consecutive MPC failures -> take over
+  /// consecutive MPC failures -> take over; before that the shifted previous plan (1.5 s long)
+  /// is followed, which after a single timed-out tick is far closer to the line than a slow-down
+  int failed_ticks = 4;
   double hold_s = 0.5;              ///< minimum duration of a take-over
 };
 

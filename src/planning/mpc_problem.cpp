@@ -1,6 +1,5 @@
 #include "planning/mpc_problem.hpp"
 
-#include "model/autodiff.hpp"
 #include "planning/tro.hpp"
 
 namespace codrive::planning {
@@ -11,7 +10,6 @@ using model::kNx;
 using model::kNz;
 namespace X = model::X;
 namespace U = model::U;
-using Z = Eigen::Matrix<double, kNz, 1>;
 
 namespace {
 constexpr double kCostScale = 0.1;  // per-stage cost of order one, as in TRO
@@ -105,70 +103,9 @@ void MpcProblem::initialTerminalGuess(Eigen::Ref<Eigen::VectorXd> x) const {
   x = guess_terminal_ ? *guess_terminal_ : scaleState(x0_);
 }
 
-void MpcProblem::evalStage(int k, const Eigen::VectorXd& zv, double& cost, Eigen::Ref<Eigen::VectorXd> next,
-                           Eigen::Ref<Eigen::VectorXd> g) const {
-  const Z z = zv;
-  const auto out = stageFunctions<double>(k, z);
-  next = out.head<kNx>();
-  g = out.tail<kNg>();
-  cost = stageCost<double>(k, z);
-}
-
-void MpcProblem::evalStageJacobian(int k, const Eigen::VectorXd& zv, Eigen::Ref<Eigen::VectorXd> cost_grad,
-                                   Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g) const {
-  const Z z = zv;
-  Eigen::Matrix<double, kNx + kNg, 1> val;
-  Eigen::Matrix<double, kNx + kNg, kNz> jac;
-  model::valueAndJacobian<kNz, kNx + kNg>([&](const auto& zz) { return stageFunctions(k, zz); }, z, val, jac);
-  jac_next = jac.topRows<kNx>();
-  jac_g = jac.bottomRows<kNg>();
-  Eigen::Matrix<double, 1, 1> c;
-  Eigen::Matrix<double, 1, kNz> cj;
-  model::valueAndJacobian<kNz, 1>(
-      [&](const auto& zz) {
-        using T = typename std::decay_t<decltype(zz)>::Scalar;
-        return Eigen::Matrix<T, 1, 1>(stageCost(k, zz));
-      },
-      z, c, cj);
-  cost_grad = cj.transpose();
-}
-
-void MpcProblem::evalStageHessian(int k, const Eigen::VectorXd& zv, double sigma, const Eigen::VectorXd& lam_next,
-                                  const Eigen::VectorXd& lam_g, Eigen::Ref<Eigen::MatrixXd> hess) const {
-  const Z z = zv;
-  double v;
-  Z grad;
-  Eigen::Matrix<double, kNz, kNz> h;
-  model::valueGradientHessian<kNz>(
-      [&](const auto& zz) {
-        using T = typename std::decay_t<decltype(zz)>::Scalar;
-        const auto out = stageFunctions(k, zz);
-        T lag = sigma * stageCost(k, zz);
-        for (int i = 0; i < kNx; ++i) lag += lam_next(i) * out(i);
-        for (int i = 0; i < kNg; ++i) lag += lam_g(i) * out(kNx + i);
-        return lag;
-      },
-      z, v, grad, h);
-  hess = h;
-}
-
-void MpcProblem::evalStageCostHessian(int k, const Eigen::VectorXd& zv, Eigen::Ref<Eigen::MatrixXd> hess) const {
-  const Z z = zv;
-  double v;
-  Z grad;
-  Eigen::Matrix<double, kNz, kNz> h;
-  model::valueGradientHessian<kNz>([&](const auto& zz) { return stageCost(k, zz); }, z, v, grad, h);
-  hess = h;
-}
-
 void MpcProblem::evalStageCurvature(int k, const Eigen::VectorXd& zv, const Eigen::VectorXd& lam_g,
                                     Eigen::Ref<Eigen::MatrixXd> hess) const {
-  const Z z = zv;
-  double v;
-  Z grad;
-  Eigen::Matrix<double, kNz, kNz> h;
-  model::valueGradientHessian<kNz>(
-      [&](const auto& zz) {
+  hessianOf(zv, hess, [&](const auto& zz) {
         using T = typename std::decay_t<decltype(zz)>::Scalar;
         model::StateT<T> x;
         for (int i = 0; i < kNx; ++i) x(i) = zz(i) * stateScale()(i);
@@ -177,9 +114,7 @@ void MpcProblem::evalStageCurvature(int k, const Eigen::VectorXd& zv, const Eige
         for (int i = 0; i < kNg; ++i)
           if (lam_g(i) != 0.0) lag += lam_g(i) * g(i);
         return lag;
-      },
-      z, v, grad, h);
-  hess = h;
+  });
 }
 
 void MpcProblem::softPenalty(int k, Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const {
@@ -197,5 +132,7 @@ void MpcProblem::terminalSoftPenalty(Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref
   lin(X::kN) = settings_.soft_track_lin;
   quad(X::kN) = settings_.soft_track_quad;
 }
+
+template class AdStageNlp<MpcProblem>;
 
 }  // namespace codrive::planning

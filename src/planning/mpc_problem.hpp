@@ -8,11 +8,11 @@
 
 #include "model/constraints.hpp"
 #include "planning/mpc_settings.hpp"
-#include "solver/nlp/ocp_nlp.hpp"
+#include "planning/ad_stage_nlp.hpp"
 
 namespace codrive::planning {
 
-class MpcProblem : public solver::OcpNlp {
+class MpcProblem : public AdStageNlp<MpcProblem> {
  public:
   MpcProblem(const model::VehicleParams& vehicle, const MpcSettings& settings);
 
@@ -31,22 +31,12 @@ class MpcProblem : public solver::OcpNlp {
 
   // -- OcpNlp --
   int stages() const override { return settings_.horizon; }
-  int nx() const override { return model::kNx; }
-  int nu() const override { return model::kNu; }
-  int ng() const override { return model::kNg; }
   bool periodic() const override { return false; }
   void stageBounds(int k, Eigen::Ref<Eigen::VectorXd> z_lo, Eigen::Ref<Eigen::VectorXd> z_hi,
                    Eigen::Ref<Eigen::VectorXd> g_lo, Eigen::Ref<Eigen::VectorXd> g_hi) const override;
   void terminalBounds(Eigen::Ref<Eigen::VectorXd> x_lo, Eigen::Ref<Eigen::VectorXd> x_hi) const override;
   void initialGuess(int k, Eigen::Ref<Eigen::VectorXd> z) const override;
   void initialTerminalGuess(Eigen::Ref<Eigen::VectorXd> x) const override;
-  void evalStage(int k, const Eigen::VectorXd& z, double& cost, Eigen::Ref<Eigen::VectorXd> next,
-                 Eigen::Ref<Eigen::VectorXd> g) const override;
-  void evalStageJacobian(int k, const Eigen::VectorXd& z, Eigen::Ref<Eigen::VectorXd> cost_grad,
-                         Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g) const override;
-  void evalStageHessian(int k, const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lam_next,
-                        const Eigen::VectorXd& lam_g, Eigen::Ref<Eigen::MatrixXd> hess) const override;
-  void evalStageCostHessian(int k, const Eigen::VectorXd& z, Eigen::Ref<Eigen::MatrixXd> hess) const override;
   void evalStageCurvature(int k, const Eigen::VectorXd& z, const Eigen::VectorXd& lam_g,
                           Eigen::Ref<Eigen::MatrixXd> hess) const override;
   void softPenalty(int k, Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const override;
@@ -74,5 +64,7 @@ class MpcProblem : public solver::OcpNlp {
   const std::vector<Eigen::VectorXd>* guess_ = nullptr;
   const Eigen::VectorXd* guess_terminal_ = nullptr;
 };
+
+extern template class AdStageNlp<MpcProblem>;  // instantiated in mpc_problem.cpp
 
 }  // namespace codrive::planning

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "model/autodiff.hpp"
+#include "planning/ad_stage_nlp.hpp"
 #include "planning/speed_profile.hpp"
 
 namespace codrive::planning {
@@ -27,15 +27,12 @@ using Z = Eigen::Matrix<double, kNz, 1>;
 constexpr double kCostScale = 0.1;  // per-stage cost of order one for Ipopt
 
 /// TRO as a stage-wise NLP in scaled variables z = [x / sx; u / su].
-class TroNlp : public solver::OcpNlp {
+class TroNlp : public AdStageNlp<TroNlp> {
  public:
   TroNlp(const model::VehicleParams& p, const PathSamples& path, const TroSettings& s, const SpeedProfile& guess)
       : p_(p), path_(path), s_(s), guess_(guess), bounds_(model::boxBounds(p, s.vx_min_mps, std::min(s.vmax_mps, 90.0))) {}
 
   int stages() const override { return path_.size(); }
-  int nx() const override { return kNx; }
-  int nu() const override { return kNu; }
-  int ng() const override { return kNg; }
   bool periodic() const override { return true; }
 
   model::PathPoint point(int k) const {
@@ -100,53 +97,6 @@ class TroNlp : public solver::OcpNlp {
         std::clamp((delta(k1) - delta(k)) / dt, -p_.ddelta_max_radps, p_.ddelta_max_radps), 0.0;
     z.head<kNx>() = x.cwiseQuotient(stateScale());
     z.tail<kNu>() = u.cwiseQuotient(inputScale());
-  }
-
-  void evalStage(int k, const Eigen::VectorXd& zv, double& cost, Eigen::Ref<Eigen::VectorXd> next,
-                 Eigen::Ref<Eigen::VectorXd> g) const override {
-    const Z z = zv;
-    const auto out = stageFunctions<double>(k, z);
-    next = out.head<kNx>();
-    g = out.tail<kNg>();
-    cost = stageCost<double>(k, z);
-  }
-
-  void evalStageJacobian(int k, const Eigen::VectorXd& zv, Eigen::Ref<Eigen::VectorXd> cost_grad,
-                         Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g) const override {
-    const Z z = zv;
-    Eigen::Matrix<double, kNx + kNg, 1> val;
-    Eigen::Matrix<double, kNx + kNg, kNz> jac;
-    model::valueAndJacobian<kNz, kNx + kNg>([&](const auto& zz) { return stageFunctions(k, zz); }, z, val, jac);
-    jac_next = jac.topRows<kNx>();
-    jac_g = jac.bottomRows<kNg>();
-    Eigen::Matrix<double, 1, 1> c;
-    Eigen::Matrix<double, 1, kNz> cj;
-    model::valueAndJacobian<kNz, 1>(
-        [&](const auto& zz) {
-          using T = typename std::decay_t<decltype(zz)>::Scalar;
-          return Eigen::Matrix<T, 1, 1>(stageCost(k, zz));
-        },
-        z, c, cj);
-    cost_grad = cj.transpose();
-  }
-
-  void evalStageHessian(int k, const Eigen::VectorXd& zv, double sigma, const Eigen::VectorXd& lam_next,
-                        const Eigen::VectorXd& lam_g, Eigen::Ref<Eigen::MatrixXd> hess) const override {
-    const Z z = zv;
-    double v;
-    Z grad;
-    Eigen::Matrix<double, kNz, kNz> h;
-    model::valueGradientHessian<kNz>(
-        [&](const auto& zz) {
-          using T = typename std::decay_t<decltype(zz)>::Scalar;
-          const auto out = stageFunctions(k, zz);
-          T lag = sigma * stageCost(k, zz);
-          for (int i = 0; i < kNx; ++i) lag += lam_next(i) * out(i);
-          for (int i = 0; i < kNg; ++i) lag += lam_g(i) * out(kNx + i);
-          return lag;
-        },
-        z, v, grad, h);
-    hess = h;
   }
 
  private:
