@@ -38,6 +38,10 @@ enum : int {
 };
 }
 constexpr int kNg = G::kSize;
+/// The paper's path constraints (track, friction ellipses) plus the power limit come first; the
+/// traction and slip-angle rows after them only help real-time linearisations (MPC-Curv) and
+/// are left out of TRO, which Ipopt solves with exact second derivatives.
+constexpr int kNgTro = G::kTractionDrive;
 
 template <class T>
 using ConstraintsT = Eigen::Matrix<T, kNg, 1>;

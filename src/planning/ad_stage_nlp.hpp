@@ -9,10 +9,11 @@
 
 namespace codrive::planning {
 
-template <class Derived>
+/// Ng: the path-constraint rows the problem uses (stageFunctions returns kNx + Ng values).
+template <class Derived, int Ng = model::kNg>
 class AdStageNlp : public solver::OcpNlp {
  public:
-  static constexpr int kNx = model::kNx, kNu = model::kNu, kNg = model::kNg, kNz = model::kNz;
+  static constexpr int kNx = model::kNx, kNu = model::kNu, kNg = Ng, kNz = model::kNz;
   using Z = Eigen::Matrix<double, kNz, 1>;
 
   int nx() const override { return kNx; }

@@ -18,7 +18,7 @@ const model::Input& inputScale() {
 
 namespace {
 
-using model::kNg;
+constexpr int kNg = model::kNgTro;
 using model::kNu;
 using model::kNx;
 using model::kNz;
@@ -27,7 +27,7 @@ using Z = Eigen::Matrix<double, kNz, 1>;
 constexpr double kCostScale = 0.1;  // per-stage cost of order one for Ipopt
 
 /// TRO as a stage-wise NLP in scaled variables z = [x / sx; u / su].
-class TroNlp : public AdStageNlp<TroNlp> {
+class TroNlp : public AdStageNlp<TroNlp, model::kNgTro> {
  public:
   TroNlp(const model::VehicleParams& p, const PathSamples& path, const TroSettings& s, const SpeedProfile& guess)
       : p_(p), path_(path), s_(s), guess_(guess), bounds_(model::boxBounds(p, s.vx_min_mps, std::min(s.vmax_mps, 90.0))) {}
@@ -55,7 +55,7 @@ class TroNlp : public AdStageNlp<TroNlp> {
     const model::StateT<T> dxds = model::spatialDerivative(p_, x, u, pp.kappa_radpm);
     Eigen::Matrix<T, kNx + kNg, 1> out;
     for (int i = 0; i < kNx; ++i) out(i) = z(i) + path_.ds_m * dxds(i) / stateScale()(i);
-    out.template tail<kNg>() = model::pathConstraints(p_, x, pp);
+    out.template tail<kNg>() = model::pathConstraints(p_, x, pp).template head<kNg>();
     return out;
   }
   template <class T>

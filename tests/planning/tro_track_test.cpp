@@ -44,7 +44,7 @@ TEST_F(TroDefaultTrack, EveryConstraintHoldsAtEveryStage) {
   for (int k = 0; k < tro_->path.size(); ++k) {
     const model::PathPoint pp{tro_->path.kappa_radpm[k], tro_->path.width_left_m[k], tro_->path.width_right_m[k]};
     const model::ConstraintsT<double> g = model::pathConstraints(*vehicle_, tro_->x[k], pp);
-    for (int i = 0; i < model::kNg; ++i) EXPECT_LE(g(i), 1e-6) << model::constraintName(i) << " at stage " << k;
+    for (int i = 0; i < model::kNgTro; ++i) EXPECT_LE(g(i), 1e-6) << model::constraintName(i) << " at stage " << k;
     for (int i = 0; i < model::kNx; ++i) {
       EXPECT_GE(tro_->x[k](i), b.x_lo(i) - 1e-6) << model::stateName(i) << " at stage " << k;
       EXPECT_LE(tro_->x[k](i), b.x_hi(i) + 1e-6) << model::stateName(i) << " at stage " << k;
