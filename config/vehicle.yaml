@@ -40,12 +40,15 @@ limits:
   delta_max_rad: 0.5          # road-wheel steering angle
   dfm_max_nps: 30000.0        # motor force rate per axle
   ddelta_max_radps: 1.0       # steering rate (FS steering rack)
-  mtv_max_nm: 1500.0          # torque-vectoring yaw moment
+  mtv_max_nm: 800.0           # torque-vectoring yaw moment the wheels can add while they also
+                              # brake or drive (a plan using 1500 N m swings the yaw rate faster
+                              # than the car follows into a braking zone)
 
 friction_ellipse:             # (rho_long F_M)^2 + F_y^2 <= (lambda D F_N)^2, front and rear
   rho_long_1: 1.0
-  lambda_1: 0.88              # usable share of the peak: matched to the car's skidpad (about 21 m/s^2
-                              # at 23 m/s with load transfer and combined slip)
+  lambda_1: 0.75              # usable share of the peak: what the car reaches when braking and
+                              # cornering overlap (load transfer, load sensitivity, combined slip);
+                              # its steady skidpad alone gives about 0.85
 
 # The four-wheel simulator's own parameter set (read only by the simulator, src/sim). It repeats
 # the chassis figures on purpose: the plant and the planning model are separate descriptions of

@@ -25,11 +25,14 @@ int runCompare(const CompareOptions& o) {
   report::writeRacelineTum(race.line, o.out + "/tro/raceline_tum.csv");
   report::writeTroJson(race.tro, race.line, o.out + "/tro/tro.json");
   const sim::RunSummary full = runAndWrite(race, o.run, "full", "car", o.out + "/full");
-  const sim::RunSummary base = runAndWrite(race, o.run, "baseline", "car", o.out + "/baseline");
+  // the baseline cannot optimise torque vectoring: its line comes from TRO without M_tv
+  const sim::RaceSetup race_base = prepareRaceFrom(o.run, false);
+  const sim::RunSummary base = runAndWrite(race_base, o.run, "baseline", "car", o.out + "/baseline");
 
   nlohmann::json j;
   j["track"] = race.track_name;
   j["tro_lap_time_s"] = race.tro.lap_time_s;
+  j["tro_without_torque_vectoring_lap_time_s"] = race_base.tro.lap_time_s;
   auto entry = [](const sim::RunSummary& s) {
     return nlohmann::json{{"best_lap_s", s.best_lap_s}, {"mean_lap_s", s.mean_lap_s}, {"left_track", s.left_track},
                           {"completed", s.completed}, {"flying_laps", std::max(0, static_cast<int>(s.laps.size()) - 1)}};
@@ -40,6 +43,7 @@ int runCompare(const CompareOptions& o) {
 
   std::printf("\n%-28s %10s %10s\n", race.track_name.c_str(), "best [s]", "mean [s]");
   std::printf("%-28s %10.2f %10s\n", "TRO (upper bound)", race.tro.lap_time_s, "-");
+  std::printf("%-28s %10.2f %10s\n", "TRO without M_tv", race_base.tro.lap_time_s, "-");
   auto row = [](const char* name, const sim::RunSummary& s) {
     if (s.laps.size() >= 2)
       std::printf("%-28s %10.2f %10.2f%s\n", name, s.best_lap_s, s.mean_lap_s, s.left_track ? "  (left the track)" : "");

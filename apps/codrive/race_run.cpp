@@ -19,13 +19,14 @@ void addRunOptions(CLI::App* sub, RunOptions& o, bool) {
   sub->add_option("--llc-config", o.llc_file, "LLC tuning (default: bundled config/llc.yaml)");
 }
 
-sim::RaceSetup prepareRaceFrom(const RunOptions& o) {
+sim::RaceSetup prepareRaceFrom(const RunOptions& o, bool torque_vectoring) {
   sim::RaceInputs in;
   in.track_file = o.tv.track_file.empty() ? defaultTrackPath() : o.tv.track_file;
   in.vehicle_file = vehiclePath(o.tv);
   in.mpc_file = o.mpc_file.empty() ? dataPath("config/mpc.yaml") : o.mpc_file;
   in.track_margin_m = o.tv.track_margin_m;
   in.vmax_mps = o.tv.vmax_mps;
+  in.torque_vectoring = torque_vectoring;
   std::cerr << "codrive: trajectory optimisation of " << in.track_file << "\n";
   sim::RaceSetup race = sim::prepareRace(in);
   std::cerr << "codrive: TRO lap " << race.tro.lap_time_s << " s (" << race.tro.iterations << " Ipopt iterations, "

@@ -19,7 +19,8 @@ struct RunOptions {
 };
 
 void addRunOptions(CLI::App* sub, RunOptions& o, bool with_laps_default_note = true);
-sim::RaceSetup prepareRaceFrom(const RunOptions& o);
+/// TRO and everything the runs need; torque_vectoring false for the baseline's line.
+sim::RaceSetup prepareRaceFrom(const RunOptions& o, bool torque_vectoring = true);
 /// Runs one stack on one plant and writes DIR/summary.json and DIR/log.csv.
 sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& stack,
                             const std::string& plant, const std::string& dir);

@@ -13,7 +13,7 @@ namespace codrive::app {
 struct TrackVehicleOptions {
   std::string track_file;
   std::string vehicle_file;
-  double track_margin_m = 0.15;  ///< kept free at each edge (cone radius plus a little)
+  double track_margin_m = 0.6;   ///< kept free at each edge: cone radius plus the stack's tracking error on the car
   double vmax_mps = std::numeric_limits<double>::infinity();
 };
 

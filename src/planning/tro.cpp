@@ -30,7 +30,9 @@ constexpr double kCostScale = 0.1;  // per-stage cost of order one for Ipopt
 class TroNlp : public AdStageNlp<TroNlp, model::kNgTro> {
  public:
   TroNlp(const model::VehicleParams& p, const PathSamples& path, const TroSettings& s, const SpeedProfile& guess)
-      : p_(p), path_(path), s_(s), guess_(guess), bounds_(model::boxBounds(p, s.vx_min_mps, std::min(s.vmax_mps, 90.0))) {}
+      : p_(p), path_(path), s_(s), guess_(guess), bounds_(model::boxBounds(p, s.vx_min_mps, std::min(s.vmax_mps, 90.0))) {
+    if (!s.torque_vectoring) bounds_.u_lo(model::U::kMtv) = bounds_.u_hi(model::U::kMtv) = 0.0;
+  }
 
   int stages() const override { return path_.size(); }
   bool periodic() const override { return true; }

@@ -20,6 +20,8 @@ struct TroSettings {
   /// Hold the car on the centre line (|n| <= 1 cm): the reference "centre-line run" of the same
   /// car and model that the optimised line must beat.
   bool centre_line_only = false;
+  /// false: M_tv = 0, the line of a car without optimised torque vectoring (the paper's baseline)
+  bool torque_vectoring = true;
   model::CostWeights weights{};
   solver::IpoptSettings ipopt{};
 };

@@ -15,7 +15,7 @@ class TroDefaultTrack : public ::testing::Test {
   static void SetUpTestSuite() {
     vehicle_ = new model::VehicleParams(model::loadVehicleParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml"));
     track::TrackOptions opt;
-    opt.safety_margin_m = 0.15;
+    opt.safety_margin_m = 0.6;
     track_ = new track::ReferencePath(track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", opt));
     tro_ = new TroResult(solveTro(*vehicle_, samplePath(*track_, 0.5)));
   }

@@ -1,5 +1,6 @@
 #include "sim/closed_loop/car_loop.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>

@@ -16,6 +16,7 @@ RaceSetup prepareRace(const RaceInputs& in) {
   r.track_margin_m = in.track_margin_m;
   planning::TroSettings tro;
   tro.vmax_mps = in.vmax_mps;
+  tro.torque_vectoring = in.torque_vectoring;
   r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
   if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + r.tro.status);
   r.line = planning::makeRaceline(r.tro, *r.track);

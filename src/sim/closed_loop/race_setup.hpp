@@ -13,9 +13,10 @@ struct RaceInputs {
   std::string track_file;
   std::string vehicle_file;
   std::string mpc_file;
-  double track_margin_m = 0.15;
+  double track_margin_m = 0.6;   ///< room kept free at each edge (see the command line)
   double vmax_mps = 1e9;
   double ds_m = 0.5;
+  bool torque_vectoring = true;  ///< false: TRO without M_tv (the baseline's line)
 };
 
 struct RaceSetup {
