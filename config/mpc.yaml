@@ -3,7 +3,7 @@ horizon:
   stages_1: 40          # T = 40 (the paper)
   rate_hz: 40.0         # 40 Hz update
   time_scaling_1: 1.5   # sigma: stage = 1.5 / 40 s, horizon 1.5 s (the paper)
-  rk2_substeps_1: 2     # RK2 steps per stage: one 37.5 ms step is unstable on the fast lateral modes
+  rk2_substeps_1: 1     # RK2 steps per stage (the paper: one)
   terminal_n_band_m: 0.0  # the horizon ends within this band around the TRO line (soft)
 
 cost:                   # J = -s_dot + q_n n^2 + u^T R u + q_beta (beta_dyn - beta_kin)^2

@@ -105,16 +105,32 @@ void MpcProblem::initialTerminalGuess(Eigen::Ref<Eigen::VectorXd> x) const {
 
 void MpcProblem::evalStageCurvature(int k, const Eigen::VectorXd& zv, const Eigen::VectorXd& lam_g,
                                     Eigen::Ref<Eigen::MatrixXd> hess) const {
-  hessianOf(zv, hess, [&](const auto& zz) {
+  // The path constraints depend on the state only and the cost's input terms are the separable
+  // u^T R u: differentiate twice in the 7 states alone, the input block is 2 R (scaled).
+  const Eigen::Matrix<double, kNx, 1> zx = zv.head<kNx>();
+  double v;
+  Eigen::Matrix<double, kNx, 1> grad;
+  Eigen::Matrix<double, kNx, kNx> hx;
+  model::valueGradientHessian<kNx>(
+      [&](const auto& zz) {
         using T = typename std::decay_t<decltype(zz)>::Scalar;
+        Eigen::Matrix<T, kNz, 1> z;
+        z.template head<kNx>() = zz;
+        for (int i = kNx; i < kNz; ++i) z(i) = T(0.0);
         model::StateT<T> x;
         for (int i = 0; i < kNx; ++i) x(i) = zz(i) * stateScale()(i);
         const model::ConstraintsT<T> g = model::pathConstraints(p_, x, path_[k]);
-        T lag = stageCost(k, zz);
+        T lag = stageCost(k, z);
         for (int i = 0; i < kNg; ++i)
           if (lam_g(i) != 0.0) lag += lam_g(i) * g(i);
         return lag;
-  });
+      },
+      zx, v, grad, hx);
+  hess.setZero();
+  hess.topLeftCorner<kNx, kNx>() = hx;
+  const model::CostWeights& w = settings_.weights;
+  const double r[kNu] = {w.r_dfm, w.r_ddelta, w.r_mtv};
+  for (int i = 0; i < kNu; ++i) hess(kNx + i, kNx + i) = 2.0 * kCostScale * r[i] * inputScale()(i) * inputScale()(i);
 }
 
 void MpcProblem::softPenalty(int k, Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const {

@@ -47,7 +47,7 @@ void expectError(const std::string& text, const std::string& word, int line) {
 TEST(LlcConfig, BundledFileLoadsWithItsValues) {
   const LlcConfig c = loadLlcConfig(defaultLlcConfigPath());
   EXPECT_DOUBLE_EQ(c.full.sampler.delay_shift_s, 0.02);
-  EXPECT_DOUBLE_EQ(c.full.yaw.kp_nm_per_radps, 2000.0);
+  EXPECT_DOUBLE_EQ(c.full.yaw.kp_nm_per_radps, 5000.0);
   EXPECT_DOUBLE_EQ(c.full.acceleration.ki_nm_per_mps, 200.0);
   EXPECT_DOUBLE_EQ(c.full.steering.kd_s, 0.02);
   EXPECT_DOUBLE_EQ(c.baseline.sampler.delay_shift_s, 0.0);
@@ -76,7 +76,7 @@ TEST(LlcConfig, MissingKeyNamesKeyAndSection) {
 TEST(LlcConfig, BadNumberNamesKeyAndLine) {
   std::string text = edited("accel_kp_nm_per_mps2: 20.0", "accel_kp_nm_per_mps2: 20x");
   expectError(text, "full.accel_kp_nm_per_mps2", lineOf(text, "accel_kp_nm_per_mps2"));
-  text = edited("yaw_kp_nm_per_radps: 2000.0", "yaw_kp_nm_per_radps: .nan");
+  text = edited("yaw_kp_nm_per_radps: 5000.0", "yaw_kp_nm_per_radps: .nan");
   expectError(text, "full.yaw_kp_nm_per_radps", lineOf(text, "yaw_kp_nm_per_radps"));
   text = edited("fallback_decel_mps2: 5.0", "fallback_decel_mps2: 1e300");
   expectError(text, "outside", lineOf(text, "1e300"));

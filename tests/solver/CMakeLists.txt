@@ -8,4 +8,5 @@ codrive_add_test(solver_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/qp_warm_start_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/qp_failure_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/qp_allocation_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/qp_mpc_dump_test.cpp
   LIBS codrive_solver)

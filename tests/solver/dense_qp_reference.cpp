@@ -288,21 +288,26 @@ ActiveSetSolution solveOnActiveSet(const DenseQp& qp, const Eigen::VectorXd& gue
     K.block(0, n + i, n, 1) = -rows[i].transpose();
     b[n + i] = rhs[i];
   }
-  const Eigen::VectorXd sol = K.fullPivLu().solve(b);  // H v - A^T y = -c, A v = beta
-  ActiveSetSolution out;
-  out.v = sol.head(n);
-  out.objective = qp.objective(out.v);
-  out.active = m;
-  const Eigen::VectorXd Jw = qp.J * out.v;
-  for (int i = 0; i < n; ++i)
-    out.max_violation = std::max({out.max_violation, qp.lv[i] - out.v[i], out.v[i] - qp.uv[i]});
-  for (int i = 0; i < qp.J.rows(); ++i)
-    out.max_violation = std::max({out.max_violation, qp.lc[i] - Jw[i], Jw[i] - qp.uc[i]});
-  for (int i = 0; i < m; ++i)
-    if (sign[i] != 0.0) out.min_multiplier = std::min(out.min_multiplier, sign[i] * sol[n + i]);
-  const double kkt = (K * sol - b).lpNorm<Eigen::Infinity>();
-  out.valid = kkt < 1e-9 && out.max_violation < 1e-9 && out.min_multiplier > -1e-9;
-  return out;
+  // H v - A^T y = -c, A v = beta. Partial pivoting first (full pivoting costs ~20 s at MPC
+  // sizes); full pivoting when that fails, e.g. degenerate active rows make K singular.
+  const auto evaluate = [&](const Eigen::VectorXd& sol) {
+    ActiveSetSolution out;
+    out.v = sol.head(n);
+    out.objective = qp.objective(out.v);
+    out.active = m;
+    const Eigen::VectorXd Jw = qp.J * out.v;
+    for (int i = 0; i < n; ++i)
+      out.max_violation = std::max({out.max_violation, qp.lv[i] - out.v[i], out.v[i] - qp.uv[i]});
+    for (int i = 0; i < qp.J.rows(); ++i)
+      out.max_violation = std::max({out.max_violation, qp.lc[i] - Jw[i], Jw[i] - qp.uc[i]});
+    for (int i = 0; i < m; ++i)
+      if (sign[i] != 0.0) out.min_multiplier = std::min(out.min_multiplier, sign[i] * sol[n + i]);
+    const double kkt = (K * sol - b).lpNorm<Eigen::Infinity>();
+    out.valid = kkt < 1e-9 && out.max_violation < 1e-9 && out.min_multiplier > -1e-9;
+    return out;
+  };
+  const ActiveSetSolution fast = evaluate(K.partialPivLu().solve(b));
+  return fast.valid ? fast : evaluate(K.fullPivLu().solve(b));
 }
 
 DenseSolution referenceSolution(const OcpQp& qp) {

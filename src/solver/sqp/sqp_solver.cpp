@@ -38,19 +38,13 @@ SqpSolver::SqpSolver(const OcpNlp& shape, const SqpSettings& settings)
       qp_(dimsOf(shape)),
       sol_(dimsOf(shape)),
       qp_solver_(dimsOf(shape), settings.qp),
+      ws_(nx_, nu_, ng_),
       zlo_(shape.nz()),
       zhi_(shape.nz()),
       glo_(ng_),
       ghi_(ng_),
       next_(nx_),
       g_(ng_),
-      grad_(shape.nz()),
-      lin_(ng_),
-      quad_(ng_),
-      jn_(nx_, shape.nz()),
-      jg_(ng_, shape.nz()),
-      hess_(shape.nz(), shape.nz()),
-      eig_(shape.nz()),
       lam_g_(shape.stages(), Eigen::VectorXd::Zero(shape.ng())) {
   if (const char* dir = std::getenv("CODRIVE_DUMP_QP")) dump_dir_ = dir;
   for (int k = 0; k < N_; ++k) {
@@ -65,52 +59,67 @@ SqpSolver::SqpSolver(const OcpNlp& shape, const SqpSettings& settings)
   qp_.soft_x[N_].quad_upper.setZero(nx_);
 }
 
-void SqpSolver::linearize(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt) {
-  const int nz = nx_ + nu_;
-  for (int k = 0; k < N_; ++k) {
-    const Eigen::VectorXd& zk = z[k];
-    double cost;
-    p.evalStage(k, zk, cost, next_, g_);
-    p.evalStageJacobian(k, zk, grad_, jn_, jg_);
-    if (settings_.constraint_curvature)
-      p.evalStageCurvature(k, zk, lam_g_[k], hess_);
-    else
-      p.evalStageCostHessian(k, zk, hess_);
-    // convexify: clip the eigenvalues of the symmetric stage Hessian from below
-    eig_.compute(0.5 * (hess_ + hess_.transpose()));
-    Eigen::VectorXd ev = eig_.eigenvalues().cwiseMax(settings_.hessian_floor);
-    hess_.noalias() = eig_.eigenvectors() * ev.asDiagonal() * eig_.eigenvectors().transpose();
-
-    qp_.Q[k] = hess_.topLeftCorner(nx_, nx_);
-    qp_.R[k] = hess_.bottomRightCorner(nu_, nu_);
-    qp_.S[k] = hess_.bottomLeftCorner(nu_, nx_);
-    qp_.q[k] = grad_.head(nx_);
-    qp_.r[k] = grad_.tail(nu_);
-    qp_.A[k] = jn_.leftCols(nx_);
-    qp_.B[k] = jn_.rightCols(nu_);
-    const Eigen::VectorXd& xnext = (k + 1 < N_) ? z[k + 1] : xt;
-    qp_.b[k] = next_ - xnext.head(nx_);
-
-    p.stageBounds(k, zlo_, zhi_, glo_, ghi_);
-    if (k == 0) {
-      qp_.x0 = zlo_.head(nx_) - zk.head(nx_);  // the fixed (measured) first state
-    } else {
-      qp_.lbx[k] = zlo_.head(nx_) - zk.head(nx_);
-      qp_.ubx[k] = zhi_.head(nx_) - zk.head(nx_);
-    }
-    qp_.lbu[k] = zlo_.tail(nu_) - zk.tail(nu_);
-    qp_.ubu[k] = zhi_.tail(nu_) - zk.tail(nu_);
-    qp_.C[k] = jg_.leftCols(nx_);
-    qp_.D[k] = jg_.rightCols(nu_);
-    qp_.lg[k] = glo_ - g_;
-    qp_.ug[k] = ghi_ - g_;
-    p.softPenalty(k, lin_, quad_);
-    qp_.soft_g[k].lin_lower = lin_;
-    qp_.soft_g[k].lin_upper = lin_;
-    qp_.soft_g[k].quad_lower = quad_;
-    qp_.soft_g[k].quad_upper = quad_;
+void SqpSolver::linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt, int k,
+                               StageWorkspace& w) {
+  const Eigen::VectorXd& zk = z[k];
+  double cost;
+  p.evalStage(k, zk, cost, w.next, w.g);
+  p.evalStageJacobian(k, zk, w.grad, w.jn, w.jg);
+  if (settings_.constraint_curvature)
+    p.evalStageCurvature(k, zk, lam_g_[k], w.hess);
+  else
+    p.evalStageCostHessian(k, zk, w.hess);
+  // convexify: clip the eigenvalues of the symmetric stage Hessian from below; when the inputs
+  // enter separably (no state-input block, diagonal input block) only the state block needs an
+  // eigen-decomposition
+  w.sym = 0.5 * (w.hess + w.hess.transpose());
+  const bool separable = w.sym.bottomLeftCorner(nu_, nx_).isZero(0.0) &&
+                         w.sym.bottomRightCorner(nu_, nu_).isDiagonal(0.0);
+  if (separable) {
+    w.eig_x.compute(w.sym.topLeftCorner(nx_, nx_));
+    w.ev.head(nx_) = w.eig_x.eigenvalues().cwiseMax(settings_.hessian_floor);
+    w.hess.setZero();
+    w.hess.topLeftCorner(nx_, nx_).noalias() =
+        w.eig_x.eigenvectors() * w.ev.head(nx_).asDiagonal() * w.eig_x.eigenvectors().transpose();
+    for (int i = 0; i < nu_; ++i) w.hess(nx_ + i, nx_ + i) = std::max(w.sym(nx_ + i, nx_ + i), settings_.hessian_floor);
+  } else {
+    w.eig.compute(w.sym);
+    w.ev = w.eig.eigenvalues().cwiseMax(settings_.hessian_floor);
+    w.hess.noalias() = w.eig.eigenvectors() * w.ev.asDiagonal() * w.eig.eigenvectors().transpose();
   }
-  (void)nz;
+
+  qp_.Q[k] = w.hess.topLeftCorner(nx_, nx_);
+  qp_.R[k] = w.hess.bottomRightCorner(nu_, nu_);
+  qp_.S[k] = w.hess.bottomLeftCorner(nu_, nx_);
+  qp_.q[k] = w.grad.head(nx_);
+  qp_.r[k] = w.grad.tail(nu_);
+  qp_.A[k] = w.jn.leftCols(nx_);
+  qp_.B[k] = w.jn.rightCols(nu_);
+  const Eigen::VectorXd& xnext = (k + 1 < N_) ? z[k + 1] : xt;
+  qp_.b[k] = w.next - xnext.head(nx_);
+
+  p.stageBounds(k, w.zlo, w.zhi, w.glo, w.ghi);
+  if (k == 0) {
+    qp_.x0 = w.zlo.head(nx_) - zk.head(nx_);  // the fixed (measured) first state
+  } else {
+    qp_.lbx[k] = w.zlo.head(nx_) - zk.head(nx_);
+    qp_.ubx[k] = w.zhi.head(nx_) - zk.head(nx_);
+  }
+  qp_.lbu[k] = w.zlo.tail(nu_) - zk.tail(nu_);
+  qp_.ubu[k] = w.zhi.tail(nu_) - zk.tail(nu_);
+  qp_.C[k] = w.jg.leftCols(nx_);
+  qp_.D[k] = w.jg.rightCols(nu_);
+  qp_.lg[k] = w.glo - w.g;
+  qp_.ug[k] = w.ghi - w.g;
+  p.softPenalty(k, w.lin, w.quad);
+  qp_.soft_g[k].lin_lower = w.lin;
+  qp_.soft_g[k].lin_upper = w.lin;
+  qp_.soft_g[k].quad_lower = w.quad;
+  qp_.soft_g[k].quad_upper = w.quad;
+}
+
+void SqpSolver::linearize(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt) {
+  for (int k = 0; k < N_; ++k) linearizeStage(p, z, xt, k, ws_);
   // terminal stage: bounds on x_N, a small curvature keeps its Riccati block positive
   Eigen::VectorXd xlo = Eigen::VectorXd::Constant(nx_, -1e20), xhi = Eigen::VectorXd::Constant(nx_, 1e20);
   p.terminalBounds(xlo, xhi);

@@ -26,7 +26,8 @@ struct SqpSettings {
   double time_limit_s = 0.010;     ///< no new iteration starts after this
   double step_tolerance = 1e-6;    ///< stop when the largest scaled step is below this
   bool constraint_curvature = true; ///< add lam^T d2g (else the cost Hessian only)
-  double hessian_floor = 0.1;      ///< smallest eigenvalue kept in the convexified Hessian (scaled units)
+  double hessian_floor = 0.1;
+  int threads = 1;                 ///< linearisation threads (1 or 2)      ///< smallest eigenvalue kept in the convexified Hessian (scaled units)
   QpSettings qp{};
 };
 
@@ -68,10 +69,21 @@ class SqpSolver {
   OcpQp qp_;
   OcpQpSolution sol_;
   RiccatiQpSolver qp_solver_;
-  // workspaces
-  Eigen::VectorXd zlo_, zhi_, glo_, ghi_, next_, g_, grad_, lin_, quad_;
-  Eigen::MatrixXd jn_, jg_, hess_;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
+  /// Scratch of the linearisation of one stage.
+  struct StageWorkspace {
+    StageWorkspace(int nx, int nu, int ng)
+        : zlo(nx + nu), zhi(nx + nu), glo(ng), ghi(ng), next(nx), g(ng), grad(nx + nu), lin(ng), quad(ng),
+          ev(nx + nu), jn(nx, nx + nu), jg(ng, nx + nu), hess(nx + nu, nx + nu), sym(nx + nu, nx + nu), eig(nx + nu),
+          eig_x(nx) {}
+    Eigen::VectorXd zlo, zhi, glo, ghi, next, g, grad, lin, quad, ev;
+    Eigen::MatrixXd jn, jg, hess, sym;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig, eig_x;
+  };
+  void linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt, int k,
+                      StageWorkspace& w);
+  StageWorkspace ws_;
+  // measureViolation's scratch
+  Eigen::VectorXd zlo_, zhi_, glo_, ghi_, next_, g_;
   std::vector<Eigen::VectorXd> lam_g_;  ///< path-constraint multipliers of the last QP
   std::string dump_dir_;                ///< CODRIVE_DUMP_QP: write QPs there (diagnostics)
   long qp_calls_ = 0;

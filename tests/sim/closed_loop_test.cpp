@@ -1,0 +1,54 @@
+// The full stack in closed loop on the four-wheel simulator: MPC-Curv 40 Hz, LLC 200 Hz, motor
+// control 1 kHz, noisy delayed estimates. It stays on the track lap after lap, close to the TRO
+// bound, on the bundled circuit and on a real competition track.
+#include <gtest/gtest.h>
+
+#include "sim/closed_loop/car_loop.hpp"
+
+namespace codrive::sim {
+namespace {
+
+RunSummary drive(const std::string& track_file, int laps) {
+  RaceInputs in;
+  in.track_file = track_file;
+  in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
+  in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
+  RaceSetup race = prepareRace(in);
+  // no wall-clock cut-offs: the outcome must not depend on the machine's load
+  race.mpc.sqp.time_limit_s = 1.0;
+  LoopOptions opt;
+  opt.laps = laps;
+  opt.keep_log = false;
+  opt.noise = true;
+  const CarLoopFiles files{in.vehicle_file, std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml"};
+  return runOnCar(race, files, opt);
+}
+
+void expectFastAndOnTrack(const RunSummary& s, int laps, double max_ratio) {
+  ASSERT_TRUE(s.completed) << s.failure;
+  ASSERT_EQ(static_cast<int>(s.laps.size()), laps);
+  EXPECT_FALSE(s.left_track) << "body beyond the edge by " << s.max_abs_n_excess_m << " m";
+  for (const LapRecord& l : s.laps)
+    if (l.lap >= 2) EXPECT_LE(l.time_s, max_ratio * s.tro_lap_time_s) << "flying lap " << l.lap;
+  EXPECT_GE(s.best_lap_s, s.tro_lap_time_s) << "faster than the offline optimum: lap timing is off";
+  EXPECT_LT(s.yaw_rate_rms_relative_1, 0.2) << "the LLC tracks the planned yaw rate";
+  EXPECT_GT(s.slip_band_fraction_1, 0.95) << "traction control keeps the slip ratio in its band";
+  std::cout << s.track << ": TRO " << s.tro_lap_time_s << " s, best " << s.best_lap_s << " s, mean " << s.mean_lap_s
+            << " s, yaw-rate RMS " << s.yaw_rate_rms_error_radps << " rad/s, emergency " << s.emergency_activations
+            << ", MPC median " << s.mpc.median_ms << " ms, max " << s.mpc.max_ms << " ms\n";
+}
+
+TEST(FullStackOnCar, TenLapsOnTheDefaultCircuit) {
+  const RunSummary s = drive(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", 10);
+  expectFastAndOnTrack(s, 10, 1.07);
+  EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
+}
+
+TEST(FullStackOnCar, FiveLapsOnFsg2019) {
+  const RunSummary s = drive(std::string(CODRIVE_SHARED_DIR) + "/tracks/fsg2019_cones.csv", 5);
+  expectFastAndOnTrack(s, 5, 1.07);
+  EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
+}
+
+}  // namespace
+}  // namespace codrive::sim
