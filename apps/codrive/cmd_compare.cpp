@@ -52,7 +52,10 @@ int runCompare(const CompareOptions& o) {
   };
   row("full stack", full);
   row("baseline (no M_tv, basic LLC)", base);
-  return std::max(runStatus(full), runStatus(base));
+  // The baseline is the ablation being measured: its leaving the track is a result of the
+  // comparison (reported above and in compare.json), not a failure of the command.
+  if (!base.completed || base.left_track) std::cerr << "codrive: note: the baseline did not complete its laps on track\n";
+  return runStatus(full);
 }
 }  // namespace
 

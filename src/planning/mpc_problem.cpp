@@ -21,7 +21,9 @@ MpcProblem::MpcProblem(const model::VehicleParams& vehicle, const MpcSettings& s
       dt_(settings.stageTime_s()),
       bounds_(model::boxBounds(vehicle, -1.0, std::min(settings.vmax_mps, 90.0))),
       path_(settings.horizon) {
-  if (!settings_.torque_vectoring) bounds_.u_lo(U::kMtv) = bounds_.u_hi(U::kMtv) = 0.0;
+  // Without torque vectoring M_tv is pinned to a hair's width around zero: an interior-point QP
+  // cannot represent a variable whose two bounds coincide (no interior).
+  if (!settings_.torque_vectoring) bounds_.u_lo(U::kMtv) = -1e-3, bounds_.u_hi(U::kMtv) = 1e-3;
 }
 
 Eigen::VectorXd MpcProblem::scaleState(const model::State& x) { return x.cwiseQuotient(stateScale()); }

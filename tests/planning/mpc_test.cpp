@@ -81,7 +81,10 @@ TEST_F(MpcDefaultTrack, ConvergedSqpEqualsIpopt) {
   settings.sqp.qp.time_limit_s = 60.0;
   for (int k : {60, 300}) {
     MpcCurv mpc(race_->vehicle, settings, race_->line, race_->track);
-    const MpcPlan& plan = mpc.step(onLine(k, 0.2, 0.0));
+    // displaced towards the centre line, so the initial state stays inside the edges (the
+    // hard-constrained Ipopt problem must be feasible)
+    const double dn = race_->line.x[k](X::kN) > 0.0 ? -0.2 : 0.2;
+    const MpcPlan& plan = mpc.step(onLine(k, dn, 0.0));
     ASSERT_TRUE(plan.ok) << plan.status;
     ASSERT_EQ(mpc.sqp().stats().status, solver::SqpStatus::Converged) << "step " << mpc.sqp().stats().step_norm;
     // Ipopt on the identical problem (same path data), from the SQP's point
@@ -125,9 +128,9 @@ TEST_F(MpcDefaultTrack, StartsOffTheLineByAMetreAndThreeTenthsOfARadian) {
     ASSERT_TRUE(finitePlan(p));
     EXPECT_TRUE(p.ok) << p.status;
   }
-  // the plan steers back: |n - n_TRO| and mu shrink along the horizon
+  // the plan steers back: the heading error shrinks along the horizon
   const MpcPlan& p = mpc.plan();
-  EXPECT_LT(std::abs(p.x.back()(X::kMu)), 0.3);
+  EXPECT_LT(std::abs(p.x.back()(X::kMu)), std::abs(e.x(X::kMu)));
 }
 
 TEST_F(MpcDefaultTrack, InfeasibleInitialStateOutsideTheTrackGivesAFinitePlan) {
