@@ -230,18 +230,11 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
       break;
     }
   }
-  sum.laps = laps.laps();
-  sum.mpc = TimingStats::of(mpc_times);
   sum.llc = TimingStats::of(llc_times);
   sum.yaw_rate_rms_error_radps = yaw_samples ? std::sqrt(yaw_err2 / yaw_samples) : 0.0;
   sum.yaw_rate_rms_relative_1 = yaw_ref2 > 0.0 ? std::sqrt(yaw_err2 / yaw_ref2) : 0.0;
   sum.slip_band_fraction_1 = slip_samples ? static_cast<double>(slip_inside) / slip_samples : 1.0;
-  sum.sim_time_s = t;
-  sum.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
-  sum.realtime_factor = sum.sim_time_s / std::max(sum.wall_time_s, 1e-9);
-  sum.finalise();
-  sum.left_track = sum.left_track || laps.maxExcess() > 0.0;
-  sum.max_abs_n_excess_m = std::max(sum.max_abs_n_excess_m, laps.maxExcess());
+  sum.close(laps, std::move(mpc_times), t, std::chrono::duration<double>(Clock::now() - wall0).count());
   return sum;
 }
 

@@ -149,14 +149,7 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
       break;
     }
   }
-  sum.laps = laps.laps();
-  sum.mpc = TimingStats::of(mpc_times);
-  sum.sim_time_s = t;
-  sum.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
-  sum.realtime_factor = sum.sim_time_s / std::max(sum.wall_time_s, 1e-9);
-  sum.finalise();
-  sum.left_track = sum.left_track || laps.maxExcess() > 0.0;
-  sum.max_abs_n_excess_m = std::max(sum.max_abs_n_excess_m, laps.maxExcess());
+  sum.close(laps, std::move(mpc_times), t, std::chrono::duration<double>(Clock::now() - wall0).count());
   return sum;
 }
 

@@ -38,4 +38,15 @@ void RunSummary::finalise() {
   mean_lap_s = flying ? sum / flying : 0.0;
 }
 
+void RunSummary::close(const LapMonitor& monitor, std::vector<double> mpc_times_s, double sim_time, double wall_time) {
+  laps = monitor.laps();
+  mpc = TimingStats::of(std::move(mpc_times_s));
+  sim_time_s = sim_time;
+  wall_time_s = wall_time;
+  realtime_factor = sim_time_s / std::max(wall_time_s, 1e-9);
+  finalise();
+  left_track = left_track || monitor.maxExcess() > 0.0;
+  max_abs_n_excess_m = std::max(max_abs_n_excess_m, monitor.maxExcess());
+}
+
 }  // namespace codrive::sim

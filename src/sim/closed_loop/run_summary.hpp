@@ -47,6 +47,9 @@ struct RunSummary {
   double max_abs_n_excess_m = 0.0;
   std::vector<LogRow> log;
   void finalise();  ///< best/mean over the flying laps (2..N), left_track
+  /// The end of a run: laps and body excess from the monitor (the unfinished lap included),
+  /// MPC timing, simulated and wall time; then finalise().
+  void close(const LapMonitor& monitor, std::vector<double> mpc_times_s, double sim_time_s, double wall_time_s);
 };
 
 }  // namespace codrive::sim
