@@ -21,7 +21,9 @@ struct Result {
 
 /// Runs the codrive binary with arguments (stderr captured, stdout discarded), 120 s limit.
 Result run(const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "/codrive_cli_err.txt";
+  // one file per test: ctest runs the cases in parallel
+  const std::string err_file = ::testing::TempDir() + "/codrive_cli_err_" +
+                               ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   const std::string cmd = "timeout 120 " + std::string(CODRIVE_BINARY) + " " + args + " >/dev/null 2>" + err_file;
   const int raw = std::system(cmd.c_str());
   Result r;
@@ -32,7 +34,8 @@ Result run(const std::string& args) {
 }
 
 std::string temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  const std::string path = ::testing::TempDir() + "/" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

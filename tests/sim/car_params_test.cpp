@@ -42,7 +42,9 @@ struct Failure {
 };
 
 Failure loadText(const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/sim_vehicle_test.yaml";
+  // one file per test: ctest runs the cases of this suite in parallel
+  const std::string path = ::testing::TempDir() + "/sim_vehicle_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
   std::ofstream(path) << text;
   try {
     loadCarParams(path);
