@@ -217,18 +217,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
       r.emergency = in_emergency;
       sum.log.push_back(r);
     }
-    if (static_cast<int>(laps.laps().size()) >= opt.laps) {
-      sum.completed = true;
-      break;
-    }
-    if (laps.excess() > opt.abort_excess_m) {
-      sum.failure = "the car left the track";
-      break;
-    }
-    if (t > t_max) {
-      sum.failure = "time limit reached before the laps were driven";
-      break;
-    }
+    if (sum.stopAfterStep(laps, opt.laps, opt.abort_excess_m, t, t_max)) break;
   }
   sum.llc = TimingStats::of(llc_times);
   sum.yaw_rate_rms_error_radps = yaw_samples ? std::sqrt(yaw_err2 / yaw_samples) : 0.0;

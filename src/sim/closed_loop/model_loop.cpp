@@ -136,18 +136,7 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
       r.lap = static_cast<int>(laps.laps().size()) + 1;
       sum.log.push_back(r);
     }
-    if (static_cast<int>(laps.laps().size()) >= opt.laps) {
-      sum.completed = true;
-      break;
-    }
-    if (laps.excess() > opt.abort_excess_m) {
-      sum.failure = "the car left the track";
-      break;
-    }
-    if (t > t_max) {
-      sum.failure = "time limit reached before the laps were driven";
-      break;
-    }
+    if (sum.stopAfterStep(laps, opt.laps, opt.abort_excess_m, t, t_max)) break;
   }
   sum.close(laps, std::move(mpc_times), t, std::chrono::duration<double>(Clock::now() - wall0).count());
   return sum;
