@@ -28,20 +28,23 @@ enum : int {
   kEllipseRear,
   kPowerDrive,     ///< 2 F_M v_x / P_max - 1
   kPowerRegen,     ///< -2 F_M v_x / P_max - 1
-  kTractionDrive,  ///< rho F_M / (lambda D min(F_NF, F_NR)) - 1
-  kTractionBrake,  ///< -rho F_M / (lambda D min(F_NF, F_NR)) - 1
   kSlipFrontPos,   ///< alpha_F / alpha_peak - 1
   kSlipFrontNeg,   ///< -alpha_F / alpha_peak - 1
   kSlipRearPos,    ///< alpha_R / alpha_peak - 1
   kSlipRearNeg,    ///< -alpha_R / alpha_peak - 1
+  kTractionDrive,  ///< rho F_M / (lambda D min(F_NF, F_NR)) - 1
+  kTractionBrake,  ///< -rho F_M / (lambda D min(F_NF, F_NR)) - 1
   kSize
 };
 }
 constexpr int kNg = G::kSize;
-/// The paper's path constraints (track, friction ellipses) plus the power limit come first; the
-/// traction and slip-angle rows after them only help real-time linearisations (MPC-Curv) and
-/// are left out of TRO, which Ipopt solves with exact second derivatives.
-constexpr int kNgTro = G::kTractionDrive;
+/// TRO uses the paper's path constraints (track, friction ellipses), the power limit and the
+/// slip-angle rows. The slip rows do not move the optimum (|F_y| <= lambda D F_N with lambda < 1
+/// already keeps alpha below the peak, and past the peak this tyre still gives more than
+/// lambda D), but they keep Ipopt's iterates off the tyre's saturated branch: there the
+/// ellipse's gradient vanishes and the restoration phase stalls ("infeasible" on tight hairpins).
+/// The traction rows only help real-time linearisations (MPC-Curv).
+constexpr int kNgTro = G::kTractionDrive;  // rows before the traction rows
 
 template <class T>
 using ConstraintsT = Eigen::Matrix<T, kNg, 1>;
@@ -97,8 +100,8 @@ ConstraintsT<T> pathConstraints(const VehicleParams& p, const StateT<T>& x, cons
 inline const char* constraintName(int i) {
   static const char* names[] = {"track_left(+mu)", "track_left(-mu)", "track_right(+mu)", "track_right(-mu)",
                                 "friction_ellipse_front", "friction_ellipse_rear", "power_drive", "power_regen",
-                                "traction_drive", "traction_brake", "slip_front(+)", "slip_front(-)",
-                                "slip_rear(+)", "slip_rear(-)"};
+                                "slip_front(+)", "slip_front(-)", "slip_rear(+)", "slip_rear(-)",
+                                "traction_drive", "traction_brake"};
   return names[i];
 }
 

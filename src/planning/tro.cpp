@@ -1,6 +1,7 @@
 #include "planning/tro.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "planning/ad_stage_nlp.hpp"
 #include "planning/speed_profile.hpp"
@@ -109,6 +110,36 @@ class TroNlp : public AdStageNlp<TroNlp, model::kNgTro> {
   model::Bounds bounds_;
 };
 
+/// The worst violation in physical terms: which row or variable, by how much, where.
+std::string describeViolation(const solver::IpoptOcpResult& sol, const PathSamples& path) {
+  using Kind = solver::IpoptOcpResult::Violation::Kind;
+  const auto& w = sol.worst;
+  if (w.kind == Kind::kNone || sol.max_constraint_violation <= 1e-6) return "";
+  std::ostringstream os;
+  os.precision(3);
+  double amount = sol.max_constraint_violation;
+  switch (w.kind) {
+    case Kind::kDynamics:
+      amount *= stateScale()(w.index);
+      os << "dynamics of " << model::stateName(w.index);
+      break;
+    case Kind::kPathConstraint:
+      os << model::constraintName(w.index);
+      break;
+    default:
+      if (w.index < kNx) {
+        amount *= stateScale()(w.index);
+        os << "bound of " << model::stateName(w.index);
+      } else {
+        amount *= inputScale()(w.index - kNx);
+        os << "bound of " << model::inputName(w.index - kNx);
+      }
+  }
+  const int k = std::clamp(w.stage, 0, path.size() - 1);
+  os << " by " << amount << " at s = " << path.s_m[k] << " m";
+  return os.str();
+}
+
 }  // namespace
 
 TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path, const TroSettings& settings) {
@@ -123,6 +154,7 @@ TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path,
   r.iterations = sol.iterations;
   r.solve_time_s = sol.solve_time_s;
   r.max_constraint_violation = sol.max_constraint_violation;
+  r.worst_violation = describeViolation(sol, path);
   const int n = path.size();
   if (static_cast<int>(sol.z.size()) != n) return r;
   r.x.resize(n);

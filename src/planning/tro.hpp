@@ -34,6 +34,8 @@ struct TroResult {
   double lap_time_s = 0.0;      ///< sum of ds / s_dot over the stages
   double centre_line_lap_time_s = 0.0;  ///< the speed profile on the centre line (initial guess)
   double max_constraint_violation = 0.0;
+  /// Where that violation is, e.g. "track_left(+mu) by 0.31 at s = 63.5 m" ("" when feasible).
+  std::string worst_violation;
   PathSamples path;
   std::vector<model::State> x;  ///< stage states (x_N = x_0)
   std::vector<model::Input> u;

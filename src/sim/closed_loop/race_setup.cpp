@@ -18,7 +18,8 @@ RaceSetup prepareRace(const RaceInputs& in) {
   tro.vmax_mps = in.vmax_mps;
   tro.torque_vectoring = in.torque_vectoring;
   r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
-  if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + r.tro.status);
+  if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + r.tro.status +
+                                              (r.tro.worst_violation.empty() ? "" : " (worst: " + r.tro.worst_violation + ")"));
   r.line = planning::makeRaceline(r.tro, *r.track);
   return r;
 }

@@ -229,9 +229,22 @@ class OcpTnlp : public Ipopt::TNLP {
     // Largest violation of any constraint or bound at the returned point.
     std::vector<Number> xl(n), xu(n), gl(m), gu(m);
     get_bounds_info(n, xl.data(), xu.data(), m, gl.data(), gu.data());
+    using Kind = IpoptOcpResult::Violation::Kind;
     double viol = 0.0;
-    for (Index i = 0; i < n; ++i) viol = std::max({viol, xl[i] - x[i], x[i] - xu[i]});
-    for (Index i = 0; i < m; ++i) viol = std::max({viol, gl[i] - g[i], g[i] - gu[i]});
+    auto note = [&](double v, Kind kind, Index stage, Index index) {
+      if (v <= viol) return;
+      viol = v;
+      res_.worst = {kind, static_cast<int>(stage), static_cast<int>(index)};
+    };
+    for (Index i = 0; i < n; ++i) {
+      const Index k = i / nz_;
+      note(std::max(xl[i] - x[i], x[i] - xu[i]), k < N_ ? Kind::kStageBound : Kind::kTerminalBound, k, i % nz_);
+    }
+    for (Index i = 0; i < m; ++i) {
+      const Index k = i / rowsPerStage(), row = i % rowsPerStage();
+      note(std::max(gl[i] - g[i], g[i] - gu[i]), row < nx_ ? Kind::kDynamics : Kind::kPathConstraint, k,
+           row < nx_ ? row : row - nx_);
+    }
     res_.max_constraint_violation = viol;
   }
 

@@ -26,6 +26,13 @@ struct IpoptOcpResult {
   double objective = 0.0;
   double solve_time_s = 0.0;
   double max_constraint_violation = 0.0;
+  /// Where the largest violation is (stage -1 when there is none).
+  struct Violation {
+    enum class Kind { kNone, kDynamics, kPathConstraint, kStageBound, kTerminalBound };
+    Kind kind = Kind::kNone;
+    int stage = -1;
+    int index = -1;  ///< state row (dynamics), constraint row, or variable of z_k / x_N
+  } worst;
   std::vector<Eigen::VectorXd> z;  ///< N stage vectors [x_k; u_k]
   Eigen::VectorXd x_terminal;      ///< x_N (non-periodic problems)
 };
