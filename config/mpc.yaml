@@ -20,6 +20,10 @@ soft_constraints:       # penalties on violations, so an infeasible linearisatio
   ellipse_quad_1: 1000.0
   terminal_speed_lin_spm: 1000.0
   terminal_speed_quad_s2pm2: 10000.0
+  initial_relaxation_stages_1: 0  # a grip row (ellipse, power, slip) the measured state violates
+                                  # is relaxed to that excess at stage 0, fading to its bound
+                                  # over this many stages
+  initial_relaxation_track_stages_1: 0  # the same for the track rows
 
 low_speed:              # kinematic blend of the v_y and r equations for a standing start
   kinematic_below_mps: 1.5

@@ -34,6 +34,8 @@ MpcSettings loadMpcSettings(const std::string& path) {
     s.soft_ellipse_quad = c.number("ellipse_quad_1", 0.0, 1e9);
     s.soft_terminal_lin = c.number("terminal_speed_lin_spm", 0.0, 1e9);
     s.soft_terminal_quad = c.number("terminal_speed_quad_s2pm2", 0.0, 1e9);
+    s.relax_stages = static_cast<int>(c.number("initial_relaxation_stages_1", 0, 400));
+    s.relax_track_stages = static_cast<int>(c.number("initial_relaxation_track_stages_1", 0, 400));
     c.finish();
   }
   {

@@ -25,6 +25,12 @@ struct MpcSettings {
   double soft_ellipse_quad = 1000.0;
   double soft_terminal_lin = 10.0;  ///< per (10 m/s) above the TRO speed at the horizon's end
   double soft_terminal_quad = 100.0;
+  /// A path constraint the measured state already violates is relaxed to that violation at the
+  /// first stage, fading to the real bound over this many stages (0: never relaxed). Without it
+  /// the plant's own grip and slip (richer than the model's) read as an excess the plan must
+  /// remove at once, and the plan brakes hard or stops rather than run on.
+  int relax_stages = 0;        ///< grip rows (ellipses, power, slip, traction)
+  int relax_track_stages = 0;  ///< track rows
   bool torque_vectoring = true;     ///< false: M_tv = 0 (the paper's baseline)
   double vmax_mps = 1e9;            ///< speed limit
   model::LowSpeedBlend low_speed{};

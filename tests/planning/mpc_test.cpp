@@ -145,6 +145,32 @@ TEST_F(MpcDefaultTrack, InfeasibleInitialStateOutsideTheTrackGivesAFinitePlan) {
   EXPECT_NE(mpc.plan().violation.find("track"), std::string::npos) << mpc.plan().violation;
 }
 
+TEST_F(MpcDefaultTrack, InitialViolationIsRelaxedAndFadesOverTheConfiguredStages) {
+  MpcSettings settings = race_->mpc;
+  settings.relax_stages = 4;
+  settings.relax_track_stages = 8;
+  MpcCurv mpc(race_->vehicle, settings, race_->line, race_->track);
+  MpcEstimate e = onLine(100);
+  e.x(X::kN) = race_->track->widthLeft(e.s_m) + 0.3;  // the body 1 m beyond the planning band
+  mpc.step(e);
+  const MpcProblem& problem = mpc.problem();
+  const model::ConstraintsT<double> g0 =
+      model::pathConstraints(race_->vehicle, e.x, problem.path(0)).cwiseMax(0.0);
+  const int row = model::G::kLeftPlus;
+  ASSERT_GT(g0(row), 0.9);
+  const int nz = model::kNz, ng = model::kNg;
+  Eigen::VectorXd zl(nz), zh(nz), gl(ng), gh(ng);
+  for (int k = 0; k < 10; ++k) {
+    problem.stageBounds(k, zl, zh, gl, gh);
+    const double track_fade = std::max(0.0, 1.0 - k / 8.0), grip_fade = std::max(0.0, 1.0 - k / 4.0);
+    EXPECT_NEAR(gh(row), g0(row) * track_fade, 1e-12) << "stage " << k;
+    for (int i = model::G::kEllipseFront; i < ng; ++i) EXPECT_NEAR(gh(i), g0(i) * grip_fade, 1e-12) << "row " << i;
+  }
+  // rows the state satisfies keep their bound
+  problem.stageBounds(1, zl, zh, gl, gh);
+  EXPECT_EQ(gh(model::G::kRightPlus), 0.0);
+}
+
 TEST_F(MpcDefaultTrack, StandingStartMovesOff) {
   MpcCurv mpc(race_->vehicle, race_->mpc, race_->line, race_->track);
   MpcEstimate e;

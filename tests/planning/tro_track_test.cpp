@@ -118,5 +118,20 @@ TEST(TroSpeedLimit, VmaxCapsTheLap) {
   for (const model::State& x : r.x) EXPECT_LE(x(X::kVx), 18.0 + 1e-6);
 }
 
+// The competition tracks' hairpins (centre-line radius 3-4 m, about 2 m to each edge) once left
+// Ipopt stalled on the tyre's saturated branch ("infeasible"); the slip-angle rows keep it off.
+TEST(TroSharedTracks, TightCompetitionTracksSolveAtTheDefaultMargin) {
+  const model::VehicleParams p = model::loadVehicleParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
+  track::TrackOptions opt;
+  opt.safety_margin_m = 0.6;
+  for (const char* name : {"fse2023_cones.csv", "fss2019_cones.csv"}) {
+    const track::ReferencePath track = track::loadTrack(std::string(CODRIVE_SHARED_DIR) + "/tracks/" + name, opt);
+    const TroResult r = solveTro(p, samplePath(track, 0.5));
+    ASSERT_TRUE(r.optimal) << name << ": " << r.status << " (" << r.worst_violation << ")";
+    EXPECT_TRUE(r.worst_violation.empty()) << r.worst_violation;
+    EXPECT_LT(r.lap_time_s, r.centre_line_lap_time_s) << name;
+  }
+}
+
 }  // namespace
 }  // namespace codrive::planning
