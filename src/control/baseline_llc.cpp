@@ -34,18 +34,14 @@ bool BaselineLlc::setTrajectory(const TargetTrajectory& trajectory) {
 void BaselineLlc::reset() {
   sampler_.clear();
   loads_.reset();
-  has_previous_ = false;
+  clock_.reset();
   diagnostics_ = LlcDiagnostics{};
 }
 
 ActuatorCommand BaselineLlc::step(double t_s, const VehicleState& est) {
-  const double dt = controlStep_s(t_s, previous_t_s_, has_previous_);
-  if (std::isfinite(t_s)) {
-    previous_t_s_ = t_s;
-    has_previous_ = true;
-  }
-  const double vx = std::isfinite(est.vx_mps) ? est.vx_mps : 0.0;
-  const double r = std::isfinite(est.r_radps) ? est.r_radps : 0.0;
+  const double dt = clock_.tick(t_s);
+  const double vx = finiteOr(est.vx_mps, 0.0);
+  const double r = finiteOr(est.r_radps, 0.0);
 
   LlcDiagnostics& d = diagnostics_;
   d.t_s = t_s;
@@ -59,12 +55,7 @@ ActuatorCommand BaselineLlc::step(double t_s, const VehicleState& est) {
                                                gains_.understeer_gradient_rads2pm);
   d.normal_load_n = loads_.update(vx, est.ax_mps2, est.ay_mps2, dt);
   d.torque_limit_nm = wheelTorqueLimits_nm(vehicle_, est.omega_radps);
-  WheelArray lower{};
-  double total_limit_nm = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    lower[i] = -d.torque_limit_nm[i];
-    total_limit_nm += d.torque_limit_nm[i];
-  }
+  const TorqueBox box = torqueBox(d.torque_limit_nm);
 
   d.yaw_moment_demand_nm = yawMomentDemand_nm(gains_.yaw, d.targets.r_radps, r);
   // The planner's force per axle drives both axles: 2 F_M at radius R. In the slow-down there
@@ -72,16 +63,16 @@ ActuatorCommand BaselineLlc::step(double t_s, const VehicleState& est) {
   const double fm_n = planned.fallback ? 0.5 * vehicle_.equivalentMass_kg() * planned.ax_mps2
                                        : planned.fm_n;
   const double demand_nm = 2.0 * fm_n * vehicle_.wheel_radius_m;
-  d.total_torque_demand_nm = std::clamp(demand_nm, -total_limit_nm, total_limit_nm);
-  d.total_saturated = std::abs(demand_nm) > total_limit_nm;
+  d.total_torque_demand_nm = std::clamp(demand_nm, -box.total_nm, box.total_nm);
+  d.total_saturated = std::abs(demand_nm) > box.total_nm;
   d.feedforward_nm = 0.0;
   d.feedback_nm = 0.0;
   d.integral_nm = 0.0;
 
-  const double delta_measured = std::isfinite(est.delta_rad) ? est.delta_rad : delta_target;
+  const double delta_measured = finiteOr(est.delta_rad, delta_target);
   const TorqueAllocation split =
       allocator_.allocate(d.total_torque_demand_nm, d.yaw_moment_demand_nm, d.normal_load_n,
-                          delta_measured, lower, d.torque_limit_nm);
+                          delta_measured, box.lower_nm, d.torque_limit_nm);
   d.total_torque_nm = split.total_nm;
   d.yaw_moment_nm = split.yaw_moment_nm;
   d.wheel_limited = split.limited;

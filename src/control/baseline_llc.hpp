@@ -4,6 +4,7 @@
 //   tau_z     = K_P (r_target - r)            (same allocator as the full LLC)
 //   tau_total = 2 F_M R                       (MPC's drive force per axle, no a_x tracking)
 //   delta_act = delta_t                       (no delay compensation)
+#include "control/control_clock.hpp"
 #include "control/llc_vehicle.hpp"
 #include "control/low_level_controller.hpp"
 #include "control/normal_load_estimator.hpp"
@@ -40,8 +41,7 @@ class BaselineLlc final : public LowLevelController {
   TargetSampler sampler_;
   NormalLoadEstimator loads_;
   TorqueAllocator allocator_;
-  double previous_t_s_ = 0.0;
-  bool has_previous_ = false;
+  ControlClock clock_;
   LlcDiagnostics diagnostics_;
 };
 

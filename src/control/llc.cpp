@@ -6,18 +6,6 @@
 #include "control/wheel_torque_limits.hpp"
 
 namespace codrive::control {
-namespace {
-
-double finiteOr(double value, double fallback) { return std::isfinite(value) ? value : fallback; }
-
-}  // namespace
-
-double controlStep_s(double t_s, double previous_t_s, bool has_previous) {
-  constexpr double kMaxStep_s = 0.05;  // ten 200 Hz ticks
-  if (!has_previous || !std::isfinite(t_s)) return 0.0;
-  const double dt = t_s - previous_t_s;
-  return (dt > 0.0) ? std::min(dt, kMaxStep_s) : 0.0;
-}
 
 Llc::Llc(const LlcGains& gains, const LlcVehicle& vehicle)
     : gains_(gains),
@@ -35,16 +23,12 @@ void Llc::reset() {
   sampler_.clear();
   acceleration_.reset();
   loads_.reset();
-  has_previous_ = false;
+  clock_.reset();
   diagnostics_ = LlcDiagnostics{};
 }
 
 ActuatorCommand Llc::step(double t_s, const VehicleState& est) {
-  const double dt = controlStep_s(t_s, previous_t_s_, has_previous_);
-  if (std::isfinite(t_s)) {
-    previous_t_s_ = t_s;
-    has_previous_ = true;
-  }
+  const double dt = clock_.tick(t_s);
   const double vx = finiteOr(est.vx_mps, 0.0);
   const double r = finiteOr(est.r_radps, 0.0);
 
@@ -54,16 +38,11 @@ ActuatorCommand Llc::step(double t_s, const VehicleState& est) {
   d.fallback = d.targets.fallback;
   d.normal_load_n = loads_.update(vx, est.ax_mps2, est.ay_mps2, dt);
   d.torque_limit_nm = wheelTorqueLimits_nm(vehicle_, est.omega_radps);
-  WheelArray lower{};
-  double total_limit_nm = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    lower[i] = -d.torque_limit_nm[i];
-    total_limit_nm += d.torque_limit_nm[i];
-  }
+  const TorqueBox box = torqueBox(d.torque_limit_nm);
 
   d.yaw_moment_demand_nm = yawMomentDemand_nm(gains_.yaw, d.targets.r_radps, r);
   const AccelerationControllerOutput acc = acceleration_.step(
-      d.targets.ax_mps2, est.ax_mps2, vx, dt, -total_limit_nm, total_limit_nm);
+      d.targets.ax_mps2, est.ax_mps2, vx, dt, -box.total_nm, box.total_nm);
   d.total_torque_demand_nm = acc.total_torque_nm;
   d.feedforward_nm = acc.feedforward_nm;
   d.feedback_nm = acc.feedback_nm;
@@ -74,7 +53,7 @@ ActuatorCommand Llc::step(double t_s, const VehicleState& est) {
   const double delta_measured = finiteOr(est.delta_rad, d.targets.delta_rad);
   const TorqueAllocation split =
       allocator_.allocate(d.total_torque_demand_nm, d.yaw_moment_demand_nm, d.normal_load_n,
-                          delta_measured, lower, d.torque_limit_nm);
+                          delta_measured, box.lower_nm, d.torque_limit_nm);
   d.total_torque_nm = split.total_nm;
   d.yaw_moment_nm = split.yaw_moment_nm;
   d.wheel_limited = split.limited;

@@ -7,6 +7,7 @@
 //   delta_act =  delta_t + K_P (delta_t - delta) + K_D (ddelta_t - ddelta)
 // Construct once; step() does not allocate and never throws.
 #include "control/acceleration_controller.hpp"
+#include "control/control_clock.hpp"
 #include "control/llc_vehicle.hpp"
 #include "control/low_level_controller.hpp"
 #include "control/normal_load_estimator.hpp"
@@ -43,13 +44,8 @@ class Llc final : public LowLevelController {
   AccelerationController acceleration_;
   NormalLoadEstimator loads_;
   TorqueAllocator allocator_;
-  double previous_t_s_ = 0.0;
-  bool has_previous_ = false;
+  ControlClock clock_;
   LlcDiagnostics diagnostics_;
 };
-
-/// Time since the last tick, bounded so a stall does not dump a large step into integrators;
-/// 0 on the first tick or when time does not advance.
-double controlStep_s(double t_s, double previous_t_s, bool has_previous);
 
 }  // namespace codrive::control

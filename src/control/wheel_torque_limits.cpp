@@ -17,4 +17,13 @@ WheelArray wheelTorqueLimits_nm(const LlcVehicle& vehicle, const WheelArray& ome
   return limit;
 }
 
+TorqueBox torqueBox(const WheelArray& limit_nm) {
+  TorqueBox box;
+  for (int i = 0; i < 4; ++i) {
+    box.lower_nm[i] = -limit_nm[i];
+    box.total_nm += limit_nm[i];
+  }
+  return box;
+}
+
 }  // namespace codrive::control
