@@ -19,17 +19,6 @@ namespace {
 
 using namespace codrive::solver;
 
-/// The QP settings of planning::defaultSqp() (the solver layer cannot include planning).
-QpSettings mpcQpSettings() {
-  QpSettings s;
-  s.tol_stationarity = s.tol_equality = s.tol_inequality = 1e-6;
-  s.tol_complementarity = 1e-7;
-  s.refinement_steps = 1;
-  s.min_infeasibility_multiplier = 1e9;
-  s.max_iterations = 50;
-  return s;
-}
-
 struct DumpResult {
   std::string name;
   double median_us = 0.0;
@@ -40,7 +29,7 @@ struct DumpResult {
 std::vector<DumpResult> g_results;
 
 void solveDump(benchmark::State& state, const OcpQp& qp, std::size_t slot) {
-  RiccatiQpSolver solver(qp.dims, mpcQpSettings());
+  RiccatiQpSolver solver(qp.dims, realTimeQpSettings());
   OcpQpSolution sol(qp.dims);
   std::vector<double> times_us;
   times_us.reserve(1 << 16);

@@ -39,16 +39,11 @@ struct MpcSettings {
   double stageTime_s() const { return time_scaling / rate_hz; }
 };
 
-/// QP tolerances suited to a real-time loop (a tick's model error is far above 1e-6), and an
-/// infeasibility test that tolerates the large multipliers of heavily penalised soft rows.
+/// Real-time QP settings (solver::realTimeQpSettings) under at most two SQP iterations.
 inline solver::SqpSettings defaultSqp() {
   solver::SqpSettings s;
   s.max_iterations = 2;
-  s.qp.tol_stationarity = s.qp.tol_equality = s.qp.tol_inequality = 1e-6;
-  s.qp.tol_complementarity = 1e-7;
-  s.qp.refinement_steps = 1;
-  s.qp.min_infeasibility_multiplier = 1e9;
-  s.qp.max_iterations = 50;
+  s.qp = solver::realTimeQpSettings();
   return s;
 }
 

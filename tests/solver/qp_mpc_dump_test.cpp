@@ -16,17 +16,6 @@
 namespace codrive::solver::test {
 namespace {
 
-/// The QP settings of planning::defaultSqp() (the solver layer cannot include planning).
-QpSettings mpcQpSettings() {
-  QpSettings s;
-  s.tol_stationarity = s.tol_equality = s.tol_inequality = 1e-6;
-  s.tol_complementarity = 1e-7;
-  s.refinement_steps = 1;
-  s.min_infeasibility_multiplier = 1e9;
-  s.max_iterations = 50;
-  return s;
-}
-
 class MpcQpDump : public testing::TestWithParam<std::string> {};
 
 // Distance of a solution to the reference: objective and primal trajectories.
@@ -58,7 +47,7 @@ TEST_P(MpcQpDump, MatchesDenseReference) {
 
   // The MPC's tolerances stop with ~1e-7 complementarity on each of ~2000 pairs: the objective
   // is then within ~1e-5 and the inputs within ~1e-4 (relative) of the optimum.
-  RiccatiQpSolver mpc(qp.dims, mpcQpSettings());
+  RiccatiQpSolver mpc(qp.dims, realTimeQpSettings());
   ASSERT_EQ(mpc.solve(qp, sol), QpStatus::Solved) << mpc.stats().message;
   EXPECT_LE(mpc.stats().iterations, 30);
   expectNear(qp, sol, ref, 3e-5, 1e-4, "MPC settings");

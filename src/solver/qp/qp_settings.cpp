@@ -13,4 +13,14 @@ const char* toString(QpStatus status) {
   return "unknown";
 }
 
+QpSettings realTimeQpSettings() {
+  QpSettings s;
+  s.tol_stationarity = s.tol_equality = s.tol_inequality = 1e-6;
+  s.tol_complementarity = 1e-7;
+  s.refinement_steps = 1;
+  s.min_infeasibility_multiplier = 1e9;
+  s.max_iterations = 50;
+  return s;
+}
+
 }  // namespace codrive::solver

@@ -33,6 +33,11 @@ struct QpSettings {
   double warm_start_mu0 = 1e-2;   ///< barrier parameter of a warm start (slack floor = its root)
 };
 
+/// Tolerances suited to a real-time loop (a tick's model error is far above 1e-6), one
+/// refinement step, and an infeasibility test that tolerates the large multipliers of heavily
+/// penalised soft rows: the QPs of MPC-Curv's real-time iteration.
+QpSettings realTimeQpSettings();
+
 enum class QpStatus { Solved, MaxIterations, Infeasible, NumericalFailure, Timeout };
 
 const char* toString(QpStatus status);
