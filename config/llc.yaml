@@ -31,7 +31,7 @@ baseline:
   delay_shift_s: 0.0             # >= 0; no delay compensation: that is one of the adaptations
   fallback_decel_mps2: 5.0
   fallback_stop_speed_mps: 1.0
-  yaw_kp_nm_per_radps: 2000.0    # same yaw-moment gain as the full LLC: only the target differs
+  yaw_kp_nm_per_radps: 2000.0    # tau_z per rad/s of error from the steering-based target
   understeer_gradient_rads2pm: 0.001  # >= 0; K_us in r = v delta / (L + K_us v^2): a nearly
                                  # neutral Formula Student car
   load_filter_time_s: 0.02

@@ -85,11 +85,15 @@ void MpcProblem::stageBounds(int k, Eigen::Ref<Eigen::VectorXd> z_lo, Eigen::Ref
   const int track_stages = settings_.relax_track_stages, grip_stages = settings_.relax_stages;
   // Only at speed: below the dynamic model's range the slip angles of a rolling start say nothing.
   if (k < std::max(track_stages, grip_stages) && x0_(X::kVx) >= settings_.low_speed.v_dynamic_mps) {
-    const model::ConstraintsT<double> g0 = model::pathConstraints(p_, x0_, path_[0]).cwiseMax(0.0);
     auto fade = [k](int stages) { return stages > 0 ? std::max(0.0, 1.0 - static_cast<double>(k) / stages) : 0.0; };
     const double f_track = fade(track_stages), f_grip = fade(grip_stages);
-    for (int i = 0; i < model::kNg; ++i) g_hi(i) = g0(i) * (i <= model::G::kRightMinus ? f_track : f_grip);
+    for (int i = 0; i < model::kNg; ++i) g_hi(i) = initial_excess_(i) * (i <= model::G::kRightMinus ? f_track : f_grip);
   }
+}
+
+void MpcProblem::updateInitialExcess() {
+  if (settings_.relax_stages == 0 && settings_.relax_track_stages == 0) return;  // off: no work per tick
+  initial_excess_ = model::pathConstraints(p_, x0_, path_[0]).cwiseMax(0.0);
 }
 
 void MpcProblem::terminalBounds(Eigen::Ref<Eigen::VectorXd> x_lo, Eigen::Ref<Eigen::VectorXd> x_hi) const {

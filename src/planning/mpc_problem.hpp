@@ -17,8 +17,14 @@ class MpcProblem : public AdStageNlp<MpcProblem> {
   MpcProblem(const model::VehicleParams& vehicle, const MpcSettings& settings);
 
   // -- data set every tick --
-  void setInitialState(const model::State& x0) { x0_ = x0; }
-  void setPath(int k, const model::PathPoint& pp) { path_[k] = pp; }
+  void setInitialState(const model::State& x0) {
+    x0_ = x0;
+    updateInitialExcess();
+  }
+  void setPath(int k, const model::PathPoint& pp) {
+    path_[k] = pp;
+    if (k == 0) updateInitialExcess();
+  }
   void setTerminalSpeed(double v_mps) { v_terminal_ = v_mps; }
   void setTerminalWidths(double left_m, double right_m) { terminal_left_ = left_m, terminal_right_ = right_m; }
   /// The TRO line's offset at the horizon's end: x_N is kept within terminal_n_band_m of it.
@@ -54,12 +60,16 @@ class MpcProblem : public AdStageNlp<MpcProblem> {
   T stageCost(int k, const Eigen::Matrix<T, model::kNz, 1>& z) const;
 
  private:
+  /// How far x0 already violates each row (>= 0): the relaxed bounds of the first stages.
+  void updateInitialExcess();
+
   const model::VehicleParams& p_;
   const MpcSettings& settings_;
   double dt_;
   model::Bounds bounds_;
   std::vector<model::PathPoint> path_;
   model::State x0_ = model::State::Zero();
+  model::ConstraintsT<double> initial_excess_ = model::ConstraintsT<double>::Zero();
   double v_terminal_ = 1e9, terminal_left_ = 1e9, terminal_right_ = 1e9, terminal_n_ref_ = 0.0;
   const std::vector<Eigen::VectorXd>* guess_ = nullptr;
   const Eigen::VectorXd* guess_terminal_ = nullptr;

@@ -29,7 +29,9 @@ void expectFastAndOnTrack(const RunSummary& s, int laps, double max_ratio) {
   ASSERT_EQ(static_cast<int>(s.laps.size()), laps);
   EXPECT_FALSE(s.left_track) << "body beyond the edge by " << s.max_abs_n_excess_m << " m";
   for (const LapRecord& l : s.laps) {
-    if (l.lap >= 2) EXPECT_LE(l.time_s, max_ratio * s.tro_lap_time_s) << "flying lap " << l.lap;
+    if (l.lap >= 2) {
+      EXPECT_LE(l.time_s, max_ratio * s.tro_lap_time_s) << "flying lap " << l.lap;
+    }
   }
   EXPECT_GE(s.best_lap_s, s.tro_lap_time_s) << "faster than the offline optimum: lap timing is off";
   EXPECT_LT(s.yaw_rate_rms_relative_1, 0.2) << "the LLC tracks the planned yaw rate";
