@@ -6,8 +6,11 @@
 # motor (motor controller with traction control, 1 kHz).
 
 full:
-  delay_shift_s: 0.02            # >= 0; targets taken at t + shift: estimator latency plus
-                                 # actuator lag, so the car reaches the MPC's state on time
+  delay_shift_s: 0.05            # >= 0; targets taken at t + shift: the system delay, so the car
+                                 # reaches the MPC's state on time: 10 ms estimator latency, 20 ms
+                                 # steering dead time and about 30 ms of the steering actuator's
+                                 # second-order response (2 zeta / omega_n), less what the
+                                 # steering compensator recovers
   fallback_decel_mps2: 5.0       # slow-down past the end of the last MPC trajectory: firm but
                                  # well inside the grip (about 0.3 of the tyre limit)
   fallback_stop_speed_mps: 1.0   # the slow-down fades out below this speed: stop, never reverse
@@ -28,7 +31,7 @@ full:
   min_load_fraction_1: 0.02      # floor of each wheel's estimated load (fraction of static)
 
 baseline:
-  delay_shift_s: 0.0             # >= 0; no delay compensation: that is one of the adaptations
+  delay_shift_s: 0.05            # >= 0; the same system delay as the full LLC
   fallback_decel_mps2: 5.0
   fallback_stop_speed_mps: 1.0
   yaw_kp_nm_per_radps: 2000.0    # tau_z per rad/s of error from the steering-based target

@@ -12,7 +12,7 @@
 namespace codrive::control {
 
 struct TargetSamplerParams {
-  double delay_shift_s = 0.02;         ///< targets are taken at t + shift
+  double delay_shift_s = 0.05;         ///< targets are taken at t + shift (the system delay)
   double fallback_decel_mps2 = 5.0;    ///< slow-down deceleration past the trajectory's end
   double fallback_stop_speed_mps = 1.0;///< below this speed the slow-down fades to zero
 };

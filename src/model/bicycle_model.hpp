@@ -2,6 +2,7 @@
 // The paper's curvilinear dynamic bicycle model, equation (1), with the simplified Pacejka tyre
 // forces of (2), axle loads including downforce, drag and rolling resistance. Written once,
 // templated on the scalar, so doubles and automatic-differentiation types share one source.
+#include <algorithm>
 #include <cmath>
 
 #include "model/state_layout.hpp"
@@ -115,6 +116,23 @@ StateT<T> timeDerivative(const VehicleParams& p, const StateT<T>& x, const Input
   dx(X::kVy) = w * vy_dot_dyn + (1.0 - w) * vy_dot_kin;
   dx(X::kR) = w * r_dot_dyn + (1.0 - w) * r_dot_kin;
   return dx;
+}
+
+/// The state the low-speed model can start from: below v_kinematic the model's v_y and r follow
+/// the kinematic bicycle, so measured values there are only sensor noise over a tiny v_x (and a
+/// noisy v_y / v_x is a large, meaningless slip angle); between the two speeds they are blended
+/// with the model's own weight, above v_dynamic the state is returned unchanged. A braking
+/// force fades out towards standstill, as the car's does (a wheel at rest cannot brake further).
+inline State lowSpeedConsistentState(const VehicleParams& p, const State& x, const LowSpeedBlend& blend) {
+  const double w = detail::smoothStep(x(X::kVx), blend.v_kinematic_mps, blend.v_dynamic_mps);
+  if (w >= 1.0) return x;
+  const double l = p.wheelbase_m();
+  const double vx = std::max(x(X::kVx), 0.0), tan_d = std::tan(x(X::kDelta));
+  State out = x;
+  out(X::kVy) = w * x(X::kVy) + (1.0 - w) * vx * tan_d * (p.lr_m / l);
+  out(X::kR) = w * x(X::kR) + (1.0 - w) * vx * tan_d / l;
+  if (x(X::kFm) < 0.0) out(X::kFm) = x(X::kFm) * detail::smoothStep(vx, 0.0, blend.v_kinematic_mps);
+  return out;
 }
 
 /// Spatial-domain dynamics dx/ds = f_t^c / s_dot, equation (5) of the paper.

@@ -65,6 +65,10 @@ void MpcCurv::initialiseFromLine(const MpcEstimate& e) {
     x(X::kVx) = v;
     x(X::kVy) *= ratio;
     x(X::kR) *= ratio;
+    // while the ramp holds the speed below the line's, the guess drives with the force of the
+    // ramp (the line's own force may be braking for a corner the car reaches much slower)
+    if (v < v_line)
+      x(X::kFm) = 0.5 * (vehicle_.mass_kg * a_ramp + vehicle_.rolling_resistance_n + vehicle_.drag_coeff_ns2pm2 * v * v);
     model::Input u = k < n ? line_.u[i] : model::Input::Zero();
     if (!settings_.torque_vectoring) u(U::kMtv) = 0.0;
     if (k == 0) x = e.x;
@@ -138,8 +142,14 @@ void MpcCurv::writePlan(double t_s) {
   plan_.x[n] = xt_.cwiseProduct(stateScale());
 }
 
-const MpcPlan& MpcCurv::step(const MpcEstimate& e) {
-  const bool fresh = !have_solution_ || plan_.consecutive_failures >= settings_.reinit_after_failures;
+const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
+  MpcEstimate e = measured;
+  e.x = model::lowSpeedConsistentState(vehicle_, measured.x, settings_.low_speed);
+  // Below the dynamic model's speed the previous plan is a poor linearisation point (slip angles
+  // over a small v_x are far from linear, and a plan that keeps the car at rest is a local
+  // minimum warm starting never leaves): start each tick from the line, which ramps the speed up.
+  const bool slow = e.x(X::kVx) < settings_.low_speed.v_dynamic_mps;
+  const bool fresh = !have_solution_ || slow || plan_.consecutive_failures >= settings_.reinit_after_failures;
   plan_.reinitialised = fresh;
   if (fresh) {
     initialiseFromLine(e);

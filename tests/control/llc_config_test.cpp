@@ -46,11 +46,11 @@ void expectError(const std::string& text, const std::string& word, int line) {
 
 TEST(LlcConfig, BundledFileLoadsWithItsValues) {
   const LlcConfig c = loadLlcConfig(defaultLlcConfigPath());
-  EXPECT_DOUBLE_EQ(c.full.sampler.delay_shift_s, 0.02);
+  EXPECT_DOUBLE_EQ(c.full.sampler.delay_shift_s, 0.05);
   EXPECT_DOUBLE_EQ(c.full.yaw.kp_nm_per_radps, 5000.0);
   EXPECT_DOUBLE_EQ(c.full.acceleration.ki_nm_per_mps, 200.0);
   EXPECT_DOUBLE_EQ(c.full.steering.kd_s, 0.02);
-  EXPECT_DOUBLE_EQ(c.baseline.sampler.delay_shift_s, 0.0);
+  EXPECT_DOUBLE_EQ(c.baseline.sampler.delay_shift_s, 0.05);
   EXPECT_DOUBLE_EQ(c.baseline.understeer_gradient_rads2pm, 0.001);
   EXPECT_TRUE(c.motor.traction_control);
   EXPECT_DOUBLE_EQ(c.motor.slip_ratio_min_1, -0.12);

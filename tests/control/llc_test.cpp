@@ -95,7 +95,7 @@ TEST(Llc, StopsInAControlledWayWhenTrajectoriesStop) {
       EXPECT_NEAR(plant.state.ax_mps2, -5.0, 0.2);  // the configured slow-down
     }
   }
-  EXPECT_NEAR(t_at_fallback, 1.5 - 0.02, 0.006);  // trajectory end minus the delay shift
+  EXPECT_NEAR(t_at_fallback, 1.5 - 0.05, 0.006);  // trajectory end minus the delay shift
   EXPECT_GT(v_at_fallback, 14.0);
   EXPECT_LT(plant.state.vx_mps, 0.05);
   for (double torque : llc.step(t, plant.state).torque_nm) EXPECT_TRUE(std::isfinite(torque));

@@ -94,6 +94,25 @@ TEST(BicycleModel, StandstillIsFiniteAndAtRest) {
   EXPECT_NEAR(dk(X::kR), dk(X::kVx) * std::tan(0.2) / p.wheelbase_m(), 1e-9);
 }
 
+TEST(BicycleModel, LowSpeedStateIsKinematicBelowAndMeasuredAbove) {
+  const VehicleParams p;
+  const LowSpeedBlend blend{1.5, 3.0};
+  State x = straight(1.0);
+  x(X::kDelta) = 0.2;
+  x(X::kVy) = 0.3;  // sensor noise over a small v_x
+  x(X::kR) = -0.4;
+  const State slow = lowSpeedConsistentState(p, x, blend);
+  EXPECT_NEAR(slow(X::kVy), 1.0 * std::tan(0.2) * p.lr_m / p.wheelbase_m(), 1e-12);
+  EXPECT_NEAR(slow(X::kR), 1.0 * std::tan(0.2) / p.wheelbase_m(), 1e-12);
+  EXPECT_EQ(slow(X::kVx), x(X::kVx));
+  EXPECT_EQ(slow(X::kDelta), x(X::kDelta));
+  x(X::kVx) = 3.0;
+  EXPECT_EQ(lowSpeedConsistentState(p, x, blend), x) << "at speed the measurement is kept";
+  x(X::kVx) = 2.25;  // half way: the model's own blend weight, 1/2
+  const State mid = lowSpeedConsistentState(p, x, blend);
+  EXPECT_NEAR(mid(X::kR), 0.5 * (-0.4) + 0.5 * 2.25 * std::tan(0.2) / p.wheelbase_m(), 1e-12);
+}
+
 TEST(Constraints, TrackConstraintUsesBodyCorners) {
   const VehicleParams p;
   State x = straight(10.0);

@@ -185,6 +185,36 @@ TEST_F(MpcDefaultTrack, StandingStartMovesOff) {
   EXPECT_GT(*std::max_element(t.ax_mps2.begin(), t.ax_mps2.begin() + 5), 1.0);
 }
 
+TEST_F(MpcDefaultTrack, NoisyLowSpeedEstimatesGiveOneLaunchPlan) {
+  // At 2 m/s a noisy v_y / r is a large, meaningless slip angle: tick after tick the plan must
+  // still be the same launch, not a different manoeuvre for every noise sample.
+  MpcCurv mpc(race_->vehicle, race_->mpc, race_->line, race_->track);
+  const double noise[][2] = {{0.05, 0.01}, {-0.06, -0.012}, {0.04, -0.01}, {-0.05, 0.011}, {0.06, 0.0}};
+  double s = 1.0, v_end_prev = -1.0;
+  for (const auto& nz : noise) {
+    MpcEstimate e;
+    e.t_s = mpc.plan().t0_s + race_->mpc.stageTime_s();
+    e.s_m = s;
+    e.x.setZero();
+    e.x(X::kVx) = 2.0;
+    e.x(X::kVy) = nz[0];
+    e.x(X::kR) = nz[1];
+    const MpcPlan& p = mpc.step(e);
+    ASSERT_TRUE(finitePlan(p));
+    EXPECT_TRUE(p.ok) << p.status;
+    EXPECT_GT(p.x[4](X::kVx), 2.5) << "the plan accelerates";
+    EXPECT_GT(p.x.back()(X::kVx), 8.0) << "and keeps accelerating over the horizon";
+    const TargetTrajectory t = MpcCurv::targets(race_->vehicle, race_->mpc, p);
+    // (stage 0 holds the estimate's F_M = 0: only rolling resistance)
+    EXPECT_GT(*std::min_element(t.ax_mps2.begin() + 2, t.ax_mps2.begin() + 6), 1.0) << "no braking in the launch";
+    if (v_end_prev > 0.0) {
+      EXPECT_NEAR(p.x.back()(X::kVx), v_end_prev, 1.5) << "the same launch as one tick before";
+    }
+    v_end_prev = p.x.back()(X::kVx);
+    s += 0.05;
+  }
+}
+
 TEST(MpcSettingsFile, BadKeysNameFileAndLine) {
   std::ifstream in(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -1,6 +1,7 @@
 // The full stack in closed loop on the four-wheel simulator: MPC-Curv 40 Hz, LLC 200 Hz, motor
 // control 1 kHz, noisy delayed estimates. It stays on the track lap after lap, close to the TRO
-// bound, on the bundled circuit and on a real competition track.
+// bound, on the bundled circuit and on real competition tracks; the paper's baseline (no M_tv,
+// steering-based LLC) laps the same circuit more slowly.
 #include <gtest/gtest.h>
 
 #include "sim/closed_loop/car_loop.hpp"
@@ -8,16 +9,18 @@
 namespace codrive::sim {
 namespace {
 
-RunSummary drive(const std::string& track_file, int laps) {
+RunSummary drive(const std::string& track_file, int laps, const std::string& stack = "full") {
   RaceInputs in;
   in.track_file = track_file;
   in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
   in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
+  in.torque_vectoring = stack != "baseline";
   RaceSetup race = prepareRace(in);
   // no wall-clock cut-offs: the outcome must not depend on the machine's load
   race.mpc.sqp.time_limit_s = 1.0;
   LoopOptions opt;
   opt.laps = laps;
+  opt.stack = stack;
   opt.keep_log = false;
   opt.noise = true;
   const CarLoopFiles files{in.vehicle_file, std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml"};
@@ -51,6 +54,28 @@ TEST(FullStackOnCar, FiveLapsOnFsg2019) {
   const RunSummary s = drive(std::string(CODRIVE_SHARED_DIR) + "/tracks/fsg2019_cones.csv", 5);
   expectFastAndOnTrack(s, 5, 1.07);
   EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
+}
+
+TEST(FullStackOnCar, FiveLapsOnFse2023) {
+  // the tightest of the competition tracks: slaloms and hairpins at 8-12 m/s
+  const RunSummary s = drive(std::string(CODRIVE_SHARED_DIR) + "/tracks/fse2023_cones.csv", 5);
+  expectFastAndOnTrack(s, 5, 1.07);
+  EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
+}
+
+TEST(BaselineOnCar, LapsTheDefaultCircuitSlowerThanTheFullStack) {
+  const std::string track = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
+  const RunSummary base = drive(track, 4, "baseline");
+  ASSERT_TRUE(base.completed) << base.failure;
+  ASSERT_EQ(static_cast<int>(base.laps.size()), 4);
+  EXPECT_FALSE(base.left_track) << "body beyond the edge by " << base.max_abs_n_excess_m << " m";
+  EXPECT_GE(base.best_lap_s, base.tro_lap_time_s) << "the baseline's own TRO line (no M_tv) bounds it";
+  const RunSummary full = drive(track, 4);
+  ASSERT_TRUE(full.completed) << full.failure;
+  EXPECT_GT(base.best_lap_s, full.best_lap_s) << "torque vectoring in the plan and the LLC gains time";
+  EXPECT_GT(base.tro_lap_time_s, full.tro_lap_time_s) << "even the optimum is slower without M_tv";
+  std::cout << "baseline: TRO " << base.tro_lap_time_s << " s, best " << base.best_lap_s << " s; full: TRO "
+            << full.tro_lap_time_s << " s, best " << full.best_lap_s << " s\n";
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 namespace codrive::solver {
 
 bool RiccatiQpSolver::factorize(const OcpQp& qp) {
+  max_row_weight_ = 0.0;
   for (int k = 0; k <= dims_.N; ++k) {
     StageRows& w = rows_[k];
     const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
@@ -37,6 +38,7 @@ bool RiccatiQpSolver::factorize(const OcpQp& qp) {
         wj += weight(w.soft_up[j], w.t_up[j], w.lam_up[j], w.s_up[j], w.lams_up[j], w.zq_up[j],
                      w.invds_up[j]);
       w.weight[j] = wj;
+      max_row_weight_ = std::max(max_row_weight_, wj);
     }
     // Stage Hessian plus G^T diag(weight) G: the box rows add to the diagonal, the general rows
     // C, D through the symmetric products (lower triangle, mirrored).
@@ -145,6 +147,8 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine) {
   // amplified into dlam. Refinement on the unreduced Newton system (whose residual involves no
   // such weights) removes that error with the same factorisation.
   // The predictor only sets the centring and the second-order term: it needs no refinement.
+  // Early iterations have moderate weights and an accurate condensed step: no refinement.
+  if (max_row_weight_ < settings_.refinement_min_weight) refine = false;
   for (int i = 0; refine && i < settings_.refinement_steps; ++i) {
     if (linearizedResidual(qp) <= settings_.refinement_tolerance * scale_stat_) break;
     refineStep(qp);

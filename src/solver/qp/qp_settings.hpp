@@ -21,6 +21,8 @@ struct QpSettings {
   double max_regularization = 1e-4;///< raised (x100) up to this when a pivot block is not PD
   int refinement_steps = 3;       ///< iterative refinement of a step whose linearised KKT
   double refinement_tolerance = 1e-11;  ///< residual exceeds this (x stationarity scale)
+  double refinement_min_weight = 1e8;   ///< refine only once some row weight lam / t exceeds
+                                        ///< this: below, the condensed step is accurate
   double infinity = 1e20;         ///< bounds at or beyond this magnitude are inactive
   // Infeasibility: the multipliers grow along a ray certifying that no point meets the hard
   // constraints (Farkas). Declared when, relative to the multiplier size, the ray's residual is

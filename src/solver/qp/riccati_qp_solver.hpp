@@ -88,6 +88,7 @@ class RiccatiQpSolver {
   std::vector<Eigen::VectorXd> cx_, cu_, cpi_;   ///< refinement corrections
   int pairs_ = 0;                                ///< complementarity pairs in play
   double mu_ = 0.0;
+  double max_row_weight_ = 0.0;                  ///< largest condensed row weight of the factorisation
   double scale_stat_ = 1.0, scale_eq_ = 1.0, scale_ineq_ = 1.0;
   double ray_residual_ = 0.0, ray_gap_ = 0.0, multiplier_norm_ = 0.0;
 };
