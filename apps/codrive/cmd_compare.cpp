@@ -41,14 +41,14 @@ int runCompare(const CompareOptions& o) {
   j["baseline"] = entry(base);
   report::openOutput(o.out + "/compare.json") << j.dump(2) << '\n';
 
-  std::printf("\n%-28s %10s %10s\n", race.track_name.c_str(), "best [s]", "mean [s]");
-  std::printf("%-28s %10.2f %10s\n", "TRO (upper bound)", race.tro.lap_time_s, "-");
-  std::printf("%-28s %10.2f %10s\n", "TRO without M_tv", race_base.tro.lap_time_s, "-");
+  std::printf("\n%-32s %10s %10s\n", race.track_name.c_str(), "best [s]", "mean [s]");
+  std::printf("%-32s %10.2f %10s\n", "TRO (upper bound)", race.tro.lap_time_s, "-");
+  std::printf("%-32s %10.2f %10s\n", "TRO without M_tv", race_base.tro.lap_time_s, "-");
   auto row = [](const char* name, const sim::RunSummary& s) {
     if (s.laps.size() >= 2)
-      std::printf("%-28s %10.2f %10.2f%s\n", name, s.best_lap_s, s.mean_lap_s, s.left_track ? "  (left the track)" : "");
+      std::printf("%-32s %10.2f %10.2f%s\n", name, s.best_lap_s, s.mean_lap_s, s.left_track ? "  (left the track)" : "");
     else
-      std::printf("%-28s %10s %10s  (%s)\n", name, "-", "-", s.failure.empty() ? "no flying lap" : s.failure.c_str());
+      std::printf("%-32s %10s %10s  (%s)\n", name, "-", "-", s.failure.empty() ? "no flying lap" : s.failure.c_str());
   };
   row("full stack", full);
   row("baseline (no M_tv, basic LLC)", base);

@@ -149,11 +149,12 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
   // over a small v_x are far from linear, and a plan that keeps the car at rest is a local
   // minimum warm starting never leaves): start each tick from the line, which ramps the speed up.
   const bool slow = e.x(X::kVx) < settings_.low_speed.v_dynamic_mps;
-  const bool fresh = !have_solution_ || slow || plan_.consecutive_failures >= settings_.reinit_after_failures;
+  const bool failing = plan_.consecutive_failures >= settings_.reinit_after_failures;
+  const bool fresh = !have_solution_ || slow || failing;
   plan_.reinitialised = fresh;
   if (fresh) {
     initialiseFromLine(e);
-    plan_.consecutive_failures = 0;
+    if (failing) plan_.consecutive_failures = 0;  // a slow start keeps counting failures
   } else {
     shiftWarmStart(e.t_s - t_prev_, e);
   }
