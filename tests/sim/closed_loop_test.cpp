@@ -50,32 +50,41 @@ TEST(FullStackOnCar, TenLapsOnTheDefaultCircuit) {
   EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
 }
 
-TEST(FullStackOnCar, FiveLapsOnFsg2019) {
-  const RunSummary s = drive(std::string(CODRIVE_SHARED_DIR) + "/tracks/fsg2019_cones.csv", 5);
-  expectFastAndOnTrack(s, 5, 1.07);
-  EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
+/// The baseline on the same track: it completes its laps on the track, more slowly.
+void expectBaselineSlower(const std::string& track, const RunSummary& full, int laps) {
+  const RunSummary base = drive(track, laps, "baseline");
+  ASSERT_TRUE(base.completed) << base.failure;
+  ASSERT_EQ(static_cast<int>(base.laps.size()), laps);
+  EXPECT_FALSE(base.left_track) << "body beyond the edge by " << base.max_abs_n_excess_m << " m";
+  EXPECT_GE(base.best_lap_s, base.tro_lap_time_s) << "the baseline's own TRO line (no M_tv) bounds it";
+  EXPECT_GT(base.best_lap_s, full.best_lap_s) << "torque vectoring in the plan and the LLC gains time";
+  EXPECT_GT(base.tro_lap_time_s, full.tro_lap_time_s) << "even the optimum is slower without M_tv";
+  std::cout << base.track << " baseline: TRO " << base.tro_lap_time_s << " s, best " << base.best_lap_s
+            << " s; full: TRO " << full.tro_lap_time_s << " s, best " << full.best_lap_s << " s\n";
 }
 
-TEST(FullStackOnCar, FiveLapsOnFse2023) {
-  // the tightest of the competition tracks: slaloms and hairpins at 8-12 m/s
-  const RunSummary s = drive(std::string(CODRIVE_SHARED_DIR) + "/tracks/fse2023_cones.csv", 5);
+TEST(FullStackOnCar, FiveLapsOnFsg2019AndTheBaselineSlower) {
+  const std::string track = std::string(CODRIVE_SHARED_DIR) + "/tracks/fsg2019_cones.csv";
+  const RunSummary s = drive(track, 5);
   expectFastAndOnTrack(s, 5, 1.07);
   EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
+  expectBaselineSlower(track, s, 3);
+}
+
+TEST(FullStackOnCar, FiveLapsOnFse2023AndTheBaselineSlower) {
+  // the tightest of the competition tracks: slaloms and hairpins at 8-12 m/s
+  const std::string track = std::string(CODRIVE_SHARED_DIR) + "/tracks/fse2023_cones.csv";
+  const RunSummary s = drive(track, 5);
+  expectFastAndOnTrack(s, 5, 1.07);
+  EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
+  expectBaselineSlower(track, s, 3);
 }
 
 TEST(BaselineOnCar, LapsTheDefaultCircuitSlowerThanTheFullStack) {
   const std::string track = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
-  const RunSummary base = drive(track, 4, "baseline");
-  ASSERT_TRUE(base.completed) << base.failure;
-  ASSERT_EQ(static_cast<int>(base.laps.size()), 4);
-  EXPECT_FALSE(base.left_track) << "body beyond the edge by " << base.max_abs_n_excess_m << " m";
-  EXPECT_GE(base.best_lap_s, base.tro_lap_time_s) << "the baseline's own TRO line (no M_tv) bounds it";
   const RunSummary full = drive(track, 4);
   ASSERT_TRUE(full.completed) << full.failure;
-  EXPECT_GT(base.best_lap_s, full.best_lap_s) << "torque vectoring in the plan and the LLC gains time";
-  EXPECT_GT(base.tro_lap_time_s, full.tro_lap_time_s) << "even the optimum is slower without M_tv";
-  std::cout << "baseline: TRO " << base.tro_lap_time_s << " s, best " << base.best_lap_s << " s; full: TRO "
-            << full.tro_lap_time_s << " s, best " << full.best_lap_s << " s\n";
+  expectBaselineSlower(track, full, 4);
 }
 
 }  // namespace
