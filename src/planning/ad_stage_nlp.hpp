@@ -31,6 +31,15 @@ class AdStageNlp : public solver::OcpNlp {
 
   void evalStageJacobian(int k, const Eigen::VectorXd& zv, Eigen::Ref<Eigen::VectorXd> cost_grad,
                          Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g) const override {
+    double cost;
+    Eigen::Matrix<double, kNx, 1> next;
+    Eigen::Matrix<double, kNg, 1> g;
+    evalStageLinearization(k, zv, cost, next, g, cost_grad, jac_next, jac_g);
+  }
+
+  void evalStageLinearization(int k, const Eigen::VectorXd& zv, double& cost, Eigen::Ref<Eigen::VectorXd> next,
+                              Eigen::Ref<Eigen::VectorXd> g, Eigen::Ref<Eigen::VectorXd> cost_grad,
+                              Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g) const override {
     const Z z = zv;
     Eigen::Matrix<double, kNx + kNg + 1, 1> val;
     Eigen::Matrix<double, kNx + kNg + 1, kNz> jac;
@@ -46,6 +55,9 @@ class AdStageNlp : public solver::OcpNlp {
     jac_next = jac.template topRows<kNx>();
     jac_g = jac.template middleRows<kNg>(kNx);
     cost_grad = jac.row(kNx + kNg).transpose();
+    next = val.template head<kNx>();
+    g = val.template segment<kNg>(kNx);
+    cost = val(kNx + kNg);
   }
 
   /// Hessian of sigma l + lam_next^T F + lam_g^T g (exact, forward over forward).

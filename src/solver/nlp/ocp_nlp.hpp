@@ -33,6 +33,14 @@ class OcpNlp {
   /// First derivatives: cost gradient, dF/dz (nx x nz), dg/dz (ng x nz).
   virtual void evalStageJacobian(int k, const Eigen::VectorXd& z, Eigen::Ref<Eigen::VectorXd> cost_grad,
                                  Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g) const = 0;
+  /// Values and first derivatives together (a linearisation needs both): by default the two
+  /// calls above; automatic differentiation gets both from one pass.
+  virtual void evalStageLinearization(int k, const Eigen::VectorXd& z, double& cost, Eigen::Ref<Eigen::VectorXd> next,
+                                      Eigen::Ref<Eigen::VectorXd> g, Eigen::Ref<Eigen::VectorXd> cost_grad,
+                                      Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g) const {
+    evalStage(k, z, cost, next, g);
+    evalStageJacobian(k, z, cost_grad, jac_next, jac_g);
+  }
   /// Hessian of  sigma l_k + lam_next^T F_k + lam_g^T g_k  with respect to z (nz x nz).
   virtual void evalStageHessian(int k, const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lam_next,
                                 const Eigen::VectorXd& lam_g, Eigen::Ref<Eigen::MatrixXd> hess) const = 0;

@@ -63,8 +63,7 @@ void SqpSolver::linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorX
                                StageWorkspace& w) {
   const Eigen::VectorXd& zk = z[k];
   double cost;
-  p.evalStage(k, zk, cost, w.next, w.g);
-  p.evalStageJacobian(k, zk, w.grad, w.jn, w.jg);
+  p.evalStageLinearization(k, zk, cost, w.next, w.g, w.grad, w.jn, w.jg);
   if (settings_.constraint_curvature)
     p.evalStageCurvature(k, zk, lam_g_[k], w.hess);
   else
