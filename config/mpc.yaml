@@ -31,6 +31,9 @@ low_speed:              # kinematic blend of the v_y and r equations for a stand
 
 solver:
   sqp_iterations_1: 1       # real-time iterations per tick (1 = SQP-RTI)
+  sqp_iterations_low_speed_1: 3  # below low_speed.dynamic_above_mps: each tick starts from the
+                                 # line and the plan changes a lot from tick to tick, which one
+                                 # iteration does not follow (a standing start, a recovery)
   time_limit_s: 0.010       # no new SQP iteration after 10 ms of the 25 ms budget
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
   qp_iterations_1: 50

@@ -158,6 +158,7 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
   } else {
     shiftWarmStart(e.t_s - t_prev_, e);
   }
+  sqp_.settings().max_iterations = slow ? settings_.sqp_iterations_low_speed : settings_.sqp.max_iterations;
   problem_.setInitialState(e.x);
   // the progress grid comes from the warm start; one refinement after the shift
   setPathData(e);

@@ -35,6 +35,7 @@ struct MpcSettings {
   double vmax_mps = 1e9;            ///< speed limit
   model::LowSpeedBlend low_speed{};
   int reinit_after_failures = 3;    ///< consecutive failures before re-initialising from TRO
+  int sqp_iterations_low_speed = 3; ///< SQP iterations per tick below low_speed.v_dynamic_mps
   solver::SqpSettings sqp = defaultSqp();
   double stageTime_s() const { return time_scaling / rate_hz; }
 };

@@ -188,6 +188,8 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
     stats_.qp_time_s += qp_solver_.stats().solve_time_s;
     ++stats_.iterations;
     if (qs_status != QpStatus::Solved && qs_status != QpStatus::MaxIterations) {
+      // Out of time after a good iteration: keep that iterate, as any real-time iteration would.
+      if (qs_status == QpStatus::Timeout && it > 0) break;
       return finish(SqpStatus::QpFailure);
     }
     for (int k = 0; k < N_; ++k)  // multipliers of the general rows g <= 0 (upper side)
