@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "solver/qp/dense_cholesky.hpp"
+#include "solver/qp/riccati_fixed_size.hpp"
 #include "solver/qp/small_dense_kernels.hpp"
 
 namespace codrive::solver {
@@ -34,6 +35,24 @@ RiccatiRecursion::RiccatiRecursion(const OcpQpDims& dims) : dims_(dims) {
     w_.emplace_back(nu);
   }
   P0_chol_.resize(dims_.nx[0], dims_.nx[0]);
+  fixed_7x3_ = dims_.fixed_initial_state && dims_.nx[N] == 7 && dims_.nu[N] == 0;
+  for (int k = 0; k < N; ++k) fixed_7x3_ = fixed_7x3_ && dims_.nx[k] == 7 && dims_.nu[k] == 3;
+}
+
+template <int NX, int NU>
+bool RiccatiRecursion::factorizeFixedSize(const std::vector<Eigen::MatrixXd>& A, const std::vector<Eigen::MatrixXd>& B,
+                                          const std::vector<Eigen::MatrixXd>& Q, const std::vector<Eigen::MatrixXd>& R,
+                                          const std::vector<Eigen::MatrixXd>& S, double regularization,
+                                          double max_regularization) {
+  const int N = dims_.N;
+  P_[N] = Q[N];
+  symmetrize(P_[N]);
+  for (int k = N - 1; k >= 0; --k) {
+    riccati_fixed::condenseStage<NX, NU>(A[k], B[k], Q[k], R[k], S[k], P_[k + 1], Re_[k], Lt_[k], P_[k]);
+    if (!factorPivot(Re_[k], L_[k], regularization, max_regularization)) return false;
+    riccati_fixed::finishStage<NX, NU>(L_[k], Lt_[k], k == 0 ? nullptr : &P_[k]);  // P_0 is not needed
+  }
+  return true;
 }
 
 bool RiccatiRecursion::factorPivot(const Eigen::MatrixXd& block, Eigen::MatrixXd& chol,
@@ -57,6 +76,7 @@ bool RiccatiRecursion::factorize(const std::vector<Eigen::MatrixXd>& A,
                                  double max_regularization) {
   using namespace kernels;
   used_regularization_ = 0.0;
+  if (fixed_7x3_) return factorizeFixedSize<7, 3>(A, B, Q, R, S, regularization, max_regularization);
   const int N = dims_.N;
   for (int k = N; k >= 0; --k) {
     // Condense stage k onto the cost-to-go of stage k + 1. Symmetric products fill the lower
@@ -95,6 +115,10 @@ void RiccatiRecursion::solve(const std::vector<Eigen::MatrixXd>& A,
                              std::vector<Eigen::VectorXd>& du, std::vector<Eigen::VectorXd>& dpi) {
   using namespace kernels;
   const int N = dims_.N;
+  if (fixed_7x3_) {
+    riccati_fixed::solve<7, 3>(N, A, B, q, r, b, P_, L_, Lt_, p_, l_, dx, du, dpi);
+    return;
+  }
   const bool fixed = dims_.fixed_initial_state;
   // Backward: linear part of the cost-to-go, p_k = qe - Lt^T L^{-1} re.
   for (int k = N; k >= 0; --k) {

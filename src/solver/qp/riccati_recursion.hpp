@@ -41,6 +41,10 @@ class RiccatiRecursion {
  private:
   bool factorPivot(const Eigen::MatrixXd& block, Eigen::MatrixXd& chol, double regularization,
                    double max_regularization);
+  template <int NX, int NU>
+  bool factorizeFixedSize(const std::vector<Eigen::MatrixXd>& A, const std::vector<Eigen::MatrixXd>& B,
+                          const std::vector<Eigen::MatrixXd>& Q, const std::vector<Eigen::MatrixXd>& R,
+                          const std::vector<Eigen::MatrixXd>& S, double regularization, double max_regularization);
 
   OcpQpDims dims_;
   std::vector<Eigen::MatrixXd> P_;      ///< cost-to-go Hessian of stage k
@@ -50,6 +54,9 @@ class RiccatiRecursion {
   std::vector<Eigen::VectorXd> p_, l_, v_, w_;
   Eigen::MatrixXd P0_chol_;             ///< Cholesky of P_0 when x_0 is free
   double used_regularization_ = 0.0;
+  /// Every stage has 7 states and 3 inputs (MPC-Curv's real-time QP) and x_0 is fixed: the
+  /// compile-time-size recursion of riccati_fixed_size.hpp serves.
+  bool fixed_7x3_ = false;
 };
 
 }  // namespace codrive::solver
