@@ -53,11 +53,14 @@ bool RiccatiQpSolver::factorize(const OcpQp& qp) {
       const double* wg = w.weight.data() + nu + nx;
       for (int j = 0; j < nx; ++j)
         for (int i = 0; i < ng; ++i) w.WC(i, j) = wg[i] * qp.C[k](i, j);
-      for (int j = 0; j < nu; ++j)
-        for (int i = 0; i < ng; ++i) w.WD(i, j) = wg[i] * qp.D[k](i, j);
+      if (w.has_d)
+        for (int j = 0; j < nu; ++j)
+          for (int i = 0; i < ng; ++i) w.WD(i, j) = wg[i] * qp.D[k](i, j);
       kernels::symTN(qp.C[k], w.WC, Qt);
-      kernels::gemmTN(qp.D[k], w.WC, St_[k]);
-      kernels::symTN(qp.D[k], w.WD, Rt);
+      if (w.has_d) {
+        kernels::gemmTN(qp.D[k], w.WC, St_[k]);
+        kernels::symTN(qp.D[k], w.WD, Rt);
+      }
     }
   }
   return riccati_.factorize(qp.A, qp.B, Qt_, Rt_, St_, settings_.regularization,
@@ -108,7 +111,7 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine) {
     }
     const double* rho_g = w.rho.data() + nu + nx;
     rt_[k] = rstat_u_[k] - w.rho.head(nu);
-    kernels::gemvT(qp.D[k], rho_g, rt_[k].data(), -1.0);
+    if (w.has_d) kernels::gemvT(qp.D[k], rho_g, rt_[k].data(), -1.0);
     if (k == 0 && dims_.fixed_initial_state) {
       qt_[k].setZero();  // x_0 is not a variable
     } else {

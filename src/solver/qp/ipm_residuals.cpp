@@ -55,7 +55,7 @@ bool RiccatiQpSolver::computeResiduals(const OcpQp& qp) {
     using namespace kernels;
     ray_u = -w.lam_row.head(nu);
     ray_x = -w.lam_row.segment(nu, nx);
-    gemvT(qp.D[k], lam_g.data(), ray_u.data(), -1.0);
+    if (w.has_d) gemvT(qp.D[k], lam_g.data(), ray_u.data(), -1.0);
     gemvT(qp.C[k], lam_g.data(), ray_x.data(), -1.0);
     if (k < N) {
       gemvT(qp.B[k], pi_[k].data(), ray_u.data());

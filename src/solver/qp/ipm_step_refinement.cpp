@@ -46,7 +46,7 @@ double RiccatiQpSolver::linearizedResidual(const OcpQp& qp) {
     ru = rstat_u_[k] - w.lam_row.head(nu);
     gemv(qp.R[k], du_[k].data(), ru.data());
     gemv(qp.S[k], dx_[k].data(), ru.data());
-    gemvT(qp.D[k], dlam_g, ru.data(), -1.0);
+    if (w.has_d) gemvT(qp.D[k], dlam_g, ru.data(), -1.0);
     if (k < N) gemvT(qp.B[k], dpi_[k].data(), ru.data());
     norm = std::max(norm, ru.lpNorm<Eigen::Infinity>());
     if (k == 0 && fixed) {
@@ -84,7 +84,7 @@ void RiccatiQpSolver::refineStep(const OcpQp& qp) {
       w.rho[j] = rj;
     }
     rt_[k] = lin_res_u_[k] - w.rho.head(nu);
-    kernels::gemvT(qp.D[k], w.rho.data() + nu + nx, rt_[k].data(), -1.0);
+    if (w.has_d) kernels::gemvT(qp.D[k], w.rho.data() + nu + nx, rt_[k].data(), -1.0);
     qt_[k] = lin_res_x_[k] - w.rho.segment(nu, nx);
     kernels::gemvT(qp.C[k], w.rho.data() + nu + nx, qt_[k].data(), -1.0);
     if (k < N) bt_[k] = lin_res_d_[k];

@@ -104,6 +104,7 @@ bool RiccatiQpSolver::loadRows(const OcpQp& qp) {
           scale_stat_ = std::max(scale_stat_, 1.0 + std::max(w.z_lo[j], w.z_up[j]));
       }
     };
+    w.has_d = dims_.ng[k] > 0 && nu > 0 && !qp.D[k].isZero(0.0);
     load(0, qp.lbu[k], qp.ubu[k], qp.soft_u[k], true);
     load(nu, qp.lbx[k], qp.ubx[k], qp.soft_x[k], !x_fixed);  // x_0 given: its box is moot
     load(nu + nx, qp.lg[k], qp.ug[k], qp.soft_g[k], true);

@@ -191,7 +191,7 @@ void RiccatiQpSolver::evalRows(const OcpQp& qp, int k, const Eigen::VectorXd& x,
     double* g = out.data() + nu + nx;
     for (int i = 0; i < ng; ++i) g[i] = 0.0;
     kernels::gemv(qp.C[k], x.data(), g);
-    kernels::gemv(qp.D[k], u.data(), g);
+    if (rows_[k].has_d) kernels::gemv(qp.D[k], u.data(), g);
   }
 }
 

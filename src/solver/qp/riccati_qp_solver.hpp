@@ -49,6 +49,9 @@ class RiccatiQpSolver {
     Eigen::MatrixXd WC, WD;                     ///< diag(weight_g) C, diag(weight_g) D
     Eigen::VectorXd lam_row;                    ///< lam_lo - lam_up (and dlam for refinement)
     Eigen::VectorXd rsl_lo, rsl_up;             ///< soft stationarity residual of the step
+    bool has_d = true;                          ///< D != 0: the rows depend on the inputs (a
+                                                ///< model's path rows often do not: all its
+                                                ///< products are skipped)
   };
 
   bool checkData(const OcpQp& qp);
