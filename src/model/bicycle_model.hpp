@@ -76,6 +76,17 @@ struct LowSpeedBlend {
   double v_dynamic_mps = 3.0;    ///< pure dynamic at and above
 };
 
+/// The kinematic bicycle's lateral velocity and yaw rate at v_x and steering tan(delta).
+template <class T>
+struct KinematicMotionT {
+  T vy_mps, r_radps;
+};
+template <class T>
+KinematicMotionT<T> kinematicMotion(const VehicleParams& p, const T& vx, const T& tan_delta) {
+  const double l = p.wheelbase_m();
+  return {vx * tan_delta * (p.lr_m / l), vx * tan_delta / l};
+}
+
 /// Continuous-time dynamics x_dot = f_t^c(x, u; kappa) of equation (1) (reduced state; the
 /// s-equation is progressRate()).
 template <class T>
@@ -110,7 +121,8 @@ StateT<T> timeDerivative(const VehicleParams& p, const StateT<T>& x, const Input
   const T dtan = u(U::kDDelta) / (cd * cd);
   const T vx_dot = dx(X::kVx);
   constexpr double kRelax_1ps = 10.0;  // pulls v_y and r onto the kinematic manifold
-  const T vy_kin = vx * tan_d * (p.lr_m / l), r_kin = vx * tan_d / l;
+  const KinematicMotionT<T> kin = kinematicMotion(p, vx, tan_d);
+  const T vy_kin = kin.vy_mps, r_kin = kin.r_radps;
   const T vy_dot_kin = (vx_dot * tan_d + vx * dtan) * (p.lr_m / l) + kRelax_1ps * (vy_kin - vy);
   const T r_dot_kin = (vx_dot * tan_d + vx * dtan) / l + kRelax_1ps * (r_kin - r);
   dx(X::kVy) = w * vy_dot_dyn + (1.0 - w) * vy_dot_kin;
@@ -126,11 +138,11 @@ StateT<T> timeDerivative(const VehicleParams& p, const StateT<T>& x, const Input
 inline State lowSpeedConsistentState(const VehicleParams& p, const State& x, const LowSpeedBlend& blend) {
   const double w = detail::smoothStep(x(X::kVx), blend.v_kinematic_mps, blend.v_dynamic_mps);
   if (w >= 1.0) return x;
-  const double l = p.wheelbase_m();
-  const double vx = std::max(x(X::kVx), 0.0), tan_d = std::tan(x(X::kDelta));
+  const double vx = std::max(x(X::kVx), 0.0);
+  const KinematicMotionT<double> kin = kinematicMotion(p, vx, std::tan(x(X::kDelta)));
   State out = x;
-  out(X::kVy) = w * x(X::kVy) + (1.0 - w) * vx * tan_d * (p.lr_m / l);
-  out(X::kR) = w * x(X::kR) + (1.0 - w) * vx * tan_d / l;
+  out(X::kVy) = w * x(X::kVy) + (1.0 - w) * kin.vy_mps;
+  out(X::kR) = w * x(X::kR) + (1.0 - w) * kin.r_radps;
   if (x(X::kFm) < 0.0) out(X::kFm) = x(X::kFm) * detail::smoothStep(vx, 0.0, blend.v_kinematic_mps);
   return out;
 }

@@ -67,21 +67,21 @@ void expectBaselineSlower(const std::string& track, const RunSummary& full, int 
             << " s; full: TRO " << full.tro_lap_time_s << " s, best " << full.best_lap_s << " s\n";
 }
 
-TEST(FullStackOnCar, FiveLapsOnFsg2019AndTheBaselineSlower) {
-  const std::string track = std::string(CODRIVE_SHARED_DIR) + "/tracks/fsg2019_cones.csv";
+/// Five laps of the full stack within 1.06 of TRO, then three of the baseline, more slowly.
+void expectFiveFastLapsAndTheBaselineSlower(const std::string& track) {
   const RunSummary s = drive(track, 5);
   expectFastAndOnTrack(s, 5, 1.07);
   EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
   expectBaselineSlower(track, s, 3);
 }
 
+TEST(FullStackOnCar, FiveLapsOnFsg2019AndTheBaselineSlower) {
+  expectFiveFastLapsAndTheBaselineSlower(std::string(CODRIVE_SHARED_DIR) + "/tracks/fsg2019_cones.csv");
+}
+
 TEST(FullStackOnCar, FiveLapsOnFse2023AndTheBaselineSlower) {
   // the tightest of the competition tracks: slaloms and hairpins at 8-12 m/s
-  const std::string track = std::string(CODRIVE_SHARED_DIR) + "/tracks/fse2023_cones.csv";
-  const RunSummary s = drive(track, 5);
-  expectFastAndOnTrack(s, 5, 1.07);
-  EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
-  expectBaselineSlower(track, s, 3);
+  expectFiveFastLapsAndTheBaselineSlower(std::string(CODRIVE_SHARED_DIR) + "/tracks/fse2023_cones.csv");
 }
 
 TEST(BaselineOnCar, LapsTheDefaultCircuitSlowerThanTheFullStack) {
