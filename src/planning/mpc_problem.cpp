@@ -1,5 +1,7 @@
 #include "planning/mpc_problem.hpp"
 
+#include <limits>
+
 #include "planning/tro.hpp"
 
 namespace codrive::planning {
@@ -24,6 +26,10 @@ MpcProblem::MpcProblem(const model::VehicleParams& vehicle, const MpcSettings& s
   // Without torque vectoring M_tv is pinned to a hair's width around zero: an interior-point QP
   // cannot represent a variable whose two bounds coincide (no interior).
   if (!settings_.torque_vectoring) bounds_.u_lo(U::kMtv) = -1e-3, bounds_.u_hi(U::kMtv) = 1e-3;
+  // n is bounded by the track rows, v_y and r by the grip rows: their generous validity box is
+  // never reached and each side would cost the QP a slack and a multiplier at every stage.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (int i : {int(X::kN), int(X::kVy), int(X::kR)}) bounds_.x_lo(i) = -kInf, bounds_.x_hi(i) = kInf;
 }
 
 Eigen::VectorXd MpcProblem::scaleState(const model::State& x) { return x.cwiseQuotient(stateScale()); }
