@@ -1,16 +1,16 @@
 #pragma once
-// Forward-mode automatic differentiation on Eigen's AutoDiffScalar: first derivatives with one
-// level, exact second derivatives with a nested level (forward over forward). Used for every
-// Jacobian and Hessian the solvers need, from the same templated model code.
+// Forward-mode automatic differentiation: first derivatives on Eigen's AutoDiffScalar, exact
+// second derivatives on Jet2 (value, gradient and Hessian in one pass). Used for every Jacobian
+// and Hessian the solvers need, from the same templated model code.
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
+
+#include "model/second_order_jet.hpp"
 
 namespace codrive::model {
 
 template <int N>
 using Ad1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
-template <int N>
-using Ad2 = Eigen::AutoDiffScalar<Eigen::Matrix<Ad1<N>, N, 1>>;
 
 /// Value and Jacobian of a vector function f: R^N -> R^M given as a generic lambda
 /// `f(const Eigen::Matrix<T, N, 1>& z) -> Eigen::Matrix<T, M, 1>`.
@@ -27,20 +27,13 @@ void valueAndJacobian(const F& f, const Eigen::Matrix<double, N, 1>& z, Eigen::M
 }
 
 /// Value, gradient and Hessian of a scalar function f: R^N -> R given as a generic lambda
-/// `f(const Eigen::Matrix<T, N, 1>& z) -> T`.
+/// `f(const Eigen::Matrix<T, N, 1>& z) -> T` (second-order forward mode, Jet2).
 template <int N, class F>
 void valueGradientHessian(const F& f, const Eigen::Matrix<double, N, 1>& z, double& value,
                           Eigen::Matrix<double, N, 1>& grad, Eigen::Matrix<double, N, N>& hess) {
-  Eigen::Matrix<Ad2<N>, N, 1> za;
-  for (int i = 0; i < N; ++i) {
-    za(i).value() = Ad1<N>(z(i), N, i);
-    za(i).derivatives().resize(N);
-    for (int j = 0; j < N; ++j) za(i).derivatives()(j) = Ad1<N>(i == j ? 1.0 : 0.0, Eigen::Matrix<double, N, 1>::Zero());
-  }
-  const Ad2<N> out = f(za);
-  value = out.value().value();
-  grad = out.value().derivatives();
-  for (int i = 0; i < N; ++i) hess.row(i) = out.derivatives()(i).derivatives().transpose();
+  Eigen::Matrix<Jet2<N>, N, 1> za;
+  for (int i = 0; i < N; ++i) za(i) = Jet2<N>::variable(z(i), i);
+  unpack(Jet2<N>(f(za)), value, grad, hess);
 }
 
 }  // namespace codrive::model
