@@ -2,11 +2,12 @@
 // slack variables into the stage Hessian and gradient, the Riccati solve, and the recovery of
 // the eliminated step components.
 //
-// For one side with slack t = sigma (g(w) - d) + s >= 0, multiplier lam and (soft sides) slack
-// s >= 0 with multiplier lam_s, the linearised conditions give
-//   dlam = (rc - lam (dt)) / t,   dt = sigma G dw + ds + rt,
-//   ds   = (rho_s - a sigma G dw) / Ds,  a = lam / t,  Ds = zq + a + lam_s / s,
-// so the side adds a (1 - a / Ds) G^T G to the Hessian and sigma G^T (rho - a rho_s / Ds) to
+// For one side with slack t = sign (g(w) - d) + s >= 0 (sign +1 for a lower, -1 for an upper
+// bound), multiplier lam and (soft sides) slack s >= 0 with multiplier lam_s, the linearised
+// conditions give
+//   dlam = (rc - lam (dt)) / t,   dt = sign G dw + ds + rt,
+//   ds   = (rho_s - a sign G dw) / Ds,  a = lam / t,  Ds = zq + a + lam_s / s,
+// so the side adds a (1 - a / Ds) G^T G to the Hessian and sign G^T (rho - a rho_s / Ds) to
 // the negative gradient, with rho = (rc - lam rt) / t and rho_s = -rs + rho + rcs / s.
 #include <algorithm>
 #include <limits>
@@ -21,25 +22,15 @@ bool RiccatiQpSolver::factorize(const OcpQp& qp) {
   for (int k = 0; k <= dims_.N; ++k) {
     StageRows& w = rows_[k];
     const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
-    const auto weight = [](bool soft, double t, double lam, double sl, double lams, double zq,
-                           double& invds) {
-      const double a = lam / t;
-      if (!soft) return a;
-      const double rest = zq + lams / sl;  // curvature of the soft slack besides this side
-      invds = 1.0 / (rest + a);
-      return a * rest * invds;
-    };
-    for (int j = 0; j < w.m; ++j) {
-      double wj = 0.0;
-      if (w.on_lo[j])
-        wj += weight(w.soft_lo[j], w.t_lo[j], w.lam_lo[j], w.s_lo[j], w.lams_lo[j], w.zq_lo[j],
-                     w.invds_lo[j]);
-      if (w.on_up[j])
-        wj += weight(w.soft_up[j], w.t_up[j], w.lam_up[j], w.s_up[j], w.lams_up[j], w.zq_up[j],
-                     w.invds_up[j]);
-      w.weight[j] = wj;
-      max_row_weight_ = std::max(max_row_weight_, wj);
+    w.weight.setZero();
+    for (int i = 0; i < w.n_hard; ++i) w.weight[w.row[i]] += w.lam[i] / w.t[i];
+    for (int i = w.n_hard; i < w.n_sides; ++i) {
+      const double a = w.lam[i] / w.t[i];
+      const double rest = w.zq[i] + w.lams[i] / w.s[i];  // curvature of the soft slack besides this side
+      w.invds[i] = 1.0 / (rest + a);
+      w.weight[w.row[i]] += a * rest * w.invds[i];
     }
+    if (w.m > 0) max_row_weight_ = std::max(max_row_weight_, w.weight.maxCoeff());
     // Stage Hessian plus G^T diag(weight) G: the box rows add to the diagonal, the general rows
     // C, D through the symmetric products (lower triangle, mirrored).
     Eigen::MatrixXd& Qt = Qt_[k];
@@ -69,20 +60,10 @@ bool RiccatiQpSolver::factorize(const OcpQp& qp) {
 
 void RiccatiQpSolver::setComplementarityRhs(double sigma_mu, bool corrector) {
   for (StageRows& w : rows_) {
-    for (int j = 0; j < w.m; ++j) {
-      if (w.on_lo[j]) {
-        w.rc_lo[j] = sigma_mu - w.lam_lo[j] * w.t_lo[j] - (corrector ? w.dlam_lo[j] * w.dt_lo[j] : 0.0);
-        if (w.soft_lo[j])
-          w.rcs_lo[j] =
-              sigma_mu - w.lams_lo[j] * w.s_lo[j] - (corrector ? w.dlams_lo[j] * w.ds_lo[j] : 0.0);
-      }
-      if (w.on_up[j]) {
-        w.rc_up[j] = sigma_mu - w.lam_up[j] * w.t_up[j] - (corrector ? w.dlam_up[j] * w.dt_up[j] : 0.0);
-        if (w.soft_up[j])
-          w.rcs_up[j] =
-              sigma_mu - w.lams_up[j] * w.s_up[j] - (corrector ? w.dlams_up[j] * w.ds_up[j] : 0.0);
-      }
-    }
+    for (int i = 0; i < w.n_sides; ++i)
+      w.rc[i] = sigma_mu - w.lam[i] * w.t[i] - (corrector ? w.dlam[i] * w.dt[i] : 0.0);
+    for (int i = w.n_hard; i < w.n_sides; ++i)
+      w.rcs[i] = sigma_mu - w.lams[i] * w.s[i] - (corrector ? w.dlams[i] * w.ds[i] : 0.0);
   }
 }
 
@@ -92,22 +73,13 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine) {
   for (int k = 0; k <= N; ++k) {
     StageRows& w = rows_[k];
     const int nu = dims_.nu[k], nx = dims_.nx[k];
-    const auto rhs = [](bool soft, double t, double lam, double sl, double lams, double rt,
-                        double rs, double rc, double rcs, double invds, double& rhos) {
-      const double rho = (rc - lam * rt) / t;
-      if (!soft) return rho;
-      rhos = -rs + rho + rcs / sl;
-      return rho - (lam / t) * rhos * invds;
-    };
-    for (int j = 0; j < w.m; ++j) {
-      double rj = 0.0;
-      if (w.on_lo[j])
-        rj += rhs(w.soft_lo[j], w.t_lo[j], w.lam_lo[j], w.s_lo[j], w.lams_lo[j], w.rt_lo[j],
-                  w.rs_lo[j], w.rc_lo[j], w.rcs_lo[j], w.invds_lo[j], w.rhos_lo[j]);
-      if (w.on_up[j])
-        rj -= rhs(w.soft_up[j], w.t_up[j], w.lam_up[j], w.s_up[j], w.lams_up[j], w.rt_up[j],
-                  w.rs_up[j], w.rc_up[j], w.rcs_up[j], w.invds_up[j], w.rhos_up[j]);
-      w.rho[j] = rj;
+    w.rho.setZero();
+    for (int i = 0; i < w.n_hard; ++i) w.rho[w.row[i]] += w.sign[i] * (w.rc[i] - w.lam[i] * w.rt[i]) / w.t[i];
+    for (int i = w.n_hard; i < w.n_sides; ++i) {
+      const double a = w.lam[i] / w.t[i];
+      const double rho = (w.rc[i] - w.lam[i] * w.rt[i]) / w.t[i];
+      w.rhos[i] = -w.rs[i] + rho + w.rcs[i] / w.s[i];
+      w.rho[w.row[i]] += w.sign[i] * (rho - a * w.rhos[i] * w.invds[i]);
     }
     const double* rho_g = w.rho.data() + nu + nx;
     rt_[k] = rstat_u_[k] - w.rho.head(nu);
@@ -127,23 +99,16 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine) {
   for (int k = 0; k <= N; ++k) {
     StageRows& w = rows_[k];
     evalRows(qp, k, dx_[k], du_[k], w.dg);
-    const auto recover = [](bool soft, double sg, double t, double lam, double sl, double lams,
-                            double rt, double rc, double rcs, double invds, double rhos,
-                            double& dt, double& dlam, double& ds, double& dlams) {
-      ds = soft ? (rhos - (lam / t) * sg) * invds : 0.0;
-      dt = sg + ds + rt;
-      dlam = (rc - lam * dt) / t;
-      dlams = soft ? (rcs - lams * ds) / sl : 0.0;
-    };
-    for (int j = 0; j < w.m; ++j) {
-      if (w.on_lo[j])
-        recover(w.soft_lo[j], w.dg[j], w.t_lo[j], w.lam_lo[j], w.s_lo[j], w.lams_lo[j], w.rt_lo[j],
-                w.rc_lo[j], w.rcs_lo[j], w.invds_lo[j], w.rhos_lo[j], w.dt_lo[j], w.dlam_lo[j],
-                w.ds_lo[j], w.dlams_lo[j]);
-      if (w.on_up[j])
-        recover(w.soft_up[j], -w.dg[j], w.t_up[j], w.lam_up[j], w.s_up[j], w.lams_up[j],
-                w.rt_up[j], w.rc_up[j], w.rcs_up[j], w.invds_up[j], w.rhos_up[j], w.dt_up[j],
-                w.dlam_up[j], w.ds_up[j], w.dlams_up[j]);
+    for (int i = 0; i < w.n_hard; ++i) {
+      w.dt[i] = w.sign[i] * w.dg[w.row[i]] + w.rt[i];
+      w.dlam[i] = (w.rc[i] - w.lam[i] * w.dt[i]) / w.t[i];
+    }
+    for (int i = w.n_hard; i < w.n_sides; ++i) {
+      const double sg = w.sign[i] * w.dg[w.row[i]];
+      w.ds[i] = (w.rhos[i] - (w.lam[i] / w.t[i]) * sg) * w.invds[i];
+      w.dt[i] = sg + w.ds[i] + w.rt[i];
+      w.dlam[i] = (w.rc[i] - w.lam[i] * w.dt[i]) / w.t[i];
+      w.dlams[i] = (w.rcs[i] - w.lams[i] * w.ds[i]) / w.s[i];
     }
   }
   // Late iterations weigh active rows by lam / t ~ 1e12 and more; the rounding of G dw is then
@@ -160,48 +125,25 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine) {
 
 double RiccatiQpSolver::maxStep() const {
   double alpha = std::numeric_limits<double>::infinity();
-  const auto limit = [&alpha](double v, double dv) {
-    if (dv < 0.0) alpha = std::min(alpha, -v / dv);
+  const auto limit = [&alpha](const double* v, const double* dv, int begin, int end) {
+    for (int i = begin; i < end; ++i)  // divide only where the step would cross zero first
+      if (v[i] + alpha * dv[i] < 0.0) alpha = -v[i] / dv[i];
   };
   for (const StageRows& w : rows_) {
-    for (int j = 0; j < w.m; ++j) {
-      if (w.on_lo[j]) {
-        limit(w.t_lo[j], w.dt_lo[j]);
-        limit(w.lam_lo[j], w.dlam_lo[j]);
-        if (w.soft_lo[j]) {
-          limit(w.s_lo[j], w.ds_lo[j]);
-          limit(w.lams_lo[j], w.dlams_lo[j]);
-        }
-      }
-      if (w.on_up[j]) {
-        limit(w.t_up[j], w.dt_up[j]);
-        limit(w.lam_up[j], w.dlam_up[j]);
-        if (w.soft_up[j]) {
-          limit(w.s_up[j], w.ds_up[j]);
-          limit(w.lams_up[j], w.dlams_up[j]);
-        }
-      }
-    }
+    limit(w.t.data(), w.dt.data(), 0, w.n_sides);
+    limit(w.lam.data(), w.dlam.data(), 0, w.n_sides);
+    limit(w.s.data(), w.ds.data(), w.n_hard, w.n_sides);
+    limit(w.lams.data(), w.dlams.data(), w.n_hard, w.n_sides);
   }
   return alpha;
 }
 
 double RiccatiQpSolver::complementarityAfter(double alpha) const {
   double sum = 0.0;
-  const auto pair = [&](double a, double da, double b, double db) {
-    sum += (a + alpha * da) * (b + alpha * db);
-  };
   for (const StageRows& w : rows_) {
-    for (int j = 0; j < w.m; ++j) {
-      if (w.on_lo[j]) {
-        pair(w.lam_lo[j], w.dlam_lo[j], w.t_lo[j], w.dt_lo[j]);
-        if (w.soft_lo[j]) pair(w.lams_lo[j], w.dlams_lo[j], w.s_lo[j], w.ds_lo[j]);
-      }
-      if (w.on_up[j]) {
-        pair(w.lam_up[j], w.dlam_up[j], w.t_up[j], w.dt_up[j]);
-        if (w.soft_up[j]) pair(w.lams_up[j], w.dlams_up[j], w.s_up[j], w.ds_up[j]);
-      }
-    }
+    for (int i = 0; i < w.n_sides; ++i) sum += (w.lam[i] + alpha * w.dlam[i]) * (w.t[i] + alpha * w.dt[i]);
+    for (int i = w.n_hard; i < w.n_sides; ++i)
+      sum += (w.lams[i] + alpha * w.dlams[i]) * (w.s[i] + alpha * w.ds[i]);
   }
   return pairs_ > 0 ? sum / pairs_ : 0.0;
 }
@@ -212,19 +154,11 @@ void RiccatiQpSolver::takeStep(double alpha) {
     u_[k] += alpha * du_[k];
     if (k < dims_.N) pi_[k] += alpha * dpi_[k];
     StageRows& w = rows_[k];
-    // Inactive sides have zero steps, so whole-vector updates leave them as they are.
-    for (int j = 0; j < w.m; ++j) {
-      if (!w.on_lo[j]) w.dt_lo[j] = w.dlam_lo[j] = w.ds_lo[j] = w.dlams_lo[j] = 0.0;
-      if (!w.on_up[j]) w.dt_up[j] = w.dlam_up[j] = w.ds_up[j] = w.dlams_up[j] = 0.0;
-    }
-    w.t_lo += alpha * w.dt_lo;
-    w.t_up += alpha * w.dt_up;
-    w.lam_lo += alpha * w.dlam_lo;
-    w.lam_up += alpha * w.dlam_up;
-    w.s_lo += alpha * w.ds_lo;
-    w.s_up += alpha * w.ds_up;
-    w.lams_lo += alpha * w.dlams_lo;
-    w.lams_up += alpha * w.dlams_up;
+    const int n = w.n_sides, h = w.n_hard;
+    w.t.head(n) += alpha * w.dt.head(n);
+    w.lam.head(n) += alpha * w.dlam.head(n);
+    w.s.segment(h, n - h) += alpha * w.ds.segment(h, n - h);
+    w.lams.segment(h, n - h) += alpha * w.dlams.segment(h, n - h);
   }
 }
 

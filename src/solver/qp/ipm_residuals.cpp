@@ -21,32 +21,26 @@ bool RiccatiQpSolver::computeResiduals(const OcpQp& qp) {
     const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
     const bool x_fixed = (k == 0 && dims_.fixed_initial_state);
     evalRows(qp, k, x_[k], u_[k], w.g);
-    // One side: t = sigma (g - d) + s >= 0, and for soft sides z + zq s - lam - lam_s = 0.
-    const auto side = [&](double value, double d_signed, bool soft, double t, double lam, double sl,
-                          double lams, double z, double zq, double& rt, double& rs) {
-      rt = value + sl - t;
-      ineq = std::max(ineq, std::abs(rt));
+    // Side i: t = sign (g - d) + s >= 0, and for soft sides z + zq s - lam - lam_s = 0.
+    w.lam_row.setZero();
+    for (int i = 0; i < w.n_sides; ++i) {
+      const double lam = w.lam[i], t = w.t[i];
+      w.rt[i] = w.sign[i] * (w.g[w.row[i]] - w.d[i]) + w.s[i] - t;  // s = 0 on hard sides
+      ineq = std::max(ineq, std::abs(w.rt[i]));
       comp = std::max(comp, lam * t);
       mu_sum += lam * t;
       mults = std::max(mults, lam);
-      gap += lam * d_signed;
-      if (soft) {
-        rs = z + zq * sl - lam - lams;
-        stat = std::max(stat, std::abs(rs));
-        comp = std::max(comp, lams * sl);
-        mu_sum += lams * sl;
-        ray = std::max(ray, lam + lams);
-      }
-    };
-    for (int j = 0; j < w.m; ++j) {
-      if (w.on_lo[j])
-        side(w.g[j] - w.d_lo[j], w.d_lo[j], w.soft_lo[j], w.t_lo[j], w.lam_lo[j], w.s_lo[j],
-             w.lams_lo[j], w.z_lo[j], w.zq_lo[j], w.rt_lo[j], w.rs_lo[j]);
-      if (w.on_up[j])
-        side(w.d_up[j] - w.g[j], -w.d_up[j], w.soft_up[j], w.t_up[j], w.lam_up[j], w.s_up[j],
-             w.lams_up[j], w.z_up[j], w.zq_up[j], w.rt_up[j], w.rs_up[j]);
+      gap += lam * w.sign[i] * w.d[i];
+      w.lam_row[w.row[i]] += w.sign[i] * lam;
     }
-    w.lam_row = w.lam_lo - w.lam_up;
+    for (int i = w.n_hard; i < w.n_sides; ++i) {
+      const double sl = w.s[i], lams = w.lams[i];
+      w.rs[i] = w.z[i] + w.zq[i] * sl - w.lam[i] - lams;
+      stat = std::max(stat, std::abs(w.rs[i]));
+      comp = std::max(comp, lams * sl);
+      mu_sum += lams * sl;
+      ray = std::max(ray, w.lam[i] + lams);
+    }
     const auto lam_g = w.lam_row.tail(ng);
 
     // Multiplier part of the stationarity: E^T pi - G^T lam (alone it is the Farkas ray).

@@ -21,23 +21,11 @@ double RiccatiQpSolver::linearizedResidual(const OcpQp& qp) {
   for (int k = 0; k <= N; ++k) {
     StageRows& w = rows_[k];
     const int nu = dims_.nu[k], nx = dims_.nx[k];
-    for (int j = 0; j < w.m; ++j) {
-      double dl = 0.0;
-      if (w.on_lo[j]) {
-        dl += w.dlam_lo[j];
-        if (w.soft_lo[j]) {
-          w.rsl_lo[j] = w.rs_lo[j] + w.zq_lo[j] * w.ds_lo[j] - w.dlam_lo[j] - w.dlams_lo[j];
-          norm = std::max(norm, std::abs(w.rsl_lo[j]));
-        }
-      }
-      if (w.on_up[j]) {
-        dl -= w.dlam_up[j];
-        if (w.soft_up[j]) {
-          w.rsl_up[j] = w.rs_up[j] + w.zq_up[j] * w.ds_up[j] - w.dlam_up[j] - w.dlams_up[j];
-          norm = std::max(norm, std::abs(w.rsl_up[j]));
-        }
-      }
-      w.lam_row[j] = dl;  // scratch: the multiplier step per row
+    w.lam_row.setZero();  // scratch: the multiplier step per row
+    for (int i = 0; i < w.n_sides; ++i) w.lam_row[w.row[i]] += w.sign[i] * w.dlam[i];
+    for (int i = w.n_hard; i < w.n_sides; ++i) {
+      w.rsl[i] = w.rs[i] + w.zq[i] * w.ds[i] - w.dlam[i] - w.dlams[i];
+      norm = std::max(norm, std::abs(w.rsl[i]));
     }
     using namespace kernels;
     const double* dlam_g = w.lam_row.data() + nu + nx;
@@ -77,12 +65,9 @@ void RiccatiQpSolver::refineStep(const OcpQp& qp) {
   for (int k = 0; k <= N; ++k) {
     StageRows& w = rows_[k];
     const int nu = dims_.nu[k], nx = dims_.nx[k];
-    for (int j = 0; j < w.m; ++j) {
-      double rj = 0.0;
-      if (w.soft_lo[j]) rj += (w.lam_lo[j] / w.t_lo[j]) * w.rsl_lo[j] * w.invds_lo[j];
-      if (w.soft_up[j]) rj -= (w.lam_up[j] / w.t_up[j]) * w.rsl_up[j] * w.invds_up[j];
-      w.rho[j] = rj;
-    }
+    w.rho.setZero();
+    for (int i = w.n_hard; i < w.n_sides; ++i)
+      w.rho[w.row[i]] += w.sign[i] * (w.lam[i] / w.t[i]) * w.rsl[i] * w.invds[i];
     rt_[k] = lin_res_u_[k] - w.rho.head(nu);
     if (w.has_d) kernels::gemvT(qp.D[k], w.rho.data() + nu + nx, rt_[k].data(), -1.0);
     qt_[k] = lin_res_x_[k] - w.rho.segment(nu, nx);
@@ -96,25 +81,19 @@ void RiccatiQpSolver::refineStep(const OcpQp& qp) {
     if (k < N) dpi_[k] += cpi_[k];
     StageRows& w = rows_[k];
     evalRows(qp, k, cx_[k], cu_[k], w.dg);  // G times the correction
-    const auto correct = [](bool soft, double sg, double t, double lam, double sl, double lams,
-                            double invds, double rsl, double& dt, double& dlam, double& ds,
-                            double& dlams) {
-      const double cs = soft ? (-rsl - (lam / t) * sg) * invds : 0.0;
+    for (int i = 0; i < w.n_hard; ++i) {
+      const double ct = w.sign[i] * w.dg[w.row[i]];
+      w.dt[i] += ct;
+      w.dlam[i] -= w.lam[i] * ct / w.t[i];
+    }
+    for (int i = w.n_hard; i < w.n_sides; ++i) {
+      const double sg = w.sign[i] * w.dg[w.row[i]];
+      const double cs = (-w.rsl[i] - (w.lam[i] / w.t[i]) * sg) * w.invds[i];
       const double ct = sg + cs;
-      dt += ct;
-      dlam -= lam * ct / t;
-      if (soft) {
-        ds += cs;
-        dlams -= lams * cs / sl;
-      }
-    };
-    for (int j = 0; j < w.m; ++j) {
-      if (w.on_lo[j])
-        correct(w.soft_lo[j], w.dg[j], w.t_lo[j], w.lam_lo[j], w.s_lo[j], w.lams_lo[j],
-                w.invds_lo[j], w.rsl_lo[j], w.dt_lo[j], w.dlam_lo[j], w.ds_lo[j], w.dlams_lo[j]);
-      if (w.on_up[j])
-        correct(w.soft_up[j], -w.dg[j], w.t_up[j], w.lam_up[j], w.s_up[j], w.lams_up[j],
-                w.invds_up[j], w.rsl_up[j], w.dt_up[j], w.dlam_up[j], w.ds_up[j], w.dlams_up[j]);
+      w.dt[i] += ct;
+      w.dlam[i] -= w.lam[i] * ct / w.t[i];
+      w.ds[i] += cs;
+      w.dlams[i] -= w.lams[i] * cs / w.s[i];
     }
   }
 }

@@ -73,41 +73,54 @@ bool RiccatiQpSolver::loadRows(const OcpQp& qp) {
     StageRows& w = rows_[k];
     const int nu = dims_.nu[k], nx = dims_.nx[k];
     const bool x_fixed = (k == 0 && dims_.fixed_initial_state);
-    const auto load = [&](int offset, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub,
-                          const SoftPenalty& soft, bool enabled) {
-      for (int i = 0; i < lb.size(); ++i) {
-        const int j = offset + i;
+    // The rows' bounds and penalties in one sweep, then the sides in two (hard, then soft).
+    const auto check = [&](const Eigen::VectorXd& lb, const Eigen::VectorXd& ub, const SoftPenalty& soft,
+                           bool enabled) {
+      for (int i = 0; enabled && i < lb.size(); ++i) {
         const double lo = lb[i], up = ub[i];
         // A lower bound of +inf (upper of -inf) cannot be met, however soft.
-        if (enabled && (lo >= big || up <= -big)) consistent = false;
-        w.d_lo[j] = lo;
-        w.d_up[j] = up;
-        w.on_lo[j] = enabled && std::abs(lo) < big;
-        w.on_up[j] = enabled && std::abs(up) < big;
-        w.z_lo[j] = soft.lin_lower[i];
-        w.z_up[j] = soft.lin_upper[i];
-        w.zq_lo[j] = soft.quad_lower[i];
-        w.zq_up[j] = soft.quad_upper[i];
-        w.soft_lo[j] = w.on_lo[j] && (w.z_lo[j] > 0.0 || w.zq_lo[j] > 0.0);
-        w.soft_up[j] = w.on_up[j] && (w.z_up[j] > 0.0 || w.zq_up[j] > 0.0);
-        if (w.on_lo[j] && w.on_up[j] && !w.soft_lo[j] && !w.soft_up[j] && lo > up)
-          consistent = false;
-        if (w.on_lo[j]) {
-          scale_ineq_ = std::max(scale_ineq_, 1.0 + std::abs(lo));
-          pairs_ += w.soft_lo[j] ? 2 : 1;
+        if (lo >= big || up <= -big) consistent = false;
+        const bool on_lo = std::abs(lo) < big, on_up = std::abs(up) < big;
+        const bool soft_lo = on_lo && (soft.lin_lower[i] > 0.0 || soft.quad_lower[i] > 0.0);
+        const bool soft_up = on_up && (soft.lin_upper[i] > 0.0 || soft.quad_upper[i] > 0.0);
+        if (on_lo && on_up && !soft_lo && !soft_up && lo > up) consistent = false;
+        if (on_lo) scale_ineq_ = std::max(scale_ineq_, 1.0 + std::abs(lo));
+        if (on_up) scale_ineq_ = std::max(scale_ineq_, 1.0 + std::abs(up));
+        if (soft_lo || soft_up)
+          scale_stat_ = std::max(scale_stat_, 1.0 + std::max(soft.lin_lower[i], soft.lin_upper[i]));
+      }
+    };
+    const auto add = [&](int offset, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub, const SoftPenalty& soft,
+                         bool enabled, bool soft_pass) {
+      for (int i = 0; enabled && i < lb.size(); ++i) {
+        for (const bool up : {false, true}) {
+          const double bound = up ? ub[i] : lb[i];
+          if (!(std::abs(bound) < big)) continue;
+          const double z = up ? soft.lin_upper[i] : soft.lin_lower[i];
+          const double zq = up ? soft.quad_upper[i] : soft.quad_lower[i];
+          if ((z > 0.0 || zq > 0.0) != soft_pass) continue;
+          const int n = w.n_sides++;
+          w.row[n] = offset + i;
+          w.upper[n] = up;
+          w.sign[n] = up ? -1.0 : 1.0;
+          w.d[n] = bound;
+          w.z[n] = z;
+          w.zq[n] = zq;
+          pairs_ += soft_pass ? 2 : 1;
         }
-        if (w.on_up[j]) {
-          scale_ineq_ = std::max(scale_ineq_, 1.0 + std::abs(up));
-          pairs_ += w.soft_up[j] ? 2 : 1;
-        }
-        if (w.soft_lo[j] || w.soft_up[j])
-          scale_stat_ = std::max(scale_stat_, 1.0 + std::max(w.z_lo[j], w.z_up[j]));
       }
     };
     w.has_d = dims_.ng[k] > 0 && nu > 0 && !qp.D[k].isZero(0.0);
-    load(0, qp.lbu[k], qp.ubu[k], qp.soft_u[k], true);
-    load(nu, qp.lbx[k], qp.ubx[k], qp.soft_x[k], !x_fixed);  // x_0 given: its box is moot
-    load(nu + nx, qp.lg[k], qp.ug[k], qp.soft_g[k], true);
+    check(qp.lbu[k], qp.ubu[k], qp.soft_u[k], true);
+    check(qp.lbx[k], qp.ubx[k], qp.soft_x[k], !x_fixed);  // x_0 given: its box is moot
+    check(qp.lg[k], qp.ug[k], qp.soft_g[k], true);
+    w.n_sides = 0;
+    for (const bool soft_pass : {false, true}) {
+      add(0, qp.lbu[k], qp.ubu[k], qp.soft_u[k], true, soft_pass);
+      add(nu, qp.lbx[k], qp.ubx[k], qp.soft_x[k], !x_fixed, soft_pass);
+      add(nu + nx, qp.lg[k], qp.ug[k], qp.soft_g[k], true, soft_pass);
+      if (!soft_pass) w.n_hard = w.n_sides;
+    }
     if (!x_fixed) scale_stat_ = std::max(scale_stat_, 1.0 + qp.q[k].lpNorm<Eigen::Infinity>());
     scale_stat_ = std::max(scale_stat_, 1.0 + qp.r[k].lpNorm<Eigen::Infinity>());
     if (k < dims_.N) scale_eq_ = std::max(scale_eq_, 1.0 + qp.b[k].lpNorm<Eigen::Infinity>());

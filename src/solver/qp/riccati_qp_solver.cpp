@@ -27,18 +27,12 @@ RiccatiQpSolver::RiccatiQpSolver(const OcpQpDims& dims, const QpSettings& settin
     const int nx1 = k < N ? dims_.nx[k + 1] : 0;
     StageRows w;
     w.m = m;
-    for (Eigen::VectorXd* v :
-         {&w.d_lo, &w.d_up, &w.z_lo, &w.z_up, &w.zq_lo, &w.zq_up, &w.t_lo, &w.t_up, &w.lam_lo,
-          &w.lam_up, &w.s_lo, &w.s_up, &w.lams_lo, &w.lams_up, &w.dt_lo, &w.dt_up, &w.dlam_lo,
-          &w.dlam_up, &w.ds_lo, &w.ds_up, &w.dlams_lo, &w.dlams_up, &w.rt_lo, &w.rt_up, &w.rs_lo,
-          &w.rs_up, &w.rc_lo, &w.rc_up, &w.rcs_lo, &w.rcs_up, &w.invds_lo, &w.invds_up,
-          &w.rhos_lo, &w.rhos_up, &w.g, &w.dg, &w.weight, &w.rho, &w.lam_row, &w.rsl_lo,
-          &w.rsl_up})
-      v->setZero(m);
-    w.on_lo.assign(m, 0);
-    w.on_up.assign(m, 0);
-    w.soft_lo.assign(m, 0);
-    w.soft_up.assign(m, 0);
+    for (Eigen::VectorXd* v : {&w.sign, &w.d, &w.z, &w.zq, &w.t, &w.lam, &w.s, &w.lams, &w.dt, &w.dlam,
+                               &w.ds, &w.dlams, &w.rt, &w.rs, &w.rc, &w.rcs, &w.invds, &w.rhos, &w.rsl})
+      v->setZero(2 * m);  // at most both sides of every row
+    for (Eigen::VectorXd* v : {&w.g, &w.dg, &w.weight, &w.rho, &w.lam_row}) v->setZero(m);
+    w.row.assign(2 * m, 0);
+    w.upper.assign(2 * m, 0);
     w.WC.setZero(ng, nx);
     w.WD.setZero(ng, nu);
     rows_.push_back(std::move(w));
@@ -157,27 +151,22 @@ void RiccatiQpSolver::initialize(const OcpQp& qp, const OcpQpSolution& sol) {
   for (int k = 0; k <= dims_.N; ++k) {
     StageRows& w = rows_[k];
     evalRows(qp, k, x_[k], u_[k], w.g);
-    const auto side = [&](bool on, bool soft, double value, double lam_prev, double s_prev,
-                          double& t, double& lam, double& sl, double& lams) {
-      t = 1.0;
-      lam = sl = lams = 0.0;
-      if (!on) return;
+    for (int i = 0; i < w.n_sides; ++i) {
+      const int j = w.row[i];
+      const double value = w.sign[i] * (w.g[j] - w.d[i]);
+      double lam_prev = (w.upper[i] ? sol.lam_upper : sol.lam_lower)[k][j];
+      const double s_prev = (w.upper[i] ? sol.slack_upper : sol.slack_lower)[k][j];
       if (!(lam_prev >= 0.0 && lam_prev < s.infinity)) lam_prev = 0.0;  // NaN or garbage
-      if (soft) {
-        sl = std::max(floor, floor - value);
-        if (warm && s_prev > sl && s_prev < s.infinity) sl = s_prev;
-        t = value + sl;
+      w.s[i] = w.lams[i] = 0.0;
+      if (i >= w.n_hard) {
+        w.s[i] = std::max(floor, floor - value);
+        if (warm && s_prev > w.s[i] && s_prev < s.infinity) w.s[i] = s_prev;
+        w.t[i] = value + w.s[i];
+        w.lams[i] = mu0 / w.s[i];
       } else {
-        t = std::max(value, floor);
+        w.t[i] = std::max(value, floor);
       }
-      lam = std::max(mu0 / t, warm ? lam_prev : 0.0);
-      if (soft) lams = mu0 / sl;
-    };
-    for (int j = 0; j < w.m; ++j) {
-      side(w.on_lo[j], w.soft_lo[j], w.g[j] - w.d_lo[j], sol.lam_lower[k][j],
-           sol.slack_lower[k][j], w.t_lo[j], w.lam_lo[j], w.s_lo[j], w.lams_lo[j]);
-      side(w.on_up[j], w.soft_up[j], w.d_up[j] - w.g[j], sol.lam_upper[k][j],
-           sol.slack_upper[k][j], w.t_up[j], w.lam_up[j], w.s_up[j], w.lams_up[j]);
+      w.lam[i] = std::max(mu0 / w.t[i], warm ? lam_prev : 0.0);
     }
   }
 }
@@ -201,10 +190,11 @@ void RiccatiQpSolver::writeSolution(const OcpQp& qp, OcpQpSolution& sol) const {
     sol.u[k] = u_[k];
     if (k < dims_.N) sol.pi[k] = pi_[k];
     const StageRows& w = rows_[k];
-    sol.lam_lower[k] = w.lam_lo;
-    sol.lam_upper[k] = w.lam_up;
-    sol.slack_lower[k] = w.s_lo;
-    sol.slack_upper[k] = w.s_up;
+    for (auto* v : {&sol.lam_lower[k], &sol.lam_upper[k], &sol.slack_lower[k], &sol.slack_upper[k]}) v->setZero();
+    for (int i = 0; i < w.n_sides; ++i) {
+      (w.upper[i] ? sol.lam_upper : sol.lam_lower)[k][w.row[i]] = w.lam[i];
+      (w.upper[i] ? sol.slack_upper : sol.slack_lower)[k][w.row[i]] = w.s[i];
+    }
   }
 }
 

@@ -30,28 +30,32 @@ class RiccatiQpSolver {
   void setSettings(const QpSettings& settings) { settings_ = settings; }
 
  private:
-  /// Inequality data and iterate of one stage; both sides of every row, layout as OcpQp rows.
+  /// Inequality data and iterate of one stage. Rows are laid out as in OcpQp (u, x, general);
+  /// every finite bound of a row is a side, and the sides are packed, hard ones first, then soft
+  /// ones, so the interior-point loops run over the sides in play and branch on nothing.
+  /// Side i: t = sign (g_row - d) + s >= 0 with multiplier lam; soft sides add s >= 0 with
+  /// multiplier lam_s and the penalty z s + zq s^2 / 2.
   struct StageRows {
-    int m = 0;
-    Eigen::VectorXd d_lo, d_up;                 ///< bounds
-    std::vector<char> on_lo, on_up;             ///< side active (finite bound)
-    std::vector<char> soft_lo, soft_up;         ///< side soft
-    Eigen::VectorXd z_lo, z_up, zq_lo, zq_up;   ///< soft penalties
-    Eigen::VectorXd t_lo, t_up, lam_lo, lam_up; ///< slack of the inequality and its multiplier
-    Eigen::VectorXd s_lo, s_up, lams_lo, lams_up;  ///< soft slack and multiplier of s >= 0
-    Eigen::VectorXd dt_lo, dt_up, dlam_lo, dlam_up, ds_lo, ds_up, dlams_lo, dlams_up;
-    Eigen::VectorXd rt_lo, rt_up, rs_lo, rs_up; ///< inequality / soft stationarity residuals
-    Eigen::VectorXd rc_lo, rc_up, rcs_lo, rcs_up;  ///< complementarity right-hand sides
-    Eigen::VectorXd invds_lo, invds_up;         ///< 1 / (soft slack Hessian after elimination)
-    Eigen::VectorXd rhos_lo, rhos_up;           ///< soft slack right-hand side
-    Eigen::VectorXd g, dg;                      ///< row values at the iterate / of the step
-    Eigen::VectorXd weight, rho;                ///< condensed row weight and right-hand side
-    Eigen::MatrixXd WC, WD;                     ///< diag(weight_g) C, diag(weight_g) D
-    Eigen::VectorXd lam_row;                    ///< lam_lo - lam_up (and dlam for refinement)
-    Eigen::VectorXd rsl_lo, rsl_up;             ///< soft stationarity residual of the step
-    bool has_d = true;                          ///< D != 0: the rows depend on the inputs (a
-                                                ///< model's path rows often do not: all its
-                                                ///< products are skipped)
+    int m = 0;                          ///< rows
+    int n_hard = 0, n_sides = 0;        ///< sides [0, n_hard) are hard, [n_hard, n_sides) soft
+    std::vector<int> row;               ///< row of each side
+    std::vector<char> upper;            ///< the side is its row's upper bound
+    Eigen::VectorXd sign;               ///< +1 lower bound, -1 upper bound
+    Eigen::VectorXd d, z, zq;           ///< bound; soft penalties
+    Eigen::VectorXd t, lam, s, lams;    ///< inequality slack and multiplier; soft slack and multiplier
+    Eigen::VectorXd dt, dlam, ds, dlams;
+    Eigen::VectorXd rt, rs;             ///< inequality / soft stationarity residuals
+    Eigen::VectorXd rc, rcs;            ///< complementarity right-hand sides
+    Eigen::VectorXd invds;              ///< 1 / (soft slack Hessian after elimination)
+    Eigen::VectorXd rhos;               ///< soft slack right-hand side
+    Eigen::VectorXd rsl;                ///< soft stationarity residual of the step
+    Eigen::VectorXd g, dg;              ///< per row: values at the iterate / of the step
+    Eigen::VectorXd weight, rho;        ///< per row: condensed weight and right-hand side
+    Eigen::VectorXd lam_row;            ///< per row: sum of sign lam (and of sign dlam in refinement)
+    Eigen::MatrixXd WC, WD;             ///< diag(weight_g) C, diag(weight_g) D
+    bool has_d = true;                  ///< D != 0: the rows depend on the inputs (a
+                                        ///< model's path rows often do not: all its
+                                        ///< products are skipped)
   };
 
   bool checkData(const OcpQp& qp);
