@@ -39,26 +39,15 @@ struct Jet2 {
 
 namespace jet_detail {
 
-/// Row and column of each packed Hessian entry.
-template <int N>
-struct PackedIndex {
-  std::array<int, Jet2<N>::kPacked> row{}, col{};
-  constexpr PackedIndex() {
-    int k = 0;
-    for (int i = 0; i < N; ++i)
-      for (int j = i; j < N; ++j, ++k) row[k] = i, col[k] = j;
-  }
-};
-template <int N>
-inline constexpr PackedIndex<N> kIndex{};
-
 /// f(a) with f' = d1, f'' = d2 at a.v.
 template <int N>
 Jet2<N> chain(const Jet2<N>& a, double value, double d1, double d2) {
   Jet2<N> out(value);
   for (int i = 0; i < N; ++i) out.g[i] = d1 * a.g[i];
-  for (int k = 0; k < Jet2<N>::kPacked; ++k)
-    out.h[k] = d1 * a.h[k] + d2 * a.g[kIndex<N>.row[k]] * a.g[kIndex<N>.col[k]];
+  for (int i = 0, k = 0; i < N; ++i) {
+    const double gi = d2 * a.g[i];
+    for (int j = i; j < N; ++j, ++k) out.h[k] = d1 * a.h[k] + gi * a.g[j];
+  }
   return out;
 }
 
@@ -68,10 +57,10 @@ Jet2<N> chain(const Jet2<N>& a, const Jet2<N>& b, double value, double fa, doubl
               double fbb) {
   Jet2<N> out(value);
   for (int i = 0; i < N; ++i) out.g[i] = fa * a.g[i] + fb * b.g[i];
-  for (int k = 0; k < Jet2<N>::kPacked; ++k) {
-    const int i = kIndex<N>.row[k], j = kIndex<N>.col[k];
-    out.h[k] = fa * a.h[k] + fb * b.h[k] + faa * a.g[i] * a.g[j] + fab * (a.g[i] * b.g[j] + b.g[i] * a.g[j]) +
-               fbb * b.g[i] * b.g[j];
+  for (int i = 0, k = 0; i < N; ++i) {
+    // row i of faa ga ga^T + fab (ga gb^T + gb ga^T) + fbb gb gb^T = pa ga^T + pb gb^T
+    const double pa = faa * a.g[i] + fab * b.g[i], pb = fab * a.g[i] + fbb * b.g[i];
+    for (int j = i; j < N; ++j, ++k) out.h[k] = fa * a.h[k] + fb * b.h[k] + pa * a.g[j] + pb * b.g[j];
   }
   return out;
 }
@@ -107,9 +96,9 @@ template <int N>
 Jet2<N> operator*(const Jet2<N>& a, const Jet2<N>& b) {
   Jet2<N> out(a.v * b.v);
   for (int i = 0; i < N; ++i) out.g[i] = a.v * b.g[i] + b.v * a.g[i];
-  for (int k = 0; k < Jet2<N>::kPacked; ++k) {
-    const int i = jet_detail::kIndex<N>.row[k], j = jet_detail::kIndex<N>.col[k];
-    out.h[k] = a.v * b.h[k] + b.v * a.h[k] + a.g[i] * b.g[j] + a.g[j] * b.g[i];
+  for (int i = 0, k = 0; i < N; ++i) {
+    const double ai = a.g[i], bi = b.g[i];
+    for (int j = i; j < N; ++j, ++k) out.h[k] = a.v * b.h[k] + b.v * a.h[k] + ai * b.g[j] + bi * a.g[j];
   }
   return out;
 }
@@ -213,10 +202,8 @@ template <int N>
 void unpack(const Jet2<N>& a, double& value, Eigen::Matrix<double, N, 1>& grad, Eigen::Matrix<double, N, N>& hess) {
   value = a.v;
   for (int i = 0; i < N; ++i) grad(i) = a.g[i];
-  for (int k = 0; k < Jet2<N>::kPacked; ++k) {
-    const int i = jet_detail::kIndex<N>.row[k], j = jet_detail::kIndex<N>.col[k];
-    hess(i, j) = hess(j, i) = a.h[k];
-  }
+  for (int i = 0, k = 0; i < N; ++i)
+    for (int j = i; j < N; ++j, ++k) hess(i, j) = hess(j, i) = a.h[k];
 }
 
 }  // namespace codrive::model
