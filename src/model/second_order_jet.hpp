@@ -4,8 +4,9 @@
 // rule, so the templated model code yields exact Hessians in one pass.
 //
 // Why not Eigen's AutoDiffScalar nested twice: each nested operation builds N inner
-// AutoDiffScalar temporaries, and the Hessian came out about ten times slower than this flat
-// value / gradient / packed-triangle layout, which the compiler unrolls and vectorises.
+// AutoDiffScalar temporaries, and a stage Hessian came out about four times slower than with
+// this flat value / gradient / packed-triangle layout, which the compiler unrolls and vectorises
+// (bench_model_hessian).
 #include <array>
 #include <cmath>
 
