@@ -60,7 +60,7 @@ class AdStageNlp : public solver::OcpNlp {
     cost = val(kNx + kNg);
   }
 
-  /// Hessian of sigma l + lam_next^T F + lam_g^T g (exact, forward over forward).
+  /// Hessian of sigma l + lam_next^T F + lam_g^T g (exact, second-order forward mode).
   void evalStageHessian(int k, const Eigen::VectorXd& zv, double sigma, const Eigen::VectorXd& lam_next,
                         const Eigen::VectorXd& lam_g, Eigen::Ref<Eigen::MatrixXd> hess) const override {
     hessianOf(zv, hess, [&](const auto& zz) {
