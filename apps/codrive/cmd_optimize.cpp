@@ -37,9 +37,7 @@ int runOptimize(const OptimizeOptions& o) {
   report::writeRacelineTum(line, o.out + "/raceline_tum.csv");
   report::writeTroJson(tro, line, o.out + "/tro.json");
   if (!tro.optimal) {
-    std::cerr << "codrive: error: trajectory optimisation did not converge: " << tro.status;
-    if (!tro.worst_violation.empty()) std::cerr << " (worst: " << tro.worst_violation << ")";
-    std::cerr << "\n";
+    std::cerr << "codrive: error: trajectory optimisation did not converge: " << planning::troFailureText(tro) << "\n";
     return 3;
   }
   return 0;

@@ -171,4 +171,13 @@ TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path,
   return r;
 }
 
+std::string troFailureText(const TroResult& r) {
+  std::string text = r.status;
+  if (!r.worst_violation.empty()) text += " (worst: " + r.worst_violation + ")";
+  if (r.status == "time_limit" || r.status == "max_iterations")
+    text += "; " + std::to_string(r.path.size()) + " stages after " + std::to_string(r.iterations) +
+            " iterations: a coarser grid (--ds) makes a long track's problem smaller";
+  return text;
+}
+
 }  // namespace codrive::planning

@@ -44,6 +44,10 @@ struct TroResult {
 
 TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path, const TroSettings& settings = {});
 
+/// Why a TRO is not optimal, for the user: Ipopt's status, where the worst violation is, and
+/// what to try when the solver ran out of time or iterations (a coarser grid).
+std::string troFailureText(const TroResult& r);
+
 /// Scales of the physical variables: the optimisers see z = x / scale (order one).
 const model::State& stateScale();
 const model::Input& inputScale();

@@ -118,6 +118,21 @@ TEST(TroSpeedLimit, VmaxCapsTheLap) {
   for (const model::State& x : r.x) EXPECT_LE(x(X::kVx), 18.0 + 1e-6);
 }
 
+// Out of iterations, the TRO says so, and what to try: the problem's size and a coarser grid.
+TEST(TroSettingsLimits, IterationLimitIsReportedWithTheProblemSize) {
+  const model::VehicleParams p;
+  const track::ReferencePath track = track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv");
+  TroSettings s;
+  s.ipopt.max_iterations = 3;
+  const TroResult r = solveTro(p, samplePath(track, 0.5), s);
+  EXPECT_FALSE(r.optimal);
+  EXPECT_EQ(r.status, "max_iterations");
+  const std::string text = troFailureText(r);
+  EXPECT_NE(text.find("max_iterations"), std::string::npos) << text;
+  EXPECT_NE(text.find(std::to_string(r.path.size()) + " stages after 3 iterations"), std::string::npos) << text;
+  EXPECT_NE(text.find("--ds"), std::string::npos) << text;
+}
+
 // The competition tracks' hairpins (centre-line radius 3-4 m, about 2 m to each edge) once left
 // Ipopt stalled on the tyre's saturated branch ("infeasible"); the slip-angle rows keep it off.
 TEST(TroSharedTracks, TightCompetitionTracksSolveAtTheDefaultMargin) {

@@ -18,8 +18,7 @@ RaceSetup prepareRace(const RaceInputs& in) {
   tro.vmax_mps = in.vmax_mps;
   tro.torque_vectoring = in.torque_vectoring;
   r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
-  if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + r.tro.status +
-                                              (r.tro.worst_violation.empty() ? "" : " (worst: " + r.tro.worst_violation + ")"));
+  if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + planning::troFailureText(r.tro));
   r.line = planning::makeRaceline(r.tro, *r.track);
   return r;
 }
