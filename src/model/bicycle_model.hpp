@@ -87,6 +87,12 @@ KinematicMotionT<T> kinematicMotion(const VehicleParams& p, const T& vx, const T
   return {vx * tan_delta * (p.lr_m / l), vx * tan_delta / l};
 }
 
+/// The motor force F_M that accelerates the car at a_x on a straight at v_x: F_M drives both
+/// axles (m v_x' = 2 F_M - rolling resistance - drag at delta = 0, rolling).
+inline double straightLineMotorForce(const VehicleParams& p, double ax_mps2, double vx_mps) {
+  return 0.5 * (p.mass_kg * ax_mps2 + p.rolling_resistance_n + p.drag_coeff_ns2pm2 * vx_mps * vx_mps);
+}
+
 /// Continuous-time dynamics x_dot = f_t^c(x, u; kappa) of equation (1) (reduced state; the
 /// s-equation is progressRate()).
 template <class T>

@@ -222,9 +222,9 @@ struct NumTraits<codrive::model::Jet2<N>> : NumTraits<double> {
     IsInteger = 0,
     IsSigned = 1,
     RequireInitialization = 1,
-    ReadCost = 1 + N + N * (N + 1) / 2,
-    AddCost = 1 + N + N * (N + 1) / 2,
-    MulCost = 4 * (1 + N + N * (N + 1) / 2),
+    ReadCost = 1 + N + codrive::model::Jet2<N>::kPacked,
+    AddCost = 1 + N + codrive::model::Jet2<N>::kPacked,
+    MulCost = 4 * (1 + N + codrive::model::Jet2<N>::kPacked),
   };
 };
 

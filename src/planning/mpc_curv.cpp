@@ -67,8 +67,7 @@ void MpcCurv::initialiseFromLine(const MpcEstimate& e) {
     x(X::kR) *= ratio;
     // while the ramp holds the speed below the line's, the guess drives with the force of the
     // ramp (the line's own force may be braking for a corner the car reaches much slower)
-    if (v < v_line)
-      x(X::kFm) = 0.5 * (vehicle_.mass_kg * a_ramp + vehicle_.rolling_resistance_n + vehicle_.drag_coeff_ns2pm2 * v * v);
+    if (v < v_line) x(X::kFm) = model::straightLineMotorForce(vehicle_, a_ramp, v);
     model::Input u = k < n ? line_.u[i] : model::Input::Zero();
     if (!settings_.torque_vectoring) u(U::kMtv) = 0.0;
     if (k == 0) x = e.x;

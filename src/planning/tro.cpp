@@ -88,8 +88,7 @@ class TroNlp : public AdStageNlp<TroNlp, model::kNgTro> {
     const double l = p_.wheelbase_m();
     const double v = std::max(guess_.vx_mps[k], s_.vx_min_mps), v1 = std::max(guess_.vx_mps[k1], s_.vx_min_mps);
     auto fm = [&](int i, double vi) {
-      const double f = 0.5 * (p_.mass_kg * guess_.ax_mps2[i] + p_.rolling_resistance_n + p_.drag_coeff_ns2pm2 * vi * vi);
-      return std::clamp(f, p_.fm_min_n, p_.fm_max_n);
+      return std::clamp(model::straightLineMotorForce(p_, guess_.ax_mps2[i], vi), p_.fm_min_n, p_.fm_max_n);
     };
     auto delta = [&](int i) { return std::clamp(std::atan(l * path_.kappa_radpm[i]), -p_.delta_max_rad, p_.delta_max_rad); };
     model::State x;
