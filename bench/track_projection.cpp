@@ -16,7 +16,7 @@ const ReferencePath& track(const std::string& which) {
   static const ReferencePath circuit =
       codrive::track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv");
   static const ReferencePath monza =
-      codrive::track::loadTrack(std::string(CODRIVE_SHARED_DIR) + "/tracks/monza_centerline.csv");
+      codrive::track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/monza_centerline.csv");
   return which == "monza" ? monza : circuit;
 }
 
@@ -80,11 +80,11 @@ BENCHMARK_CAPTURE(projectGlobal, circuit, std::string("circuit"));
 BENCHMARK_CAPTURE(projectGlobal, monza, std::string("monza"));
 BENCHMARK(pointQueries);
 BENCHMARK_CAPTURE(load, fsg2019_centerline_csv,
-                  std::string(CODRIVE_SHARED_DIR) + "/tracks/fsg2019_centerline.csv")
+                  std::string(CODRIVE_DATA_DIR) + "/data/tracks/fsg2019_centerline.csv")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(load, fsg2019_cones_yaml, std::string(CODRIVE_SHARED_DIR) + "/tracks/fsg2019_cones.yaml")
+BENCHMARK_CAPTURE(load, fsg2019_cones_yaml, std::string(CODRIVE_DATA_DIR) + "/data/tracks/fsg2019_cones.yaml")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(load, monza_centerline_csv, std::string(CODRIVE_SHARED_DIR) + "/tracks/monza_centerline.csv")
+BENCHMARK_CAPTURE(load, monza_centerline_csv, std::string(CODRIVE_DATA_DIR) + "/data/tracks/monza_centerline.csv")
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

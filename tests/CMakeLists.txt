@@ -4,7 +4,6 @@ function(codrive_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    CODRIVE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     CODRIVE_BINARY="$<TARGET_FILE:codrive>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()

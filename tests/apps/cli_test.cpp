@@ -40,7 +40,7 @@ std::string temp(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::string shared(const std::string& rel) { return std::string(CODRIVE_SHARED_DIR) + "/" + rel; }
+std::string bundled(const std::string& rel) { return std::string(CODRIVE_DATA_DIR) + "/data/" + rel; }
 
 /// Exit 2 with a single error line that names the file (and the line when given).
 void expectBadInput(const std::string& args, const std::string& file, int line = 0) {
@@ -112,7 +112,7 @@ TEST(Cli, BadVehicleFiles) {
 
 TEST(Cli, OptimizeWritesTheContractOutputs) {
   const std::string dir = ::testing::TempDir() + "/cli_optimize";
-  const Result r = run("optimize --track " + shared("tracks/fsg2019_cones.csv") + " --out " + dir);
+  const Result r = run("optimize --track " + bundled("tracks/fsg2019_cones.csv") + " --out " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f : {"raceline.csv", "raceline_tum.csv", "tro.json"}) EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   std::ifstream csv(dir + "/raceline.csv");

@@ -140,7 +140,7 @@ TEST(TroSharedTracks, TightCompetitionTracksSolveAtTheDefaultMargin) {
   track::TrackOptions opt;
   opt.safety_margin_m = 0.6;
   for (const char* name : {"fse2023_cones.csv", "fss2019_cones.csv"}) {
-    const track::ReferencePath track = track::loadTrack(std::string(CODRIVE_SHARED_DIR) + "/tracks/" + name, opt);
+    const track::ReferencePath track = track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/" + name, opt);
     const TroResult r = solveTro(p, samplePath(track, 0.5));
     ASSERT_TRUE(r.optimal) << name << ": " << r.status << " (" << r.worst_violation << ")";
     EXPECT_TRUE(r.worst_violation.empty()) << r.worst_violation;

@@ -76,12 +76,12 @@ void expectFiveFastLapsAndTheBaselineSlower(const std::string& track) {
 }
 
 TEST(FullStackOnCar, FiveLapsOnFsg2019AndTheBaselineSlower) {
-  expectFiveFastLapsAndTheBaselineSlower(std::string(CODRIVE_SHARED_DIR) + "/tracks/fsg2019_cones.csv");
+  expectFiveFastLapsAndTheBaselineSlower(std::string(CODRIVE_DATA_DIR) + "/data/tracks/fsg2019_cones.csv");
 }
 
 TEST(FullStackOnCar, FiveLapsOnFse2023AndTheBaselineSlower) {
   // the tightest of the competition tracks: slaloms and hairpins at 8-12 m/s
-  expectFiveFastLapsAndTheBaselineSlower(std::string(CODRIVE_SHARED_DIR) + "/tracks/fse2023_cones.csv");
+  expectFiveFastLapsAndTheBaselineSlower(std::string(CODRIVE_DATA_DIR) + "/data/tracks/fse2023_cones.csv");
 }
 
 TEST(BaselineOnCar, LapsTheDefaultCircuitSlowerThanTheFullStack) {

@@ -66,7 +66,7 @@ TEST(ReferencePath, AnalyticCirclesFromRawSamples) {
 }
 
 TEST(ReferencePath, ParameterIsArcLength) {
-  const ReferencePath p = loadTrack(testing::sharedTrack("fsg2019_cones.yaml"));
+  const ReferencePath p = loadTrack(testing::bundledTrack("fsg2019_cones.yaml"));
   // Measured arc length (chords of 1 mm: relative error ~1e-8) at every knot equals s to
   // 1e-6 of the lap; in between, the speed |dr/ds| of the cubic stays within 2e-4 of 1.
   const auto& k = p.knots();
@@ -147,7 +147,7 @@ TEST(ReferencePath, ToCartesianOffsetsAlongTheLeftNormal) {
 
 TEST(ReferencePath, WriterRoundTrip) {
   testing::TempDir dir;
-  const ReferencePath a = loadTrack(testing::sharedTrack("fss2019_cones.csv"));
+  const ReferencePath a = loadTrack(testing::bundledTrack("fss2019_cones.csv"));
   const std::string out = dir.path("fss2019_written.csv");
   writeCentreLineCsv(out, a, 1.0);
   TrackOptions exact;

@@ -9,10 +9,6 @@
 
 namespace codrive::track::testing {
 
-inline std::string sharedTrack(const std::string& file) {
-  return std::string(CODRIVE_SHARED_DIR) + "/tracks/" + file;
-}
-
 inline std::string bundledTrack(const std::string& file) {
   return std::string(CODRIVE_DATA_DIR) + "/data/tracks/" + file;
 }

@@ -1,4 +1,4 @@
-// Every shared real track loads in every format, with usable curvature.
+// Every bundled real track loads in every format, with usable curvature.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,7 +34,7 @@ class FormulaStudentTrack : public ::testing::TestWithParam<std::string> {};
 TEST_P(FormulaStudentTrack, AllFormatsLoadWithSmoothCurvature) {
   const std::string name = GetParam();
   for (const std::string suffix : {"_centerline.csv", "_cones.csv", "_cones.yaml"}) {
-    const ReferencePath p = loadTrack(testing::sharedTrack(name + suffix));
+    const ReferencePath p = loadTrack(testing::bundledTrack(name + suffix));
     EXPECT_EQ(p.name(), name + suffix.substr(0, suffix.find('.')));
     const Profile r = profile(p);
     // Surveyed cones: no curvature spikes (tightest FS hairpins are ~4 m at the centre line).
@@ -55,12 +55,12 @@ TEST_P(FormulaStudentTrack, AllFormatsLoadWithSmoothCurvature) {
 
 TEST_P(FormulaStudentTrack, FormatsAgreeOnLapLength) {
   const std::string name = GetParam();
-  const ReferencePath centre = loadTrack(testing::sharedTrack(name + "_centerline.csv"));
-  const ReferencePath cones_csv = loadTrack(testing::sharedTrack(name + "_cones.csv"));
-  const ReferencePath cones_yaml = loadTrack(testing::sharedTrack(name + "_cones.yaml"));
+  const ReferencePath centre = loadTrack(testing::bundledTrack(name + "_centerline.csv"));
+  const ReferencePath cones_csv = loadTrack(testing::bundledTrack(name + "_cones.csv"));
+  const ReferencePath cones_yaml = loadTrack(testing::bundledTrack(name + "_cones.yaml"));
   // The same cones in two formats give the same track.
   EXPECT_NEAR(cones_csv.length() / cones_yaml.length(), 1.0, 1e-6);
-  // The shared centre-line files were derived from the cones by another method that sits up to
+  // The bundled centre-line files were derived from the cones by another method that sits up to
   // 0.4 m towards the inside of corners (their left and right widths differ there); ours is
   // centred, hence slightly longer: within 1.5 % (0.5 to 1.2 % on these tracks).
   EXPECT_NEAR(cones_csv.length() / centre.length(), 1.0, 0.015) << name;
@@ -72,14 +72,14 @@ TEST_P(FormulaStudentTrack, FormatsAgreeOnLapLength) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Shared, FormulaStudentTrack,
+INSTANTIATE_TEST_SUITE_P(Real, FormulaStudentTrack,
                          ::testing::Values("fsg2019", "fsg2023", "fse2023", "fss2019", "fsi_fssim"));
 
-TEST(SharedCircuits, NorisringAndMonzaLoad) {
-  const ReferencePath nori = loadTrack(testing::sharedTrack("norisring_centerline.csv"));
+TEST(RealCircuits, NorisringAndMonzaLoad) {
+  const ReferencePath nori = loadTrack(testing::bundledTrack("norisring_centerline.csv"));
   EXPECT_FALSE(nori.clockwise());
   EXPECT_NEAR(nori.length(), 2300.0, 50.0);
-  const ReferencePath monza = loadTrack(testing::sharedTrack("monza_centerline.csv"));
+  const ReferencePath monza = loadTrack(testing::bundledTrack("monza_centerline.csv"));
   EXPECT_NEAR(monza.length(), 5790.0, 50.0);
   for (const ReferencePath* p : {&nori, &monza}) {
     const Profile r = profile(*p);
