@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/car/car.hpp"
+#include "sim/car/delay_line.hpp"
 #include "sim/car/estimator.hpp"
 
 namespace {
@@ -54,10 +55,12 @@ void BM_CarLaunch(benchmark::State& state) {
 }
 BENCHMARK(BM_CarLaunch)->Unit(benchmark::kMicrosecond);
 
-/// Plant plus the estimator (latency buffer and noise) as the closed loop uses them.
+/// Plant plus the estimator (noise, velocity filter and bias) and the sensor link's latency, as
+/// the closed loop uses them.
 void BM_CarWithEstimator(benchmark::State& state) {
   sim::Car car(vehicle());
   sim::Estimator estimator(vehicle().sensors, 1);
+  sim::DelayLine<VehicleState> sensors(vehicle().delays.sensors_s, 1e-3, VehicleState{});
   car.reset(0.0, 0.0, 0.0, 15.0);
   ActuatorCommand cmd;
   cmd.steering_rad = 0.05;
@@ -65,7 +68,9 @@ void BM_CarWithEstimator(benchmark::State& state) {
   for (auto _ : state) {
     for (int i = 0; i < 1000; ++i) {
       car.step(cmd, 1e-3);
-      estimator.record(car.truth());
+      const VehicleState truth = car.truth();
+      sensors.push(truth.t_s, truth);
+      estimator.update(sensors.output());
     }
     benchmark::DoNotOptimize(estimator.estimate().x_m);
   }

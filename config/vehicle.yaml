@@ -100,15 +100,13 @@ sim:
     torque_per_pressure_nm_per_pa: 2.0e-4  # all four wheels: 2000 N m at 100 bar
     bias_front_1: 0.6
     time_constant_s: 0.03
-  steering:
-    delay_s: 0.02               # bus and actuator controller
+  steering:                     # the actuator; its dead time is delays.steering_s
     rate_max_radps: 1.0         # FS steering rack at the road wheels
     angle_max_rad: 0.5          # road-wheel angle at the end stops
     natural_frequency_radps: 50.0  # second-order response, time constant near 0.02 s
     damping_ratio_1: 0.8
     ackermann_1: 1.0            # full Ackermann (0 = parallel steer)
-  sensors:                      # estimator latency and 1-sigma Gaussian noise
-    latency_s: 0.01
+  sensors:                      # estimator errors; its latency is delays.sensors_s
     noise_pos_m: 0.02
     noise_yaw_rad: 0.005
     noise_vel_mps: 0.05
@@ -117,6 +115,22 @@ sim:
     noise_delta_rad: 0.002
     noise_ddelta_radps: 0.02
     noise_omega_radps: 0.2
+    velocity_filter_time_s: 0.02  # first-order lag of the v_x, v_y estimate: a fused IMU /
+                                # optical-sensor / wheel-speed estimate smooths over ~20 ms
+    vx_bias_sigma_mps: 0.03     # v_x bias, 1 sigma: wheel-radius and optical-sensor scale
+                                # errors of ~0.2 % at racing speed
+    vy_bias_sigma_mps: 0.07     # v_y bias, 1 sigma: v_y is the least observable state (sideslip
+                                # from a few tenths of a degree of sensor misalignment or IMU
+                                # bias integrated between corrections), so it drifts most
+    bias_correlation_time_s: 8.0  # the biases wander on the scale of a lap segment (5-10 s)
     noise_enabled: true
+  delays:                       # every latency of the closed loop, one per link [s]
+    sensors_s: 0.01             # plant -> estimate: sensor sampling, transport and fusion
+    steering_s: 0.02            # LLC -> steering actuator: bus and the actuator's controller
+    torque_bus_s: 0.003         # motor controller -> inverters: a 1 Mbit/s CAN frame every
+                                # 1 ms plus the inverter's input cycle, 2-5 ms on FS cars
+    mpc_computation_s: 0.005    # MPC -> LLC: the plan leaves after its solve (median solve
+                                # time of the bundled MPC near 2-4 ms, with margin); used with
+                                # --mpc-delay fixed (default), measured uses each solve's time
   integration:
     substeps_1: 1               # plant substeps per 1 ms step (wheel spin is implicit)

@@ -15,6 +15,10 @@ void addRunOptions(CLI::App* sub, RunOptions& o, bool) {
   sub->add_option("--laps", o.laps, "laps to drive (lap 1 from standstill)")->check(CLI::Range(1, 1000));
   sub->add_option("--seed", o.seed, "seed of the sensor noise");
   sub->add_option("--noise", o.noise, "sensor noise on|off")->check(CLI::IsMember({"on", "off"}));
+  sub->add_option("--mpc-delay", o.mpc_delay,
+                  "MPC -> LLC latency: fixed (sim.delays.mpc_computation_s, reproducible) or measured "
+                  "(each solve's time)")
+      ->check(CLI::IsMember({"fixed", "measured"}));
   sub->add_option("--mpc-config", o.mpc_file, "MPC-Curv tuning (default: bundled config/mpc.yaml)");
   sub->add_option("--llc-config", o.llc_file, "LLC tuning (default: bundled config/llc.yaml)");
 }
@@ -42,6 +46,7 @@ sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, con
   lo.stack = stack;
   lo.noise = o.noise == "on";
   lo.seed = o.seed;
+  lo.mpc_delay = o.mpc_delay;
   lo.progress = progressPrinter(stack + "/" + plant);
   sim::RunSummary s;
   if (plant == "model") {

@@ -15,6 +15,7 @@ struct RunOptions {
   int laps = 5;
   std::uint64_t seed = 1;
   std::string noise = "on";
+  std::string mpc_delay = "fixed";
   std::string mpc_file, llc_file;
 };
 

@@ -8,6 +8,9 @@
 
 namespace codrive::report {
 
+/// The four-wheel car's parameters as summary.json's plant object (sections as in the vehicle
+/// file's sim: section).
+nlohmann::json carParamsJson(const sim::CarParams& params);
 nlohmann::json summaryJson(const sim::RunSummary& run);
 void writeSummaryJson(const sim::RunSummary& run, const std::string& path);
 void writeLogCsv(const sim::RunSummary& run, const std::string& path);

@@ -24,18 +24,16 @@ TEST(DelayLine, ZeroDelayPassesThrough) {
   EXPECT_EQ(line.output(), 3.0);
 }
 
-TEST(SteeringActuator, DelayRateLimitAndSettling) {
+TEST(SteeringActuator, RateLimitAndSettlingWithoutDeadTime) {
   const SteeringParams& p = test::defaultCar().steering;
   SteeringActuator steer(p);
   steer.reset(0.0);
   const double dt = 1e-3;
   double max_rate = 0.0;
-  double t = 0.0;
-  for (int k = 0; k < 2000; ++k, t += dt) {
-    steer.step(0.3, t, dt);
-    if (t + dt < p.delay_s - 1e-9) {
-      EXPECT_EQ(steer.angle_rad(), 0.0) << t;  // pure delay
-    }
+  for (int k = 0; k < 2000; ++k) {
+    steer.step(0.3, dt);
+    // the dead time is the link's (closed loop), not the actuator's: it moves at once
+    if (k == 0) EXPECT_GT(steer.reference_rad(), 0.0);
     max_rate = std::max(max_rate, std::abs(steer.rate_radps()));
   }
   EXPECT_LE(max_rate, p.rate_max_radps * 1.05);
@@ -47,7 +45,7 @@ TEST(SteeringActuator, DelayRateLimitAndSettling) {
 TEST(SteeringActuator, StopsAtTheEndStops) {
   const SteeringParams& p = test::defaultCar().steering;
   SteeringActuator steer(p);
-  for (int k = 0; k < 3000; ++k) steer.step(5.0, k * 1e-3, 1e-3);
+  for (int k = 0; k < 3000; ++k) steer.step(5.0, 1e-3);
   EXPECT_NEAR(steer.angle_rad(), p.angle_max_rad, 1e-9);
 }
 

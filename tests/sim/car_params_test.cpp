@@ -67,6 +67,10 @@ TEST(CarParams, DefaultFileLoads) {
   EXPECT_DOUBLE_EQ(p.tyre.lateral.c_1, 1.38);
   EXPECT_DOUBLE_EQ(p.tyre.lateral.e_1, -0.58);
   EXPECT_TRUE(p.sensors.noise_enabled);
+  EXPECT_DOUBLE_EQ(p.delays.sensors_s, 0.01);
+  EXPECT_DOUBLE_EQ(p.delays.steering_s, 0.02);
+  EXPECT_DOUBLE_EQ(p.delays.torque_bus_s, 0.003);
+  EXPECT_DOUBLE_EQ(p.delays.mpc_computation_s, 0.005);
   EXPECT_EQ(p.integration.substeps_1, 1);
   EXPECT_NEAR(p.equivalentMass_kg(), 190.0 + 4 * 0.4 / (0.231 * 0.231), 1e-12);
 }
@@ -89,12 +93,37 @@ TEST(CarParams, DuplicateKeyNamesKeyAndLine) {
 }
 
 TEST(CarParams, MissingKeyIsNamed) {
-  const std::string text = replaceInSim(readDefault(), "    latency_s: 0.01\n", "");
-  const Failure f = loadText(text);
+  const std::string text = replaceInSim(readDefault(), "    torque_bus_s: 0.003", "    torque_bus_x: 0.003");
+  std::string removed = readDefault();
+  const std::size_t at = removed.find("    sensors_s: 0.01");
+  removed.erase(at, removed.find('\n', at) + 1 - at);  // the whole line
+  const Failure f = loadText(removed);
   // The section that lacks the key: its header or its first line.
-  EXPECT_GE(f.line, lineOf(text, "  sensors:"));
-  EXPECT_LE(f.line, lineOf(text, "  sensors:") + 1);
-  EXPECT_NE(f.message.find("sim.sensors.latency_s"), std::string::npos) << f.message;
+  EXPECT_GE(f.line, lineOf(removed, "  delays:"));
+  EXPECT_LE(f.line, lineOf(removed, "  delays:") + 1);
+  EXPECT_NE(f.message.find("sim.delays.sensors_s"), std::string::npos) << f.message;
+  // an unknown (misspelt) delay names itself and its line
+  const Failure g = loadText(text);
+  EXPECT_NE(g.message.find("sim.delays."), std::string::npos) << g.message;
+}
+
+TEST(CarParams, OldScatteredDelayKeysAreRejected) {
+  // every latency lives in sim.delays; the old keys are unknown now
+  for (const auto& [anchor, key] : {std::pair<std::string, std::string>{"    rate_max_radps: 1.0", "delay_s"},
+                                    std::pair<std::string, std::string>{"    noise_pos_m: 0.02", "latency_s"}}) {
+    const std::string text = replaceInSim(readDefault(), anchor, anchor + "\n    " + key + ": 0.01");
+    const Failure f = loadText(text);
+    EXPECT_EQ(f.line, lineOf(text, key + ": 0.01")) << key;
+    EXPECT_NE(f.message.find(key), std::string::npos) << f.message;
+  }
+}
+
+TEST(CarParams, DuplicateDelayKeyNamesKeyAndLine) {
+  const std::string text =
+      replaceInSim(readDefault(), "    steering_s: 0.02", "    steering_s: 0.02\n    steering_s: 0.03");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "steering_s: 0.03"));
+  EXPECT_NE(f.message.find("sim.delays.steering_s"), std::string::npos) << f.message;
 }
 
 TEST(CarParams, NonNumericValueNamesKeyAndLine) {

@@ -1,3 +1,5 @@
+// The estimator: white noise of the configured spread, a lagging velocity estimate, slowly
+// drifting bounded velocity biases, reproducible for a seed; the truth itself with noise off.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,9 +31,8 @@ Recording drive(const SensorParams& sensors, std::uint64_t seed, int steps) {
   Recording run;
   for (int k = 0; k < steps; ++k) {
     car.step(wiggle(k));
-    est.record(car.truth());
     run.truth.push_back(car.truth());
-    run.estimate.push_back(est.estimate());
+    run.estimate.push_back(est.update(car.truth()));
   }
   return run;
 }
@@ -41,6 +42,15 @@ bool same(const VehicleState& a, const VehicleState& b) {
          a.vx_mps == b.vx_mps && a.vy_mps == b.vy_mps && a.r_radps == b.r_radps &&
          a.ax_mps2 == b.ax_mps2 && a.ay_mps2 == b.ay_mps2 && a.delta_rad == b.delta_rad &&
          a.ddelta_radps == b.ddelta_radps && a.omega_radps == b.omega_radps;
+}
+
+/// White noise only: no velocity filter, no bias.
+SensorParams whiteOnly() {
+  SensorParams s = test::defaultCar().sensors;
+  s.velocity_filter_time_s = 0.0;
+  s.vx_bias_sigma_mps = 0.0;
+  s.vy_bias_sigma_mps = 0.0;
+  return s;
 }
 
 TEST(Estimator, SameSeedGivesIdenticalTrajectories) {
@@ -56,21 +66,15 @@ TEST(Estimator, SameSeedGivesIdenticalTrajectories) {
   EXPECT_TRUE(same(a.truth.back(), c.truth.back()));  // the seed only touches the sensors
 }
 
-TEST(Estimator, NoiseOffGivesTheTruthDelayedByTheLatency) {
+TEST(Estimator, NoiseOffGivesTheTruth) {
   SensorParams sensors = test::defaultCar().sensors;
   sensors.noise_enabled = false;
-  sensors.latency_s = 0.015;
   const Recording run = drive(sensors, 7, 2000);
-  const int lag = 15;
-  for (std::size_t k = 0; k < run.truth.size(); ++k) {
-    const VehicleState& expected = run.truth[k >= lag ? k - lag : 0];
-    ASSERT_TRUE(same(run.estimate[k], expected)) << k;
-  }
+  for (std::size_t k = 0; k < run.truth.size(); ++k) ASSERT_TRUE(same(run.estimate[k], run.truth[k])) << k;
 }
 
 TEST(Estimator, NoiseHasTheConfiguredSpread) {
-  SensorParams sensors = test::defaultCar().sensors;
-  sensors.latency_s = 0.0;
+  const SensorParams sensors = whiteOnly();
   Estimator est(sensors, 1);
   VehicleState truth;
   double sum = 0.0;
@@ -78,8 +82,7 @@ TEST(Estimator, NoiseHasTheConfiguredSpread) {
   const int n = 20000;
   for (int k = 0; k < n; ++k) {
     truth.t_s = k * 1e-3;
-    est.record(truth);
-    const double e = est.estimate().vx_mps;
+    const double e = est.update(truth).vx_mps;
     sum += e;
     sum_sq += e * e;
   }
@@ -89,6 +92,60 @@ TEST(Estimator, NoiseHasTheConfiguredSpread) {
   EXPECT_NEAR(sigma, sensors.noise_vel_mps, 0.03 * sensors.noise_vel_mps);
 }
 
+TEST(Estimator, VelocityLagsByTheFilterTimeConstant) {
+  SensorParams sensors = test::defaultCar().sensors;
+  sensors.noise_vel_mps = 0.0;
+  sensors.vx_bias_sigma_mps = 0.0;
+  sensors.vy_bias_sigma_mps = 0.0;
+  Estimator est(sensors, 3);
+  VehicleState truth;
+  est.update(truth);
+  // a 1 m/s step in v_y: after one time constant the estimate has 1 - 1/e of it
+  truth.vy_mps = 1.0;
+  const double tau = sensors.velocity_filter_time_s;
+  const int steps = static_cast<int>(std::lround(tau / 1e-3));
+  double vy = 0.0;
+  for (int k = 1; k <= steps; ++k) {
+    truth.t_s = k * 1e-3;
+    vy = est.update(truth).vy_mps;
+  }
+  EXPECT_NEAR(vy, 1.0 - std::exp(-1.0), 1e-9);
+}
+
+TEST(Estimator, VelocityBiasDriftsSlowlyWithTheStatedSigmaAndStaysBounded) {
+  SensorParams sensors = test::defaultCar().sensors;
+  Estimator est(sensors, 11);
+  VehicleState truth;
+  const double dt = 1e-3, sigma = sensors.vy_bias_sigma_mps, tau = sensors.bias_correlation_time_s;
+  std::vector<double> bias;
+  const int n = static_cast<int>(400.0 * tau / dt);  // 400 correlation times
+  bias.reserve(n);
+  for (int k = 0; k < n; ++k) {
+    truth.t_s = k * dt;
+    est.update(truth);
+    bias.push_back(est.vyBias_mps());
+    ASSERT_LE(std::abs(est.vyBias_mps()), 3.0 * sigma + 1e-12) << k;
+  }
+  double sum = 0.0, sum_sq = 0.0;
+  for (double b : bias) {
+    sum += b;
+    sum_sq += b * b;
+  }
+  const double mean = sum / n;
+  const double spread = std::sqrt(sum_sq / n - mean * mean);
+  EXPECT_NEAR(spread, sigma, 0.15 * sigma);  // ~400 independent samples of the process
+  // slow: over 0.1 s it hardly moves, over many correlation times it decorrelates
+  const int short_lag = static_cast<int>(0.1 / dt), long_lag = static_cast<int>(3.0 * tau / dt);
+  double c0 = 0.0, c_short = 0.0, c_long = 0.0;
+  for (int k = 0; k + long_lag < n; ++k) {
+    c0 += (bias[k] - mean) * (bias[k] - mean);
+    c_short += (bias[k] - mean) * (bias[k + short_lag] - mean);
+    c_long += (bias[k] - mean) * (bias[k + long_lag] - mean);
+  }
+  EXPECT_GT(c_short / c0, 0.97);  // exp(-0.1 / tau)
+  EXPECT_LT(std::abs(c_long / c0), 0.25);  // exp(-3) = 0.05 plus sampling scatter
+}
+
 TEST(Estimator, ResetReplaysTheSameNoise) {
   const SensorParams& sensors = test::defaultCar().sensors;
   Estimator est(sensors, 99);
@@ -96,14 +153,12 @@ TEST(Estimator, ResetReplaysTheSameNoise) {
   std::vector<double> first;
   for (int k = 0; k < 100; ++k) {
     truth.t_s = k * 1e-3;
-    est.record(truth);
-    first.push_back(est.estimate().x_m);
+    first.push_back(est.update(truth).vy_mps);
   }
   est.reset();
   for (int k = 0; k < 100; ++k) {
     truth.t_s = k * 1e-3;
-    est.record(truth);
-    EXPECT_EQ(est.estimate().x_m, first[k]) << k;
+    EXPECT_EQ(est.update(truth).vy_mps, first[k]) << k;
   }
 }
 

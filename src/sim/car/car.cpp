@@ -88,7 +88,7 @@ void Car::updateWheelAngles(double delta_rad) {
 void Car::step(const ActuatorCommand& cmd, double dt_s) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) return;
   const double steer_request = std::isfinite(cmd.steering_rad) ? cmd.steering_rad : 0.0;
-  steering_.step(steer_request, time_s_, dt_s);
+  steering_.step(steer_request, dt_s);
   state_.delta_rad = steering_.angle_rad();
   state_.ddelta_radps = steering_.rate_radps();
   updateWheelAngles(state_.delta_rad);

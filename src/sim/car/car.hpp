@@ -2,7 +2,8 @@
 // The high-fidelity plant: a planar chassis (x, y, psi, v_x, v_y, r) on four wheels, each with
 // its own spin dynamics and combined-slip tyre, lagged steady-state load transfer, aero drag and
 // downforce, rolling resistance, the powertrain and the steering actuator. Full Ackermann (by
-// default) on the front wheels.
+// default) on the front wheels. Commands act when step() receives them: the dead times before
+// the actuators are the closed loop's link delays (sim::LinkDelays), not part of the car.
 //
 // Integration (1 kHz calls, optional substeps): chassis velocities explicit, wheel spin
 // linearly implicit in the tyre's longitudinal slope (the stiff part at low speed), resisting

@@ -68,9 +68,9 @@ struct BrakeParams {
   double time_constant_s = 0.03;                   ///< first-order pressure build-up
 };
 
-/// Steering: request -> pure delay -> rate limit -> second-order position response.
+/// Steering actuator: request -> rate limit -> second-order position response. Its dead time
+/// (bus and actuator controller) is a link delay (LinkDelays::steering_s), not part of the actuator.
 struct SteeringParams {
-  double delay_s = 0.02;
   double rate_max_radps = 1.0;
   double angle_max_rad = 0.5;          ///< road-wheel angle at the rack end stops
   double natural_frequency_radps = 50.0;
@@ -78,9 +78,11 @@ struct SteeringParams {
   double ackermann_1 = 1.0;            ///< 0 parallel steer, 1 full Ackermann geometry
 };
 
-/// What the estimator adds to the true state: a latency and Gaussian noise (1 sigma).
+/// What the estimator makes of the (delayed) true state: Gaussian white noise (1 sigma) on every
+/// signal, a first-order low-pass lag on the velocities, and slowly drifting velocity biases
+/// (Ornstein-Uhlenbeck processes: stationary 1-sigma and correlation time, clamped at 3 sigma).
+/// The sensor latency is a link delay (LinkDelays::sensors_s).
 struct SensorParams {
-  double latency_s = 0.01;
   double noise_pos_m = 0.02;
   double noise_yaw_rad = 0.005;
   double noise_vel_mps = 0.05;
@@ -89,7 +91,21 @@ struct SensorParams {
   double noise_delta_rad = 0.002;
   double noise_ddelta_radps = 0.02;
   double noise_omega_radps = 0.2;
-  bool noise_enabled = true;           ///< false: the estimate is the delayed truth
+  double velocity_filter_time_s = 0.02;  ///< low-pass time constant of the v_x, v_y estimate
+  double vx_bias_sigma_mps = 0.03;       ///< stationary 1-sigma of the v_x bias
+  double vy_bias_sigma_mps = 0.07;       ///< stationary 1-sigma of the v_y bias
+  double bias_correlation_time_s = 8.0;  ///< how slowly the biases drift
+  bool noise_enabled = true;           ///< false: the estimate is the delayed truth (no noise,
+                                       ///< no bias, no filter lag)
+};
+
+/// Every latency of the closed loop, one per link (the `sim: delays:` section). The MPC's
+/// computation time is a link delay as well: this fixed value, or the measured solve time.
+struct LinkDelays {
+  double sensors_s = 0.01;          ///< plant -> estimator output (sensor and estimator latency)
+  double steering_s = 0.02;         ///< LLC -> steering actuator (bus and actuator controller)
+  double torque_bus_s = 0.003;      ///< motor controller -> inverters (CAN bus)
+  double mpc_computation_s = 0.005; ///< MPC -> LLC in the fixed mode (its solve time)
 };
 
 struct IntegrationParams {
@@ -106,6 +122,7 @@ struct CarParams {
   BrakeParams brakes;
   SteeringParams steering;
   SensorParams sensors;
+  LinkDelays delays;
   IntegrationParams integration;
 
   static constexpr double kGravity_mps2 = 9.81;

@@ -87,7 +87,6 @@ CarParams loadCarParams(const std::string& vehicle_yaml) {
   }
   {
     auto s = sim.section("steering");
-    p.steering.delay_s = s.number("delay_s", 0.0, 1.0);
     p.steering.rate_max_radps = s.number("rate_max_radps", 1e-3, 100.0);
     p.steering.angle_max_rad = s.number("angle_max_rad", 1e-3, 1.2);
     p.steering.natural_frequency_radps = s.number("natural_frequency_radps", 1.0, 500.0);
@@ -97,7 +96,6 @@ CarParams loadCarParams(const std::string& vehicle_yaml) {
   }
   {
     auto s = sim.section("sensors");
-    p.sensors.latency_s = s.number("latency_s", 0.0, 1.0);
     p.sensors.noise_pos_m = s.number("noise_pos_m", 0.0, 10.0);
     p.sensors.noise_yaw_rad = s.number("noise_yaw_rad", 0.0, 1.0);
     p.sensors.noise_vel_mps = s.number("noise_vel_mps", 0.0, 10.0);
@@ -106,7 +104,19 @@ CarParams loadCarParams(const std::string& vehicle_yaml) {
     p.sensors.noise_delta_rad = s.number("noise_delta_rad", 0.0, 1.0);
     p.sensors.noise_ddelta_radps = s.number("noise_ddelta_radps", 0.0, 10.0);
     p.sensors.noise_omega_radps = s.number("noise_omega_radps", 0.0, 100.0);
+    p.sensors.velocity_filter_time_s = s.number("velocity_filter_time_s", 0.0, 1.0);
+    p.sensors.vx_bias_sigma_mps = s.number("vx_bias_sigma_mps", 0.0, 10.0);
+    p.sensors.vy_bias_sigma_mps = s.number("vy_bias_sigma_mps", 0.0, 10.0);
+    p.sensors.bias_correlation_time_s = s.number("bias_correlation_time_s", 1e-3, 1e4);
     p.sensors.noise_enabled = s.flag("noise_enabled");
+    s.finish();
+  }
+  {
+    auto s = sim.section("delays");
+    p.delays.sensors_s = s.number("sensors_s", 0.0, 1.0);
+    p.delays.steering_s = s.number("steering_s", 0.0, 1.0);
+    p.delays.torque_bus_s = s.number("torque_bus_s", 0.0, 1.0);
+    p.delays.mpc_computation_s = s.number("mpc_computation_s", 0.0, 1.0);
     s.finish();
   }
   {

@@ -1,40 +1,51 @@
 #pragma once
-// What the controllers see instead of the truth: the true state delayed by the sensor latency
-// plus Gaussian noise drawn from a seeded std::mt19937_64 (reproducible for a given seed and
-// record sequence). Noise is drawn when a sample is recorded, so estimate() is a pure read.
+// What the controllers see instead of the truth. It is fed the true state as the sensors deliver
+// it (the sensor latency is the plant -> estimator link's delay, not in here) and reports
+//   every signal + Gaussian white noise (1 sigma per SensorParams),
+//   v_x, v_y through a first-order low-pass (the lag of a fused velocity estimate),
+//   + a slowly drifting bias on v_x and v_y: an Ornstein-Uhlenbeck process with the stated
+//     stationary sigma and correlation time, started from its stationary distribution and
+//     clamped at 3 sigma (bounded).
+// All random numbers come from one seeded std::mt19937_64, drawn in a fixed order per update,
+// so a seed and a sequence of updates give the same estimates. update() does not allocate.
 #include <cstdint>
 #include <random>
 
 #include "core/signals.hpp"
 #include "sim/car/car_params.hpp"
-#include "sim/car/delay_line.hpp"
 
 namespace codrive::sim {
 
 class Estimator {
  public:
-  /// min_record_period_s sizes the latency buffer (records faster than that shorten the delay).
-  Estimator(const SensorParams& params, std::uint64_t seed, double min_record_period_s = 1e-4);
+  Estimator(const SensorParams& params, std::uint64_t seed);
 
-  /// Forget the history and restart the noise sequence from the seed.
+  /// Forget the filter and bias states and restart the random sequence from the seed.
   void reset();
-  /// Called every plant step with the true state (its t_s must not decrease).
-  void record(const VehicleState& truth);
-  /// The newest measurement at least latency_s old (t_s = when it was measured); before that,
-  /// the first recorded measurement.
-  VehicleState estimate() const;
+  /// A new (delayed) measurement of the true state; its t_s must not decrease. Returns the
+  /// estimate (t_s = when the measured state was true).
+  const VehicleState& update(const VehicleState& measured);
+  /// The last estimate (default state before the first update).
+  const VehicleState& estimate() const { return estimate_; }
+  /// Current velocity biases [m/s].
+  double vxBias_mps() const { return bias_vx_mps_; }
+  double vyBias_mps() const { return bias_vy_mps_; }
 
   const SensorParams& params() const { return params_; }
 
  private:
   double gauss(double sigma);
+  /// One exact Ornstein-Uhlenbeck step over dt_s, clamped at 3 sigma.
+  double drift(double bias, double sigma, double dt_s);
 
   SensorParams params_;
   std::uint64_t seed_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
-  DelayLine<VehicleState> delayed_;
-  bool has_record_ = false;
+  VehicleState estimate_;
+  double vx_filtered_mps_ = 0.0, vy_filtered_mps_ = 0.0;
+  double bias_vx_mps_ = 0.0, bias_vy_mps_ = 0.0;
+  bool started_ = false;
 };
 
 }  // namespace codrive::sim

@@ -5,6 +5,7 @@
 
 #include "core/angles.hpp"
 #include "sim/car/car.hpp"
+#include "sim/car/delay_line.hpp"
 
 namespace codrive::sim {
 namespace {
@@ -73,6 +74,9 @@ SkidpadRun driveSkidpad(const CarParams& p, const SkidpadOptions& o, double targ
   Car car(p);
   car.reset(0.0, 0.0, 0.0, o.speed_start_mps);
   CircleDriver driver(p, o.radius_m);
+  // The steering reaches the actuator after the same dead time as in the closed loop (the
+  // steering link's delay); launch and coast-down do not steer and see their torques at once.
+  DelayLine<double> steering_link(p.delays.steering_s, kDt_s, 0.0);
   SkidpadRun run;
   const double settle_s = 4.0;
   const double ramp_s = std::max(target_mps - o.speed_start_mps, 0.0) / o.speed_ramp_mps2;
@@ -87,7 +91,10 @@ SkidpadRun driveSkidpad(const CarParams& p, const SkidpadOptions& o, double targ
     const double speed_ref = std::min(
         o.speed_start_mps + o.speed_ramp_mps2 * std::max(t - settle_s, 0.0), target_mps);
     run.end_speed_mps = speed_ref;
-    car.step(driver.command(car, speed_ref, ramping ? o.speed_ramp_mps2 : 0.0), kDt_s);
+    ActuatorCommand cmd = driver.command(car, speed_ref, ramping ? o.speed_ramp_mps2 : 0.0);
+    steering_link.push(t, cmd.steering_rad);
+    cmd.steering_rad = steering_link.output();
+    car.step(cmd, kDt_s);
     const double error_m = driver.lateralError_m(car);
     if (t > 2.0 && std::abs(error_m) > o.max_lateral_error_m) return run;  // circle lost
     if (car.time() > end_s - window_s) {

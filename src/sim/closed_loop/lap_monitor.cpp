@@ -1,8 +1,18 @@
 #include "sim/closed_loop/lap_monitor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace codrive::sim {
+
+double bodyExcess_m(const track::ReferencePath& track, double s, double n, double mu, double margin, double lc,
+                    double wc) {
+  // body corners: the heading-dependent extent of the paper's constraint (3)
+  const double reach = lc * std::abs(std::sin(mu)) + wc * std::abs(std::cos(mu));
+  const double left = n + reach - (track.widthLeft(s) + margin);
+  const double right = -n + reach - (track.widthRight(s) + margin);
+  return std::max({0.0, left, right});
+}
 
 LapMonitor::LapMonitor(const track::ReferencePath& track, double edge_margin_m, double corner_length_m,
                        double corner_width_m)
@@ -14,11 +24,7 @@ bool LapMonitor::update(double t_s, double x_m, double y_m, double psi_rad) {
   s_ = f.s_m;
   n_ = f.n_m;
   mu_ = f.mu_rad;
-  // body corners: the heading-dependent extent of the paper's constraint (3)
-  const double reach = lc_ * std::abs(std::sin(mu_)) + wc_ * std::abs(std::cos(mu_));
-  const double left = n_ + reach - (track_.widthLeft(s_) + margin_);
-  const double right = -n_ + reach - (track_.widthRight(s_) + margin_);
-  excess_ = std::max({0.0, left, right});
+  excess_ = bodyExcess_m(track_, s_, n_, mu_, margin_, lc_, wc_);
   max_excess_lap_ = std::max(max_excess_lap_, excess_);
   max_excess_all_ = std::max(max_excess_all_, excess_);
   if (!started_) {

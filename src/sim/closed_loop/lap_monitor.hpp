@@ -14,6 +14,12 @@ struct LapRecord {
   double max_abs_n_excess_m = 0.0;  ///< how far the body went beyond an edge (0 inside)
 };
 
+/// How far a body with corners at (+-corner_length, +-corner_width) from its CoG reaches beyond
+/// the track edges at the curvilinear pose (s, n, mu) [m] (0 inside); edge_margin_m is added back
+/// to the path's widths to get the real edges.
+double bodyExcess_m(const track::ReferencePath& track, double s_m, double n_m, double mu_rad, double edge_margin_m,
+                    double corner_length_m, double corner_width_m);
+
 class LapMonitor {
  public:
   /// edge_margin_m: added back to the path's widths to get the real edges.

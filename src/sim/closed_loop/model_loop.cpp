@@ -59,6 +59,7 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
   sum.stack = opt.stack;
   sum.track = race.track_name;
   sum.plant = "model";
+  sum.delays.mpc_mode = "none";  // the idealised check: MPC inputs act at once
   sum.tro_lap_time_s = race.tro.lap_time_s;
 
   // standing start on the start/finish line, on the centre line, along the track

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/car/car_params.hpp"
 #include "sim/closed_loop/lap_monitor.hpp"
 
 namespace codrive::sim {
@@ -23,10 +24,19 @@ struct LogRow {
   bool emergency;
 };
 
+/// The latencies a run had, per link (summary.json `delays_s`).
+struct RunDelays {
+  double steering_s = 0.0, torque_bus_s = 0.0, sensors_s = 0.0;
+  double mpc_computation_s = 0.0;  ///< the fixed value, or the median measured solve time
+  std::string mpc_mode = "fixed";  ///< "fixed", "measured" or "none" (model plant)
+};
+
 struct RunSummary {
   std::string stack;   ///< "full", "baseline" or "model"
   std::string track;
-  std::string plant;   ///< "car" or "model"
+  std::string plant;   ///< plant kind: "car" or "model" (summary.json plant.kind)
+  CarParams plant_params;  ///< the four-wheel car's parameters in effect (plant "car")
+  RunDelays delays;
   std::vector<LapRecord> laps;
   double best_lap_s = 0.0, mean_lap_s = 0.0;
   bool left_track = false;

@@ -1,0 +1,29 @@
+#pragma once
+// The motor controller with traction control (control::MotorController) at 1 kHz: the LLC's
+// newest wheel torque requests, limited to the slip band on the estimated wheel and ground
+// speeds, go over the torque bus to the inverters.
+#include "control/motor_controller.hpp"
+#include "control/wheel_geometry.hpp"
+#include "sim/closed_loop/executor.hpp"
+#include "sim/closed_loop/link.hpp"
+#include "sim/closed_loop/messages.hpp"
+
+namespace codrive::sim {
+
+class MotorComponent final : public Component {
+ public:
+  MotorComponent(const control::MotorControllerParams& params, const control::WheelGeometry& geometry,
+                 double period_s, Link<TorqueMessage>& request, Link<VehicleState>& estimate,
+                 Link<TorqueMessage>& torque_bus);
+  void step(double t_s) override;
+
+ private:
+  control::MotorController motors_;
+  control::WheelGeometry geometry_;
+  double period_s_;
+  Link<TorqueMessage>& request_;
+  Link<VehicleState>& estimate_;
+  Link<TorqueMessage>& bus_;
+};
+
+}  // namespace codrive::sim

@@ -1,0 +1,31 @@
+#pragma once
+// The plant (sim::Car) at 1 kHz: applies the steering and torque commands as they arrive over
+// their links, advances the car by one period and publishes the true state to the sensors link
+// (the estimator's input) and, with the car's internals, to the truth link (observers only).
+#include "sim/car/car.hpp"
+#include "sim/closed_loop/executor.hpp"
+#include "sim/closed_loop/link.hpp"
+#include "sim/closed_loop/messages.hpp"
+
+namespace codrive::sim {
+
+class PlantComponent final : public Component {
+ public:
+  struct Links {
+    Link<SteeringMessage>& steering;
+    Link<TorqueMessage>& torque;
+    Link<VehicleState>& sensors;
+    Link<PlantReport>& truth;
+  };
+  /// Places the car at rest at the pose and publishes that state as the one before the start.
+  PlantComponent(const CarParams& params, double x_m, double y_m, double psi_rad, double period_s, Links links);
+  void step(double t_s) override;
+
+ private:
+  Car car_;
+  double period_s_;
+  Links links_;
+  PlantReport report_;
+};
+
+}  // namespace codrive::sim

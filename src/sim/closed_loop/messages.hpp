@@ -1,0 +1,61 @@
+#pragma once
+// The messages between the closed loop's components, beyond the value types of core/signals.hpp
+// (VehicleState for sensor samples and estimates). Every message carries the time it was
+// produced (t_s) and nothing but values: no pointers, no references into a component, so each
+// could cross a process boundary as it is.
+#include <string>
+
+#include "control/low_level_controller.hpp"
+#include "core/signals.hpp"
+#include "sim/car/car.hpp"
+
+namespace codrive::sim {
+
+/// MPC-Curv's result for one tick (MPC -> safety).
+struct PlanMessage {
+  double t_s = 0.0;                  ///< tick time (the plan's first stage)
+  bool ok = false;                   ///< this tick's solve succeeded
+  int consecutive_failures = 0;
+  double solve_time_s = 0.0;         ///< measured wall time of the solve
+  double predicted_excess_m = 0.0;   ///< worst excess over the edges in the plan's first stages
+  double s_m = 0.0, n_m = 0.0, mu_rad = 0.0;  ///< the estimate in the centre-line frame
+  double vx_mps = 0.0;
+  TargetTrajectory targets;          ///< the LLC's targets from the plan
+};
+
+/// What the LLC is to follow (safety -> LLC): the MPC's targets or the emergency slow-down.
+struct TargetsMessage {
+  double t_s = 0.0;                  ///< the MPC tick it answers
+  bool emergency = false;            ///< the safety layer has taken over
+  double computation_time_s = 0.0;   ///< the MPC's solve time (the measured link delay)
+  TargetTrajectory targets;
+};
+
+struct SteeringMessage {
+  double t_s = 0.0;
+  double steering_rad = 0.0;         ///< requested road-wheel angle
+};
+
+struct TorqueMessage {
+  double t_s = 0.0;
+  WheelArray torque_nm{};
+};
+
+/// What the LLC did this tick, for the observers (LLC -> log, metrics).
+struct LlcReport {
+  double t_s = 0.0;
+  double estimate_vx_mps = 0.0;      ///< the speed the LLC saw
+  double compute_time_s = 0.0;       ///< wall time of the tick
+  ActuatorCommand command;           ///< torque requests and steering command
+  control::LlcDiagnostics diagnostics;
+};
+
+/// The plant's truth (simulation only: for the observers, never for a controller).
+struct PlantReport {
+  double t_s = 0.0;
+  VehicleState truth;                ///< incl. the IMU accelerations and the shaft angle
+  CarOutputs outputs;
+  ActuatorCommand applied;           ///< the commands as they reached the actuators
+};
+
+}  // namespace codrive::sim
