@@ -12,6 +12,8 @@
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace {
 
 struct Result {
@@ -65,6 +67,7 @@ TEST(Cli, HelpAndBadOptions) {
   EXPECT_EQ(run("optimize").status, 2) << "missing --out";
   EXPECT_EQ(run("simulate --stack fast" + kOut).status, 2);
   EXPECT_EQ(run("simulate --plant bike" + kOut).status, 2);
+  EXPECT_EQ(run("simulate --mpc-delay sometimes" + kOut).status, 2);
   EXPECT_EQ(run("maneuver --type wheelie" + kOut).status, 2);
 }
 
@@ -125,6 +128,48 @@ TEST(Cli, OptimizeWritesTheContractOutputs) {
   std::ifstream json(dir + "/tro.json");
   std::string body((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
   EXPECT_NE(body.find("\"status\": \"optimal\""), std::string::npos) << body;
+}
+
+nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
+/// summary.json records the plant in effect and every link's latency.
+void expectPlantAndDelays(const nlohmann::json& j, const std::string& mpc_mode) {
+  ASSERT_TRUE(j.contains("plant") && j["plant"].is_object()) << j.dump(2);
+  const nlohmann::json& plant = j["plant"];
+  EXPECT_EQ(plant.value("kind", ""), "car");
+  for (const char* section : {"chassis", "wheels", "load_transfer", "aero", "tyre", "powertrain", "brakes", "steering",
+                              "sensors", "delays"})
+    EXPECT_TRUE(plant.contains(section) && plant[section].is_object()) << section;
+  EXPECT_DOUBLE_EQ(plant["chassis"].value("mass_kg", 0.0), 190.0);
+  ASSERT_TRUE(j.contains("delays_s") && j["delays_s"].is_object()) << j.dump(2);
+  const nlohmann::json& d = j["delays_s"];
+  EXPECT_EQ(d.size(), 4u) << d.dump();
+  for (const char* key : {"steering", "torque_bus", "sensors", "mpc_computation"})
+    EXPECT_TRUE(d.contains(key) && d[key].is_number()) << key;
+  // the same values as the plant's delays section: one place
+  EXPECT_DOUBLE_EQ(d.value("steering", -1.0), plant["delays"].value("steering_s", -2.0));
+  EXPECT_DOUBLE_EQ(d.value("torque_bus", -1.0), plant["delays"].value("torque_bus_s", -2.0));
+  EXPECT_DOUBLE_EQ(d.value("sensors", -1.0), plant["delays"].value("sensors_s", -2.0));
+  EXPECT_EQ(j.value("mpc_delay_mode", ""), mpc_mode);
+  if (mpc_mode == "fixed")
+    EXPECT_DOUBLE_EQ(d.value("mpc_computation", -1.0), plant["delays"].value("mpc_computation_s", -2.0));
+  else  // the median measured solve time
+    EXPECT_NEAR(d.value("mpc_computation", -1.0), 1e-3 * j["mpc"].value("median_ms", -1.0), 1e-12);
+}
+
+TEST(Cli, SimulateSummaryHasThePlantAndTheDelays) {
+  for (const std::string mode : {"fixed", "measured"}) {
+    const std::string dir = ::testing::TempDir() + "/cli_simulate_" + mode;
+    const Result r = run("simulate --laps 1 --mpc-delay " + mode + " --out " + dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = readJson(dir + "/summary.json");
+    ASSERT_FALSE(j.is_discarded()) << "summary.json is not JSON";
+    expectPlantAndDelays(j, mode);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/log.csv"));
+  }
 }
 
 }  // namespace
