@@ -12,11 +12,14 @@ void MotorComponent::step(double t_s) {
   const VehicleState* est = estimate_.receive(t_s);
   const TorqueMessage* request = request_.receive(t_s);
   if (!est) return;
+  // the time since the last tick, from the clock it is given (nominally one period)
+  const double dt_s = last_t_s_ < t_s ? t_s - last_t_s_ : period_s_;
+  last_t_s_ = t_s;
   const WheelArray zero{};
   const WheelArray ground =
       control::wheelGroundSpeeds(est->vx_mps, est->vy_mps, est->r_radps, est->delta_rad, geometry_);
   bus_.send(t_s, TorqueMessage{t_s, motors_.step(request ? request->torque_nm : zero, est->omega_radps, ground,
-                                                 period_s_)});
+                                                 dt_s)});
 }
 
 }  // namespace codrive::sim

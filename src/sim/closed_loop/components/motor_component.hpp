@@ -20,7 +20,8 @@ class MotorComponent final : public Component {
  private:
   control::MotorController motors_;
   control::WheelGeometry geometry_;
-  double period_s_;
+  double period_s_;  ///< the time step of the first tick
+  double last_t_s_ = 1e300;
   Link<TorqueMessage>& request_;
   Link<VehicleState>& estimate_;
   Link<TorqueMessage>& bus_;
