@@ -8,7 +8,10 @@
 
 #include "control/llc.hpp"
 #include "control/llc_config.hpp"
+#include "sim/car/car_params.hpp"
+#include "sim/closed_loop/components/estimator_component.hpp"
 #include "sim/closed_loop/components/llc_component.hpp"
+#include "sim/closed_loop/components/plant_component.hpp"
 #include "sim/closed_loop/executor.hpp"
 #include "sim/closed_loop/link.hpp"
 #include "sim/closed_loop/loop_links.hpp"
@@ -100,6 +103,18 @@ TEST(Link, LatencyPerMessageKeepsTheOrder) {
   EXPECT_EQ(link.deliveredCount(), 2u);
 }
 
+TEST(Link, AFullLinkDeliversEarlyRatherThanNever) {
+  Link<int> link(0.010, 3);  // room for 3 messages in flight, sent to every millisecond
+  for (int k = 0; k < 50; ++k) {
+    link.send(k * 1e-3, k);
+    const int* got = link.receive(k * 1e-3);
+    if (k >= 3) {
+      ASSERT_NE(got, nullptr) << k;
+      EXPECT_EQ(*got, k - 3) << k;  // the delay has shrunk to what the ring holds
+    }
+  }
+}
+
 /// The real LLC behind the MPC link of the loop: which targets it uses at each 200 Hz tick.
 class LlcBehindMpcLink : public ::testing::Test {
  protected:
@@ -181,6 +196,65 @@ TEST_F(LlcBehindMpcLink, MeasuredDelayUsesEachPlansSolveTime) {
     else
       EXPECT_NEAR(plan_t, newest, 1e-9) << t;
   }
+}
+
+CarParams bundledCar() { return loadCarParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml"); }
+
+/// A stand-in controller: from t_on_s on it asks for a steering angle and drive torque.
+struct StepCommand final : Component {
+  Link<SteeringMessage>& steering;
+  Link<TorqueMessage>& torque;
+  double t_on_s;
+  StepCommand(Link<SteeringMessage>& s, Link<TorqueMessage>& t, double on) : steering(s), torque(t), t_on_s(on) {}
+  void step(double t_s) override {
+    const bool on = t_s >= t_on_s - 1e-12;
+    steering.send(t_s, SteeringMessage{t_s, on ? 0.2 : 0.0});
+    TorqueMessage m{t_s, {}};
+    m.torque_nm.fill(on ? 100.0 : 0.0);
+    torque.send(t_s, m);
+  }
+};
+
+/// Records when the plant's steering and motors first respond, and the estimator's lag.
+struct FirstResponse final : Observer {
+  const LoopLinks& links;
+  double steer_s = -1.0, torque_s = -1.0;
+  double max_estimate_lag_s = 0.0, min_estimate_lag_s = 1e9;
+  explicit FirstResponse(const LoopLinks& l) : links(l) {}
+  bool observe(double t_s) override {
+    const PlantReport& r = *links.truth.lastSent();
+    if (steer_s < 0.0 && r.applied.steering_rad > 0.0) steer_s = t_s - 1e-3;  // applied in the tick before
+    if (torque_s < 0.0 && r.applied.torque_nm[kFL] > 0.0) torque_s = t_s - 1e-3;
+    if (const VehicleState* e = links.estimate.lastSent()) {
+      max_estimate_lag_s = std::max(max_estimate_lag_s, t_s - e->t_s);
+      if (t_s > 0.05) min_estimate_lag_s = std::min(min_estimate_lag_s, t_s - e->t_s);
+    }
+    return false;
+  }
+};
+
+TEST(PlantLinks, SteeringDeadTimeTorqueBusAndSensorLatencyAreTheLinksDelays) {
+  CarParams car = bundledCar();
+  car.sensors.noise_enabled = false;
+  const LinkDelays& d = car.delays;
+  ASSERT_GT(d.steering_s, d.torque_bus_s);
+  LoopLinks links(d, MpcDelayMode::kFixed);
+  PlantComponent plant(car, 0.0, 0.0, 0.0, 1e-3, {links.steering, links.torque_bus, links.sensors, links.truth});
+  EstimatorComponent estimator(car.sensors, 1, links.sensors, links.estimate);
+  StepCommand command(links.steering, links.torque_bus, 0.1);
+  Executor ex(1e-3);
+  ex.add(estimator, 1e-3);
+  ex.add(command, 1e-3);
+  ex.add(plant, 1e-3);
+  FirstResponse response(links);
+  ex.observe(response);
+  ex.run(0.3);
+  EXPECT_NEAR(response.steer_s, 0.1 + d.steering_s, 1e-9);
+  EXPECT_NEAR(response.torque_s, 0.1 + d.torque_bus_s, 1e-9);
+  // the estimate of the state at t reaches the controllers at t + sensors_s (observed one base
+  // tick after its plant step)
+  EXPECT_NEAR(response.min_estimate_lag_s, d.sensors_s + 1e-3, 1e-9);
+  EXPECT_NEAR(response.max_estimate_lag_s, d.sensors_s + 1e-3, 1e-9);
 }
 
 }  // namespace

@@ -38,9 +38,8 @@ class Link {
     const double latency = latency_of_ ? latency_of_(value) : fixed_latency_s_;
     double arrives = t_s + (latency > 0.0 ? latency : 0.0);
     if (pending_ > 0 && arrives < last_arrival_s_) arrives = last_arrival_s_;  // keep the order
-    if (pending_ + 1 == ring_.size()) {  // full: drop the oldest in flight
-      first_ = next(first_);
-      --pending_;
+    if (pending_ + 1 == ring_.size()) {  // full: the oldest in flight arrives early
+      deliverFirst();
     }
     Slot& slot = ring_[(first_ + pending_) % ring_.size()];
     slot.sent_s = t_s;
@@ -56,14 +55,7 @@ class Link {
   /// The newest message arrived by t_s (nullptr when none has, nor was primed).
   const T* receive(double t_s) {
     // 1e-9 s absorbs the rounding of accumulated time stamps
-    while (pending_ > 0 && ring_[first_].arrives_s <= t_s + 1e-9) {
-      std::swap(delivered_, ring_[first_].value);  // keeps both buffers' storage
-      delivered_sent_s_ = ring_[first_].sent_s;
-      has_delivered_ = true;
-      ++delivered_count_;
-      first_ = next(first_);
-      --pending_;
-    }
+    while (pending_ > 0 && ring_[first_].arrives_s <= t_s + 1e-9) deliverFirst();
     return has_delivered_ ? &delivered_ : nullptr;
   }
 
@@ -88,6 +80,14 @@ class Link {
     T value{};
   };
   std::size_t next(std::size_t i) const { return (i + 1) % ring_.size(); }
+  void deliverFirst() {
+    std::swap(delivered_, ring_[first_].value);  // keeps both buffers' storage
+    delivered_sent_s_ = ring_[first_].sent_s;
+    has_delivered_ = true;
+    ++delivered_count_;
+    first_ = next(first_);
+    --pending_;
+  }
 
   double fixed_latency_s_ = 0.0;
   LatencyOf latency_of_;
