@@ -4,6 +4,11 @@
 // the controllers seeing the estimator's delayed, noisy state; a safety layer hands the LLC a
 // slow-down when the MPC fails or plans to leave the track. stack "baseline" is the paper's
 // ablation: MPC-Curv without M_tv and the steering-based LLC.
+//
+// Each of these is a component (components/) with one step(t) at its rate; they exchange value
+// messages (messages.hpp) over links that hold each link's latency (loop_links.hpp, from the
+// vehicle file's sim.delays and LoopOptions::mpc_delay); an executor (executor.hpp) runs them.
+// Laps, figures and the log are observers (observers/) of the links, not part of any controller.
 #include "sim/closed_loop/loop_options.hpp"
 #include "sim/closed_loop/race_setup.hpp"
 #include "sim/closed_loop/run_summary.hpp"
