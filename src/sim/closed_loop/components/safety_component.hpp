@@ -2,8 +2,9 @@
 // The safety layer, run after each MPC tick: it reads the MPC's plan message and hands the LLC
 // either the MPC's targets or the emergency planner's slow-down (planning::EmergencyPlanner).
 // It takes over when the MPC has failed failed_ticks times in a row, or (when enabled by
-// predicted_excess_m) when a plan from a pose inside the track leaves it; a take-over lasts at
-// least hold_s, then the MPC gets the car back unless it is still failing.
+// predicted_excess_m) when a plan from a pose inside the track leaves it (inside: the estimated
+// pose the MPC started from, as a car can know it); a take-over lasts at least hold_s, then the
+// MPC gets the car back unless it is still failing.
 #include <memory>
 
 #include "planning/emergency_planner.hpp"
