@@ -65,9 +65,27 @@ sim:
   wheels:
     radius_m: 0.231             # dynamic rolling radius (gotthard)
     inertia_kgm2: 0.4           # per wheel incl. motor and gearbox (gotthard)
-  load_transfer:
-    time_constant_s: 0.02       # suspension settling of the steady-state load transfer
-    roll_stiffness_front_1: 0.4   # share of the lateral load transfer taken by the front axle
+  suspension:                   # sprung mass rolling and pitching on springs and dampers (no
+                                # public gotthard figures: engineering estimates for an FS car)
+    unsprung_mass_kg: 48.0      # 4 x 12 kg: wheel, tyre, upright, brake and the hub motor with
+                                # its gearbox (in-wheel drive makes the corners heavy)
+    roll_inertia_kgm2: 20.0     # sprung 142 kg about its CoG: ~ m (w^2 + h^2) / 12 of a 1.2 m x
+                                # 0.5 m box, less for the mass packed near the centre line
+    pitch_inertia_kgm2: 80.0    # sprung mass about its CoG, below the car's I_z = 110 (the
+                                # wheels and the long side pods add more to yaw than to pitch)
+    roll_stiffness_front_nm_per_deg: 150.0  # springs only, k_w t^2 / 2 per axle: wheel rates
+    roll_stiffness_rear_nm_per_deg: 220.0   # ~11.9 / 17.5 kN/m, ride 2.9 Hz front / 3.5 Hz rear
+                                # (the rear stiffer: flat ride, and 40 % front roll stiffness
+                                # frees the front on turn-in while torque vectoring holds the
+                                # rear); roll mode 4.4 Hz about the roll axis
+    roll_damping_ratio_1: 0.7   # racing dampers near critical for the body, soft for the road
+    pitch_stiffness_nm_per_deg: 600.0  # the same springs in pitch: 2 (k_wf l_f^2 + k_wr l_r^2),
+                                # pitch mode 3.2 Hz about the pitch centre
+    pitch_damping_ratio_1: 0.7
+    roll_centre_height_front_m: 0.03  # FS double wishbones: a few cm above the ground, rising
+    roll_centre_height_rear_m: 0.05   # to the rear (roll axis 4 cm high, 23 cm below the sprung
+                                      # CoG, which sits at 0.2725 m above the unsprung 0.231 m)
+    pitch_centre_height_m: 0.04 # ~15 % anti-dive / anti-squat (h_pc / h_s)
   aero:
     drag_coeff_ns2pm2: 0.7      # drag = C_d v_x^2 (gotthard), acting at the CoG
     lift_coeff_ns2pm2: 1.9032   # downforce = C_l v_x^2 (1.22 * 2.6 * 0.6, gotthard)
@@ -84,9 +102,20 @@ sim:
       c_1: 1.38
       d_1: 1.6
       e_1: -0.58
-    nominal_load_n: 600.0       # typical wheel load: static 466 N plus downforce at 17 m/s
-    load_sensitivity_1: -0.1    # friction falls 10 % per nominal load of extra load
+    nominal_load_n: 600.0       # F_z0 where the friction is D: static 466 N plus downforce at
+                                # 17 m/s, the typical racing load of one wheel
+    load_sensitivity_1: -0.12   # friction falls 12 % per nominal load of extra load (FS slicks
+                                # on the TTC rig lose ~0.1-0.2 of mu per doubled load)
     slip_speed_floor_mps: 1.0   # slip denominators never below this (standstill start)
+    relaxation_length_long_m: 0.15  # sigma_kappa = C_Fkappa / c_x: slip stiffness ~28 F_z over
+                                # the carcass's longitudinal stiffness (~90 kN/m at 466 N); about
+                                # half the lateral one, as the carcass is stiffer along the wheel
+    relaxation_length_lat_m: 0.3    # sigma_alpha = C_Falpha / c_y: cornering stiffness 12.9 kN/rad
+                                # (B C D at 466 N) over ~45 kN/m lateral carcass stiffness of a 10"
+                                # FS tyre; 1.3 wheel radii, below a road tyre's 0.5-1 m
+    relaxation_blend_speed_mps: 2.0  # below this the force slip fades to the kinematic slip: the
+                                # low-speed case, where a transient tyre would rock the car on
+                                # its carcass at a stop (the steady model's slip floor damps it)
   powertrain:
     motor_torque_max_nm: 375.0  # per wheel (pilatus)
     motor_power_max_w: 38400.0  # per motor (pilatus); constant power above 102 rad/s

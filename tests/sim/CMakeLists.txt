@@ -4,6 +4,7 @@ codrive_add_test(sim_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/car_params_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/actuators_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/car_physics_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/car_dynamics_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/estimator_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/maneuvers_test.cpp
   LIBS codrive_sim codrive_control)

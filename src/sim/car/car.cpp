@@ -9,7 +9,8 @@ Car::Car(const CarParams& params)
     : params_(params),
       tyre_(params.tyre),
       powertrain_(params.powertrain, params.brakes),
-      steering_(params.steering) {
+      steering_(params.steering),
+      suspension_(params) {
   const ChassisParams& c = params_.chassis;
   const double xs[4] = {c.lf_m, c.lf_m, -c.lr_m, -c.lr_m};
   const double ys[4] = {0.5 * c.track_front_m, -0.5 * c.track_front_m, 0.5 * c.track_rear_m,
@@ -21,24 +22,23 @@ Car::Car(const CarParams& params)
   reset(0.0, 0.0, 0.0, 0.0);
 }
 
+SuspensionLoad Car::suspensionLoad(double vx_mps) const {
+  SuspensionLoad load;
+  load.tyre_fx_sum_n = tyre_fx_sum_n_;
+  load.tyre_fy_sum_n = tyre_fy_sum_n_;
+  load.drag_n = params_.aero.drag_coeff_ns2pm2 * vx_mps * std::abs(vx_mps);
+  load.downforce_n = params_.aero.lift_coeff_ns2pm2 * vx_mps * vx_mps;
+  return load;
+}
+
 WheelArray Car::steadyWheelLoads_n(double vx_mps, double tyre_fx_sum_n,
                                    double tyre_fy_sum_n) const {
-  const ChassisParams& c = params_.chassis;
-  const double wheelbase_m = c.wheelbase_m();
-  const double weight_n = c.mass_kg * CarParams::kGravity_mps2;
-  const double downforce_n = params_.aero.lift_coeff_ns2pm2 * vx_mps * vx_mps;
-  const double balance = params_.aero.balance_front_1;
-  const double front_n = 0.5 * (weight_n * c.lr_m / wheelbase_m + balance * downforce_n);
-  const double rear_n = 0.5 * (weight_n * c.lf_m / wheelbase_m + (1.0 - balance) * downforce_n);
-  // Tyre forces act at the ground, the inertia at the CoG: pitch and roll moments F * h.
-  const double long_n = 0.5 * c.cog_height_m * tyre_fx_sum_n / wheelbase_m;
-  const double q = params_.load_transfer.roll_stiffness_front_1;
-  const double lat_front_n = q * c.cog_height_m * tyre_fy_sum_n / c.track_front_m;
-  const double lat_rear_n = (1.0 - q) * c.cog_height_m * tyre_fy_sum_n / c.track_rear_m;
-  WheelArray fz{front_n - long_n - lat_front_n, front_n - long_n + lat_front_n,
-                rear_n + long_n - lat_rear_n, rear_n + long_n + lat_rear_n};
-  for (double& f : fz) f = std::max(f, 0.0);  // a lifted wheel carries nothing
-  return fz;
+  SuspensionLoad load;
+  load.tyre_fx_sum_n = tyre_fx_sum_n;
+  load.tyre_fy_sum_n = tyre_fy_sum_n;
+  load.drag_n = params_.aero.drag_coeff_ns2pm2 * vx_mps * std::abs(vx_mps);
+  load.downforce_n = params_.aero.lift_coeff_ns2pm2 * vx_mps * vx_mps;
+  return suspension_.steadyWheelLoads_n(load);
 }
 
 void Car::reset(double x_m, double y_m, double psi_rad, double vx_mps) {
@@ -48,12 +48,14 @@ void Car::reset(double x_m, double y_m, double psi_rad, double vx_mps) {
   state_.psi_rad = psi_rad;
   state_.vx_mps = vx_mps;
   state_.omega_radps.fill(vx_mps / params_.wheels.radius_m);
-  state_.fz_n = steadyWheelLoads_n(vx_mps, 0.0, 0.0);
+  tyre_fx_sum_n_ = 0.0;
+  tyre_fy_sum_n_ = 0.0;
+  suspension_.reset(suspensionLoad(vx_mps));
+  state_.fz_n = suspension_.wheelLoads_n(suspensionLoad(vx_mps));
+  state_.pitch_rad = suspension_.pitch_rad();
   steering_.reset(0.0);
   powertrain_.reset();
   updateWheelAngles(0.0);
-  tyre_fx_sum_n_ = 0.0;
-  tyre_fy_sum_n_ = 0.0;
   time_s_ = 0.0;
   outputs_ = CarOutputs{};
   outputs_.fz_n = state_.fz_n;
@@ -97,10 +99,6 @@ void Car::step(const ActuatorCommand& cmd, double dt_s) {
   state_.motor_torque_nm = powertrain_.motorTorque_nm();
   state_.brake_torque_nm = powertrain_.brakeTorque_nm();
 
-  const WheelArray fz_target = steadyWheelLoads_n(state_.vx_mps, tyre_fx_sum_n_, tyre_fy_sum_n_);
-  const double blend = 1.0 - std::exp(-dt_s / params_.load_transfer.time_constant_s);
-  for (int i = 0; i < 4; ++i) state_.fz_n[i] += (fz_target[i] - state_.fz_n[i]) * blend;
-
   const int substeps = std::max(params_.integration.substeps_1, 1);
   const double h_s = dt_s / substeps;
   for (int k = 0; k < substeps; ++k) substep(h_s);
@@ -110,9 +108,11 @@ void Car::step(const ActuatorCommand& cmd, double dt_s) {
 void Car::substep(double h_s) {
   const double radius_m = params_.wheels.radius_m;
   const double inertia = params_.wheels.inertia_kgm2;
-  const double floor_mps = params_.tyre.slip_speed_floor_mps;
+  const TyreParams& tp = params_.tyre;
+  const double floor_mps = tp.slip_speed_floor_mps;
   const double rolling_nm = 0.25 * params_.aero.rolling_resistance_n * radius_m;
   CarState& s = state_;
+  s.fz_n = suspension_.wheelLoads_n(suspensionLoad(s.vx_mps));
 
   double fx_sum = 0.0;
   double fy_sum = 0.0;
@@ -130,18 +130,35 @@ void Car::substep(double h_s) {
     const double omega = s.omega_radps[i];
     const double kappa = (omega * radius_m - v_long) / v_ref;
     const double alpha = std::atan(v_lat / v_ref);
-    const TyreForces tf = tyre_.forces(kappa, alpha, s.fz_n[i]);
 
-    // Wheel spin, linearly implicit in F_x(omega): I dw = h (T - R F_x(w_new)) - friction.
-    const double dfx_domega = std::max(tf.dfx_dkappa_n, 0.0) * radius_m / v_ref;
+    // Transient slip: exact first-order step over the distance rolled (plus the floor); at low
+    // speed the force slip fades from the transient to the kinematic one.
+    const double gain_kappa =
+        transientSlipGain(v_long, floor_mps, tp.relaxation_length_long_m, h_s);
+    const double gain_alpha = transientSlipGain(v_long, floor_mps, tp.relaxation_length_lat_m, h_s);
+    const double kinematic_share = kinematicSlipShare(v_long, tp.relaxation_blend_speed_mps);
+    double& kappa_t = s.slip_ratio_transient_1[i];
+    double& alpha_t = s.slip_angle_transient_rad[i];
+    alpha_t += gain_alpha * (alpha - alpha_t);
+    const double kappa_t_pred = kappa_t + gain_kappa * (kappa - kappa_t);
+    const double kappa_force = kappa_t_pred + kinematic_share * (kappa - kappa_t_pred);
+    const double alpha_force = alpha_t + kinematic_share * (alpha - alpha_t);
+    const TyreForces tf = tyre_.forces(kappa_force, alpha_force, s.fz_n[i]);
+
+    // Wheel spin, linearly implicit in F_x(omega) through the force slip:
+    // I dw = h (T - R F_x(w_new)) - friction.
+    const double dkappa_domega =
+        (kinematic_share + (1.0 - kinematic_share) * gain_kappa) * radius_m / v_ref;
+    const double dfx_domega = std::max(tf.dfx_dkappa_n, 0.0) * dkappa_domega;
     const double denom = inertia / h_s + radius_m * dfx_domega;
     const double omega_free = omega + (s.motor_torque_nm[i] - radius_m * tf.fx_n) / denom;
     const double stop = (s.brake_torque_nm[i] + rolling_nm) / denom;
     const double omega_new =
         std::abs(omega_free) <= stop ? 0.0 : omega_free - std::copysign(stop, omega_free);
-    const double fx_cap = tyre_.loadScale(s.fz_n[i]) * s.fz_n[i] * params_.tyre.longitudinal.d_1;
+    const double fx_cap = tyre_.loadScale(s.fz_n[i]) * s.fz_n[i] * tp.longitudinal.d_1;
     const double fx = std::clamp(tf.fx_n + dfx_domega * (omega_new - omega), -fx_cap, fx_cap);
     s.omega_radps[i] = omega_new;
+    kappa_t = kappa_t_pred + gain_kappa * (omega_new - omega) * radius_m / v_ref;
 
     const double fx_body = c * fx - sn * tf.fy_n;
     const double fy_body = sn * fx + c * tf.fy_n;
@@ -176,6 +193,12 @@ void Car::substep(double h_s) {
 
   tyre_fx_sum_n_ = fx_sum;
   tyre_fy_sum_n_ = fy_sum;
+  suspension_.step(suspensionLoad(s.vx_mps), h_s);
+  s.roll_rad = suspension_.roll_rad();
+  s.roll_rate_radps = suspension_.rollRate_radps();
+  s.pitch_rad = suspension_.pitch_rad();
+  s.pitch_rate_radps = suspension_.pitchRate_radps();
+
   outputs_.ax_mps2 = ax;
   outputs_.ay_mps2 = ay;
   outputs_.drag_n = drag_n;

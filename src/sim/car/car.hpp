@@ -1,17 +1,26 @@
 #pragma once
 // The high-fidelity plant: a planar chassis (x, y, psi, v_x, v_y, r) on four wheels, each with
-// its own spin dynamics and combined-slip tyre, lagged steady-state load transfer, aero drag and
-// downforce, rolling resistance, the powertrain and the steering actuator. Full Ackermann (by
-// default) on the front wheels.
+// its own spin dynamics and combined-slip tyre with relaxation lengths (transient slip), a sprung
+// mass that rolls and pitches on the suspension (wheel loads, sim/car/suspension.hpp), aero drag
+// and downforce, rolling resistance, the powertrain and the steering actuator. Full Ackermann
+// (by default) on the front wheels.
 //
-// Integration (1 kHz calls, optional substeps): chassis velocities explicit, wheel spin
-// linearly implicit in the tyre's longitudinal slope (the stiff part at low speed), resisting
-// torques (brakes, rolling resistance) as friction that stops a wheel but never reverses it, then
-// the pose with the new velocities. Deterministic; step() never allocates or throws.
+// Tyre transient: per wheel and direction, d(s')/dt = (|v_long| + v_floor) / sigma (s - s'),
+// s the kinematic slip (ratio or angle), updated exactly over a step (exponential). Below the
+// blend speed the force slip fades (cosine) from s' to s, the low-speed case: the steady model's
+// slip-speed floor then damps the wheel and the car at a stop or a launch from rest.
+//
+// Integration (1 kHz calls, optional substeps): wheel loads from the suspension state and the
+// previous substep's forces, chassis velocities explicit, wheel spin linearly implicit in the
+// tyre's longitudinal slope through the transient slip (the stiff part at low speed), resisting
+// torques (brakes, rolling resistance) as friction that stops a wheel but never reverses it, the
+// pose with the new velocities, then roll and pitch (linearly implicit) under the new forces.
+// Deterministic; step() never allocates or throws.
 #include "core/signals.hpp"
 #include "sim/car/car_params.hpp"
 #include "sim/car/powertrain.hpp"
 #include "sim/car/steering_actuator.hpp"
+#include "sim/car/suspension.hpp"
 #include "sim/car/tyre.hpp"
 
 namespace codrive::sim {
@@ -27,15 +36,21 @@ struct CarState {
   WheelArray omega_radps{};
   double delta_rad = 0.0;           ///< road-wheel angle (bicycle equivalent, shaft sensor)
   double ddelta_radps = 0.0;
-  WheelArray fz_n{};                ///< lagged wheel loads
+  WheelArray fz_n{};                ///< wheel loads (suspension)
+  double roll_rad = 0.0;            ///< sprung mass, > 0: right side down (left turn)
+  double roll_rate_radps = 0.0;
+  double pitch_rad = 0.0;           ///< sprung mass, > 0: nose down (braking)
+  double pitch_rate_radps = 0.0;
+  WheelArray slip_ratio_transient_1{};   ///< relaxed slip ratio kappa'
+  WheelArray slip_angle_transient_rad{}; ///< relaxed slip angle alpha'
   WheelArray motor_torque_nm{};     ///< applied motor torques
   WheelArray brake_torque_nm{};     ///< hydraulic brake torque magnitudes
 };
 
 /// Quantities derived in the last step (wheel frame forces, body-frame IMU accelerations).
 struct CarOutputs {
-  WheelArray slip_ratio_1{};
-  WheelArray slip_angle_rad{};      ///< direction of the contact patch's lateral velocity
+  WheelArray slip_ratio_1{};        ///< kinematic (omega R - v_long) / v_ref
+  WheelArray slip_angle_rad{};      ///< kinematic: direction of the contact patch's lateral velocity
   WheelArray fx_n{};                ///< tyre force along the wheel heading
   WheelArray fy_n{};                ///< tyre force across the wheel heading (left positive)
   WheelArray fz_n{};
@@ -52,8 +67,8 @@ class Car {
  public:
   explicit Car(const CarParams& params);
 
-  /// Places the car at rest or rolling straight at vx_mps (wheels rolling without slip,
-  /// steady wheel loads, actuators idle).
+  /// Places the car at rest or rolling straight at vx_mps (wheels rolling without slip, no
+  /// transient slip, suspension settled under drag and downforce, actuators idle).
   void reset(double x_m, double y_m, double psi_rad, double vx_mps = 0.0);
   /// Advances by dt_s (nominally 1 ms). Non-finite commands count as zero; a non-positive or
   /// non-finite dt_s leaves the car unchanged.
@@ -66,10 +81,12 @@ class Car {
   VehicleState truth() const;
   const CarParams& params() const { return params_; }
   const Tyre& tyre() const { return tyre_; }
+  const Suspension& suspension() const { return suspension_; }
 
   /// Kinetic energy of the chassis (translation and yaw) and the four wheels' spin.
   double kineticEnergy_j() const;
-  /// Steady-state wheel loads for body speed vx and tyre force sums (body frame).
+  /// Steady-state wheel loads (roll and pitch settled) for body speed vx and tyre force sums
+  /// (body frame).
   WheelArray steadyWheelLoads_n(double vx_mps, double tyre_fx_sum_n, double tyre_fy_sum_n) const;
 
  private:
@@ -80,6 +97,7 @@ class Car {
   Tyre tyre_;
   Powertrain powertrain_;
   SteeringActuator steering_;
+  Suspension suspension_;
   CarState state_;
   CarOutputs outputs_;
   double time_s_ = 0.0;
@@ -87,6 +105,8 @@ class Car {
   double wheel_y_m_[4];
   double cos_steer_[4] = {1.0, 1.0, 1.0, 1.0};
   double sin_steer_[4] = {0.0, 0.0, 0.0, 0.0};
+  SuspensionLoad suspensionLoad(double vx_mps) const;
+
   double tyre_fx_sum_n_ = 0.0;  ///< body-frame sums of the tyre forces, drive the load transfer
   double tyre_fy_sum_n_ = 0.0;
 };

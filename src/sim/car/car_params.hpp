@@ -22,9 +22,21 @@ struct WheelParams {
   double inertia_kgm2 = 0.4;      ///< spin inertia per wheel incl. motor and gearbox
 };
 
-struct LoadTransferParams {
-  double time_constant_s = 0.02;          ///< first-order lag of the wheel loads (suspension)
-  double roll_stiffness_front_1 = 0.55;   ///< share of the lateral load transfer on the front axle
+/// Sprung mass on the suspension: roll and pitch degrees of freedom (no heave), linear springs and
+/// dampers, roll centres per axle and one pitch centre (anti-dive / anti-squat). The unsprung mass
+/// (wheels, uprights, hub motors) transfers its load directly at the wheel-centre height.
+struct SuspensionParams {
+  double unsprung_mass_kg = 48.0;                ///< all four corners, part of chassis.mass_kg
+  double roll_inertia_kgm2 = 20.0;               ///< sprung mass about its own CoG
+  double pitch_inertia_kgm2 = 80.0;              ///< sprung mass about its own CoG
+  double roll_stiffness_front_nm_per_deg = 150.0;///< springs and anti-roll bar, front axle
+  double roll_stiffness_rear_nm_per_deg = 220.0; ///< rear axle
+  double roll_damping_ratio_1 = 0.7;             ///< of the roll mode (dampers split like springs)
+  double pitch_stiffness_nm_per_deg = 600.0;     ///< springs of both axles in pitch
+  double pitch_damping_ratio_1 = 0.7;
+  double roll_centre_height_front_m = 0.03;
+  double roll_centre_height_rear_m = 0.05;
+  double pitch_centre_height_m = 0.04;           ///< geometric (anti-pitch) share h_pc / h_s
 };
 
 struct AeroParams {
@@ -46,9 +58,15 @@ struct MagicFormulaParams {
 struct TyreParams {
   MagicFormulaParams longitudinal;
   MagicFormulaParams lateral;
-  double nominal_load_n = 466.0;       ///< F_z0, where the peak friction is D
-  double load_sensitivity_1 = -0.1;    ///< dmu/mu per (F_z - F_z0)/F_z0, negative: grip falls with load
+  double nominal_load_n = 600.0;       ///< F_z0, where the peak friction is D
+  double load_sensitivity_1 = -0.12;   ///< dmu/mu per (F_z - F_z0)/F_z0, negative: grip falls with load
   double slip_speed_floor_mps = 1.0;   ///< floor of the slip denominators (standstill)
+  /// Transient slip: d(slip')/dt = (|v_long| + v_floor) / sigma (slip - slip'), per direction.
+  double relaxation_length_long_m = 0.15;
+  double relaxation_length_lat_m = 0.3;
+  /// Below this wheel speed the tyre blends (cosine) to the steady-state slip, the low-speed
+  /// case of the transient model: a stop or a launch from rest stays damped.
+  double relaxation_blend_speed_mps = 2.0;
 };
 
 struct PowertrainParams {
@@ -99,7 +117,7 @@ struct IntegrationParams {
 struct CarParams {
   ChassisParams chassis;
   WheelParams wheels;
-  LoadTransferParams load_transfer;
+  SuspensionParams suspension;
   AeroParams aero;
   TyreParams tyre;
   PowertrainParams powertrain;

@@ -44,9 +44,27 @@ CarParams loadCarParams(const std::string& vehicle_yaml) {
     s.finish();
   }
   {
-    auto s = sim.section("load_transfer");
-    p.load_transfer.time_constant_s = s.number("time_constant_s", 1e-3, 10.0);
-    p.load_transfer.roll_stiffness_front_1 = s.number("roll_stiffness_front_1", 0.0, 1.0);
+    auto s = sim.section("suspension");
+    SuspensionParams& q = p.suspension;
+    q.unsprung_mass_kg = s.number("unsprung_mass_kg", 0.0, 1e5);
+    if (!(q.unsprung_mass_kg < 0.8 * p.chassis.mass_kg))
+      throw InputError(vehicle_yaml, s.lineOf("unsprung_mass_kg"),
+                       "'sim.suspension.unsprung_mass_kg' must be below 80 % of sim.chassis.mass_kg");
+    q.roll_inertia_kgm2 = s.number("roll_inertia_kgm2", 0.01, 1e6);
+    q.pitch_inertia_kgm2 = s.number("pitch_inertia_kgm2", 0.01, 1e6);
+    q.roll_stiffness_front_nm_per_deg = s.number("roll_stiffness_front_nm_per_deg", 0.0, 1e6);
+    q.roll_stiffness_rear_nm_per_deg = s.number("roll_stiffness_rear_nm_per_deg", 0.0, 1e6);
+    if (!(q.roll_stiffness_front_nm_per_deg + q.roll_stiffness_rear_nm_per_deg >= 1.0))
+      throw InputError(vehicle_yaml, s.lineOf("roll_stiffness_rear_nm_per_deg"),
+                       "'sim.suspension' roll stiffness of both axles together must be at least 1 N m/deg");
+    q.roll_damping_ratio_1 = s.number("roll_damping_ratio_1", 0.0, 10.0);
+    q.pitch_stiffness_nm_per_deg = s.number("pitch_stiffness_nm_per_deg", 1.0, 1e7);
+    q.pitch_damping_ratio_1 = s.number("pitch_damping_ratio_1", 0.0, 10.0);
+    // Roll and pitch centres between the ground and the CoG.
+    const double h = p.chassis.cog_height_m;
+    q.roll_centre_height_front_m = s.number("roll_centre_height_front_m", 0.0, h);
+    q.roll_centre_height_rear_m = s.number("roll_centre_height_rear_m", 0.0, h);
+    q.pitch_centre_height_m = s.number("pitch_centre_height_m", 0.0, h);
     s.finish();
   }
   {
@@ -64,6 +82,9 @@ CarParams loadCarParams(const std::string& vehicle_yaml) {
     p.tyre.nominal_load_n = s.number("nominal_load_n", 1.0, 1e6);
     p.tyre.load_sensitivity_1 = s.number("load_sensitivity_1", -1.0, 0.0);
     p.tyre.slip_speed_floor_mps = s.number("slip_speed_floor_mps", 0.05, 20.0);
+    p.tyre.relaxation_length_long_m = s.number("relaxation_length_long_m", 1e-3, 5.0);
+    p.tyre.relaxation_length_lat_m = s.number("relaxation_length_lat_m", 1e-3, 5.0);
+    p.tyre.relaxation_blend_speed_mps = s.number("relaxation_blend_speed_mps", 0.01, 20.0);
     s.finish();
   }
   {

@@ -15,6 +15,17 @@ double phase(const MagicFormulaParams& p, double slip) {
 
 }  // namespace
 
+double transientSlipGain(double speed_mps, double floor_mps, double relaxation_length_m,
+                         double h_s) {
+  return -std::expm1(-(std::abs(speed_mps) + floor_mps) * h_s / relaxation_length_m);
+}
+
+double kinematicSlipShare(double speed_mps, double blend_speed_mps) {
+  const double v = std::abs(speed_mps);
+  if (v >= blend_speed_mps) return 0.0;
+  return 0.5 * (1.0 + std::cos(2.0 * kHalfPi * v / blend_speed_mps));
+}
+
 double magicFormula(const MagicFormulaParams& p, double slip) {
   return p.d_1 * std::sin(p.c_1 * std::atan(phase(p, slip)));
 }

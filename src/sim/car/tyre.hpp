@@ -36,6 +36,16 @@ class Tyre {
   double alpha_peak_rad_;
 };
 
+/// Tyre transient (relaxation length sigma): the share of the gap to the kinematic slip that the
+/// transient slip closes in h_s, the exact step of d(s')/dt = (|v| + v_floor) / sigma (s - s')
+/// for a slip held over the step. In (0, 1) for any speed and step: stable at standstill and
+/// at any speed.
+double transientSlipGain(double speed_mps, double floor_mps, double relaxation_length_m,
+                         double h_s);
+/// Low-speed case of the transient: share of the kinematic slip in the force slip, 1 at rest,
+/// fading (cosine) to 0 at blend_speed_mps.
+double kinematicSlipShare(double speed_mps, double blend_speed_mps);
+
 /// The load-normalised Magic Formula f(s) and its derivative df/ds.
 double magicFormula(const MagicFormulaParams& p, double slip);
 double magicFormulaSlope(const MagicFormulaParams& p, double slip);
