@@ -104,8 +104,9 @@ sim:
       e_1: -0.58
     nominal_load_n: 600.0       # F_z0 where the friction is D: static 466 N plus downforce at
                                 # 17 m/s, the typical racing load of one wheel
-    load_sensitivity_1: -0.12   # friction falls 12 % per nominal load of extra load (FS slicks
-                                # on the TTC rig lose ~0.1-0.2 of mu per doubled load)
+    load_sensitivity_1: -0.1    # friction falls 10 % per nominal load of extra load: FS slicks
+                                # on the TTC rig lose ~8-10 % of mu per 600 N around this load
+                                # (-0.12 costs 0.2 m/s^2 on the skidpad)
     slip_speed_floor_mps: 1.0   # slip denominators never below this (standstill start)
     relaxation_length_long_m: 0.15  # sigma_kappa = C_Fkappa / c_x: slip stiffness ~28 F_z over
                                 # the carcass's longitudinal stiffness (~90 kN/m at 466 N); about

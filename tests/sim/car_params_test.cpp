@@ -69,6 +69,65 @@ TEST(CarParams, DefaultFileLoads) {
   EXPECT_TRUE(p.sensors.noise_enabled);
   EXPECT_EQ(p.integration.substeps_1, 1);
   EXPECT_NEAR(p.equivalentMass_kg(), 190.0 + 4 * 0.4 / (0.231 * 0.231), 1e-12);
+  // The plant's own figures: relaxation lengths, suspension, load sensitivity.
+  EXPECT_DOUBLE_EQ(p.tyre.relaxation_length_lat_m, 0.3);
+  EXPECT_DOUBLE_EQ(p.tyre.relaxation_length_long_m, 0.15);
+  EXPECT_DOUBLE_EQ(p.tyre.relaxation_blend_speed_mps, 2.0);
+  EXPECT_DOUBLE_EQ(p.tyre.nominal_load_n, 600.0);
+  EXPECT_LE(p.tyre.load_sensitivity_1, -0.1);
+  EXPECT_DOUBLE_EQ(p.suspension.unsprung_mass_kg, 48.0);
+  EXPECT_DOUBLE_EQ(p.suspension.roll_stiffness_front_nm_per_deg, 150.0);
+  EXPECT_DOUBLE_EQ(p.suspension.roll_stiffness_rear_nm_per_deg, 220.0);
+  EXPECT_DOUBLE_EQ(p.suspension.pitch_stiffness_nm_per_deg, 600.0);
+  EXPECT_DOUBLE_EQ(p.suspension.roll_damping_ratio_1, 0.7);
+  EXPECT_DOUBLE_EQ(p.suspension.pitch_centre_height_m, 0.04);
+}
+
+TEST(CarParams, OldLoadTransferSectionIsUnknown) {
+  const std::string text = replaceInSim(readDefault(), "  suspension:",
+                                        "  load_transfer:\n    time_constant_s: 0.02\n  suspension:");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "  load_transfer:"));
+  EXPECT_NE(f.message.find("sim.load_transfer"), std::string::npos) << f.message;
+}
+
+TEST(CarParams, UnsprungMassMustLeaveASprungMass) {
+  const std::string text =
+      replaceInSim(readDefault(), "unsprung_mass_kg: 48.0", "unsprung_mass_kg: 170.0");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "unsprung_mass_kg: 170.0"));
+  EXPECT_NE(f.message.find("sim.suspension.unsprung_mass_kg"), std::string::npos) << f.message;
+}
+
+TEST(CarParams, RollCentreAboveTheCogIsRejected) {
+  const std::string text = replaceInSim(readDefault(), "roll_centre_height_rear_m: 0.05",
+                                        "roll_centre_height_rear_m: 0.3");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "roll_centre_height_rear_m: 0.3"));
+  EXPECT_NE(f.message.find("sim.suspension.roll_centre_height_rear_m"), std::string::npos)
+      << f.message;
+}
+
+TEST(CarParams, RelaxationLengthIsRequiredAndPositive) {
+  std::string text = readDefault();
+  const std::size_t at = text.find("    relaxation_length_lat_m:", text.find("\nsim:"));
+  ASSERT_NE(at, std::string::npos);
+  const std::string missing = text.substr(0, at) + text.substr(text.find('\n', at) + 1);
+  Failure f = loadText(missing);
+  EXPECT_NE(f.message.find("sim.tyre.relaxation_length_lat_m"), std::string::npos) << f.message;
+  const std::string zero =
+      replaceInSim(readDefault(), "relaxation_length_long_m: 0.15", "relaxation_length_long_m: 0.0");
+  f = loadText(zero);
+  EXPECT_EQ(f.line, lineOf(zero, "relaxation_length_long_m: 0.0"));
+  EXPECT_NE(f.message.find("sim.tyre.relaxation_length_long_m"), std::string::npos) << f.message;
+}
+
+TEST(CarParams, DuplicateSuspensionKeyNamesKeyAndLine) {
+  const std::string text = replaceInSim(readDefault(), "    pitch_damping_ratio_1: 0.7",
+                                        "    pitch_damping_ratio_1: 0.7\n    pitch_damping_ratio_1: 0.9");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "pitch_damping_ratio_1: 0.9"));
+  EXPECT_NE(f.message.find("duplicate"), std::string::npos) << f.message;
 }
 
 TEST(CarParams, UnknownKeyNamesKeyAndLine) {

@@ -59,7 +59,7 @@ struct TyreParams {
   MagicFormulaParams longitudinal;
   MagicFormulaParams lateral;
   double nominal_load_n = 600.0;       ///< F_z0, where the peak friction is D
-  double load_sensitivity_1 = -0.12;   ///< dmu/mu per (F_z - F_z0)/F_z0, negative: grip falls with load
+  double load_sensitivity_1 = -0.1;    ///< dmu/mu per (F_z - F_z0)/F_z0, negative: grip falls with load
   double slip_speed_floor_mps = 1.0;   ///< floor of the slip denominators (standstill)
   /// Transient slip: d(slip')/dt = (|v_long| + v_floor) / sigma (slip - slip'), per direction.
   double relaxation_length_long_m = 0.15;
