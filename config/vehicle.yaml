@@ -69,10 +69,10 @@ sim:
                                 # public gotthard figures: engineering estimates for an FS car)
     unsprung_mass_kg: 48.0      # 4 x 12 kg: wheel, tyre, upright, brake and the hub motor with
                                 # its gearbox (in-wheel drive makes the corners heavy)
-    roll_inertia_kgm2: 20.0     # sprung 142 kg about its CoG: ~ m (w^2 + h^2) / 12 of a 1.2 m x
-                                # 0.5 m box, less for the mass packed near the centre line
-    pitch_inertia_kgm2: 80.0    # sprung mass about its CoG, below the car's I_z = 110 (the
-                                # wheels and the long side pods add more to yaw than to pitch)
+    roll_inertia_kgm2: 20.0     # sprung 142 kg about its CoG: m (w^2 + h^2) / 12 of a 1.2 m x
+                                # 0.5 m box
+    pitch_inertia_kgm2: 55.0    # from the car's I_z = 110: less the corners' 48 (0.765^2 + 0.6^2)
+                                # = 45 and the sprung width term 142 (1.2^2 - 0.5^2) / 12 = 14
     roll_stiffness_front_nm_per_deg: 150.0  # springs only, k_w t^2 / 2 per axle: wheel rates
     roll_stiffness_rear_nm_per_deg: 220.0   # ~11.9 / 17.5 kN/m, ride 2.9 Hz front / 3.5 Hz rear
                                 # (the rear stiffer: flat ride, and 40 % front roll stiffness
@@ -80,7 +80,7 @@ sim:
                                 # rear); roll mode 4.4 Hz about the roll axis
     roll_damping_ratio_1: 0.7   # racing dampers near critical for the body, soft for the road
     pitch_stiffness_nm_per_deg: 600.0  # the same springs in pitch: 2 (k_wf l_f^2 + k_wr l_r^2),
-                                # pitch mode 3.2 Hz about the pitch centre
+                                # pitch mode 3.7 Hz about the pitch centre
     pitch_damping_ratio_1: 0.7
     roll_centre_height_front_m: 0.03  # FS double wishbones: a few cm above the ground, rising
     roll_centre_height_rear_m: 0.05   # to the rear (roll axis 4 cm high, 23 cm below the sprung

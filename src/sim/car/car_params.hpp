@@ -28,8 +28,8 @@ struct WheelParams {
 struct SuspensionParams {
   double unsprung_mass_kg = 48.0;                ///< all four corners, part of chassis.mass_kg
   double roll_inertia_kgm2 = 20.0;               ///< sprung mass about its own CoG
-  double pitch_inertia_kgm2 = 80.0;              ///< sprung mass about its own CoG
-  double roll_stiffness_front_nm_per_deg = 150.0;///< springs and anti-roll bar, front axle
+  double pitch_inertia_kgm2 = 55.0;              ///< sprung mass about its own CoG
+  double roll_stiffness_front_nm_per_deg = 150.0;///< springs (and anti-roll bar), front axle
   double roll_stiffness_rear_nm_per_deg = 220.0; ///< rear axle
   double roll_damping_ratio_1 = 0.7;             ///< of the roll mode (dampers split like springs)
   double pitch_stiffness_nm_per_deg = 600.0;     ///< springs of both axles in pitch
