@@ -22,10 +22,11 @@ Car::Car(const CarParams& params)
   reset(0.0, 0.0, 0.0, 0.0);
 }
 
-SuspensionLoad Car::suspensionLoad(double vx_mps) const {
+SuspensionLoad Car::suspensionLoad(double vx_mps, double tyre_fx_sum_n,
+                                   double tyre_fy_sum_n) const {
   SuspensionLoad load;
-  load.tyre_fx_sum_n = tyre_fx_sum_n_;
-  load.tyre_fy_sum_n = tyre_fy_sum_n_;
+  load.tyre_fx_sum_n = tyre_fx_sum_n;
+  load.tyre_fy_sum_n = tyre_fy_sum_n;
   load.drag_n = params_.aero.drag_coeff_ns2pm2 * vx_mps * std::abs(vx_mps);
   load.downforce_n = params_.aero.lift_coeff_ns2pm2 * vx_mps * vx_mps;
   return load;
@@ -33,12 +34,7 @@ SuspensionLoad Car::suspensionLoad(double vx_mps) const {
 
 WheelArray Car::steadyWheelLoads_n(double vx_mps, double tyre_fx_sum_n,
                                    double tyre_fy_sum_n) const {
-  SuspensionLoad load;
-  load.tyre_fx_sum_n = tyre_fx_sum_n;
-  load.tyre_fy_sum_n = tyre_fy_sum_n;
-  load.drag_n = params_.aero.drag_coeff_ns2pm2 * vx_mps * std::abs(vx_mps);
-  load.downforce_n = params_.aero.lift_coeff_ns2pm2 * vx_mps * vx_mps;
-  return suspension_.steadyWheelLoads_n(load);
+  return suspension_.steadyWheelLoads_n(suspensionLoad(vx_mps, tyre_fx_sum_n, tyre_fy_sum_n));
 }
 
 void Car::reset(double x_m, double y_m, double psi_rad, double vx_mps) {
@@ -50,8 +46,8 @@ void Car::reset(double x_m, double y_m, double psi_rad, double vx_mps) {
   state_.omega_radps.fill(vx_mps / params_.wheels.radius_m);
   tyre_fx_sum_n_ = 0.0;
   tyre_fy_sum_n_ = 0.0;
-  suspension_.reset(suspensionLoad(vx_mps));
-  state_.fz_n = suspension_.wheelLoads_n(suspensionLoad(vx_mps));
+  suspension_.reset(suspensionLoad(vx_mps, 0.0, 0.0));
+  state_.fz_n = suspension_.wheelLoads_n(suspensionLoad(vx_mps, 0.0, 0.0));
   state_.pitch_rad = suspension_.pitch_rad();
   steering_.reset(0.0);
   powertrain_.reset();
@@ -112,7 +108,7 @@ void Car::substep(double h_s) {
   const double floor_mps = tp.slip_speed_floor_mps;
   const double rolling_nm = 0.25 * params_.aero.rolling_resistance_n * radius_m;
   CarState& s = state_;
-  s.fz_n = suspension_.wheelLoads_n(suspensionLoad(s.vx_mps));
+  s.fz_n = suspension_.wheelLoads_n(suspensionLoad(s.vx_mps, tyre_fx_sum_n_, tyre_fy_sum_n_));
 
   double fx_sum = 0.0;
   double fy_sum = 0.0;
@@ -193,7 +189,7 @@ void Car::substep(double h_s) {
 
   tyre_fx_sum_n_ = fx_sum;
   tyre_fy_sum_n_ = fy_sum;
-  suspension_.step(suspensionLoad(s.vx_mps), h_s);
+  suspension_.step(suspensionLoad(s.vx_mps, tyre_fx_sum_n_, tyre_fy_sum_n_), h_s);
   s.roll_rad = suspension_.roll_rad();
   s.roll_rate_radps = suspension_.rollRate_radps();
   s.pitch_rad = suspension_.pitch_rad();

@@ -105,7 +105,8 @@ class Car {
   double wheel_y_m_[4];
   double cos_steer_[4] = {1.0, 1.0, 1.0, 1.0};
   double sin_steer_[4] = {0.0, 0.0, 0.0, 0.0};
-  SuspensionLoad suspensionLoad(double vx_mps) const;
+  /// What loads the suspension at body speed vx with these tyre force sums (aero from vx).
+  SuspensionLoad suspensionLoad(double vx_mps, double tyre_fx_sum_n, double tyre_fy_sum_n) const;
 
   double tyre_fx_sum_n_ = 0.0;  ///< body-frame sums of the tyre forces, drive the load transfer
   double tyre_fy_sum_n_ = 0.0;
