@@ -19,8 +19,18 @@ nlohmann::json carParamsJson(const sim::CarParams& p) {
                   {"track_front_m", p.chassis.track_front_m}, {"track_rear_m", p.chassis.track_rear_m},
                   {"cog_height_m", p.chassis.cog_height_m}};
   j["wheels"] = {{"radius_m", p.wheels.radius_m}, {"inertia_kgm2", p.wheels.inertia_kgm2}};
-  j["load_transfer"] = {{"time_constant_s", p.load_transfer.time_constant_s},
-                        {"roll_stiffness_front_1", p.load_transfer.roll_stiffness_front_1}};
+  const sim::SuspensionParams& q = p.suspension;
+  j["suspension"] = {{"unsprung_mass_kg", q.unsprung_mass_kg},
+                     {"roll_inertia_kgm2", q.roll_inertia_kgm2},
+                     {"pitch_inertia_kgm2", q.pitch_inertia_kgm2},
+                     {"roll_stiffness_front_nm_per_deg", q.roll_stiffness_front_nm_per_deg},
+                     {"roll_stiffness_rear_nm_per_deg", q.roll_stiffness_rear_nm_per_deg},
+                     {"roll_damping_ratio_1", q.roll_damping_ratio_1},
+                     {"pitch_stiffness_nm_per_deg", q.pitch_stiffness_nm_per_deg},
+                     {"pitch_damping_ratio_1", q.pitch_damping_ratio_1},
+                     {"roll_centre_height_front_m", q.roll_centre_height_front_m},
+                     {"roll_centre_height_rear_m", q.roll_centre_height_rear_m},
+                     {"pitch_centre_height_m", q.pitch_centre_height_m}};
   j["aero"] = {{"drag_coeff_ns2pm2", p.aero.drag_coeff_ns2pm2},
                {"lift_coeff_ns2pm2", p.aero.lift_coeff_ns2pm2},
                {"balance_front_1", p.aero.balance_front_1},
@@ -29,7 +39,10 @@ nlohmann::json carParamsJson(const sim::CarParams& p) {
                {"lateral", magicFormulaJson(p.tyre.lateral)},
                {"nominal_load_n", p.tyre.nominal_load_n},
                {"load_sensitivity_1", p.tyre.load_sensitivity_1},
-               {"slip_speed_floor_mps", p.tyre.slip_speed_floor_mps}};
+               {"slip_speed_floor_mps", p.tyre.slip_speed_floor_mps},
+               {"relaxation_length_long_m", p.tyre.relaxation_length_long_m},
+               {"relaxation_length_lat_m", p.tyre.relaxation_length_lat_m},
+               {"relaxation_blend_speed_mps", p.tyre.relaxation_blend_speed_mps}};
   j["powertrain"] = {{"motor_torque_max_nm", p.powertrain.motor_torque_max_nm},
                      {"motor_power_max_w", p.powertrain.motor_power_max_w},
                      {"wheel_speed_max_radps", p.powertrain.wheel_speed_max_radps},

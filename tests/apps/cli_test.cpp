@@ -140,7 +140,7 @@ void expectPlantAndDelays(const nlohmann::json& j, const std::string& mpc_mode) 
   ASSERT_TRUE(j.contains("plant") && j["plant"].is_object()) << j.dump(2);
   const nlohmann::json& plant = j["plant"];
   EXPECT_EQ(plant.value("kind", ""), "car");
-  for (const char* section : {"chassis", "wheels", "load_transfer", "aero", "tyre", "powertrain", "brakes", "steering",
+  for (const char* section : {"chassis", "wheels", "suspension", "aero", "tyre", "powertrain", "brakes", "steering",
                               "sensors", "delays"})
     EXPECT_TRUE(plant.contains(section) && plant[section].is_object()) << section;
   EXPECT_DOUBLE_EQ(plant["chassis"].value("mass_kg", 0.0), 190.0);
