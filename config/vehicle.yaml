@@ -22,10 +22,15 @@ chassis:
   track_width_m: 1.2          # wheel joints at y = +-0.6 m (gotthard)
   cog_height_m: 0.262         # gotthard
 
-tyre:                         # simplified Magic Formula per axle, normalised by load
-  pacejka_b_1: 12.56          # gotthard B
-  pacejka_c_1: 1.38           # gotthard C (fssim writes -1.38 for its slip-angle sign)
-  pacejka_d_1: 1.60           # gotthard D = peak friction coefficient
+tyre:                         # simplified Magic Formula per axle, normalised by the axle load
+  front:
+    pacejka_b_1: 12.56        # gotthard B
+    pacejka_c_1: 1.38         # gotthard C (fssim writes -1.38 for its slip-angle sign)
+    pacejka_d_1: 1.60         # gotthard D = peak friction coefficient
+  rear:
+    pacejka_b_1: 12.56        # gotthard B
+    pacejka_c_1: 1.38         # gotthard C
+    pacejka_d_1: 1.60         # gotthard D
 
 aero:
   lift_coeff_ns2pm2: 1.9032   # downforce = C_l v_x^2 (1.22 * 2.6 * 0.6, gotthard)

@@ -42,9 +42,15 @@ T slipSpeed(const T& vx, double floor_mps = 1.0) {
   return 0.5 * (vx + sqrt(vx * vx + floor_mps * floor_mps));
 }
 
+/// D sin(C atan(B alpha)): the axle's lateral force per unit normal load, along the slip angle.
+template <class T>
+T normalisedLateralForce(const AxleTyre& t, const T& alpha) {
+  using std::sin;
+  return t.d_1 * sin(t.c_1 * detail::atanT(T(t.b_1 * alpha)));
+}
+
 template <class T>
 TyreForcesT<T> tyreForces(const VehicleParams& p, const StateT<T>& x) {
-  using std::sin;
   const T vx = x(X::kVx), vy = x(X::kVy), r = x(X::kR), delta = x(X::kDelta);
   const double l = p.wheelbase_m();
   const T fn_net = p.mass_kg * VehicleParams::kGravity_mps2 + p.lift_coeff_ns2pm2 * vx * vx;
@@ -56,8 +62,8 @@ TyreForcesT<T> tyreForces(const VehicleParams& p, const StateT<T>& x) {
   f.alpha_rear_rad = detail::atanT(T((vy - p.lr_m * r) / vs));
   // The paper's slip angle is positive when the wheel moves to the left of where it points, so
   // the force that opposes it carries a minus sign (fssim writes C < 0 for the same effect).
-  f.fy_front_n = -f.fn_front_n * p.pacejka_d * sin(p.pacejka_c * detail::atanT(T(p.pacejka_b * f.alpha_front_rad)));
-  f.fy_rear_n = -f.fn_rear_n * p.pacejka_d * sin(p.pacejka_c * detail::atanT(T(p.pacejka_b * f.alpha_rear_rad)));
+  f.fy_front_n = -f.fn_front_n * normalisedLateralForce(p.tyre_front, f.alpha_front_rad);
+  f.fy_rear_n = -f.fn_rear_n * normalisedLateralForce(p.tyre_rear, f.alpha_rear_rad);
   return f;
 }
 

@@ -3,12 +3,14 @@
 //  - the heading-dependent track constraint (3) (the whole body stays inside the track);
 //    n + L_c sin|mu| + W_c cos(mu) <= N_L is split into the two smooth rows with +sin(mu) and
 //    -sin(mu), which is exact for |mu| < pi/2 and keeps the derivatives continuous;
-//  - the friction ellipses (4) of the front and rear axle, normalised by (lambda D F_N)^2;
+//  - the friction ellipses (4) of the front and rear axle, normalised by (lambda D F_N)^2 with
+//    each axle's own D;
 //  - the motors' power limit on the drive force, 2 F_M v_x within +-P_max;
-//  - the longitudinal extremes of the ellipses, |rho F_M| <= lambda D F_N. They are implied by
+//  - the longitudinal extremes of the ellipses, |rho F_M| <= lambda D F_N (the axle with less
+//    grip). They are implied by
 //    the ellipses but, unlike them, stay informative when linearised at F_M = 0 (where the
 //    ellipse's slope in F_M vanishes), which keeps real-time iterations from overshooting;
-//  - the slip angles stay below the tyre's peak, |alpha| <= tan(pi / (2 C)) / B: the ellipse
+//  - the slip angles stay below their axle's peak, |alpha| <= tan(pi / (2 C)) / B: the ellipse
 //    alone also admits the falling branch of the tyre curve past the peak, where the car is
 //    unstable, and its slope in alpha vanishes at the peak so a linearisation cannot see it.
 #include <array>
@@ -70,8 +72,8 @@ void trackConstraints(const VehicleParams& p, const StateT<T>& x, const PathPoin
   g[3] = -n - ls + wc - pp.width_right_m;
 }
 
-/// Slip angle of the tyre's force peak: C atan(B alpha) = pi / 2.
-inline double peakSlipAngle(const VehicleParams& p) { return std::tan(M_PI / (2.0 * p.pacejka_c)) / p.pacejka_b; }
+/// Slip angle of an axle's force peak: C atan(B alpha) = pi / 2.
+inline double peakSlipAngle(const AxleTyre& t) { return std::tan(M_PI / (2.0 * t.c_1)) / t.b_1; }
 
 template <class T>
 ConstraintsT<T> pathConstraints(const VehicleParams& p, const StateT<T>& x, const PathPoint& pp) {
@@ -79,21 +81,23 @@ ConstraintsT<T> pathConstraints(const VehicleParams& p, const StateT<T>& x, cons
   trackConstraints(p, x, pp, g.data());
   const TyreForcesT<T> f = tyreForces(p, x);
   const T fl = p.ellipse_rho_long * x(X::kFm);
-  const T cap_f = p.ellipse_lambda * p.pacejka_d * f.fn_front_n;
-  const T cap_r = p.ellipse_lambda * p.pacejka_d * f.fn_rear_n;
+  const T cap_f = p.ellipse_lambda * p.tyre_front.d_1 * f.fn_front_n;
+  const T cap_r = p.ellipse_lambda * p.tyre_rear.d_1 * f.fn_rear_n;
   g(G::kEllipseFront) = (fl * fl + f.fy_front_n * f.fy_front_n) / (cap_f * cap_f) - 1.0;
   g(G::kEllipseRear) = (fl * fl + f.fy_rear_n * f.fy_rear_n) / (cap_r * cap_r) - 1.0;
   const T power = 2.0 * x(X::kFm) * x(X::kVx) / p.power_max_w;
   g(G::kPowerDrive) = power - 1.0;
   g(G::kPowerRegen) = -power - 1.0;
-  const T cap_min = p.lr_m <= p.lf_m ? cap_f : cap_r;  // the lighter axle
+  // The axle with the smaller grip D F_N; both loads scale alike with speed, so it is fixed.
+  const T cap_min = p.tyre_front.d_1 * p.lr_m <= p.tyre_rear.d_1 * p.lf_m ? cap_f : cap_r;
   g(G::kTractionDrive) = fl / cap_min - 1.0;
   g(G::kTractionBrake) = -fl / cap_min - 1.0;
-  const double alpha_peak = peakSlipAngle(p);
-  g(G::kSlipFrontPos) = f.alpha_front_rad / alpha_peak - 1.0;
-  g(G::kSlipFrontNeg) = -f.alpha_front_rad / alpha_peak - 1.0;
-  g(G::kSlipRearPos) = f.alpha_rear_rad / alpha_peak - 1.0;
-  g(G::kSlipRearNeg) = -f.alpha_rear_rad / alpha_peak - 1.0;
+  const double alpha_peak_front = peakSlipAngle(p.tyre_front);
+  const double alpha_peak_rear = peakSlipAngle(p.tyre_rear);
+  g(G::kSlipFrontPos) = f.alpha_front_rad / alpha_peak_front - 1.0;
+  g(G::kSlipFrontNeg) = -f.alpha_front_rad / alpha_peak_front - 1.0;
+  g(G::kSlipRearPos) = f.alpha_rear_rad / alpha_peak_rear - 1.0;
+  g(G::kSlipRearNeg) = -f.alpha_rear_rad / alpha_peak_rear - 1.0;
   return g;
 }
 

@@ -4,6 +4,18 @@
 #include "core/yaml_strict.hpp"
 
 namespace codrive::model {
+namespace {
+
+AxleTyre readAxleTyre(core::YamlSection s) {
+  AxleTyre t;
+  t.b_1 = s.number("pacejka_b_1", 0.01, 1e3);
+  t.c_1 = s.number("pacejka_c_1", 0.01, 2.0);
+  t.d_1 = s.number("pacejka_d_1", 0.01, 5.0);
+  s.finish();
+  return t;
+}
+
+}  // namespace
 
 VehicleParams loadVehicleParams(const std::string& path) {
   core::YamlSection root(core::loadYamlFile(path), path, "");
@@ -24,9 +36,8 @@ VehicleParams loadVehicleParams(const std::string& path) {
   }
   {
     auto s = root.section("tyre");
-    p.pacejka_b = s.number("pacejka_b_1", 0.01, 1e3);
-    p.pacejka_c = s.number("pacejka_c_1", 0.01, 2.0);
-    p.pacejka_d = s.number("pacejka_d_1", 0.01, 5.0);
+    p.tyre_front = readAxleTyre(s.section("front"));
+    p.tyre_rear = readAxleTyre(s.section("rear"));
     s.finish();
   }
   {
@@ -66,8 +77,10 @@ void validate(const VehicleParams& p, const std::string& file) {
     throw InputError(file, 0, "chassis.corner_length_m is shorter than half the axle distance: the body cannot enclose the wheels");
   if (p.corner_width_m < p.track_width_m * 0.25)
     throw InputError(file, 0, "chassis.corner_width_m is implausibly small for chassis.track_width_m");
-  const double mu_max_lat_mps2 = p.pacejka_d * VehicleParams::kGravity_mps2;
-  if (mu_max_lat_mps2 > 100.0) throw InputError(file, 0, "tyre.pacejka_d_1 gives an impossible grip");
+  if (p.tyre_front.d_1 * VehicleParams::kGravity_mps2 > 100.0)
+    throw InputError(file, 0, "tyre.front.pacejka_d_1 gives an impossible grip");
+  if (p.tyre_rear.d_1 * VehicleParams::kGravity_mps2 > 100.0)
+    throw InputError(file, 0, "tyre.rear.pacejka_d_1 gives an impossible grip");
 }
 
 }  // namespace codrive::model

@@ -4,6 +4,13 @@
 
 namespace codrive::model {
 
+/// Simplified Magic Formula of one axle, F_y / F_N = D sin(C atan(B alpha)) (the paper's (2)).
+struct AxleTyre {
+  double b_1 = 12.56;  ///< stiffness factor B (per rad)
+  double c_1 = 1.38;   ///< shape factor C
+  double d_1 = 1.60;   ///< peak friction coefficient D
+};
+
 struct VehicleParams {
   // chassis
   double mass_kg = 190.0;
@@ -16,10 +23,9 @@ struct VehicleParams {
   double wheel_inertia_kgm2 = 0.4; ///< per wheel
   double track_width_m = 1.2;
   double cog_height_m = 0.262;
-  // tyre: simplified Pacejka, normalised by axle load
-  double pacejka_b = 12.56;
-  double pacejka_c = 1.38;
-  double pacejka_d = 1.60;
+  // tyre: simplified Pacejka per axle, normalised by the axle load
+  AxleTyre tyre_front;
+  AxleTyre tyre_rear;
   // aero and resistance
   double lift_coeff_ns2pm2 = 1.9032;  ///< downforce = C_l v_x^2
   double drag_coeff_ns2pm2 = 0.7;     ///< drag = C_d v_x^2

@@ -8,7 +8,8 @@ namespace codrive::planning {
 SpeedProfile centreLineSpeedProfile(const model::VehicleParams& p, const PathSamples& path, double vmax_mps) {
   const int n = path.size();
   const double g = model::VehicleParams::kGravity_mps2;
-  const double grip = p.ellipse_lambda * p.pacejka_d;  // usable friction coefficient
+  // usable friction coefficient: the axle with less grip limits the car
+  const double grip = p.ellipse_lambda * std::min(p.tyre_front.d_1, p.tyre_rear.d_1);
   const double m = p.mass_kg;
   auto total_grip = [&](double v) { return grip * (g + p.lift_coeff_ns2pm2 * v * v / m); };  // [m/s^2]
   // Top speed: where the drive force (torque, power and grip limited) meets the resistances.

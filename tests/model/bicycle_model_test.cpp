@@ -133,10 +133,34 @@ TEST(Constraints, FrictionEllipse) {
   const VehicleParams p;
   State x = straight(10.0);
   const TyreForcesT<double> f = tyreForces(p, x);
-  x(X::kFm) = p.ellipse_lambda * p.pacejka_d * f.fn_front_n / p.ellipse_rho_long;
+  x(X::kFm) = p.ellipse_lambda * p.tyre_front.d_1 * f.fn_front_n / p.ellipse_rho_long;
   const ConstraintsT<double> g = pathConstraints(p, x, PathPoint{});
   EXPECT_NEAR(g(G::kEllipseFront), 0.0, 1e-12);
   EXPECT_LT(g(G::kEllipseRear), 1e-12);
+}
+
+}  // namespace
+}  // namespace codrive::model
+
+namespace codrive::model {
+namespace {
+
+TEST(TyreForces, EachAxleUsesItsOwnMagicFormula) {
+  VehicleParams p;
+  p.tyre_rear = {16.0, 1.5, 1.2};
+  State x = State::Zero();
+  x(X::kVx) = 15.0;
+  x(X::kVy) = 0.6;  // pure side-slip: both axles see the same slip angle
+  const TyreForcesT<double> f = tyreForces(p, x);
+  ASSERT_NEAR(f.alpha_front_rad, f.alpha_rear_rad, 1e-12);
+  const double a = f.alpha_front_rad;
+  EXPECT_NEAR(f.fy_front_n, -f.fn_front_n * 1.60 * std::sin(1.38 * std::atan(12.56 * a)), 1e-9);
+  EXPECT_NEAR(f.fy_rear_n, -f.fn_rear_n * 1.2 * std::sin(1.5 * std::atan(16.0 * a)), 1e-9);
+  // each axle's slip row reaches zero at its own peak
+  x(X::kVy) = slipSpeed(15.0) * std::tan(peakSlipAngle(p.tyre_rear));
+  const ConstraintsT<double> g = pathConstraints(p, x, PathPoint{});
+  EXPECT_NEAR(g(G::kSlipRearPos), 0.0, 1e-9);
+  EXPECT_LT(g(G::kSlipFrontPos), 0.0) << "the front's peak slip angle is larger";
 }
 
 }  // namespace

@@ -35,7 +35,12 @@ std::vector<Z> samplePoints() {
 constexpr int kOut = kNx + kNx + kNg + 1;
 template <class T>
 Eigen::Matrix<T, kOut, 1> allOutputs(const Eigen::Matrix<T, kNz, 1>& z) {
-  static const VehicleParams p;
+  static const VehicleParams p = [] {
+    VehicleParams q;  // distinct axles, so every per-axle term is checked on its own
+    q.tyre_front = {11.0, 1.45, 1.55};
+    q.tyre_rear = {13.5, 1.32, 1.68};
+    return q;
+  }();
   CostWeights w;
   w.q_n = 0.3;
   const double kappa = 0.07;

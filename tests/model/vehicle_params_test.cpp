@@ -54,6 +54,21 @@ TEST(VehicleParams, DefaultFileLoads) {
   EXPECT_NEAR(p.fm_max_n, 2.0 * 375.0 / 0.231, 1.0);
 }
 
+TEST(VehicleParams, TyreIsReadPerAxle) {
+  const std::string base = readAll(kDefault);
+  const std::string t = replaced(base, "    pacejka_d_1: 1.60         # gotthard D\n", "    pacejka_d_1: 1.45\n");
+  const VehicleParams p = loadVehicleParams(writeTemp("axles.yaml", t));
+  EXPECT_DOUBLE_EQ(p.tyre_front.d_1, 1.60);
+  EXPECT_DOUBLE_EQ(p.tyre_rear.d_1, 1.45);
+  const VehicleParams defaults;
+  const VehicleParams bundled = loadVehicleParams(kDefault);
+  for (const auto* axle : {&bundled.tyre_front, &bundled.tyre_rear}) {
+    EXPECT_DOUBLE_EQ(axle->b_1, defaults.tyre_front.b_1) << "struct defaults follow the bundled file";
+    EXPECT_DOUBLE_EQ(axle->c_1, defaults.tyre_front.c_1);
+    EXPECT_DOUBLE_EQ(axle->d_1, defaults.tyre_front.d_1);
+  }
+}
+
 TEST(VehicleParams, BadInputsNameFileLineAndKey) {
   const std::string base = readAll(kDefault);
   expectError("/nonexistent/vehicle.yaml", "cannot open");
@@ -94,7 +109,25 @@ TEST(VehicleParams, BadInputsNameFileLineAndKey) {
   }
   {
     const std::string t = replaced(base, "pacejka_c_1: 1.38", "pacejka_c_1: -1.38");
-    expectError(writeTemp("sign.yaml", t), "tyre.pacejka_c_1", lineOf(t, "pacejka_c_1"));
+    expectError(writeTemp("sign.yaml", t), "tyre.front.pacejka_c_1", lineOf(t, "pacejka_c_1"));
+  }
+  {
+    const std::string t = replaced(base, "  rear:\n", "  back:\n");
+    expectError(writeTemp("rear.yaml", t), "missing key 'tyre.rear'");
+  }
+  {
+    const std::string t = replaced(base, "    pacejka_d_1: 1.60         # gotthard D\n",
+                                   "    pacejka_d_1: 1.60\n    pacejka_d_1: 1.7\n");
+    expectError(writeTemp("dup_rear.yaml", t), "duplicate key 'tyre.rear.pacejka_d_1'", lineOf(t, "pacejka_d_1: 1.7"));
+  }
+  {
+    const std::string t = replaced(base, "    pacejka_d_1: 1.60         # gotthard D\n",
+                                   "    pacejka_d_1: 1.60\n    pacejka_e_1: 0.1\n");
+    expectError(writeTemp("unknown_rear.yaml", t), "unknown key 'tyre.rear.pacejka_e_1'", lineOf(t, "pacejka_e_1"));
+  }
+  {
+    const std::string t = replaced(base, "    pacejka_d_1: 1.60         # gotthard D\n", "");
+    expectError(writeTemp("missing_rear.yaml", t), "missing key 'tyre.rear.pacejka_d_1'");
   }
   expectError(writeTemp("syntax.yaml", "chassis: [1, 2\n"), "YAML");
   expectError(writeTemp("list.yaml", "- 1\n- 2\n"), "map");

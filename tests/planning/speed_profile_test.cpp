@@ -1,6 +1,7 @@
 // The quasi-steady-state speed profile: analytic cornering speed and straight-line limits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "planning/speed_profile.hpp"
@@ -12,7 +13,7 @@ TEST(SpeedProfile, CircleCorneringSpeedBalancesGripAndDownforce) {
   const model::VehicleParams p;
   const double radius = 15.0;
   const SpeedProfile sp = centreLineSpeedProfile(p, circleSamples(radius, 2.0, 2.0, 0.5), 1e9);
-  const double grip = p.ellipse_lambda * p.pacejka_d;
+  const double grip = p.ellipse_lambda * std::min(p.tyre_front.d_1, p.tyre_rear.d_1);
   // v^2 / R = grip (g + C_l v^2 / m)
   const double v = std::sqrt(grip * 9.81 / (1.0 / radius - grip * p.lift_coeff_ns2pm2 / p.mass_kg));
   for (double vk : sp.vx_mps) EXPECT_NEAR(vk, v, 1e-9);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 #include "model/constraints.hpp"
@@ -25,7 +26,7 @@ struct SteadyState {
 
 SteadyState maxSteadyState(const model::VehicleParams& p, double rho) {
   using Vec5 = Eigen::Matrix<double, 5, 1>;
-  const double grip = p.ellipse_lambda * p.pacejka_d;
+  const double grip = p.ellipse_lambda * std::min(p.tyre_front.d_1, p.tyre_rear.d_1);
   const double v0 = std::sqrt(grip * 9.81 / std::max(1.0 / rho - grip * p.lift_coeff_ns2pm2 / p.mass_kg, 1e-3));
   Vec5 q;
   q << 0.0, std::atan(p.wheelbase_m() / rho), 0.5 * p.drag_coeff_ns2pm2 * v0 * v0, 0.0, v0;
