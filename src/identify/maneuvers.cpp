@@ -1,0 +1,130 @@
+#include "identify/maneuvers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+
+namespace codrive::identify {
+namespace {
+
+constexpr double kDt_s = 1e-3;
+constexpr int kLogEvery = 5;  // 200 Hz, the rate of codrive simulate's log
+constexpr double kTwoPi = 6.28318530717958647692;
+
+/// PI speed hold on equal wheel torques (no yaw moment from the drive).
+class SpeedHold {
+ public:
+  SpeedHold(const Plant& plant, double speed_mps) : plant_(plant), speed_mps_(speed_mps) {}
+  WheelArray torques(double vx_mps) {
+    const double m = plant_.mass_kg();
+    const double error = speed_mps_ - vx_mps;
+    integral_n_ = std::clamp(integral_n_ + 1.5 * m * error * kDt_s, -3000.0, 3000.0);
+    const double force_n = 3.0 * m * error + integral_n_;
+    const double t = std::clamp(0.25 * force_n * plant_.wheelRadius_m(), -plant_.torqueMax_nm(), plant_.torqueMax_nm());
+    return {t, t, t, t};
+  }
+
+ private:
+  const Plant& plant_;
+  double speed_mps_;
+  double integral_n_ = 0.0;
+};
+
+/// Runs `command(t, sample)` every 1 ms until it returns false or duration_s; logs at 200 Hz.
+DriveLog drive(Plant& plant, const std::string& name, double v0_mps, double duration_s,
+               const std::function<bool(double, const LogSample&, ActuatorCommand&)>& command) {
+  DriveLog log;
+  log.name = name;
+  plant.reset(v0_mps);
+  log.rows.push_back(plant.sample());
+  const long steps = std::lround(duration_s / kDt_s);
+  for (long k = 0; k < steps; ++k) {
+    ActuatorCommand cmd;
+    const LogSample now = plant.sample();
+    if (!command(k * kDt_s, now, cmd)) break;
+    plant.step(cmd, kDt_s);
+    if ((k + 1) % kLogEvery == 0) log.rows.push_back(plant.sample());
+  }
+  return log;
+}
+
+/// The car has left its tyres' grip: large body slip or a speed lost to a spin.
+bool saturatedBeyondUse(const LogSample& s, double speed_mps) {
+  return std::abs(s.vy_mps) > 0.25 * std::max(s.vx_mps, 1.0) || s.vx_mps < 0.6 * speed_mps;
+}
+
+std::string speedName(const char* what, double speed_mps) {
+  return std::string(what) + "_" + std::to_string(static_cast<int>(std::lround(speed_mps))) + "mps";
+}
+
+}  // namespace
+
+DriveLog driveRampSteer(Plant& plant, double speed_mps) {
+  SpeedHold hold(plant, speed_mps);
+  const double settle_s = 1.0;
+  const double rate_radps = 0.04;  // slow: each sample close to steady state
+  const double delta_end = 0.9 * plant.steeringMax_rad();
+  const double duration_s = settle_s + delta_end / rate_radps;
+  return drive(plant, speedName("ramp_steer", speed_mps), speed_mps, duration_s,
+               [&](double t, const LogSample& s, ActuatorCommand& cmd) {
+                 if (t > settle_s && saturatedBeyondUse(s, speed_mps)) return false;
+                 cmd.steering_rad = rate_radps * std::max(t - settle_s, 0.0);
+                 cmd.torque_nm = hold.torques(s.vx_mps);
+                 return true;
+               });
+}
+
+DriveLog driveSineSteer(Plant& plant, double speed_mps) {
+  SpeedHold hold(plant, speed_mps);
+  const double duration_s = 8.0;
+  const double f0_hz = 0.5, f1_hz = 2.5, amplitude_rad = 0.04;
+  return drive(plant, speedName("sine_steer", speed_mps), speed_mps, duration_s,
+               [&](double t, const LogSample& s, ActuatorCommand& cmd) {
+                 // linear chirp: phase = 2 pi (f0 t + (f1 - f0) t^2 / (2 T))
+                 const double phase = kTwoPi * (f0_hz * t + 0.5 * (f1_hz - f0_hz) * t * t / duration_s);
+                 cmd.steering_rad = amplitude_rad * std::sin(phase);
+                 cmd.torque_nm = hold.torques(s.vx_mps);
+                 return true;
+               });
+}
+
+DriveLog driveFullAcceleration(Plant& plant) {
+  const double t_max = plant.torqueMax_nm();
+  return drive(plant, "full_acceleration", 3.0, 8.0, [&](double, const LogSample& s, ActuatorCommand& cmd) {
+    cmd.torque_nm = {t_max, t_max, t_max, t_max};
+    return s.vx_mps < 28.0;
+  });
+}
+
+DriveLog driveCoastDown(Plant& plant) {
+  return drive(plant, "coast_down", 28.0, 30.0, [&](double, const LogSample& s, ActuatorCommand&) {
+    return s.vx_mps > 5.0;
+  });
+}
+
+DriveLog driveSlalom(Plant& plant) {
+  const double speed_mps = 12.0;
+  SpeedHold hold(plant, speed_mps);
+  const double f_hz = 0.6, amplitude_rad = 0.2;
+  return drive(plant, speedName("slalom", speed_mps), speed_mps, 6.0,
+               [&](double t, const LogSample& s, ActuatorCommand& cmd) {
+                 const double ramp = std::min(t / 1.0, 1.0);  // amplitude fades in over 1 s
+                 cmd.steering_rad = ramp * amplitude_rad * std::sin(kTwoPi * f_hz * t);
+                 cmd.torque_nm = hold.torques(s.vx_mps);
+                 return true;
+               });
+}
+
+std::vector<DriveLog> driveFitManeuvers(Plant& plant) {
+  std::vector<DriveLog> logs;
+  for (double v : {10.0, 14.0, 18.0}) logs.push_back(driveRampSteer(plant, v));
+  logs.push_back(driveSineSteer(plant, 14.0));
+  logs.push_back(driveFullAcceleration(plant));
+  logs.push_back(driveCoastDown(plant));
+  return logs;
+}
+
+DriveLog driveValidationManeuver(Plant& plant) { return driveSlalom(plant); }
+
+}  // namespace codrive::identify

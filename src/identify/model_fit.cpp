@@ -1,0 +1,211 @@
+#include "identify/model_fit.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+
+#include "model/bicycle_model.hpp"
+
+namespace codrive::identify {
+namespace {
+
+namespace X = model::X;
+constexpr double kFitSpeedMin_mps = 3.5;  // above LowSpeedBlend::v_dynamic_mps
+constexpr double kStraight_rad = 0.02;
+constexpr double kIzMaxRelativeCi = 0.2;
+enum Theta : int { kBf = 0, kCf, kDf, kBr, kCr, kDr, kCl, kIz, kNtheta };
+
+/// One fit row in the model's terms.
+struct Row {
+  double vx, vy, r, r_dot, ax, ay, delta, fm, mtv;
+  int log;
+};
+
+std::vector<Row> collectRows(const std::vector<DriveLog>& logs) {
+  std::vector<Row> rows;
+  for (std::size_t k = 0; k < logs.size(); ++k)
+    for (std::size_t i = 0; i < logs[k].rows.size(); ++i) {
+      if (!usableRow(logs[k], i)) continue;
+      const LogSample& s = logs[k].rows[i];
+      rows.push_back({s.vx_mps, s.vy_mps, s.r_radps, yawAcceleration(logs[k], i), s.ax_mps2, s.ay_mps2,
+                      s.delta_rad, s.fm_n, s.mtv_nm, static_cast<int>(k)});
+    }
+  return rows;
+}
+
+model::VehicleParams withTheta(model::VehicleParams p, const Eigen::VectorXd& t) {
+  p.tyre_front = {t(kBf), t(kCf), t(kDf)};
+  p.tyre_rear = {t(kBr), t(kCr), t(kDr)};
+  p.lift_coeff_ns2pm2 = t(kCl);
+  p.yaw_inertia_kgm2 = t(kIz);
+  return p;
+}
+
+model::TyreForcesT<double> forcesAt(const model::VehicleParams& p, const Row& w) {
+  model::State x = model::State::Zero();
+  x(X::kVx) = w.vx;
+  x(X::kVy) = w.vy;
+  x(X::kR) = w.r;
+  x(X::kDelta) = w.delta;
+  return model::tyreForces(p, x);
+}
+
+/// Residuals of the lateral and the yaw balance at one row, both in N.
+void balanceResiduals(const model::VehicleParams& p, const Row& w, double& lateral_n, double& yaw_nm) {
+  const model::TyreForcesT<double> f = forcesAt(p, w);
+  const double sd = std::sin(w.delta), cd = std::cos(w.delta);
+  const double front_n = w.fm * sd + f.fy_front_n * cd;
+  lateral_n = p.mass_kg * w.ay - (f.fy_rear_n + front_n);
+  yaw_nm = p.yaw_inertia_kgm2 * w.r_dot - (front_n * p.lf_m - f.fy_rear_n * p.lr_m + w.mtv);
+}
+
+double longitudinalResidual(const model::VehicleParams& p, const Row& w) {
+  const model::TyreForcesT<double> f = forcesAt(p, w);
+  return p.mass_kg * w.ax - (w.fm * (1.0 + std::cos(w.delta)) - f.fy_front_n * std::sin(w.delta) -
+                             p.rolling_resistance_n - p.drag_coeff_ns2pm2 * w.vx * w.vx);
+}
+
+struct LinearFit {
+  bool ok = false;
+  Eigen::Vector2d value, ci95_half;
+};
+
+/// -(C_r0 + C_d v^2) = m a_x - F_M (1 + cos delta) + F_yF sin delta on the selected rows.
+LinearFit fitResistances(const model::VehicleParams& p, const std::vector<Row>& rows, bool idle_only) {
+  std::vector<const Row*> use;
+  double v_lo = 1e9, v_hi = -1e9;
+  const double idle_n = 0.01 * p.fm_max_n;
+  for (const Row& w : rows) {
+    if (std::abs(w.delta) > kStraight_rad) continue;
+    if (idle_only && std::abs(w.fm) > idle_n) continue;
+    use.push_back(&w);
+    v_lo = std::min(v_lo, w.vx);
+    v_hi = std::max(v_hi, w.vx);
+  }
+  LinearFit out;
+  if (use.size() < 20 || v_hi - v_lo < 3.0) return out;
+  Eigen::MatrixXd A(use.size(), 2);
+  Eigen::VectorXd b(use.size());
+  for (std::size_t i = 0; i < use.size(); ++i) {
+    const Row& w = *use[i];
+    const model::TyreForcesT<double> f = forcesAt(p, w);
+    A(i, 0) = -1.0;
+    A(i, 1) = -w.vx * w.vx;
+    b(i) = p.mass_kg * w.ax - w.fm * (1.0 + std::cos(w.delta)) + f.fy_front_n * std::sin(w.delta);
+  }
+  const Eigen::Matrix2d AtA = A.transpose() * A;
+  const Eigen::Vector2d x = AtA.ldlt().solve(A.transpose() * b);
+  const double sigma2 = (A * x - b).squaredNorm() / static_cast<double>(use.size() - 2);
+  const Eigen::Matrix2d cov = sigma2 * AtA.inverse();
+  if (!x.allFinite() || !cov.allFinite()) return out;
+  out.ok = true;
+  out.value = x;
+  out.ci95_half << 1.96 * std::sqrt(std::max(cov(0, 0), 0.0)), 1.96 * std::sqrt(std::max(cov(1, 1), 0.0));
+  return out;
+}
+
+}  // namespace
+
+bool usableRow(const DriveLog& log, std::size_t i) {
+  const auto& rows = log.rows;
+  if (rows.size() < 3 || rows[i].vx_mps < kFitSpeedMin_mps) return false;
+  if (i == 0 || i + 1 >= rows.size()) return false;
+  return rows[i + 1].t_s > rows[i - 1].t_s;
+}
+
+double yawAcceleration(const DriveLog& log, std::size_t i) {
+  const auto& rows = log.rows;
+  const std::size_t a = i == 0 ? 0 : i - 1;
+  const std::size_t b = std::min(i + 1, rows.size() - 1);
+  const double dt = rows[b].t_s - rows[a].t_s;
+  return dt > 0.0 ? (rows[b].r_radps - rows[a].r_radps) / dt : 0.0;
+}
+
+ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::VehicleParams& base) {
+  ModelFit fit;
+  fit.params = base;
+  const std::vector<Row> rows = collectRows(logs);
+  const double yaw_scale = 2.0 / base.wheelbase_m();  // N m -> N
+
+  // 1. Tyres, lift and yaw inertia.
+  Eigen::VectorXd theta0(kNtheta), lo(kNtheta), hi(kNtheta);
+  theta0 << base.tyre_front.b_1, base.tyre_front.c_1, base.tyre_front.d_1, base.tyre_rear.b_1, base.tyre_rear.c_1,
+      base.tyre_rear.d_1, base.lift_coeff_ns2pm2, base.yaw_inertia_kgm2;
+  lo << 0.5, 0.3, 0.1, 0.5, 0.3, 0.1, 0.0, 1.0;
+  hi << 100.0, 1.99, 5.0, 100.0, 1.99, 5.0, 50.0, 1e5;
+  const ResidualFunction balance = [&](const Eigen::VectorXd& t, Eigen::VectorXd& r, Eigen::MatrixXd*) {
+    const model::VehicleParams p = withTheta(base, t);
+    r.resize(2 * rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      double lat = 0.0, yaw = 0.0;
+      balanceResiduals(p, rows[i], lat, yaw);
+      r(2 * i) = lat;
+      r(2 * i + 1) = yaw * yaw_scale;
+    }
+  };
+  // Central differences: eight parameters, cheap residuals; exact enough for LM and the covariance.
+  const ResidualFunction residuals = [&](const Eigen::VectorXd& t, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
+    balance(t, r, nullptr);
+    if (J) *J = finiteDifferenceJacobian(balance, t);
+  };
+  const LmResult lm = solveLevenbergMarquardt(residuals, theta0, lo, hi);
+  fit.lm_status = lm.status;
+  fit.lm_iterations = lm.iterations;
+  const bool lm_ok = lm.ok() && lm.ci95_half.size() == kNtheta;
+  const Eigen::VectorXd theta = lm_ok ? lm.theta : theta0;
+  fit.params = withTheta(base, theta);
+  const char* names[kNtheta] = {"tyre.front.pacejka_b_1", "tyre.front.pacejka_c_1", "tyre.front.pacejka_d_1",
+                                "tyre.rear.pacejka_b_1",  "tyre.rear.pacejka_c_1",  "tyre.rear.pacejka_d_1",
+                                "aero.lift_coeff_ns2pm2", "chassis.yaw_inertia_kgm2"};
+  const char* units[kNtheta] = {"1/rad", "1", "1", "1/rad", "1", "1", "N s^2/m^2", "kg m^2"};
+  for (int i = 0; i < kNtheta; ++i) {
+    ParameterEstimate e{names[i], units[i], theta(i), lm_ok ? lm.ci95_half(i) : 0.0, lm_ok};
+    if (i == kIz && lm_ok && !(e.ci95_half < kIzMaxRelativeCi * e.value)) {
+      e.identified = false;  // no yaw transients in the data
+      e.value = base.yaw_inertia_kgm2;
+      fit.params.yaw_inertia_kgm2 = base.yaw_inertia_kgm2;
+    }
+    fit.parameters.push_back(e);
+  }
+
+  // 2. Resistances.
+  LinearFit res = fitResistances(fit.params, rows, true);
+  if (!res.ok) res = fitResistances(fit.params, rows, false);
+  const bool res_ok = res.ok && res.value(0) >= 0.0 && res.value(1) >= 0.0;
+  if (res_ok) {
+    fit.params.rolling_resistance_n = res.value(0);
+    fit.params.drag_coeff_ns2pm2 = res.value(1);
+  }
+  fit.parameters.push_back({"aero.drag_coeff_ns2pm2", "N s^2/m^2", fit.params.drag_coeff_ns2pm2,
+                            res_ok ? res.ci95_half(1) : 0.0, res_ok});
+  fit.parameters.push_back({"aero.rolling_resistance_n", "N", fit.params.rolling_resistance_n,
+                            res_ok ? res.ci95_half(0) : 0.0, res_ok});
+
+  // Residuals of the fitted equations per log.
+  std::vector<double> lat2(logs.size(), 0.0), yaw2(logs.size(), 0.0), lon2(logs.size(), 0.0);
+  std::vector<int> n(logs.size(), 0);
+  for (const Row& w : rows) {
+    double lat = 0.0, yaw = 0.0;
+    balanceResiduals(fit.params, w, lat, yaw);
+    const double lon = longitudinalResidual(fit.params, w);
+    lat2[w.log] += lat * lat;
+    yaw2[w.log] += yaw * yaw;
+    lon2[w.log] += lon * lon;
+    ++n[w.log];
+  }
+  for (std::size_t k = 0; k < logs.size(); ++k) {
+    FitResidual r;
+    r.source = logs[k].name;
+    r.rows = n[k];
+    if (n[k] > 0) {
+      r.lateral_rms_n = std::sqrt(lat2[k] / n[k]);
+      r.yaw_rms_nm = std::sqrt(yaw2[k] / n[k]);
+      r.longitudinal_rms_n = std::sqrt(lon2[k] / n[k]);
+    }
+    fit.residuals.push_back(r);
+  }
+  return fit;
+}
+
+}  // namespace codrive::identify

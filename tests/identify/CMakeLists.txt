@@ -1,0 +1,6 @@
+codrive_add_test(identify_tests
+  SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/levenberg_marquardt_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/identify_model_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/identify_plant_test.cpp
+  LIBS codrive_identify)

@@ -1,0 +1,64 @@
+// Identification on the planning model itself: its logs satisfy the fitted equations exactly,
+// so every fitted parameter must come back (here with axles made different front and rear,
+// and every value away from the starting point the fit is given).
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "identify/identify.hpp"
+#include "identify/maneuvers.hpp"
+#include "identify/model_plant.hpp"
+#include "model/vehicle_params.hpp"
+
+namespace codrive::identify {
+namespace {
+
+model::VehicleParams bundled() { return model::loadVehicleParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml"); }
+
+model::VehicleParams truth() {
+  model::VehicleParams p = bundled();
+  p.tyre_front = {11.0, 1.45, 1.50};
+  p.tyre_rear = {13.5, 1.30, 1.70};
+  p.lift_coeff_ns2pm2 = 2.3;
+  p.drag_coeff_ns2pm2 = 0.8;
+  p.rolling_resistance_n = 150.0;
+  p.yaw_inertia_kgm2 = 95.0;
+  return p;
+}
+
+double valueOf(const ModelFit& fit, const std::string& name) {
+  for (const ParameterEstimate& e : fit.parameters)
+    if (e.name == name) return e.value;
+  ADD_FAILURE() << "no parameter " << name;
+  return 0.0;
+}
+
+TEST(IdentifyOnPlanningModel, RecoversEveryParameterWithin2Percent) {
+  const model::VehicleParams p = truth();
+  ModelPlant plant(p);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Identification id = identifyFromManeuvers(plant, bundled(), p);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(wall_s, 10.0);
+  const std::pair<const char*, double> expected[] = {
+      {"tyre.front.pacejka_b_1", 11.0}, {"tyre.front.pacejka_c_1", 1.45}, {"tyre.front.pacejka_d_1", 1.50},
+      {"tyre.rear.pacejka_b_1", 13.5},  {"tyre.rear.pacejka_c_1", 1.30},  {"tyre.rear.pacejka_d_1", 1.70},
+      {"aero.lift_coeff_ns2pm2", 2.3},  {"aero.drag_coeff_ns2pm2", 0.8},  {"aero.rolling_resistance_n", 150.0},
+      {"chassis.yaw_inertia_kgm2", 95.0}};
+  for (const auto& [name, value] : expected) EXPECT_NEAR(valueOf(id.fit, name), value, 0.02 * value) << name;
+  for (const ParameterEstimate& e : id.fit.parameters) {
+    EXPECT_TRUE(e.identified) << e.name;
+    EXPECT_LE(std::abs(e.value - valueOf(id.fit, e.name)), e.ci95_half + 1e-12);
+    std::cout << e.name << " = " << e.value << " +- " << e.ci95_half << "\n";
+  }
+  // The true model predicts its own held-back slalom (up to the torque conversion's rounding).
+  ASSERT_TRUE(id.validation.available);
+  EXPECT_LT(id.validation.identified.r_rms_radps, 0.01);
+  EXPECT_LT(id.validation.identified.vy_rms_mps, 0.01);
+  for (const FitResidual& r : id.fit.residuals)
+    std::cout << r.source << ": rows " << r.rows << " lat " << r.lateral_rms_n << " N, yaw " << r.yaw_rms_nm
+              << " N m, lon " << r.longitudinal_rms_n << " N\n";
+}
+
+}  // namespace
+}  // namespace codrive::identify
