@@ -21,5 +21,6 @@ void addSimulateCommand(CLI::App& root, Action& action);
 void addManeuverCommand(CLI::App& root, Action& action);
 void addCompareCommand(CLI::App& root, Action& action);
 void addReportCommand(CLI::App& root, Action& action);
+void addIdentifyCommand(CLI::App& root, Action& action);
 
 }  // namespace codrive::app

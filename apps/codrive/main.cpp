@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   app::addManeuverCommand(root, action);
   app::addCompareCommand(root, action);
   app::addReportCommand(root, action);
+  app::addIdentifyCommand(root, action);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,4 +2,4 @@
 file(GLOB identify_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(codrive_identify STATIC ${identify_sources})
 target_include_directories(codrive_identify PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(codrive_identify PUBLIC codrive_model codrive_sim Eigen3::Eigen)
+target_link_libraries(codrive_identify PUBLIC codrive_model codrive_sim codrive_track Eigen3::Eigen)
