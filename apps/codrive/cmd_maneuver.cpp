@@ -1,5 +1,6 @@
 // codrive maneuver: the four-wheel simulator alone on a standard test (full-throttle launch,
-// constant-radius skidpad, coast-down); writes DIR/maneuver.json.
+// constant-radius skidpad, coast-down); writes DIR/maneuver.json and DIR/log.csv (200 Hz, the
+// columns codrive identify reads; for the skidpad the final steady run).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -9,6 +10,8 @@
 #include "command.hpp"
 #include "control/motor_controller.hpp"
 #include "core/error.hpp"
+#include "report/output_file.hpp"
+#include "sim/car/car.hpp"
 #include "sim/car/car_params.hpp"
 #include "sim/car/maneuvers.hpp"
 
@@ -22,7 +25,43 @@ struct ManeuverOptions {
   std::string out;
 };
 
-nlohmann::json launch(const sim::CarParams& car, bool traction_control, bool& ok) {
+/// 200 Hz rows of the true state and the applied torques; a restart of the car's clock (the
+/// skidpad's next run) starts the log afresh.
+class ManeuverLog {
+ public:
+  sim::CarObserver observer() {
+    return [this](const sim::Car& car) {
+      if (car.time() < last_t_s_) {
+        rows_.clear();
+        steps_ = 0;
+      }
+      last_t_s_ = car.time();
+      if (++steps_ % 5 == 0) rows_.push_back({car.truth(), car.state().motor_torque_nm});
+    };
+  }
+  void write(const std::string& path) const {
+    std::ofstream out = report::openOutput(path);
+    out.precision(9);
+    out << "t_s,vx_mps,vy_mps,r_radps,ax_mps2,ay_mps2,delta_rad,torque_fl_nm,torque_fr_nm,torque_rl_nm,torque_rr_nm\n";
+    for (const Row& row : rows_) {
+      const VehicleState& r = row.state;
+      const WheelArray& t = row.torque_nm;
+      out << r.t_s << ',' << r.vx_mps << ',' << r.vy_mps << ',' << r.r_radps << ',' << r.ax_mps2 << ',' << r.ay_mps2
+          << ',' << r.delta_rad << ',' << t[0] << ',' << t[1] << ',' << t[2] << ',' << t[3] << '\n';
+    }
+  }
+
+ private:
+  struct Row {
+    VehicleState state;
+    WheelArray torque_nm;
+  };
+  std::vector<Row> rows_;
+  long steps_ = 0;
+  double last_t_s_ = -1.0;
+};
+
+nlohmann::json launch(const sim::CarParams& car, bool traction_control, bool& ok, ManeuverLog& log) {
   control::MotorControllerParams mp;
   mp.traction_control = true;
   mp.torque_max_nm = car.powertrain.motor_torque_max_nm;
@@ -32,7 +71,7 @@ nlohmann::json launch(const sim::CarParams& car, bool traction_control, bool& ok
   if (traction_control)
     filter = [&tc](const WheelArray& request, const WheelArray& omega, const WheelArray& ground,
                    double dt) { return tc.step(request, omega, ground, dt); };
-  const sim::LaunchResult r = sim::runLaunch(car, filter);
+  const sim::LaunchResult r = sim::runLaunch(car, filter, 6.0, log.observer());
   ok = r.reached_100_kmh;
   std::cerr << "codrive maneuver: launch, traction control " << (traction_control ? "on" : "off")
             << ": 0-100 km/h " << (ok ? std::to_string(r.time_0_100_kmh_s) + " s" : "not reached")
@@ -47,8 +86,8 @@ nlohmann::json launch(const sim::CarParams& car, bool traction_control, bool& ok
           {"paper_time_0_100_kmh_s", 2.1}};
 }
 
-nlohmann::json skidpad(const sim::CarParams& car, bool& ok) {
-  const sim::SkidpadResult r = sim::runSkidpad(car);
+nlohmann::json skidpad(const sim::CarParams& car, bool& ok, ManeuverLog& log) {
+  const sim::SkidpadResult r = sim::runSkidpad(car, {}, log.observer());
   ok = r.speed_mps > 0.0;
   std::cerr << "codrive maneuver: skidpad, radius " << r.radius_m << " m at " << r.speed_mps
             << " m/s: steady lateral acceleration " << r.steady_ay_mps2 << " m/s^2\n";
@@ -64,8 +103,8 @@ nlohmann::json skidpad(const sim::CarParams& car, bool& ok) {
           {"max_lateral_error_m", r.max_lateral_error_m}};
 }
 
-nlohmann::json coastdown(const sim::CarParams& car, bool& ok) {
-  const sim::CoastdownResult r = sim::runCoastdown(car, 20.0);
+nlohmann::json coastdown(const sim::CarParams& car, bool& ok, ManeuverLog& log) {
+  const sim::CoastdownResult r = sim::runCoastdown(car, 20.0, log.observer());
   ok = r.decel_at_v0_mps2 > 0.0;
   std::cerr << "codrive maneuver: coast-down at " << r.v0_mps << " m/s: " << r.decel_at_v0_mps2
             << " m/s^2 (expected " << r.expected_decel_mps2 << ")\n";
@@ -87,9 +126,11 @@ int runManeuver(const ManeuverOptions& o) {
 
   bool ok = false;
   nlohmann::json result;
-  if (o.type == "launch") result = launch(car, o.traction_control == "on", ok);
-  if (o.type == "skidpad") result = skidpad(car, ok);
-  if (o.type == "coastdown") result = coastdown(car, ok);
+  ManeuverLog log;
+  if (o.type == "launch") result = launch(car, o.traction_control == "on", ok, log);
+  if (o.type == "skidpad") result = skidpad(car, ok, log);
+  if (o.type == "coastdown") result = coastdown(car, ok, log);
+  log.write(o.out + "/log.csv");
   result["type"] = o.type;
   result["vehicle"] = vehicle;
 

@@ -12,6 +12,11 @@
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "model/vehicle_params.hpp"
+#include "sim/car/car_params.hpp"
+
 namespace {
 
 struct Result {
@@ -125,6 +130,68 @@ TEST(Cli, OptimizeWritesTheContractOutputs) {
   std::ifstream json(dir + "/tro.json");
   std::string body((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
   EXPECT_NE(body.find("\"status\": \"optimal\""), std::string::npos) << body;
+}
+
+TEST(Cli, IdentifyWritesVehicleAndReport) {
+  EXPECT_EQ(run("identify --help").status, 0);
+  EXPECT_EQ(run("identify" + kOut).status, 2) << "--vehicle is required";
+  const std::string dir = ::testing::TempDir() + "/cli_identify";
+  const std::string vehicle = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
+  const Result r = run("identify --vehicle " + vehicle + " --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const codrive::model::VehicleParams p = codrive::model::loadVehicleParams(dir + "/vehicle.yaml");
+  EXPECT_NO_THROW(codrive::sim::loadCarParams(dir + "/vehicle.yaml"));
+  std::ifstream in(dir + "/identify.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* name : {"tyre.front.pacejka_b_1", "tyre.front.pacejka_c_1", "tyre.front.pacejka_d_1",
+                           "tyre.rear.pacejka_b_1", "tyre.rear.pacejka_c_1", "tyre.rear.pacejka_d_1",
+                           "aero.lift_coeff_ns2pm2", "aero.drag_coeff_ns2pm2", "aero.rolling_resistance_n"}) {
+    ASSERT_TRUE(j["parameters"].contains(name)) << name;
+    const double v = j["parameters"][name]["value"];
+    EXPECT_LE(j["parameters"][name]["ci95"][0].get<double>(), v);
+    EXPECT_GE(j["parameters"][name]["ci95"][1].get<double>(), v);
+  }
+  EXPECT_NEAR(p.tyre_front.d_1, j["parameters"]["tyre.front.pacejka_d_1"]["value"].get<double>(), 1e-5);
+  EXPECT_TRUE(j["fit"].contains("coast_down"));
+  EXPECT_TRUE(j["validation"]["available"].get<bool>());
+  EXPECT_LT(j["validation"]["identified"]["r_rms_radps"].get<double>(), j["validation"]["nominal"]["r_rms_radps"].get<double>());
+}
+
+TEST(Cli, IdentifyFromLogsAndBadLogs) {
+  const std::string vehicle = " --vehicle " + std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
+  // codrive maneuver's log: a coast-down never steers, so it cannot identify the tyres
+  const std::string coast = ::testing::TempDir() + "/cli_identify_coast";
+  ASSERT_EQ(run("maneuver --type coastdown --out " + coast).status, 0);
+  int rows = 0;
+  {
+    std::ifstream in(coast + "/log.csv");
+    for (std::string line; std::getline(in, line);) ++rows;
+  }
+  expectBadInput("identify" + vehicle + " --log " + coast + "/log.csv" + kOut, coast + "/log.csv", rows);
+  // a good log: a slalom while slowing down, in the fm_n convention; a single log has no validation
+  std::string good = "t_s,vx_mps,vy_mps,r_radps,ax_mps2,ay_mps2,delta_rad,fm_n\n";
+  for (int k = 0; k < 400; ++k) {
+    const double t = 0.005 * k;
+    good += std::to_string(t) + "," + std::to_string(20.0 - 2.0 * t) + ",0," + std::to_string(0.3 * std::sin(t)) +
+            ",-1," + std::to_string(3.0 * std::sin(t)) + "," + std::to_string(0.03 * std::sin(t)) + ",0\n";
+  }
+  const std::string dir = ::testing::TempDir() + "/cli_identify_log";
+  const Result ok = run("identify" + vehicle + " --log " + temp("good.csv", good) + " --out " + dir);
+  EXPECT_NE(ok.status, 2) << ok.err;
+  if (std::filesystem::exists(dir + "/identify.json")) {
+    std::ifstream in(dir + "/identify.json");
+    EXPECT_FALSE(nlohmann::json::parse(in)["validation"]["available"].get<bool>());
+  }
+  std::string nan_log = good;
+  nan_log.replace(nan_log.find("\n0.005") + 1, 5, "nan");
+  expectBadInput("identify" + vehicle + " --log " + temp("nan.csv", nan_log) + kOut, "nan.csv", 3);
+  std::string word_log = good;
+  word_log.replace(word_log.find(",-1,"), 4, ",x,");
+  expectBadInput("identify" + vehicle + " --log " + temp("word.csv", word_log) + kOut, "word.csv", 2);
+  expectBadInput("identify" + vehicle + " --log " + temp("short.csv", good.substr(0, 2000)) + kOut, "short.csv");
+  std::string no_delta = good;
+  no_delta.replace(no_delta.find("delta_rad"), 9, "steer_rad");
+  expectBadInput("identify" + vehicle + " --log " + temp("column.csv", no_delta) + kOut, "column.csv", 1);
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ struct SkidpadRun {
 
 /// One run: settle at the start speed, ramp to target_mps (or until the circle is lost), hold.
 SkidpadRun driveSkidpad(const CarParams& p, const SkidpadOptions& o, double target_mps,
-                        double hold_s) {
+                        double hold_s, const CarObserver& observe) {
   Car car(p);
   car.reset(0.0, 0.0, 0.0, o.speed_start_mps);
   CircleDriver driver(p, o.radius_m);
@@ -88,6 +88,7 @@ SkidpadRun driveSkidpad(const CarParams& p, const SkidpadOptions& o, double targ
         o.speed_start_mps + o.speed_ramp_mps2 * std::max(t - settle_s, 0.0), target_mps);
     run.end_speed_mps = speed_ref;
     car.step(driver.command(car, speed_ref, ramping ? o.speed_ramp_mps2 : 0.0), kDt_s);
+    if (observe) observe(car);
     const double error_m = driver.lateralError_m(car);
     if (t > 2.0 && std::abs(error_m) > o.max_lateral_error_m) return run;  // circle lost
     if (car.time() > end_s - window_s) {
@@ -126,7 +127,7 @@ SkidpadRun driveSkidpad(const CarParams& p, const SkidpadOptions& o, double targ
 }  // namespace
 
 LaunchResult runLaunch(const CarParams& params, const TorqueFilter& traction_control,
-                       double time_limit_s) {
+                       double time_limit_s, const CarObserver& observe) {
   Car car(params);
   car.reset(0.0, 0.0, 0.0, 0.0);
   LaunchResult result;
@@ -141,6 +142,7 @@ LaunchResult runLaunch(const CarParams& params, const TorqueFilter& traction_con
     const double v_before = car.state().vx_mps;
     const double x_before = car.state().x_m;
     car.step(cmd, kDt_s);
+    if (observe) observe(car);
     for (double k : car.outputs().slip_ratio_1) {
       result.max_slip_ratio_1 = std::max(result.max_slip_ratio_1, k);
       if (car.state().vx_mps > 5.0)
@@ -161,15 +163,16 @@ LaunchResult runLaunch(const CarParams& params, const TorqueFilter& traction_con
   return result;
 }
 
-SkidpadResult runSkidpad(const CarParams& params, const SkidpadOptions& options) {
+SkidpadResult runSkidpad(const CarParams& params, const SkidpadOptions& options,
+                         const CarObserver& observe) {
   // Find where the quasi-static ramp loses the circle, then hold steady below it, stepping
   // down until a hold succeeds.
-  const SkidpadRun ramp = driveSkidpad(params, options, 60.0, 0.0);
+  const SkidpadRun ramp = driveSkidpad(params, options, 60.0, 0.0, observe);
   const double limit_mps = ramp.end_speed_mps;
   SkidpadResult best;
   for (double margin_mps = 0.2; margin_mps < 5.0; margin_mps += 0.2) {
     const SkidpadRun hold =
-        driveSkidpad(params, options, limit_mps - margin_mps, options.hold_s);
+        driveSkidpad(params, options, limit_mps - margin_mps, options.hold_s, observe);
     if (hold.held) {
       best = hold.steady;
       break;
@@ -185,7 +188,7 @@ double expectedCoastdownDecel_mps2(const CarParams& params, double v_mps) {
          params.equivalentMass_kg();
 }
 
-CoastdownResult runCoastdown(const CarParams& params, double v0_mps) {
+CoastdownResult runCoastdown(const CarParams& params, double v0_mps, const CarObserver& observe) {
   Car car(params);
   car.reset(0.0, 0.0, 0.0, v0_mps + 1.0);
   const ActuatorCommand idle;
@@ -196,6 +199,7 @@ CoastdownResult runCoastdown(const CarParams& params, double v0_mps) {
   while (car.time() < 60.0 && t_lo < 0.0) {
     const double v_before = car.state().vx_mps;
     car.step(idle, kDt_s);
+    if (observe) observe(car);
     const double v = car.state().vx_mps;
     auto crossing = [&](double level) {
       return car.time() - kDt_s * (v - level) / (v - v_before);

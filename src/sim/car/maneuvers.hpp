@@ -13,6 +13,11 @@ namespace codrive::sim {
 using TorqueFilter = std::function<WheelArray(const WheelArray&, const WheelArray&,
                                               const WheelArray&, double)>;
 
+class Car;
+/// Sees the car after every 1 ms step of a manoeuvre (e.g. to log it). A manoeuvre that drives
+/// several runs (the skidpad) restarts the car's time at each run.
+using CarObserver = std::function<void(const Car&)>;
+
 struct LaunchResult {
   bool reached_100_kmh = false;
   double time_0_100_kmh_s = 0.0;     ///< interpolated; the time limit when not reached
@@ -26,7 +31,7 @@ struct LaunchResult {
 /// Full motor torque on all wheels from standstill until 100 km/h. traction_control, when
 /// given, filters the request every 1 ms step.
 LaunchResult runLaunch(const CarParams& params, const TorqueFilter& traction_control = {},
-                       double time_limit_s = 6.0);
+                       double time_limit_s = 6.0, const CarObserver& observe = {});
 
 struct SkidpadOptions {
   double radius_m = 25.0;          ///< path radius to hold (left turn)
@@ -51,7 +56,8 @@ struct SkidpadResult {
 
 /// Holds a constant-radius circle (yaw-rate and path feedback on the steering, PI on speed),
 /// ramps the speed until the circle is lost, then holds steady just below that speed.
-SkidpadResult runSkidpad(const CarParams& params, const SkidpadOptions& options = {});
+SkidpadResult runSkidpad(const CarParams& params, const SkidpadOptions& options = {},
+                         const CarObserver& observe = {});
 
 struct CoastdownResult {
   double v0_mps = 0.0;
@@ -62,7 +68,7 @@ struct CoastdownResult {
 };
 
 /// Rolls straight with zero command from just above v0 and measures the deceleration at v0.
-CoastdownResult runCoastdown(const CarParams& params, double v0_mps = 20.0);
+CoastdownResult runCoastdown(const CarParams& params, double v0_mps = 20.0, const CarObserver& observe = {});
 
 /// (C_d v^2 + rolling resistance) / (m + 4 I_wheel / r^2).
 double expectedCoastdownDecel_mps2(const CarParams& params, double v_mps);
