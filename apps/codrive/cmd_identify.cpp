@@ -50,7 +50,8 @@ nlohmann::json resultJson(const identify::Identification& id, const model::Vehic
     params[e.name] = {{"value", e.value},
                       {"ci95", {e.value - e.ci95_half, e.value + e.ci95_half}},
                       {"unit", e.unit},
-                      {"identified", e.identified}};
+                      {"identified", e.identified},
+                      {"at_bound", e.at_bound}};
   j["parameters"] = params;
   j["measured"] = {{"chassis.mass_kg", base.mass_kg}, {"chassis.lf_m", base.lf_m}, {"chassis.lr_m", base.lr_m},
                    {"chassis.wheel_radius_m", base.wheel_radius_m}, {"chassis.track_width_m", base.track_width_m}};
@@ -113,8 +114,8 @@ int runIdentify(const IdentifyOptions& o) {
   }
 
   std::map<std::string, double> values;
-  for (const identify::ParameterEstimate& e : id.fit.parameters)
-    if (e.identified) values[e.name] = e.value;
+  // every value of the fitted model (one not identified is the input's)
+  for (const identify::ParameterEstimate& e : id.fit.parameters) values[e.name] = e.value;
   const std::string yaml_path = o.out + "/vehicle.yaml";
   report::openOutput(yaml_path) << identify::patchVehicleYaml(readWhole(o.vehicle), values, headerComment(id, o),
                                                                o.vehicle);
@@ -123,7 +124,7 @@ int runIdentify(const IdentifyOptions& o) {
 
   for (const identify::ParameterEstimate& e : id.fit.parameters)
     std::cerr << "codrive identify: " << e.name << " = " << e.value << " +- " << e.ci95_half << " " << e.unit
-              << (e.identified ? "" : " (not identifiable, kept)") << "\n";
+              << (e.identified ? "" : " (not identifiable from the data: input value kept)") << (e.at_bound ? " (at its bound)" : "") << "\n";
   if (id.validation.available)
     std::cerr << "codrive identify: validation on " << id.validation.source << ": v_y RMS "
               << id.validation.identified.vy_rms_mps << " m/s, r RMS " << id.validation.identified.r_rms_radps

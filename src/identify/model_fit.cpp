@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -14,6 +15,8 @@ namespace X = model::X;
 constexpr double kFitSpeedMin_mps = 3.5;  // above LowSpeedBlend::v_dynamic_mps
 constexpr double kStraight_rad = 0.02;
 constexpr double kIzMaxRelativeCi = 0.2;
+constexpr double kMaxRelativeCi = 0.5;   // beyond: the data hardly inform the parameter
+constexpr double kPriorWeight_n = 10.0;  // a 100 % change costs as much as one row 10 N off
 enum Theta : int { kBf = 0, kCf, kDf, kBr, kCr, kDr, kCl, kIz, kNtheta };
 
 /// One fit row in the model's terms.
@@ -134,22 +137,48 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
       base.tyre_rear.d_1, base.lift_coeff_ns2pm2, base.yaw_inertia_kgm2;
   lo << 0.5, 0.3, 0.1, 0.5, 0.3, 0.1, 0.0, 1.0;
   hi << 100.0, 1.99, 5.0, 100.0, 1.99, 5.0, 50.0, 1e5;
+  const int n_data = static_cast<int>(2 * rows.size());
   const ResidualFunction balance = [&](const Eigen::VectorXd& t, Eigen::VectorXd& r, Eigen::MatrixXd*) {
     const model::VehicleParams p = withTheta(base, t);
-    r.resize(2 * rows.size());
+    r.resize(n_data + kNtheta);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       double lat = 0.0, yaw = 0.0;
       balanceResiduals(p, rows[i], lat, yaw);
       r(2 * i) = lat;
       r(2 * i + 1) = yaw * yaw_scale;
     }
+    // weak prior: a parameter the data do not inform stays near its starting value
+    for (int i = 0; i < kNtheta; ++i) r(n_data + i) = kPriorWeight_n * (t(i) - theta0(i)) / theta0(i);
   };
   // Central differences: eight parameters, cheap residuals; exact enough for LM and the covariance.
   const ResidualFunction residuals = [&](const Eigen::VectorXd& t, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
     balance(t, r, nullptr);
     if (J) *J = finiteDifferenceJacobian(balance, t);
   };
-  const LmResult lm = solveLevenbergMarquardt(residuals, theta0, lo, hi);
+  LmSettings settings;
+  settings.data_rows = n_data;
+  // Parameters the data hardly inform are held at their starting values and the rest refitted;
+  // an axle's B, C and D go together (a curve of mixed origin would describe no tyre).
+  std::array<bool, kNtheta> kept{};
+  LmResult lm;
+  for (int pass = 0; pass < 3; ++pass) {
+    Eigen::VectorXd lo_pass = lo, hi_pass = hi;
+    for (int i = 0; i < kNtheta; ++i)
+      if (kept[i]) lo_pass(i) = hi_pass(i) = theta0(i);
+    lm = rows.empty() ? LmResult{} : solveLevenbergMarquardt(residuals, theta0, lo_pass, hi_pass, settings);
+    if (!lm.ok() || lm.ci95_half.size() != kNtheta) break;
+    const auto uninformed = [&](int i, double max_relative_ci) {
+      return !kept[i] && !(lm.ci95_half(i) < max_relative_ci * std::abs(lm.theta(i)));
+    };
+    bool changed = false;
+    for (int axle : {kBf, kBr})
+      if (uninformed(axle, kMaxRelativeCi) || uninformed(axle + 1, kMaxRelativeCi) || uninformed(axle + 2, kMaxRelativeCi)) {
+        kept[axle] = kept[axle + 1] = kept[axle + 2] = changed = true;
+      }
+    if (uninformed(kCl, kMaxRelativeCi)) kept[kCl] = changed = true;
+    if (uninformed(kIz, kIzMaxRelativeCi)) kept[kIz] = changed = true;  // no yaw transients in the data
+    if (!changed) break;
+  }
   fit.lm_status = lm.status;
   fit.lm_iterations = lm.iterations;
   const bool lm_ok = lm.ok() && lm.ci95_half.size() == kNtheta;
@@ -160,12 +189,9 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
                                 "aero.lift_coeff_ns2pm2", "chassis.yaw_inertia_kgm2"};
   const char* units[kNtheta] = {"1/rad", "1", "1", "1/rad", "1", "1", "N s^2/m^2", "kg m^2"};
   for (int i = 0; i < kNtheta; ++i) {
-    ParameterEstimate e{names[i], units[i], theta(i), lm_ok ? lm.ci95_half(i) : 0.0, lm_ok};
-    if (i == kIz && lm_ok && !(e.ci95_half < kIzMaxRelativeCi * e.value)) {
-      e.identified = false;  // no yaw transients in the data
-      e.value = base.yaw_inertia_kgm2;
-      fit.params.yaw_inertia_kgm2 = base.yaw_inertia_kgm2;
-    }
+    ParameterEstimate e{names[i], units[i], theta(i), 0.0, lm_ok && !kept[i]};
+    if (e.identified) e.ci95_half = lm.ci95_half(i);
+    e.at_bound = e.identified && (theta(i) <= lo(i) || theta(i) >= hi(i));
     fit.parameters.push_back(e);
   }
 

@@ -37,6 +37,7 @@ struct ParameterEstimate {
   double value = 0.0;
   double ci95_half = 0.0;
   bool identified = true;  ///< false: not identifiable from the data, `base`'s value kept
+  bool at_bound = false;   ///< the fit pressed it against its physical bound (e.g. C < 2)
 };
 
 struct FitResidual {

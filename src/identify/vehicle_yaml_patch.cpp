@@ -24,9 +24,13 @@ std::string patchVehicleYaml(const std::string& text, const std::map<std::string
   std::map<std::string, bool> done;
   std::ostringstream out;
   std::istringstream head(header);
-  for (std::string line; std::getline(head, line);) out << (line.empty() ? "#" : "# " + line) << '\n';
+  const std::string marker = "# identify: ";
+  for (std::string line; std::getline(head, line);) out << marker << line << '\n';
   std::istringstream in(text);
+  bool top = true;
   for (std::string line; std::getline(in, line);) {
+    if (top && line.rfind(marker, 0) == 0) continue;
+    top = false;
     const std::size_t indent = line.find_first_not_of(' ');
     const std::size_t colon = line.find(':');
     const bool key_line = indent != std::string::npos && line[indent] != '#' && line[indent] != '-' &&

@@ -8,8 +8,9 @@
 
 namespace codrive::identify {
 
-/// `text` with each path's value replaced and `header` (comment lines, "# " added to each) on
-/// top. Throws InputError(file, 0, ...) when a path is not in the text.
+/// `text` with each path's value replaced and `header` on top as comment lines marked
+/// "# identify: " (a previous such header at the top is dropped, so re-identifying a file does
+/// not pile them up). Throws InputError(file, 0, ...) when a path is not in the text.
 std::string patchVehicleYaml(const std::string& text, const std::map<std::string, double>& values,
                              const std::string& header, const std::string& file);
 

@@ -26,8 +26,10 @@ std::string readAll(const std::string& p) {
 TEST(VehicleYamlPatch, ReplacesOnlyThePlanningValues) {
   const std::string text = "a:\n  x_m: 1.0   # keep me\n  b:\n    x_m: 2.0\nsim:\n  a:\n    x_m: 3.0 # plant\n";
   const std::string out = patchVehicleYaml(text, {{"a.x_m", 1.5}, {"a.b.x_m", 0.25}}, "made by a test", "f.yaml");
-  EXPECT_EQ(out, "# made by a test\na:\n  x_m: 1.5   # keep me\n  b:\n    x_m: 0.25\nsim:\n  a:\n    x_m: 3.0 # plant\n");
+  EXPECT_EQ(out, "# identify: made by a test\na:\n  x_m: 1.5   # keep me\n  b:\n    x_m: 0.25\nsim:\n  a:\n    x_m: 3.0 # plant\n");
   EXPECT_THROW(patchVehicleYaml(text, {{"a.y_m", 1.0}}, "", "f.yaml"), InputError);
+  EXPECT_EQ(patchVehicleYaml(out, {}, "again", "f.yaml").rfind("# identify: again\na:\n", 0), 0u)
+      << "the previous header is replaced, not stacked";
 }
 
 TEST(VehicleYamlPatch, BundledFileStillLoadsWithNewValues) {
