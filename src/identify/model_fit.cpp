@@ -15,6 +15,7 @@ namespace X = model::X;
 constexpr double kFitSpeedMin_mps = 3.5;  // above LowSpeedBlend::v_dynamic_mps
 constexpr double kStraight_rad = 0.02;
 constexpr double kIzMaxRelativeCi = 0.2;
+constexpr double kCombinedSlipShare = 0.3;
 constexpr double kMaxRelativeCi = 0.5;   // beyond: the data hardly inform the parameter
 constexpr double kPriorWeight_n = 10.0;  // a 100 % change costs as much as one row 10 N off
 enum Theta : int { kBf = 0, kCf, kDf, kBr, kCr, kDr, kCl, kIz, kNtheta };
@@ -24,6 +25,16 @@ struct Row {
   double vx, vy, r, r_dot, ax, ay, delta, fm, mtv;
   int log;
 };
+
+/// The planning model's lateral tyre has no combined slip: rows where the motor force uses a
+/// large share of an axle's grip (launches, hard braking) would bias the tyre, so the lateral
+/// and yaw balances leave them out.
+bool combinedSlip(const model::VehicleParams& base, const Row& w) {
+  const double fn_min_n = (base.mass_kg * model::VehicleParams::kGravity_mps2 + base.lift_coeff_ns2pm2 * w.vx * w.vx) *
+                          std::min(base.lf_m, base.lr_m) / base.wheelbase_m();
+  const double grip_n = std::min(base.tyre_front.d_1, base.tyre_rear.d_1) * fn_min_n;
+  return std::abs(w.fm) > kCombinedSlipShare * grip_n;
+}
 
 std::vector<Row> collectRows(const std::vector<DriveLog>& logs) {
   std::vector<Row> rows;
@@ -129,6 +140,9 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
   ModelFit fit;
   fit.params = base;
   const std::vector<Row> rows = collectRows(logs);
+  std::vector<Row> lateral_rows;
+  for (const Row& w : rows)
+    if (!combinedSlip(base, w)) lateral_rows.push_back(w);
   const double yaw_scale = 2.0 / base.wheelbase_m();  // N m -> N
 
   // 1. Tyres, lift and yaw inertia.
@@ -137,13 +151,13 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
       base.tyre_rear.d_1, base.lift_coeff_ns2pm2, base.yaw_inertia_kgm2;
   lo << 0.5, 0.3, 0.1, 0.5, 0.3, 0.1, 0.0, 1.0;
   hi << 100.0, 1.99, 5.0, 100.0, 1.99, 5.0, 50.0, 1e5;
-  const int n_data = static_cast<int>(2 * rows.size());
+  const int n_data = static_cast<int>(2 * lateral_rows.size());
   const ResidualFunction balance = [&](const Eigen::VectorXd& t, Eigen::VectorXd& r, Eigen::MatrixXd*) {
     const model::VehicleParams p = withTheta(base, t);
     r.resize(n_data + kNtheta);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (std::size_t i = 0; i < lateral_rows.size(); ++i) {
       double lat = 0.0, yaw = 0.0;
-      balanceResiduals(p, rows[i], lat, yaw);
+      balanceResiduals(p, lateral_rows[i], lat, yaw);
       r(2 * i) = lat;
       r(2 * i + 1) = yaw * yaw_scale;
     }
@@ -165,7 +179,7 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
     Eigen::VectorXd lo_pass = lo, hi_pass = hi;
     for (int i = 0; i < kNtheta; ++i)
       if (kept[i]) lo_pass(i) = hi_pass(i) = theta0(i);
-    lm = rows.empty() ? LmResult{} : solveLevenbergMarquardt(residuals, theta0, lo_pass, hi_pass, settings);
+    lm = lateral_rows.empty() ? LmResult{} : solveLevenbergMarquardt(residuals, theta0, lo_pass, hi_pass, settings);
     if (!lm.ok() || lm.ci95_half.size() != kNtheta) break;
     const auto uninformed = [&](int i, double max_relative_ci) {
       return !kept[i] && !(lm.ci95_half(i) < max_relative_ci * std::abs(lm.theta(i)));
@@ -210,24 +224,26 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
 
   // Residuals of the fitted equations per log.
   std::vector<double> lat2(logs.size(), 0.0), yaw2(logs.size(), 0.0), lon2(logs.size(), 0.0);
-  std::vector<int> n(logs.size(), 0);
+  std::vector<int> n(logs.size(), 0), n_lat(logs.size(), 0);
   for (const Row& w : rows) {
-    double lat = 0.0, yaw = 0.0;
-    balanceResiduals(fit.params, w, lat, yaw);
     const double lon = longitudinalResidual(fit.params, w);
-    lat2[w.log] += lat * lat;
-    yaw2[w.log] += yaw * yaw;
     lon2[w.log] += lon * lon;
     ++n[w.log];
+    if (combinedSlip(base, w)) continue;
+    double lat = 0.0, yaw = 0.0;
+    balanceResiduals(fit.params, w, lat, yaw);
+    lat2[w.log] += lat * lat;
+    yaw2[w.log] += yaw * yaw;
+    ++n_lat[w.log];
   }
   for (std::size_t k = 0; k < logs.size(); ++k) {
     FitResidual r;
     r.source = logs[k].name;
     r.rows = n[k];
-    if (n[k] > 0) {
-      r.lateral_rms_n = std::sqrt(lat2[k] / n[k]);
-      r.yaw_rms_nm = std::sqrt(yaw2[k] / n[k]);
-      r.longitudinal_rms_n = std::sqrt(lon2[k] / n[k]);
+    if (n[k] > 0) r.longitudinal_rms_n = std::sqrt(lon2[k] / n[k]);
+    if (n_lat[k] > 0) {
+      r.lateral_rms_n = std::sqrt(lat2[k] / n_lat[k]);
+      r.yaw_rms_nm = std::sqrt(yaw2[k] / n_lat[k]);
     }
     fit.residuals.push_back(r);
   }

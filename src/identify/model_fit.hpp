@@ -4,7 +4,8 @@
 // measured, not fitted: they come from `base`.
 //
 // Method (each step on every fit row with v_x above the model's dynamic speed, so the
-// kinematic low-speed blend never enters):
+// kinematic low-speed blend never enters; step 1 also leaves out rows whose motor force uses
+// more than 30 % of an axle's grip, as the model's lateral tyre has no combined slip):
 //  1. Lateral and yaw force balances of (1), with the IMU's a_y = v_y' + v_x r and r' from
 //     central differences of the logged r:
 //       m a_y          = F_yR + F_M sin(delta) + F_yF cos(delta)
@@ -42,7 +43,7 @@ struct ParameterEstimate {
 
 struct FitResidual {
   std::string source;     ///< manoeuvre or log
-  int rows = 0;           ///< rows used
+  int rows = 0;           ///< rows used (the lateral and yaw RMS: those without combined slip)
   double lateral_rms_n = 0.0;
   double yaw_rms_nm = 0.0;
   double longitudinal_rms_n = 0.0;
