@@ -1,6 +1,7 @@
 // codrive identify: identifies the planning model of a vehicle file's plant, from manoeuvres
 // driven on the four-wheel simulator or from recorded logs; writes DIR/vehicle.yaml (the input
-// file with the identified planning values) and DIR/identify.json.
+// file with the identified planning values) and DIR/identify.json, and for driven manoeuvres
+// their logs DIR/logs/NAME.csv (readable again with --log).
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -34,6 +35,16 @@ std::string readWhole(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// A driven manoeuvre as a log codrive identify --log reads back (fm_n / mtv_nm convention).
+void writeDriveLog(const identify::DriveLog& log, const std::string& path) {
+  std::ofstream out = report::openOutput(path);
+  out.precision(9);
+  out << "t_s,vx_mps,vy_mps,r_radps,ax_mps2,ay_mps2,delta_rad,fm_n,mtv_nm\n";
+  for (const identify::LogSample& s : log.rows)
+    out << s.t_s << ',' << s.vx_mps << ',' << s.vy_mps << ',' << s.r_radps << ',' << s.ax_mps2 << ',' << s.ay_mps2
+        << ',' << s.delta_rad << ',' << s.fm_n << ',' << s.mtv_nm << '\n';
 }
 
 nlohmann::json errorJson(const identify::PredictionError& e) {
@@ -99,7 +110,12 @@ int runIdentify(const IdentifyOptions& o) {
   identify::Identification id;
   if (o.logs.empty()) {
     identify::CarPlant plant(car, conversion);
-    id = identify::identifyFromManeuvers(plant, base, nominal);
+    const std::vector<identify::DriveLog> fit_logs = identify::driveFitManeuvers(plant);
+    const identify::DriveLog validation = identify::driveValidationManeuver(plant);
+    id = identify::identifyPlanningModel(fit_logs, validation, base, nominal);
+    report::ensureDirectory(o.out + "/logs");
+    for (const identify::DriveLog& l : fit_logs) writeDriveLog(l, o.out + "/logs/" + l.name + ".csv");
+    writeDriveLog(validation, o.out + "/logs/" + validation.name + ".csv");
   } else {
     std::vector<identify::DriveLog> logs;
     for (const std::string& path : o.logs) logs.push_back(identify::readDriveLogCsv(path, conversion));
