@@ -130,6 +130,16 @@ bool usableRow(const DriveLog& log, std::size_t i) {
 
 double yawAcceleration(const DriveLog& log, std::size_t i) {
   const auto& rows = log.rows;
+  // Fourth-order central difference where the samples are evenly spaced: at 200 Hz the
+  // second-order one's error (h^2 r''' / 6) biases the yaw inertia by about 1 % on a 2.5 Hz
+  // sine steer.
+  if (i >= 2 && i + 2 < rows.size()) {
+    const double h = rows[i + 1].t_s - rows[i].t_s;
+    const auto even = [&](std::size_t a) { return std::abs(rows[a + 1].t_s - rows[a].t_s - h) <= 1e-6 * h; };
+    if (h > 0.0 && even(i - 2) && even(i - 1) && even(i + 1))
+      return (rows[i - 2].r_radps - 8.0 * rows[i - 1].r_radps + 8.0 * rows[i + 1].r_radps - rows[i + 2].r_radps) /
+             (12.0 * h);
+  }
   const std::size_t a = i == 0 ? 0 : i - 1;
   const std::size_t b = std::min(i + 1, rows.size() - 1);
   const double dt = rows[b].t_s - rows[a].t_s;

@@ -7,7 +7,7 @@
 // kinematic low-speed blend never enters; step 1 also leaves out rows whose motor force uses
 // more than 30 % of an axle's grip, as the model's lateral tyre has no combined slip):
 //  1. Lateral and yaw force balances of (1), with the IMU's a_y = v_y' + v_x r and r' from
-//     central differences of the logged r:
+//     central differences of the logged r (fourth order where the samples are even):
 //       m a_y          = F_yR + F_M sin(delta) + F_yF cos(delta)
 //       I_z r'          = (F_M sin(delta) + F_yF cos(delta)) l_F - F_yR l_R + M_tv
 //     with F_yF = -F_NF D_F sin(C_F atan(B_F alpha_F)) (rear alike), the slip angles from
@@ -64,7 +64,8 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
 /// Rows of a log the fit can use: v_x above the dynamic-model speed, neighbours for r'.
 bool usableRow(const DriveLog& log, std::size_t i);
 
-/// r' at row i by central differences (one-sided at the ends).
+/// r' at row i by central differences (fourth order on even samples, else second order;
+/// one-sided at the ends).
 double yawAcceleration(const DriveLog& log, std::size_t i);
 
 }  // namespace codrive::identify

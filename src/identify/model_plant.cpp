@@ -8,9 +8,7 @@ namespace codrive::identify {
 namespace X = model::X;
 namespace U = model::U;
 
-model::State stepPlanningModel(const model::VehicleParams& p, const model::State& x, double mtv_nm, double h_s) {
-  model::Input u = model::Input::Zero();
-  u(U::kMtv) = mtv_nm;
+model::State stepPlanningModel(const model::VehicleParams& p, const model::State& x, const model::Input& u, double h_s) {
   auto f = [&](const model::State& s) {
     model::State d = model::timeDerivative<double>(p, s, u, 0.0);
     d(X::kN) = d(X::kMu) = 0.0;  // path states unused (flat plane, zero curvature)
@@ -38,10 +36,16 @@ void ModelPlant::reset(double vx_mps) {
 void ModelPlant::step(const ActuatorCommand& cmd, double dt_s) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) return;
   const double steer = std::isfinite(cmd.steering_rad) ? cmd.steering_rad : 0.0;
-  x_(X::kDelta) = std::clamp(steer, -p_.delta_max_rad, p_.delta_max_rad);
-  x_(X::kFm) = std::clamp(conversion_.motorForce_n(cmd.torque_nm), p_.fm_min_n, p_.fm_max_n);
+  const double delta_cmd = std::clamp(steer, -p_.delta_max_rad, p_.delta_max_rad);
+  const double fm_cmd = std::clamp(conversion_.motorForce_n(cmd.torque_nm), p_.fm_min_n, p_.fm_max_n);
   mtv_nm_ = conversion_.yawMoment_nm(cmd.torque_nm);
-  x_ = stepPlanningModel(p_, x_, mtv_nm_, dt_s);
+  model::Input u;
+  u(U::kDFm) = (fm_cmd - x_(X::kFm)) / dt_s;
+  u(U::kDDelta) = (delta_cmd - x_(X::kDelta)) / dt_s;
+  u(U::kMtv) = mtv_nm_;
+  x_ = stepPlanningModel(p_, x_, u, dt_s);
+  x_(X::kFm) = fm_cmd;  // exact already up to rounding
+  x_(X::kDelta) = delta_cmd;
   t_s_ += dt_s;
 }
 

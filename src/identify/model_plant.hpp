@@ -1,7 +1,8 @@
 #pragma once
 // The planning bicycle model as an identification plant: the commanded wheel torques become
-// F_M and M_tv (TorqueConversion), the steering request is applied at once within the model's
-// rack limit, and the model's v_x, v_y, r are integrated with RK4 (as the closed loop's model
+// F_M and M_tv (TorqueConversion); F_M and the steering angle (within the model's rack limit)
+// reach their commands linearly over the step through the model's own rate inputs, so they are
+// continuous as a real car's are; the model is integrated with RK4 (as the closed loop's model
 // plant does). Its logs satisfy the planning model's equations exactly, so a fit on them must
 // return the parameters it was built with.
 #include "identify/plant.hpp"
@@ -28,8 +29,8 @@ class ModelPlant final : public Plant {
   double t_s_ = 0.0;
 };
 
-/// One RK4 step of the planning model's v_x, v_y, r with F_M, delta and M_tv held (the path
-/// states n, mu are irrelevant on a flat plane at zero curvature and are left out).
-model::State stepPlanningModel(const model::VehicleParams& p, const model::State& x, double mtv_nm, double h_s);
+/// One RK4 step of the planning model under input u (dF_M, ddelta, M_tv held over the step; the
+/// path states n, mu are irrelevant on a flat plane at zero curvature and are left out).
+model::State stepPlanningModel(const model::VehicleParams& p, const model::State& x, const model::Input& u, double h_s);
 
 }  // namespace codrive::identify

@@ -25,11 +25,15 @@ PredictionError predictOpenLoop(const model::VehicleParams& p, const DriveLog& l
     const LogSample& b = rows[i + 1];
     const double dt = b.t_s - a.t_s;
     if (!(dt > 0.0)) continue;
-    x(X::kDelta) = 0.5 * (a.delta_rad + b.delta_rad);
-    x(X::kFm) = 0.5 * (a.fm_n + b.fm_n);
-    const double mtv = 0.5 * (a.mtv_nm + b.mtv_nm);
+    // delta and F_M linear between the samples (through the model's rate inputs), M_tv their mean
+    x(X::kDelta) = a.delta_rad;
+    x(X::kFm) = a.fm_n;
+    model::Input u;
+    u(model::U::kDFm) = (b.fm_n - a.fm_n) / dt;
+    u(model::U::kDDelta) = (b.delta_rad - a.delta_rad) / dt;
+    u(model::U::kMtv) = 0.5 * (a.mtv_nm + b.mtv_nm);
     const int substeps = std::max(1, static_cast<int>(std::ceil(dt / 1e-3 - 1e-9)));
-    for (int k = 0; k < substeps; ++k) x = stepPlanningModel(p, x, mtv, dt / substeps);
+    for (int k = 0; k < substeps; ++k) x = stepPlanningModel(p, x, u, dt / substeps);
     if (!x.allFinite()) {
       e.finite = false;
       break;
