@@ -103,10 +103,8 @@ DriveLog driveCoastDown(Plant& plant) {
   });
 }
 
-DriveLog driveSlalom(Plant& plant) {
-  const double speed_mps = 12.0;
+DriveLog driveSlalom(Plant& plant, double speed_mps, double amplitude_rad, double f_hz) {
   SpeedHold hold(plant, speed_mps);
-  const double f_hz = 0.6, amplitude_rad = 0.2;
   return drive(plant, speedName("slalom", speed_mps), speed_mps, 6.0,
                [&](double t, const LogSample& s, ActuatorCommand& cmd) {
                  const double ramp = std::min(t / 1.0, 1.0);  // amplitude fades in over 1 s
@@ -125,6 +123,6 @@ std::vector<DriveLog> driveFitManeuvers(Plant& plant) {
   return logs;
 }
 
-DriveLog driveValidationManeuver(Plant& plant) { return driveSlalom(plant); }
+DriveLog driveValidationManeuver(Plant& plant) { return driveSlalom(plant, 15.0, 0.15, 0.5); }
 
 }  // namespace codrive::identify
