@@ -6,4 +6,4 @@ codrive_add_test(identify_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/log_csv_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_yaml_patch_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/bundled_vehicle_test.cpp
-  LIBS codrive_identify)
+  LIBS codrive_identify codrive_report)

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "identify/log_csv.hpp"
+#include "report/summary_writer.hpp"
 
 namespace codrive::identify {
 namespace {
@@ -119,6 +120,38 @@ TEST(LogCsv, BadLogsNameFileAndLine) {
       EXPECT_EQ(e.file(), path);
     }
   }
+}
+
+}  // namespace
+}  // namespace codrive::identify
+
+namespace codrive::identify {
+namespace {
+
+/// The log codrive simulate writes is one identify reads: same rows, torques converted.
+TEST(LogCsv, ReadsCodriveSimulateLog) {
+  sim::RunSummary run;
+  for (int k = 0; k < 150; ++k) {
+    sim::LogRow r{};
+    r.t_s = 0.005 * (k + 1);
+    r.vx_mps = 10.0 + 0.01 * k;
+    r.vy_mps = 0.1;
+    r.r_radps = 0.5;
+    r.ay_mps2 = 5.0;
+    r.delta_rad = 0.05;
+    r.torque_fl_nm = r.torque_rl_nm = 50.0;
+    r.torque_fr_nm = r.torque_rr_nm = 70.0;
+    run.log.push_back(r);
+  }
+  const std::string path = (std::filesystem::temp_directory_path() / "codrive_identify_simulate_log.csv").string();
+  report::writeLogCsv(run, path);
+  const TorqueConversion c{0.231, 1.2};
+  const DriveLog log = readDriveLogCsv(path, c);
+  ASSERT_EQ(log.rows.size(), 150u);
+  EXPECT_DOUBLE_EQ(log.rows[10].vx_mps, 10.1);
+  EXPECT_DOUBLE_EQ(log.rows[10].delta_rad, 0.05);
+  EXPECT_NEAR(log.rows[10].fm_n, 240.0 / (2.0 * 0.231), 1e-9);
+  EXPECT_NEAR(log.rows[10].mtv_nm, 40.0 * 0.6 / 0.231, 1e-9);
 }
 
 }  // namespace
