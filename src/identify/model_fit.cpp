@@ -4,7 +4,6 @@
 #include <Eigen/LU>
 #include <array>
 #include <cmath>
-#include <limits>
 
 #include "model/bicycle_model.hpp"
 
@@ -185,7 +184,7 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
   // an axle's B, C and D go together (a curve of mixed origin would describe no tyre).
   std::array<bool, kNtheta> kept{};
   LmResult lm;
-  for (int pass = 0; pass < 3; ++pass) {
+  for (int pass = 0; pass < 5; ++pass) {  // each pass holds one more group at most: 4 groups
     Eigen::VectorXd lo_pass = lo, hi_pass = hi;
     for (int i = 0; i < kNtheta; ++i)
       if (kept[i]) lo_pass(i) = hi_pass(i) = theta0(i);

@@ -14,15 +14,20 @@
 //     v_x, v_y, r, delta as the model computes them, F_NF = (m g + C_l v_x^2) l_R / l. The
 //     residuals (the yaw one divided by l / 2, so both are forces) are minimised over
 //     theta = (B_F, C_F, D_F, B_R, C_R, D_R, C_l, I_z) by Levenberg-Marquardt, started from
-//     `base`'s values. ci95 = 1.96 sigma_i of sigma^2 (J^T J)^-1.
+//     `base`'s values, with a weak prior towards them (10 N per 100 % change: negligible
+//     against thousands of rows, it only steadies directions the data leave flat).
+//     ci95 = 1.96 sigma_i of sigma^2 (J^T J)^-1 over the data rows (the usual asymptotic
+//     covariance; it takes the equation errors as independent, so with model mismatch it is
+//     optimistic). A parameter whose ci95 half-width exceeds 50 % of its value (20 % for I_z,
+//     e.g. without yaw transients) is not identified: it is held at `base`'s value, an axle's
+//     B, C, D together (a curve of mixed origin describes no tyre), and the rest is refitted.
 //  2. Longitudinal balance m a_x = F_M (1 + cos delta) - F_yF sin delta - C_r0 - C_d v_x^2,
 //     linear in (C_r0, C_d): ordinary least squares with the fitted F_yF, on the rows where
 //     the motors are idle and the car rolls straight (a coast-down: then the resistances are
 //     the only force and the unmodelled wheel spin inertia does not bias them); when such rows
 //     cover too small a speed range, on all straight rows.
-//  I_z counts as identified only when its ci95 half-width is below 20 % of its value;
-//  otherwise `base`'s value is kept and reported as not identified. The same holds for
-//  C_d and C_r0 when the longitudinal rows do not separate them.
+//  C_d and C_r0 keep `base`'s values, reported not identified, when the longitudinal rows do
+//  not separate them (too few straight rows or less than 3 m/s of speed range).
 #include <string>
 #include <vector>
 

@@ -60,5 +60,29 @@ TEST(IdentifyOnPlanningModel, RecoversEveryParameterWithin2Percent) {
               << " N m, lon " << r.longitudinal_rms_n << " N\n";
 }
 
+/// Small steering never reaches the tyres' peak: with sensor noise B, C and D cannot be told
+/// apart, so each axle keeps its starting values (all three together) instead of wandering.
+TEST(IdentifyOnPlanningModel, UnsaturatedTyresKeepTheirStartingValues) {
+  const model::VehicleParams p = truth();
+  ModelPlant plant(p);
+  const model::VehicleParams start = bundled();
+  DriveLog sine = driveSineSteer(plant, 14.0);
+  unsigned state = 12345u;  // IMU noise of the bundled sensors (0.2 m/s^2), deterministic
+  for (LogSample& s : sine.rows) {
+    state = state * 1664525u + 1013904223u;
+    s.ay_mps2 += 0.2 * (2.0 * (state >> 8) / double(1u << 24) - 1.0) * 1.732;
+  }
+  const ModelFit fit = fitPlanningModel({sine, driveCoastDown(plant)}, start);
+  for (const ParameterEstimate& e : fit.parameters) {
+    if (e.name.rfind("tyre.", 0) != 0) continue;
+    EXPECT_FALSE(e.identified) << e.name;
+    EXPECT_EQ(e.ci95_half, 0.0) << e.name;
+  }
+  EXPECT_EQ(fit.params.tyre_front.b_1, start.tyre_front.b_1);
+  EXPECT_EQ(fit.params.tyre_rear.d_1, start.tyre_rear.d_1);
+  EXPECT_NEAR(fit.params.drag_coeff_ns2pm2, 0.8, 1e-6) << "the coast-down still gives the resistances";
+  EXPECT_NEAR(fit.params.rolling_resistance_n, 150.0, 1e-3);
+}
+
 }  // namespace
 }  // namespace codrive::identify
