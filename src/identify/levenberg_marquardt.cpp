@@ -121,12 +121,10 @@ LmResult solveLevenbergMarquardt(const ResidualFunction& f, const Eigen::VectorX
   }
   out.theta = theta;
   out.cost = cost;
-  const int n_data = settings.data_rows >= 0 ? std::min<int>(settings.data_rows, r.size()) : static_cast<int>(r.size());
-  Eigen::MatrixXd Jd = J.topRows(n_data);
   for (int i = 0; i < p; ++i)
-    if (lower(i) == upper(i)) Jd.col(i).setZero();  // a fixed parameter has no variance
-  const double sigma2 = r.head(n_data).squaredNorm() / static_cast<double>(std::max(n_data - p, 1));
-  out.covariance = sigma2 * pseudoInverse(Jd.transpose() * Jd);
+    if (lower(i) == upper(i)) J.col(i).setZero();  // a fixed parameter has no variance
+  const double sigma2 = r.squaredNorm() / static_cast<double>(r.size() - p);
+  out.covariance = sigma2 * pseudoInverse(J.transpose() * J);
   out.ci95_half = 1.96 * out.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   return out;
 }

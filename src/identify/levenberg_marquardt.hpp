@@ -20,9 +20,6 @@ struct LmSettings {
   double initial_damping = 1e-3;        ///< lambda relative to diag(J^T J)
   double relative_step_tolerance = 1e-9;   ///< |dtheta| <= tol (|theta| + tol): converged
   double relative_cost_tolerance = 1e-12;  ///< relative cost decrease below this: converged
-  /// Residual rows that are data (the first ones); rows after them (e.g. a prior) shape the
-  /// estimate but are left out of the covariance. -1: all rows are data.
-  int data_rows = -1;
 };
 
 enum class LmStatus { kConverged, kMaxIterations, kNonFinite, kTooFewResiduals };

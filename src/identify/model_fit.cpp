@@ -14,9 +14,8 @@ namespace X = model::X;
 constexpr double kFitSpeedMin_mps = 3.5;  // above LowSpeedBlend::v_dynamic_mps
 constexpr double kStraight_rad = 0.02;
 constexpr double kIzMaxRelativeCi = 0.2;
-constexpr double kCombinedSlipShare = 0.3;
+constexpr double kCombinedSlipShare = 0.75;  // of the lighter axle's static load: half its grip at mu 1.5
 constexpr double kMaxRelativeCi = 0.5;   // beyond: the data hardly inform the parameter
-constexpr double kPriorWeight_n = 10.0;  // a 100 % change costs as much as one row 10 N off
 enum Theta : int { kBf = 0, kCf, kDf, kBr, kCr, kDr, kCl, kIz, kNtheta };
 
 /// One fit row in the model's terms.
@@ -25,14 +24,14 @@ struct Row {
   int log;
 };
 
-/// The planning model's lateral tyre has no combined slip: rows where the motor force uses a
+/// The planning model's lateral tyre has no combined slip: rows where the motor force takes a
 /// large share of an axle's grip (launches, hard braking) would bias the tyre, so the lateral
-/// and yaw balances leave them out.
+/// and yaw balances leave them out. The threshold uses only measured figures (mass, axle
+/// distances), so the selected rows do not depend on the starting values.
 bool combinedSlip(const model::VehicleParams& base, const Row& w) {
-  const double fn_min_n = (base.mass_kg * model::VehicleParams::kGravity_mps2 + base.lift_coeff_ns2pm2 * w.vx * w.vx) *
-                          std::min(base.lf_m, base.lr_m) / base.wheelbase_m();
-  const double grip_n = std::min(base.tyre_front.d_1, base.tyre_rear.d_1) * fn_min_n;
-  return std::abs(w.fm) > kCombinedSlipShare * grip_n;
+  const double static_load_n =
+      base.mass_kg * model::VehicleParams::kGravity_mps2 * std::min(base.lf_m, base.lr_m) / base.wheelbase_m();
+  return std::abs(w.fm) > kCombinedSlipShare * static_load_n;
 }
 
 std::vector<Row> collectRows(const std::vector<DriveLog>& logs) {
@@ -163,23 +162,19 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
   const int n_data = static_cast<int>(2 * lateral_rows.size());
   const ResidualFunction balance = [&](const Eigen::VectorXd& t, Eigen::VectorXd& r, Eigen::MatrixXd*) {
     const model::VehicleParams p = withTheta(base, t);
-    r.resize(n_data + kNtheta);
+    r.resize(n_data);
     for (std::size_t i = 0; i < lateral_rows.size(); ++i) {
       double lat = 0.0, yaw = 0.0;
       balanceResiduals(p, lateral_rows[i], lat, yaw);
       r(2 * i) = lat;
       r(2 * i + 1) = yaw * yaw_scale;
     }
-    // weak prior: a parameter the data do not inform stays near its starting value
-    for (int i = 0; i < kNtheta; ++i) r(n_data + i) = kPriorWeight_n * (t(i) - theta0(i)) / theta0(i);
   };
   // Central differences: eight parameters, cheap residuals; exact enough for LM and the covariance.
   const ResidualFunction residuals = [&](const Eigen::VectorXd& t, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
     balance(t, r, nullptr);
     if (J) *J = finiteDifferenceJacobian(balance, t);
   };
-  LmSettings settings;
-  settings.data_rows = n_data;
   // Parameters the data hardly inform are held at their starting values and the rest refitted;
   // an axle's B, C and D go together (a curve of mixed origin would describe no tyre).
   std::array<bool, kNtheta> kept{};
@@ -188,7 +183,7 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
     Eigen::VectorXd lo_pass = lo, hi_pass = hi;
     for (int i = 0; i < kNtheta; ++i)
       if (kept[i]) lo_pass(i) = hi_pass(i) = theta0(i);
-    lm = lateral_rows.empty() ? LmResult{} : solveLevenbergMarquardt(residuals, theta0, lo_pass, hi_pass, settings);
+    lm = lateral_rows.empty() ? LmResult{} : solveLevenbergMarquardt(residuals, theta0, lo_pass, hi_pass);
     if (!lm.ok() || lm.ci95_half.size() != kNtheta) break;
     const auto uninformed = [&](int i, double max_relative_ci) {
       return !kept[i] && !(lm.ci95_half(i) < max_relative_ci * std::abs(lm.theta(i)));

@@ -4,8 +4,9 @@
 // measured, not fitted: they come from `base`.
 //
 // Method (each step on every fit row with v_x above the model's dynamic speed, so the
-// kinematic low-speed blend never enters; step 1 also leaves out rows whose motor force uses
-// more than 30 % of an axle's grip, as the model's lateral tyre has no combined slip):
+// kinematic low-speed blend never enters; step 1 also leaves out rows whose motor force exceeds
+// 75 % of the lighter axle's static load, about half its grip, as the model's lateral tyre has
+// no combined slip):
 //  1. Lateral and yaw force balances of (1), with the IMU's a_y = v_y' + v_x r and r' from
 //     central differences of the logged r (fourth order where the samples are even):
 //       m a_y          = F_yR + F_M sin(delta) + F_yF cos(delta)
@@ -14,9 +15,8 @@
 //     v_x, v_y, r, delta as the model computes them, F_NF = (m g + C_l v_x^2) l_R / l. The
 //     residuals (the yaw one divided by l / 2, so both are forces) are minimised over
 //     theta = (B_F, C_F, D_F, B_R, C_R, D_R, C_l, I_z) by Levenberg-Marquardt, started from
-//     `base`'s values, with a weak prior towards them (10 N per 100 % change: negligible
-//     against thousands of rows, it only steadies directions the data leave flat).
-//     ci95 = 1.96 sigma_i of sigma^2 (J^T J)^-1 over the data rows (the usual asymptotic
+//     `base`'s values (the optimum does not depend on them where the data identify it).
+//     ci95 = 1.96 sigma_i of sigma^2 (J^T J)^-1 (the usual asymptotic
 //     covariance; it takes the equation errors as independent, so with model mismatch it is
 //     optimistic). A parameter whose ci95 half-width exceeds 50 % of its value (20 % for I_z,
 //     e.g. without yaw transients) is not identified: it is held at `base`'s value, an axle's
