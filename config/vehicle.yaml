@@ -1,18 +1,25 @@
+# identify: Planning sections (tyre, aero, chassis.yaw_inertia_kgm2) identified by `codrive identify` from the
+# identify: manoeuvres driven on this file's sim: plant: ramp_steer_10mps, ramp_steer_14mps, ramp_steer_18mps, sine_steer_14mps, full_acceleration, coast_down
+# identify: validated on the held-back slalom_15mps
+# identify: (input file: config/vehicle.yaml; see identify.json for the confidence intervals)
 # codrive default vehicle: a four-wheel-drive electric Formula Student car.
 #
-# Chassis, tyre and aero figures are the published parameter set of AMZ's "gotthard" (2018) as
+# The plant (section sim:) is the published parameter set of AMZ's "gotthard" (2018) as
 # configured in AMZ's own simulator (AMZ-Racing/fssim: fssim_description/cars/gotthard/config/
 # car.yaml and distances.yaml, MIT licence), the closest public relative of the paper's car
-# "pilatus driverless". Actuator limits are the paper's: four wheel-hub motors, +-375 N m per
-# wheel, 38.4 kW each. Steering limits follow a typical FS steering rack (EPFL Racing Team,
-# tudoroancea/brains2: car_constants.yaml). Every key carries its unit (_1: dimensionless).
+# "pilatus driverless", with what the bicycle model leaves out (per-wheel tyres with load
+# sensitivity and relaxation, roll and pitch, actuators, estimator). Actuator limits are the
+# paper's: four wheel-hub motors, +-375 N m per wheel, 38.4 kW each. Steering limits follow a
+# typical FS steering rack (EPFL Racing Team, tudoroancea/brains2: car_constants.yaml). Every key
+# carries its unit (_1: dimensionless).
 #
-# Sections: chassis, tyre, aero, limits, friction_ellipse (planning model); sim (the four-wheel
-# simulator's own richer parameter set, validated by the simulator).
+# Sections: chassis (measured: weighed and surveyed), tyre and aero (identified from the plant by
+# `bash scripts/identify_bundled.sh`), limits, friction_ellipse (planning model); sim (the
+# four-wheel simulator's own richer parameter set, read by nothing but the simulator).
 
 chassis:
   mass_kg: 190.0              # gotthard without driver
-  yaw_inertia_kgm2: 110.0     # gotthard
+  yaw_inertia_kgm2: 115.304   # identified (gotthard's published figure: 110)
   lf_m: 0.765                 # CoG to front axle (wheelbase 1.53 m, 50/50 split)
   lr_m: 0.765                 # CoG to rear axle
   corner_length_m: 1.45       # L_c: CoG to the furthest body corner, longitudinal
@@ -24,18 +31,19 @@ chassis:
 
 tyre:                         # simplified Magic Formula per axle, normalised by the axle load
   front:
-    pacejka_b_1: 12.56        # gotthard B
-    pacejka_c_1: 1.38         # gotthard C (fssim writes -1.38 for its slip-angle sign)
-    pacejka_d_1: 1.60         # gotthard D = peak friction coefficient
+    pacejka_b_1: 11.8915      # identified; the plant's tyre: gotthard B 12.56
+    pacejka_c_1: 1.56586      # identified; the plant's tyre: gotthard C 1.38
+    pacejka_d_1: 1.43785      # identified: the axle's peak friction (the tyre's 1.6 less load sensitivity)
   rear:
-    pacejka_b_1: 12.56        # gotthard B
-    pacejka_c_1: 1.38         # gotthard C
-    pacejka_d_1: 1.60         # gotthard D
+    pacejka_b_1: 9.49675      # identified
+    pacejka_c_1: 1.99         # identified, at its bound: the rear axle's force falls off sharply past its peak
+    pacejka_d_1: 1.54456      # identified
 
 aero:
-  lift_coeff_ns2pm2: 1.9032   # downforce = C_l v_x^2 (1.22 * 2.6 * 0.6, gotthard)
-  drag_coeff_ns2pm2: 0.7      # drag = C_d v_x^2 (gotthard)
-  rolling_resistance_n: 180.0 # C_r0 (gotthard)
+  lift_coeff_ns2pm2: 1.77775  # identified; downforce = C_l v_x^2 (plant: gotthard's 1.9032)
+  drag_coeff_ns2pm2: 0.603961 # identified; drag = C_d v_x^2 acting on the model's mass (plant: 0.7 on
+                              # its mass plus the wheels' spin inertia)
+  rolling_resistance_n: 155.697 # identified; C_r0 (plant: 180 N, on the same equivalent mass)
 
 limits:
   fm_max_n: 3246.0            # motor force per axle: 2 x 375 N m / 0.231 m

@@ -43,7 +43,7 @@ TEST(VehicleYamlPatch, BundledFileStillLoadsWithNewValues) {
   const model::VehicleParams p = model::loadVehicleParams(path);
   EXPECT_DOUBLE_EQ(p.tyre_front.b_1, 11.25);
   EXPECT_DOUBLE_EQ(p.tyre_rear.d_1, 1.4321);
-  EXPECT_DOUBLE_EQ(p.tyre_front.d_1, 1.60);
+  EXPECT_DOUBLE_EQ(p.tyre_front.d_1, model::loadVehicleParams(kVehicle).tyre_front.d_1) << "untouched values stay";
   EXPECT_DOUBLE_EQ(p.drag_coeff_ns2pm2, 0.61234);
   EXPECT_DOUBLE_EQ(p.yaw_inertia_kgm2, 117.5);
   const sim::CarParams car = sim::loadCarParams(path);

@@ -47,6 +47,18 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
+/// `text` with its nth (0-based) line that starts with `key` (indentation included) replaced by
+/// `to` (no newline: the line is removed). Keys, not values: the planning values are identified.
+std::string replacedLine(const std::string& text, const std::string& key, int nth, const std::string& to) {
+  std::size_t pos = 0;
+  for (int seen = 0;; ++seen) {
+    pos = text.find("\n" + key, pos) + 1;
+    if (seen == nth) break;
+  }
+  const std::size_t end = text.find('\n', pos);
+  return text.substr(0, pos) + (to.empty() ? "" : to + "\n") + text.substr(end + 1);
+}
+
 TEST(VehicleParams, DefaultFileLoads) {
   const VehicleParams p = loadVehicleParams(kDefault);
   EXPECT_DOUBLE_EQ(p.mass_kg, 190.0);
@@ -56,17 +68,11 @@ TEST(VehicleParams, DefaultFileLoads) {
 
 TEST(VehicleParams, TyreIsReadPerAxle) {
   const std::string base = readAll(kDefault);
-  const std::string t = replaced(base, "    pacejka_d_1: 1.60         # gotthard D\n", "    pacejka_d_1: 1.45\n");
+  const std::string t = replacedLine(replacedLine(base, "    pacejka_d_1:", 0, "    pacejka_d_1: 1.55"),
+                                     "    pacejka_d_1:", 1, "    pacejka_d_1: 1.45");
   const VehicleParams p = loadVehicleParams(writeTemp("axles.yaml", t));
-  EXPECT_DOUBLE_EQ(p.tyre_front.d_1, 1.60);
+  EXPECT_DOUBLE_EQ(p.tyre_front.d_1, 1.55);
   EXPECT_DOUBLE_EQ(p.tyre_rear.d_1, 1.45);
-  const VehicleParams defaults;
-  const VehicleParams bundled = loadVehicleParams(kDefault);
-  for (const auto* axle : {&bundled.tyre_front, &bundled.tyre_rear}) {
-    EXPECT_DOUBLE_EQ(axle->b_1, defaults.tyre_front.b_1) << "struct defaults follow the bundled file";
-    EXPECT_DOUBLE_EQ(axle->c_1, defaults.tyre_front.c_1);
-    EXPECT_DOUBLE_EQ(axle->d_1, defaults.tyre_front.d_1);
-  }
 }
 
 TEST(VehicleParams, BadInputsNameFileLineAndKey) {
@@ -100,7 +106,7 @@ TEST(VehicleParams, BadInputsNameFileLineAndKey) {
     expectError(writeTemp("dup.yaml", t), "duplicate key", lineOf(t, "mass_kg: 200"));
   }
   {
-    const std::string t = replaced(base, "  yaw_inertia_kgm2: 110.0", "");
+    const std::string t = replacedLine(base, "  yaw_inertia_kgm2:", 0, "");
     expectError(writeTemp("missing.yaml", t), "missing key 'chassis.yaw_inertia_kgm2'");
   }
   {
@@ -108,7 +114,7 @@ TEST(VehicleParams, BadInputsNameFileLineAndKey) {
     expectError(writeTemp("wheelbase.yaml", t), "lf_m + chassis.lr_m");
   }
   {
-    const std::string t = replaced(base, "pacejka_c_1: 1.38", "pacejka_c_1: -1.38");
+    const std::string t = replacedLine(base, "    pacejka_c_1:", 0, "    pacejka_c_1: -1.38");
     expectError(writeTemp("sign.yaml", t), "tyre.front.pacejka_c_1", lineOf(t, "pacejka_c_1"));
   }
   {
@@ -116,17 +122,15 @@ TEST(VehicleParams, BadInputsNameFileLineAndKey) {
     expectError(writeTemp("rear.yaml", t), "missing key 'tyre.rear'");
   }
   {
-    const std::string t = replaced(base, "    pacejka_d_1: 1.60         # gotthard D\n",
-                                   "    pacejka_d_1: 1.60\n    pacejka_d_1: 1.7\n");
+    const std::string t = replacedLine(base, "    pacejka_d_1:", 1, "    pacejka_d_1: 1.60\n    pacejka_d_1: 1.7");
     expectError(writeTemp("dup_rear.yaml", t), "duplicate key 'tyre.rear.pacejka_d_1'", lineOf(t, "pacejka_d_1: 1.7"));
   }
   {
-    const std::string t = replaced(base, "    pacejka_d_1: 1.60         # gotthard D\n",
-                                   "    pacejka_d_1: 1.60\n    pacejka_e_1: 0.1\n");
+    const std::string t = replacedLine(base, "    pacejka_d_1:", 1, "    pacejka_d_1: 1.60\n    pacejka_e_1: 0.1");
     expectError(writeTemp("unknown_rear.yaml", t), "unknown key 'tyre.rear.pacejka_e_1'", lineOf(t, "pacejka_e_1"));
   }
   {
-    const std::string t = replaced(base, "    pacejka_d_1: 1.60         # gotthard D\n", "");
+    const std::string t = replacedLine(base, "    pacejka_d_1:", 1, "");
     expectError(writeTemp("missing_rear.yaml", t), "missing key 'tyre.rear.pacejka_d_1'");
   }
   expectError(writeTemp("syntax.yaml", "chassis: [1, 2\n"), "YAML");
