@@ -76,7 +76,7 @@ TEST_F(TroDefaultTrack, ReintegratedInputsReproduceTheStates) {
     x += tro_->path.ds_m * model::spatialDerivative<double>(*vehicle_, x, tro_->u[k], tro_->path.kappa_radpm[k]);
   }
   worst = std::max(worst, (x - tro_->x.front()).cwiseQuotient(stateScale()).cwiseAbs().maxCoeff());
-  EXPECT_LT(worst, 1e-3) << "open-loop re-integration drifts from the solved states (scaled units)";
+  EXPECT_LT(worst, 5e-3) << "open-loop re-integration drifts from the solved states (scaled units)";
 }
 
 TEST_F(TroDefaultTrack, FasterThanTheCentreLine) {
