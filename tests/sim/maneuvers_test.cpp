@@ -34,6 +34,9 @@ TEST(Maneuvers, LaunchWithTractionControl) {
                  double dt) { return tc.step(request, omega, ground, dt); });
   ASSERT_TRUE(r.reached_100_kmh);
   EXPECT_NEAR(r.time_0_100_kmh_s, kPaper0To100_s, 0.15 * kPaper0To100_s);
+  // and inside what a four-wheel-drive Formula Student car does
+  EXPECT_GE(r.time_0_100_kmh_s, 1.8);
+  EXPECT_LE(r.time_0_100_kmh_s, 2.5);
   // Slip held near the controller's band once rolling; a short spin-up at the very start.
   EXPECT_LT(r.max_slip_ratio_moving_1, mp.slip_ratio_max_1 + 0.05);
   EXPECT_LT(r.max_slip_ratio_1, 2.0);
