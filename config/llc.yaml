@@ -2,7 +2,7 @@
 # come from the vehicle file; this file holds gains only. Every key is required and carries its
 # unit (_1: dimensionless); all values must be positive except where noted.
 #
-# Sections: full (the paper's LLC, 200 Hz), baseline (the paper's ablation LLC, 200 Hz),
+# Sections: full (the paper's LLC, 200 Hz), baseline (the paper's baseline LLC, 200 Hz),
 # motor (motor controller with traction control, 1 kHz).
 
 full:
@@ -30,15 +30,21 @@ full:
   load_filter_time_s: 0.02       # low-pass on a_x, a_y for the load-transfer estimate
   min_load_fraction_1: 0.02      # floor of each wheel's estimated load (fraction of static)
 
-baseline:
-  delay_shift_s: 0.05            # >= 0; the same system delay as the full LLC
-  fallback_decel_mps2: 5.0
-  fallback_stop_speed_mps: 1.0
-  yaw_kp_nm_per_radps: 2000.0    # tau_z per rad/s of error from the steering-based target
+baseline:                        # the paper's baseline (vazquez2020's LLC): the MPC's first
+                                 # input held until the next solve (no up-sampling, no delay
+                                 # shift: its MPC starts from the state predicted over the
+                                 # latency instead, planning/state_predictor)
+  fallback_decel_mps2: 5.0       # slow-down when no plan covers the time (none arrived): the
+                                 # full LLC's, firm but well inside the grip
+  fallback_stop_speed_mps: 1.0   # the slow-down fades out below this speed: stop, never reverse
+  yaw_kp_nm_per_radps: 2000.0    # tau_z per rad/s of error from the steering-based target; lower
+                                 # than the full LLC's 5000: r = v delta / (L + K_us v^2) is only
+                                 # the steady-state yaw rate, so in every transient (turn-in, the
+                                 # held steps of delta) a high gain would fight the car's own yaw
   understeer_gradient_rads2pm: 0.001  # >= 0; K_us in r = v delta / (L + K_us v^2): a nearly
                                  # neutral Formula Student car
-  load_filter_time_s: 0.02
-  min_load_fraction_1: 0.02
+  load_filter_time_s: 0.02       # low-pass on a_x, a_y for the load-transfer estimate (as full)
+  min_load_fraction_1: 0.02      # floor of each wheel's estimated load (fraction of static)
 
 motor:
   traction_control: true         # true or false

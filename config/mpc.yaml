@@ -38,3 +38,26 @@ solver:
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
   qp_iterations_1: 50
   reinit_after_failures_1: 3
+
+emergency:              # the safety layer: when it takes MPC-Curv's place, and the stop it then
+                        # plans (along the centre line, braking within the grip, to standstill;
+                        # a take-over holds until the car stands: a safe stop ends the run)
+  failed_ticks_1: 3         # consecutive failed solves -> take over. <= solver.reinit_after_failures_1:
+                            # after 1-2 failures the shifted previous plan (1.5 s long) is still
+                            # close to the line; at 3 MPC-Curv gives up its warm start and restarts
+                            # from the TRO line (and its failure count from 0), so a 4th never comes
+  predicted_excess_m: 0.3   # body beyond the real edge in the plan's first stages -> take over (only
+                            # from an estimated pose inside the track); the plan keeps the track margin
+                            # (0.6 m by default) from the edges, so 0.9 m past its own bounds is no plan to keep
+  predicted_stages_1: 12    # judged stages: 12 x 37.5 ms = 0.45 s, the near future a stop can still
+                            # change; later stages are re-planned many times before they are reached
+  decel_mps2: 8.0           # braking on a straight: two thirds of grip_mps2, firm and regenerative only
+  grip_mps2: 12.0           # combined a_x, a_y budget, sqrt(a_x^2 + a_y^2) <= it: the planning model's
+                            # usable grip without downforce (lambda D g = 0.75 * 1.6 * 9.81 = 11.8),
+                            # so it holds at any speed, with the aero's extra grip as margin
+  lateral_accel_mps2: 10.0  # yaw-rate targets keep v r below this; braking takes what the circle leaves
+  stop_speed_mps: 1.0       # the braking fades out linearly below this speed: stop without reversing
+  horizon_s: 1.5            # the stop's trajectory, as long as an MPC plan
+  dt_s: 0.025               # its sample time, the MPC's rate
+  gain_n_radpm: 0.15        # steering per metre off the centre line (about 1 s to halve it at 10 m/s)
+  gain_mu_1: 0.8            # steering per radian of heading error to the centre line

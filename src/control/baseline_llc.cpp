@@ -14,9 +14,10 @@ double steadyStateYawRate_radps(double vx_mps, double delta_rad, double wheelbas
   return vx_mps * delta_rad / (wheelbase_m + understeer_gradient_rads2pm * vx_mps * vx_mps);
 }
 
-BaselineLlc::BaselineLlc(const BaselineLlcGains& gains, const LlcVehicle& vehicle)
+BaselineLlc::BaselineLlc(const BaselineLlcGains& gains, const LlcVehicle& vehicle, double hold_s)
     : gains_(gains),
       vehicle_(vehicle),
+      hold_s_(hold_s),
       sampler_(gains.sampler),
       loads_(gains.loads, vehicle),
       allocator_(vehicle.geometry(), vehicle.wheel_radius_m) {
@@ -25,14 +26,24 @@ BaselineLlc::BaselineLlc(const BaselineLlcGains& gains, const LlcVehicle& vehicl
       !std::isfinite(gains.yaw.kp_nm_per_radps) || gains.yaw.kp_nm_per_radps < 0.0) {
     throw InputError("", 0, "baseline LLC: gains must be finite and >= 0");
   }
+  if (!std::isfinite(hold_s) || hold_s < 0.0) throw InputError("", 0, "baseline LLC: hold time must be >= 0");
+  if (gains.sampler.delay_shift_s != 0.0) throw InputError("", 0, "baseline LLC: no delay shift");
 }
 
 bool BaselineLlc::setTrajectory(const TargetTrajectory& trajectory) {
-  return sampler_.setTrajectory(trajectory);
+  if (!sampler_.setTrajectory(trajectory)) return false;
+  // the first input, as it stands when the next solve replaces it (lifted states are linear in
+  // a stage, so this is x_0 + u_0 T_mpc); read once, then held
+  const double t0 = trajectory.t_s.front();
+  held_ = sampler_.sample(t0 + std::min(hold_s_, trajectory.t_s.back() - t0), trajectory.vx_mps.front());
+  trajectory_end_s_ = trajectory.t_s.back();
+  return true;
 }
 
 void BaselineLlc::reset() {
   sampler_.clear();
+  held_ = LlcTargets{};
+  trajectory_end_s_ = -1e300;
   loads_.reset();
   clock_.reset();
   diagnostics_ = LlcDiagnostics{};
@@ -45,7 +56,8 @@ ActuatorCommand BaselineLlc::step(double t_s, const VehicleState& est) {
 
   LlcDiagnostics& d = diagnostics_;
   d.t_s = t_s;
-  const LlcTargets planned = sampler_.sample(t_s, vx);
+  // the held command while its trajectory lasts; past its end (or before any) the slow-down
+  const LlcTargets planned = t_s <= trajectory_end_s_ ? held_ : sampler_.sample(t_s, vx);
   d.targets = planned;
   d.fallback = planned.fallback;
   const double delta_target =

@@ -1,9 +1,15 @@
 #pragma once
-// The paper's ablation baseline (the LLC of its reference, vazquez2020): no state tracking.
-//   r_target  = v delta_t / (L + K_us v^2)   (steady-state yaw rate of the steering target)
+// The paper's baseline (the LLC of its reference, vazquez2020): no state tracking and none of
+// the paper's low-level adaptations (no target up-sampling, no delay shift, no steering
+// compensation). The MPC's first input is applied and held until the next solve: the command is
+// the plan's lifted inputs (delta_t, F_M) after the first input has acted for one MPC period,
+// i.e. the trajectory at t_0 + T_mpc (its first sample t_0 is when the command acts: the
+// baseline's MPC starts from the state predicted over the latency, planning/state_predictor).
+//   r_target  = v delta_t / (L + K_us v^2)   (steady-state yaw rate of the steering command)
 //   tau_z     = K_P (r_target - r)            (same allocator as the full LLC)
 //   tau_total = 2 F_M R                       (MPC's drive force per axle, no a_x tracking)
 //   delta_act = delta_t                       (no delay compensation)
+// Past the end of the last trajectory (no plan arrives) it brakes as the full LLC's fallback.
 #include "control/control_clock.hpp"
 #include "control/llc_vehicle.hpp"
 #include "control/low_level_controller.hpp"
@@ -16,7 +22,8 @@ namespace codrive::control {
 
 /// Gains of the baseline (config/llc.yaml, section baseline:).
 struct BaselineLlcGains {
-  TargetSamplerParams sampler{0.0, 5.0, 1.0};  ///< no delay shift: that is an LLC adaptation
+  /// fallback slow-down only; the delay shift stays 0: shifting is one of the paper's adaptations
+  TargetSamplerParams sampler{0.0, 5.0, 1.0};
   YawRateControllerParams yaw;
   double understeer_gradient_rads2pm = 0.001;  ///< K_us in r = v delta / (L + K_us v^2)
   NormalLoadEstimatorParams loads;
@@ -28,7 +35,8 @@ double steadyStateYawRate_radps(double vx_mps, double delta_rad, double wheelbas
 
 class BaselineLlc final : public LowLevelController {
  public:
-  BaselineLlc(const BaselineLlcGains& gains, const LlcVehicle& vehicle);
+  /// hold_s: how long each command is held, the MPC's period (the next solve replaces it).
+  BaselineLlc(const BaselineLlcGains& gains, const LlcVehicle& vehicle, double hold_s);
 
   bool setTrajectory(const TargetTrajectory& trajectory) override;
   ActuatorCommand step(double t_s, const VehicleState& estimate) override;
@@ -38,7 +46,10 @@ class BaselineLlc final : public LowLevelController {
  private:
   BaselineLlcGains gains_;
   LlcVehicle vehicle_;
-  TargetSampler sampler_;
+  double hold_s_;
+  TargetSampler sampler_;   ///< validates a trajectory, reads it once, and gives the fallback
+  LlcTargets held_;         ///< the command held until the next trajectory
+  double trajectory_end_s_ = -1e300;
   NormalLoadEstimator loads_;
   TorqueAllocator allocator_;
   ControlClock clock_;

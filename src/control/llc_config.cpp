@@ -136,7 +136,6 @@ LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file) 
       {"min_load_fraction_1", &f.loads.min_load_fraction_1, 0.0, kExclusive, 1.0},
   };
   const std::vector<NumberKey> baseline_keys = {
-      {"delay_shift_s", &b.sampler.delay_shift_s, 0.0, kInclusive, 0.5},
       {"fallback_decel_mps2", &b.sampler.fallback_decel_mps2, 0.0, kExclusive, 30.0},
       {"fallback_stop_speed_mps", &b.sampler.fallback_stop_speed_mps, 0.0, kExclusive, 10.0},
       {"yaw_kp_nm_per_radps", &b.yaw.kp_nm_per_radps, 0.0, kExclusive, 1e5},

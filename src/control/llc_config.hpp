@@ -1,5 +1,5 @@
 #pragma once
-// Reads config/llc.yaml: sections full: (the paper's LLC), baseline: (the ablation) and motor:
+// Reads config/llc.yaml: sections full: (the paper's LLC), baseline: (the paper's baseline) and motor:
 // (traction control). Every key is required, carries its unit and is range checked; unknown,
 // duplicate or missing keys and bad numbers raise InputError naming the key and its line.
 // Vehicle data (mass, geometry, limits) do not belong here: see LlcVehicle.

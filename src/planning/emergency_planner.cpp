@@ -10,38 +10,42 @@ EmergencyPlanner::EmergencyPlanner(const model::VehicleParams& vehicle, const Em
 
 TargetTrajectory EmergencyPlanner::plan(double t_s, const track::ReferencePath& track, double s_m, double n_m,
                                         double mu_rad, double vx_mps) const {
+  const EmergencySettings& c = settings_;
   TargetTrajectory t;
-  const int steps = static_cast<int>(std::ceil(settings_.horizon_s / settings_.dt_s));
+  const int steps = static_cast<int>(std::ceil(c.horizon_s / c.dt_s));
   const double l = vehicle_.wheelbase_m();
-  double v = std::max(vx_mps, 0.0), s = s_m, n = n_m, mu = mu_rad;
+  double v = std::isfinite(vx_mps) ? std::max(vx_mps, 0.0) : 0.0, s = s_m, n = n_m, mu = mu_rad;
   double delta_prev = 0.0;
   for (int k = 0; k <= steps; ++k) {
     const double kappa = track.curvature(s);
-    const double delta = std::clamp(std::atan(l * kappa) - settings_.gain_n_radpm * n - settings_.gain_mu_1 * mu,
+    const double delta = std::clamp(std::atan(l * kappa) - c.gain_n_radpm * n - c.gain_mu_1 * mu,
                                     -vehicle_.delta_max_rad, vehicle_.delta_max_rad);
-    // brake down to the crawl speed, or pull gently back up to it (never stand still off line)
-    const double braking = v > settings_.min_speed_mps ? settings_.decel_mps2 : -0.5 * (settings_.min_speed_mps - v) / 0.5;
-    double r = v * std::tan(delta) / l;
-    // never ask for more lateral acceleration than the tyres give at low load
-    const double r_max = settings_.lateral_accel_mps2 / std::max(v, 1.0);
-    r = std::clamp(r, -r_max, r_max);
-    const double delta_cmd = std::atan(r * l / std::max(v, 1.0));
-    t.t_s.push_back(t_s + k * settings_.dt_s);
+    // the yaw rate of that steering, within the lateral limit (a hairpin is followed slower,
+    // not run straight on)
+    const double v_turn = std::max(v, 1.0);
+    const double r_max = c.lateral_accel_mps2 / v_turn;
+    const double r = std::clamp(v * std::tan(delta) / l, -r_max, r_max);
+    const double delta_cmd = std::abs(v * std::tan(delta) / l) <= r_max ? delta : std::atan(r * l / v_turn);
+    // braking: what the friction circle leaves beside the lateral acceleration, fading out
+    // linearly below the stop speed
+    const double ay = v * std::abs(r);
+    const double ax_room = std::sqrt(std::max(c.grip_mps2 * c.grip_mps2 - ay * ay, 0.0));
+    const double braking = std::min(c.decel_mps2, ax_room) * std::clamp(v / c.stop_speed_mps, 0.0, 1.0);
+    t.t_s.push_back(t_s + k * c.dt_s);
     t.ax_mps2.push_back(-braking);
     t.vx_mps.push_back(v);
     t.r_radps.push_back(r);
-    t.delta_rad.push_back(std::abs(r) < r_max ? delta : delta_cmd);
-    t.ddelta_radps.push_back(k == 0 ? 0.0 : (t.delta_rad.back() - delta_prev) / settings_.dt_s);
-    t.fm_n.push_back(-0.5 * vehicle_.mass_kg * braking);
+    t.delta_rad.push_back(delta_cmd);
+    t.ddelta_radps.push_back(k == 0 ? 0.0 : (delta_cmd - delta_prev) / c.dt_s);
+    t.fm_n.push_back(-0.5 * vehicle_.mass_kg * braking);  // 2 F_M = m a_x; drag only helps
     t.mtv_nm.push_back(0.0);
-    delta_prev = t.delta_rad.back();
+    delta_prev = delta_cmd;
     // kinematic prediction of the pose for the next sample
     const double sdot = v * std::cos(mu) / std::max(1.0 - n * kappa, 0.2);
-    n += v * std::sin(mu) * settings_.dt_s;
-    mu += (r - kappa * sdot) * settings_.dt_s;
-    s += sdot * settings_.dt_s;
-    v = v > settings_.min_speed_mps ? std::max(settings_.min_speed_mps, v - braking * settings_.dt_s)
-                                    : std::min(settings_.min_speed_mps, v - braking * settings_.dt_s);
+    n += v * std::sin(mu) * c.dt_s;
+    mu += (r - kappa * sdot) * c.dt_s;
+    s += sdot * c.dt_s;
+    v = std::max(v - braking * c.dt_s, 0.0);
   }
   return t;
 }

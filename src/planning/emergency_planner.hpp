@@ -1,34 +1,21 @@
 #pragma once
-// The safety layer's planner: when MPC-Curv fails or predicts leaving the track, a controlled
-// slow-down along the centre line replaces its trajectory (constant regenerative deceleration,
-// steering onto the centre line), in the same TargetTrajectory shape the LLC follows.
+// The safety layer's planner: when MPC-Curv fails, predicts leaving the track or gets no finite
+// estimate, a stop along the centre line replaces its trajectory, in the same TargetTrajectory
+// shape the LLC follows. Steering onto the centre line (curvature feed-forward, feedback on n
+// and mu); the yaw rate kept within a lateral acceleration, the braking within what the friction
+// circle leaves beside it, fading out near standstill so the car stops without reversing.
 #include "core/signals.hpp"
 #include "model/vehicle_params.hpp"
+#include "planning/emergency_settings.hpp"
 #include "track/reference_path.hpp"
 
 namespace codrive::planning {
 
-struct EmergencySettings {
-  double decel_mps2 = 9.0;          ///< regenerative braking, well inside the grip
-  /// yaw-rate targets keep v r below this; with the braking about 0.9 of the low-speed grip, so
-  /// the slow-down can still follow a hairpin instead of running straight on
-  double lateral_accel_mps2 = 11.0;
-  double min_speed_mps = 3.0;       ///< slows to this, then holds it (keeps steering authority)
-  double horizon_s = 1.5;
-  double dt_s = 0.025;
-  double gain_n_radpm = 0.15;       ///< steering per metre off the centre line
-  double gain_mu_1 = 0.8;           ///< steering per radian of heading error
-  double predicted_excess_m = 1e9;  ///< MPC plan this far outside the track -> take over
-  /// consecutive MPC failures -> take over; before that the shifted previous plan (1.5 s long)
-  /// is followed, which after a single timed-out tick is far closer to the line than a slow-down
-  int failed_ticks = 4;
-  double hold_s = 0.5;              ///< minimum duration of a take-over
-};
-
 class EmergencyPlanner {
  public:
   EmergencyPlanner(const model::VehicleParams& vehicle, const EmergencySettings& settings = {});
-  /// A slow-down from the estimated curvilinear pose (s, n, mu) at speed vx, starting at t_s.
+  /// A stop from the estimated curvilinear pose (s, n, mu) at speed vx, starting at t_s. The
+  /// poses ahead are predicted with the kinematic model of the targets themselves.
   TargetTrajectory plan(double t_s, const track::ReferencePath& track, double s_m, double n_m, double mu_rad,
                         double vx_mps) const;
   const EmergencySettings& settings() const { return settings_; }

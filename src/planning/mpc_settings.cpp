@@ -56,6 +56,7 @@ MpcSettings loadMpcSettings(const std::string& path) {
     s.reinit_after_failures = static_cast<int>(c.number("reinit_after_failures_1", 1, 1000));
     c.finish();
   }
+  root.skip("emergency");  // the safety layer's (loadEmergencySettings)
   root.finish();
   return s;
 }

@@ -22,11 +22,11 @@ model::Input planInputAt(const MpcPlan& plan, double t_s) {
   return k < 0 ? model::Input::Zero() : plan.u[k];
 }
 
-double planMotorForceAt(const MpcPlan& plan, double t_s, double fallback_n) {
+double planLiftedStateAt(const MpcPlan& plan, double t_s, int i, double fallback) {
   const int k = stageAt(plan, t_s);
-  if (k < 0 || plan.x.size() < plan.u.size() + 1) return fallback_n;
+  if (k < 0 || plan.x.size() < plan.u.size() + 1) return fallback;
   const double w = (t_s - plan.t0_s) / plan.dt_s - k;
-  return (1.0 - w) * plan.x[k](X::kFm) + w * plan.x[k + 1](X::kFm);
+  return (1.0 - w) * plan.x[k](i) + w * plan.x[k + 1](i);
 }
 
 PredictedState predictState(const model::VehicleParams& p, const PredictorSettings& settings,

@@ -26,9 +26,9 @@ struct PredictedState {
 /// The previous plan's input u at time t_s (zero-order hold per stage); zero outside the plan,
 /// which holds F_M and delta and applies no M_tv.
 model::Input planInputAt(const MpcPlan& plan, double t_s);
-/// The previous plan's lifted state F_M at time t_s (linear within a stage: its rate is an input);
-/// fallback outside the plan.
-double planMotorForceAt(const MpcPlan& plan, double t_s, double fallback_n);
+/// The previous plan's lifted state (model::X::kFm or kDelta: the planner's own commands) at time
+/// t_s, linear within a stage (its rate is an input); fallback outside the plan.
+double planLiftedStateAt(const MpcPlan& plan, double t_s, int state_index, double fallback);
 
 /// Integrates x_dot = f(x, u(t); kappa(s)) and s_dot from `from` to t_to_s with the previous
 /// plan's inputs (an empty plan: zero inputs). t_to_s <= from.t_s returns `from` unchanged.

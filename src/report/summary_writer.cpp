@@ -94,7 +94,8 @@ nlohmann::json summaryJson(const sim::RunSummary& s) {
   j["mpc"] = {{"solves", s.mpc.count}, {"median_ms", s.mpc.median_ms}, {"p99_ms", s.mpc.p99_ms},
               {"max_ms", s.mpc.max_ms}, {"mean_ms", s.mpc.mean_ms}, {"failures", s.mpc_failures}};
   j["llc"] = {{"ticks", s.llc.count}, {"median_ms", s.llc.median_ms}, {"max_ms", s.llc.max_ms}};
-  j["emergency"] = {{"activations", s.emergency_activations}, {"time_s", s.emergency_time_s}};
+  j["emergency"] = {{"activations", s.emergency_activations}, {"time_s", s.emergency_time_s},
+                    {"cause", s.emergency_cause}};
   j["yaw_rate_rms_error_radps"] = s.yaw_rate_rms_error_radps;
   j["yaw_rate_rms_relative_1"] = s.yaw_rate_rms_relative_1;
   j["max_slip_ratio_1"] = s.max_slip_ratio_1;

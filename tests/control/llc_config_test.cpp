@@ -50,7 +50,7 @@ TEST(LlcConfig, BundledFileLoadsWithItsValues) {
   EXPECT_DOUBLE_EQ(c.full.yaw.kp_nm_per_radps, 5000.0);
   EXPECT_DOUBLE_EQ(c.full.acceleration.ki_nm_per_mps, 200.0);
   EXPECT_DOUBLE_EQ(c.full.steering.kd_s, 0.02);
-  EXPECT_DOUBLE_EQ(c.baseline.sampler.delay_shift_s, 0.05);
+  EXPECT_DOUBLE_EQ(c.baseline.sampler.delay_shift_s, 0.0);  // no delay shift: none read
   EXPECT_DOUBLE_EQ(c.baseline.understeer_gradient_rads2pm, 0.001);
   EXPECT_TRUE(c.motor.traction_control);
   EXPECT_DOUBLE_EQ(c.motor.slip_ratio_min_1, -0.12);
@@ -60,7 +60,7 @@ TEST(LlcConfig, BundledFileLoadsWithItsValues) {
   EXPECT_DOUBLE_EQ(m.torque_max_nm, 300.0);
   EXPECT_NO_THROW(MotorController{m});
   EXPECT_NO_THROW(Llc(c.full, car));
-  EXPECT_NO_THROW(BaselineLlc(c.baseline, car));
+  EXPECT_NO_THROW(BaselineLlc(c.baseline, car, 0.025));
 }
 
 TEST(LlcConfig, UnknownKeyNamesKeyAndLine) {

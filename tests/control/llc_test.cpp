@@ -126,7 +126,7 @@ TEST(Llc, SurvivesGarbageState) {
 TEST(BaselineLlc, YawTargetFromTheUndersteerFormula) {
   BaselineLlcGains gains;
   gains.understeer_gradient_rads2pm = 0.002;
-  BaselineLlc llc(gains, LlcVehicle{});
+  BaselineLlc llc(gains, LlcVehicle{}, 0.025);
   ASSERT_TRUE(llc.setTrajectory(constantTargets(0.0, 0.0, 12.0, 0.9, 0.1, 200.0)));
   VehicleState s;
   s.vx_mps = 12.0;
@@ -142,7 +142,7 @@ TEST(BaselineLlc, YawTargetFromTheUndersteerFormula) {
 }
 
 TEST(BaselineLlc, TotalTorqueIsTwiceTheDriveForceTimesRadius) {
-  BaselineLlc llc(BaselineLlcGains{}, LlcVehicle{});
+  BaselineLlc llc(BaselineLlcGains{}, LlcVehicle{}, 0.025);
   ASSERT_TRUE(llc.setTrajectory(constantTargets(0.0, 3.0, 10.0, 0.0, 0.0, 900.0)));
   VehicleState s;
   s.vx_mps = 10.0;
@@ -156,8 +156,31 @@ TEST(BaselineLlc, TotalTorqueIsTwiceTheDriveForceTimesRadius) {
               2.0 * 900.0 * 0.231, 1e-9);
 }
 
+TEST(BaselineLlc, HoldsTheFirstInputUntilTheNextTrajectory) {
+  // steering ramps at 1 rad/s, force at 4000 N/s: the command is the plan one MPC period
+  // (25 ms) after its first sample, held at every tick, neither up-sampled nor shifted
+  TargetTrajectory tr = constantTargets(1.0, 0.0, 10.0, 0.0, 0.0, 0.0);
+  for (std::size_t k = 0; k < tr.size(); ++k) {
+    tr.delta_rad[k] = 0.1 + 1.0 * (tr.t_s[k] - 1.0);
+    tr.fm_n[k] = 400.0 + 4000.0 * (tr.t_s[k] - 1.0);
+  }
+  BaselineLlc llc(BaselineLlcGains{}, LlcVehicle{}, 0.025);
+  ASSERT_TRUE(llc.setTrajectory(tr));
+  VehicleState s;
+  s.vx_mps = 10.0;
+  for (double t : {1.0, 1.005, 1.02, 1.3}) {
+    const ActuatorCommand cmd = llc.step(t, s);
+    EXPECT_NEAR(cmd.steering_rad, 0.125, 1e-12) << t;
+    EXPECT_NEAR(llc.diagnostics().targets.fm_n, 500.0, 1e-9) << t;
+    EXPECT_FALSE(llc.diagnostics().fallback);
+  }
+  // past the trajectory's end: the slow-down
+  llc.step(1.0 + 0.0375 * 40 + 0.01, s);
+  EXPECT_TRUE(llc.diagnostics().fallback);
+}
+
 TEST(BaselineLlc, SlowsDownWithoutTrajectory) {
-  BaselineLlc llc(BaselineLlcGains{}, LlcVehicle{});
+  BaselineLlc llc(BaselineLlcGains{}, LlcVehicle{}, 0.025);
   VehicleState s;
   s.vx_mps = 10.0;
   const ActuatorCommand cmd = llc.step(0.0, s);

@@ -101,7 +101,7 @@ TEST(StatePredictor, SteadyCircleStaysSteadyAndProgressesAtItsSpeed) {
   EXPECT_NEAR(to.s_m, v * 0.5, 1e-6);
 }
 
-TEST(StatePredictor, PlanForceIsLinearWithinAStage) {
+TEST(StatePredictor, LiftedStatesOfThePlanAreLinearWithinAStage) {
   MpcPlan prev;
   prev.t0_s = 1.0;
   prev.dt_s = 0.04;
@@ -109,10 +109,10 @@ TEST(StatePredictor, PlanForceIsLinearWithinAStage) {
   prev.x.assign(3, model::State::Zero());
   prev.x[1](X::kFm) = 100.0;
   prev.x[2](X::kFm) = 300.0;
-  EXPECT_NEAR(planMotorForceAt(prev, 1.02, -1.0), 50.0, 1e-9);
-  EXPECT_NEAR(planMotorForceAt(prev, 1.06, -1.0), 200.0, 1e-9);
-  EXPECT_DOUBLE_EQ(planMotorForceAt(prev, 0.9, -1.0), -1.0);
-  EXPECT_DOUBLE_EQ(planMotorForceAt(prev, 1.09, -1.0), -1.0);
+  EXPECT_NEAR(planLiftedStateAt(prev, 1.02, X::kFm, -1.0), 50.0, 1e-9);
+  EXPECT_NEAR(planLiftedStateAt(prev, 1.06, X::kFm, -1.0), 200.0, 1e-9);
+  EXPECT_DOUBLE_EQ(planLiftedStateAt(prev, 0.9, X::kFm, -1.0), -1.0);
+  EXPECT_DOUBLE_EQ(planLiftedStateAt(prev, 1.09, X::kDelta, -1.0), -1.0);
 }
 
 }  // namespace

@@ -13,3 +13,6 @@ codrive_add_test(loop_components_tests
 codrive_add_test(closed_loop_tests
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop_test.cpp
   LIBS codrive_closed_loop)
+codrive_add_test(emergency_tests
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/emergency_test.cpp
+  LIBS codrive_closed_loop)

@@ -39,8 +39,10 @@ void expectFastAndOnTrack(const RunSummary& s, int laps, double max_ratio) {
   EXPECT_GE(s.best_lap_s, s.tro_lap_time_s) << "faster than the offline optimum: lap timing is off";
   EXPECT_LT(s.yaw_rate_rms_relative_1, 0.2) << "the LLC tracks the planned yaw rate";
   EXPECT_GT(s.slip_band_fraction_1, 0.95) << "traction control keeps the slip ratio in its band";
+  EXPECT_EQ(s.emergency_activations, 0) << "the safety layer took over: " << s.emergency_cause;
   std::cout << s.track << ": TRO " << s.tro_lap_time_s << " s, best " << s.best_lap_s << " s, mean " << s.mean_lap_s
             << " s, yaw-rate RMS " << s.yaw_rate_rms_error_radps << " rad/s, emergency " << s.emergency_activations
+            << ", MPC failures " << s.mpc_failures
             << ", MPC median " << s.mpc.median_ms << " ms, max " << s.mpc.max_ms << " ms\n";
 }
 
@@ -63,8 +65,10 @@ void expectBaselineSlower(const std::string& track, const RunSummary& full, int 
   EXPECT_GE(base.best_lap_s, base.tro_lap_time_s) << "the baseline's own TRO line (no M_tv) bounds it";
   EXPECT_GT(base.best_lap_s, full.best_lap_s) << "torque vectoring in the plan and the LLC gains time";
   EXPECT_GT(base.tro_lap_time_s, full.tro_lap_time_s) << "even the optimum is slower without M_tv";
+  EXPECT_EQ(base.emergency_activations, 0) << "the safety layer took over: " << base.emergency_cause;
   std::cout << base.track << " baseline: TRO " << base.tro_lap_time_s << " s, best " << base.best_lap_s
-            << " s; full: TRO " << full.tro_lap_time_s << " s, best " << full.best_lap_s << " s\n";
+            << " s, mean " << base.mean_lap_s << " s, MPC failures " << base.mpc_failures << "; full: TRO "
+            << full.tro_lap_time_s << " s, best " << full.best_lap_s << " s, mean " << full.mean_lap_s << " s\n";
 }
 
 /// Five laps of the full stack within 1.06 of TRO, then three of the baseline, more slowly.

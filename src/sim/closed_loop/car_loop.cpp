@@ -9,6 +9,7 @@
 #include "control/llc.hpp"
 #include "control/llc_config.hpp"
 #include "sim/closed_loop/components/estimator_component.hpp"
+#include "sim/closed_loop/components/fault_injector.hpp"
 #include "sim/closed_loop/components/llc_component.hpp"
 #include "sim/closed_loop/components/motor_component.hpp"
 #include "sim/closed_loop/components/mpc_component.hpp"
@@ -59,24 +60,37 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   car_params.sensors.noise_enabled = opt.noise;
   const control::LlcConfig llc_config = control::loadLlcConfig(files.llc_file);
   const control::LlcVehicle nominal = nominalVehicle(p);
-  std::unique_ptr<control::LowLevelController> llc;
-  if (baseline)
-    llc = std::make_unique<control::BaselineLlc>(llc_config.baseline, nominal);
-  else
-    llc = std::make_unique<control::Llc>(llc_config.full, nominal);
   planning::MpcSettings mpc_settings = race.mpc;
   mpc_settings.torque_vectoring = !baseline;
   const double mpc_period_s = 1.0 / mpc_settings.rate_hz;
+  // the baseline holds each first input for one MPC period and plans from the state predicted
+  // over the known latency; the full LLC up-samples and shifts the targets instead
+  std::unique_ptr<control::LowLevelController> llc;
+  if (baseline)
+    llc = std::make_unique<control::BaselineLlc>(llc_config.baseline, nominal, mpc_period_s);
+  else
+    llc = std::make_unique<control::Llc>(llc_config.full, nominal);
+  LatencyPrediction latency;
+  latency.predict = baseline;
+  latency.sensors_s = car_params.delays.sensors_s;
+  latency.computation_s = car_params.delays.mpc_computation_s;
 
   // components and the links between them; the links hold every latency
   LoopLinks links(car_params.delays, mpc_mode);
   const Eigen::Vector2d p0 = race.track->position(0.0);
   PlantComponent plant(car_params, p0.x(), p0.y(), race.track->heading(0.0), kPlantPeriod_s,
                        {links.steering, links.torque_bus, links.sensors, links.truth});
-  EstimatorComponent estimator(car_params.sensors, opt.seed, links.sensors, links.estimate);
-  MpcComponent mpc(p, mpc_settings, race.line, race.track, links.estimate, links.plan);
-  SafetyComponent safety(p, race.track, {race.track_margin_m, p.corner_length_m, p.corner_width_m}, links.plan,
-                         links.targets);
+  // injected faults sit between a producer and its link (tests of the safety layer)
+  Link<VehicleState> estimate_raw(0.0, 2);
+  Link<PlanMessage> plan_raw(0.0, 2);
+  FaultInjector<VehicleState> estimate_fault(estimate_raw, links.estimate, opt.faults.estimate);
+  FaultInjector<PlanMessage> plan_fault(plan_raw, links.plan, opt.faults.plan);
+  EstimatorComponent estimator(car_params.sensors, opt.seed, links.sensors,
+                               opt.faults.estimate ? estimate_raw : links.estimate);
+  MpcComponent mpc(p, mpc_settings, race.line, race.track, links.estimate, opt.faults.plan ? plan_raw : links.plan,
+                   latency);
+  SafetyComponent safety(p, race.emergency, race.track, {race.track_margin_m, p.corner_length_m, p.corner_width_m},
+                         {links.estimate, links.plan, links.targets});
   LlcComponent llc_component(std::move(llc),
                              {links.targets, links.estimate, links.steering, links.torque_request, links.llc_report});
   MotorComponent motors(control::withVehicle(llc_config.motor, nominal), nominal.geometry(), kPlantPeriod_s,
@@ -84,7 +98,9 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
 
   Executor executor(kPlantPeriod_s);
   executor.add(estimator, kPlantPeriod_s);
+  if (opt.faults.estimate) executor.add(estimate_fault, kPlantPeriod_s);
   executor.add(mpc, mpc_period_s);
+  if (opt.faults.plan) executor.add(plan_fault, mpc_period_s);
   executor.add(safety, mpc_period_s);
   executor.add(llc_component, kLlcPeriod_s);
   executor.add(motors, kPlantPeriod_s);
@@ -92,7 +108,8 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
 
   // observers: laps and the end of the run, figures, log, progress
   RunSummary sum;
-  const double t_max = 60.0 + 4.0 * opt.laps * std::max(race.tro.lap_time_s, 5.0);
+  const double t_max =
+      opt.max_time_s > 0.0 ? opt.max_time_s : 60.0 + 4.0 * opt.laps * std::max(race.tro.lap_time_s, 5.0);
   LapObserver laps(*race.track, race.track_margin_m, p.corner_length_m, p.corner_width_m, links.truth, opt.laps,
                    opt.abort_excess_m, t_max);
   MetricsObserver metrics(links, llc_config.motor.slip_ratio_min_1, llc_config.motor.slip_ratio_max_1,

@@ -2,8 +2,10 @@
 // The full closed loop on the four-wheel simulator, multi-rate as on the car:
 //   MPC-Curv 40 Hz -> LLC 200 Hz -> motor controller with traction control 1 kHz -> car 1 kHz,
 // the controllers seeing the estimator's delayed, noisy state; a safety layer hands the LLC a
-// slow-down when the MPC fails or plans to leave the track. stack "baseline" is the paper's
-// ablation: MPC-Curv without M_tv and the steering-based LLC.
+// stop when the MPC fails, plans to leave the track or the estimate is not finite. stack
+// "baseline" is the paper's baseline (vazquez2020): TRO and MPC-Curv without M_tv, the MPC
+// starting from the state predicted over the known latency (sensors + computation), and the
+// steering-based LLC holding the MPC's first input until the next solve.
 //
 // Each of these is a component (components/) with one step(t) at its rate; they exchange value
 // messages (messages.hpp) over links that hold each link's latency (loop_links.hpp, from the

@@ -4,7 +4,16 @@
 #include <functional>
 #include <string>
 
+#include "sim/closed_loop/messages.hpp"
+
 namespace codrive::sim {
+
+/// Faults injected into the loop's messages, to test the safety layer (car plant); none by
+/// default. Each is called with every new message on its link and may change it.
+struct LoopFaults {
+  std::function<void(double t_s, VehicleState&)> estimate;  ///< estimator -> MPC, safety, LLC, motors
+  std::function<void(double t_s, PlanMessage&)> plan;       ///< MPC -> safety
+};
 
 struct LoopOptions {
   int laps = 5;                  ///< lap 1 from standstill, then flying laps
@@ -16,6 +25,8 @@ struct LoopOptions {
   /// The MPC -> LLC link's latency (car plant): "fixed" (the vehicle file's
   /// sim.delays.mpc_computation_s, reproducible) or "measured" (each plan's solve time).
   std::string mpc_delay = "fixed";
+  double max_time_s = 0.0;       ///< simulated time at which the run ends (0: enough for the laps)
+  LoopFaults faults;
   /// Called now and then with the fraction done (0..1), for progress display.
   std::function<void(double)> progress;
 };

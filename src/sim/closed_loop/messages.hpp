@@ -3,7 +3,9 @@
 // (VehicleState for sensor samples and estimates). Every message carries the time it was
 // produced (t_s) and nothing but values: no pointers, no references into a component, so each
 // could cross a process boundary as it is.
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "control/low_level_controller.hpp"
 #include "core/signals.hpp"
@@ -17,16 +19,43 @@ struct PlanMessage {
   bool ok = false;                   ///< this tick's solve succeeded
   int consecutive_failures = 0;
   double solve_time_s = 0.0;         ///< measured wall time of the solve
-  double predicted_excess_m = 0.0;   ///< worst excess over the edges in the plan's first stages
   double s_m = 0.0, n_m = 0.0, mu_rad = 0.0;  ///< the estimate in the centre-line frame
+  /// the plan's predicted poses in the centre-line frame, one per stage (for the safety layer
+  /// to judge against the real edges: it trusts its own track, not the planner's bounds)
+  std::vector<double> plan_s_m, plan_n_m, plan_mu_rad;
   double vx_mps = 0.0;
   TargetTrajectory targets;          ///< the LLC's targets from the plan
 };
 
-/// What the LLC is to follow (safety -> LLC): the MPC's targets or the emergency slow-down.
+/// Why the safety layer took over.
+enum class TakeOver {
+  kNone = 0,
+  kMpcFailures,        ///< the MPC failed emergency.failed_ticks_1 times in a row
+  kPlanLeavesTrack,    ///< a plan from a pose inside the track runs the body past the edge
+  kNonFiniteEstimate,  ///< the state estimate is not finite (NaN / inf)
+};
+inline const char* toString(TakeOver cause) {
+  switch (cause) {
+    case TakeOver::kNone: return "none";
+    case TakeOver::kMpcFailures: return "mpc_failures";
+    case TakeOver::kPlanLeavesTrack: return "plan_leaves_track";
+    case TakeOver::kNonFiniteEstimate: return "non_finite_estimate";
+  }
+  return "?";
+}
+
+/// The estimate's pose, velocities and steering are all finite (what a planner can start from).
+inline bool finiteEstimate(const VehicleState& x) {
+  for (double v : {x.x_m, x.y_m, x.psi_rad, x.vx_mps, x.vy_mps, x.r_radps, x.delta_rad})
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+/// What the LLC is to follow (safety -> LLC): the MPC's targets or the emergency stop.
 struct TargetsMessage {
   double t_s = 0.0;                  ///< the MPC tick it answers
   bool emergency = false;            ///< the safety layer has taken over
+  TakeOver cause = TakeOver::kNone;  ///< why (kNone while the MPC drives)
   double computation_time_s = 0.0;   ///< the MPC's solve time (the measured link delay)
   TargetTrajectory targets;
 };

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "planning/emergency_settings.hpp"
 #include "planning/mpc_settings.hpp"
 #include "planning/raceline.hpp"
 
@@ -27,6 +28,7 @@ struct RaceSetup {
   planning::TroResult tro;
   planning::Raceline line;
   planning::MpcSettings mpc;
+  planning::EmergencySettings emergency;  ///< the safety layer's (emergency: of the MPC file)
 };
 
 /// Loads and solves TRO. Bad input -> InputError; a failed TRO -> std::runtime_error.

@@ -48,6 +48,8 @@ struct RunSummary {
   TimingStats llc;
   int emergency_activations = 0;   ///< times the safety layer took over
   double emergency_time_s = 0.0;
+  std::string emergency_cause = "none";  ///< why the safety layer first took over (TakeOver)
+  double final_speed_mps = 0.0;          ///< the car's true speed at the end of the run
   double sim_time_s = 0.0, wall_time_s = 0.0, realtime_factor = 0.0;
   double max_ay_mps2 = 0.0, max_ax_mps2 = 0.0, min_ax_mps2 = 0.0;
   double yaw_rate_rms_error_radps = 0.0;     ///< |r_target - r| over the run

@@ -2,35 +2,28 @@
 
 #include <algorithm>
 
+#include "planning/state_predictor.hpp"
+
 namespace codrive::sim {
 
 namespace X = model::X;
 
-double predictedExcess_m(const model::VehicleParams& p, const planning::MpcPlan& plan, const track::ReferencePath& track,
-                         int stages) {
-  double worst = 0.0;
-  for (int k = 0; k < std::min<int>(stages, plan.x.size()); ++k) {
-    const double s = plan.s_m[k];
-    const model::ConstraintsT<double> g =
-        model::pathConstraints(p, plan.x[k], model::PathPoint{track.curvature(s), track.widthLeft(s), track.widthRight(s)});
-    for (int i = model::G::kLeftPlus; i <= model::G::kRightMinus; ++i) worst = std::max(worst, g(i));
-  }
-  return worst;
-}
-
 MpcComponent::MpcComponent(const model::VehicleParams& vehicle, const planning::MpcSettings& settings,
                            const planning::Raceline& line, std::shared_ptr<const track::ReferencePath> track,
-                           Link<VehicleState>& estimate, Link<PlanMessage>& plan)
+                           Link<VehicleState>& estimate, Link<PlanMessage>& plan, const LatencyPrediction& latency)
     : vehicle_(vehicle),
       settings_(settings),
       track_(track),
       mpc_(vehicle, settings, line, track),
+      latency_(latency),
       estimate_(estimate),
       plan_link_(plan) {}
 
 void MpcComponent::step(double t_s) {
   const VehicleState* est = estimate_.receive(t_s);
-  if (!est) return;
+  // no estimate, or a non-finite one (the safety layer stops the car): nothing to plan from,
+  // and nothing the warm start should take in
+  if (!est || !finiteEstimate(*est)) return;
   const track::FrenetPose f = track_->project(est->x_m, est->y_m, est->psi_rad, s_est_m_);
   s_est_m_ = f.s_m;
   planning::MpcEstimate e;
@@ -42,6 +35,27 @@ void MpcComponent::step(double t_s) {
   e.x(X::kFm) = have_plan_ ? prev.x[1](X::kFm) * (1.0 / settings_.time_scaling) +
                                  prev.x[0](X::kFm) * (1.0 - 1.0 / settings_.time_scaling)
                            : 0.0;
+  if (latency_.predict) {
+    // measured sensors_s ago, acted on computation_s from now: start from the model's state then.
+    // F_M and delta are the planner's own commands (held by the LLC): continued from the
+    // previous plan, so the new plan starts from the command in force when it acts, not from
+    // a steering angle that lags it by the actuator's dead time and response
+    planning::PredictedState from;
+    from.t_s = t_s - latency_.sensors_s;
+    from.s_m = e.s_m;
+    from.x = e.x;
+    from.x(X::kFm) = planning::planLiftedStateAt(prev, from.t_s, X::kFm, e.x(X::kFm));  // prev: empty at first
+    from.x(X::kDelta) = planning::planLiftedStateAt(prev, from.t_s, X::kDelta, e.x(X::kDelta));
+    planning::PredictorSettings ps;
+    ps.low_speed = settings_.low_speed;
+    const track::ReferencePath& track = *track_;
+    const planning::PredictedState to = planning::predictState(
+        vehicle_, ps, [&track](double s) { return track.curvature(s); }, prev, from,
+        t_s + latency_.computation_s);
+    e.t_s = to.t_s;
+    e.s_m = to.s_m;
+    e.x = to.x;
+  }
   const planning::MpcPlan& plan = mpc_.step(e);
   have_plan_ = true;
   PlanMessage& m = message_;
@@ -49,11 +63,18 @@ void MpcComponent::step(double t_s) {
   m.ok = plan.ok;
   m.consecutive_failures = plan.consecutive_failures;
   m.solve_time_s = plan.solve_time_s;
-  m.predicted_excess_m = predictedExcess_m(vehicle_, plan, *track_, 12);
   m.s_m = f.s_m;
   m.n_m = f.n_m;
   m.mu_rad = f.mu_rad;
   m.vx_mps = est->vx_mps;
+  m.plan_s_m.resize(plan.x.size());
+  m.plan_n_m.resize(plan.x.size());
+  m.plan_mu_rad.resize(plan.x.size());
+  for (std::size_t k = 0; k < plan.x.size(); ++k) {
+    m.plan_s_m[k] = plan.s_m[k];
+    m.plan_n_m[k] = plan.x[k](X::kN);
+    m.plan_mu_rad[k] = plan.x[k](X::kMu);
+  }
   m.targets = planning::MpcCurv::targets(vehicle_, settings_, plan);
   plan_link_.send(t_s, m);
 }

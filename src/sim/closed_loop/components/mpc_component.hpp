@@ -1,7 +1,13 @@
 #pragma once
 // MPC-Curv at its rate (40 Hz): the newest estimate in the centre-line frame becomes the MPC's
 // initial state; the plan, the LLC targets made from it and what the safety layer needs to
-// judge it (solve outcome, predicted excess over the edges) go out as one PlanMessage.
+// judge it (solve outcome, the predicted poses) go out as one PlanMessage.
+//
+// Two ways of handling the loop's latency: the full stack plans from the estimate as it is and
+// its LLC shifts the targets by the system delay; the paper's baseline (vazquez2020) predicts the
+// estimate forward over the known latency (sensor latency + MPC computation time) with the
+// planning model and the previous plan's inputs (planning/state_predictor), so the plan's first
+// stage is the state when its first input acts, and stamps the plan with that time.
 #include <memory>
 
 #include "planning/mpc_curv.hpp"
@@ -11,11 +17,20 @@
 
 namespace codrive::sim {
 
+/// The latency the baseline's MPC predicts over; predict = false (the full stack): none.
+struct LatencyPrediction {
+  bool predict = false;
+  double sensors_s = 0.0;        ///< age of the estimate at the MPC tick
+  /// MPC tick -> its first input acts: the configured link delay, under --mpc-delay measured
+  /// too (the stack knows its budget, not how long the next solve will take)
+  double computation_s = 0.0;
+};
+
 class MpcComponent final : public Component {
  public:
   MpcComponent(const model::VehicleParams& vehicle, const planning::MpcSettings& settings,
                const planning::Raceline& line, std::shared_ptr<const track::ReferencePath> track,
-               Link<VehicleState>& estimate, Link<PlanMessage>& plan);
+               Link<VehicleState>& estimate, Link<PlanMessage>& plan, const LatencyPrediction& latency = {});
   void step(double t_s) override;
 
  private:
@@ -23,15 +38,12 @@ class MpcComponent final : public Component {
   planning::MpcSettings settings_;
   std::shared_ptr<const track::ReferencePath> track_;
   planning::MpcCurv mpc_;
+  LatencyPrediction latency_;
   Link<VehicleState>& estimate_;
   Link<PlanMessage>& plan_link_;
   PlanMessage message_;
   double s_est_m_ = 0.0;
   bool have_plan_ = false;
 };
-
-/// Largest predicted excess over the track edges in the first `stages` stages of a plan [m].
-double predictedExcess_m(const model::VehicleParams& vehicle, const planning::MpcPlan& plan,
-                         const track::ReferencePath& track, int stages);
 
 }  // namespace codrive::sim

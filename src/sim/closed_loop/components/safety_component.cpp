@@ -1,37 +1,75 @@
 #include "sim/closed_loop/components/safety_component.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "sim/closed_loop/lap_monitor.hpp"
 
 namespace codrive::sim {
 
-SafetyComponent::SafetyComponent(const model::VehicleParams& vehicle, std::shared_ptr<const track::ReferencePath> track,
-                                 const BodyGeometry& body, Link<PlanMessage>& plan, Link<TargetsMessage>& targets)
-    : emergency_(vehicle), track_(track), body_(body), plan_(plan), targets_(targets) {}
+SafetyComponent::SafetyComponent(const model::VehicleParams& vehicle, const planning::EmergencySettings& settings,
+                                 std::shared_ptr<const track::ReferencePath> track, const BodyGeometry& body,
+                                 Links links)
+    : emergency_(vehicle, settings), track_(std::move(track)), body_(body), links_(links) {}
+
+double SafetyComponent::predictedExcess_m(const PlanMessage& plan, int stages) const {
+  const std::size_t n = std::min({plan.plan_s_m.size(), plan.plan_n_m.size(), plan.plan_mu_rad.size(),
+                                  static_cast<std::size_t>(std::max(stages, 0))});
+  double worst = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double e = bodyExcess_m(*track_, plan.plan_s_m[k], plan.plan_n_m[k], plan.plan_mu_rad[k],
+                                  body_.edge_margin_m, body_.corner_length_m, body_.corner_width_m);
+    worst = std::max(worst, std::isfinite(e) ? e : 1e9);  // a non-finite plan leaves nothing safe
+  }
+  return worst;
+}
 
 void SafetyComponent::step(double t_s) {
-  const PlanMessage* plan = plan_.receive(t_s);
-  if (!plan || plan_.deliveredCount() == plans_seen_) return;  // judges each plan once
-  plans_seen_ = plan_.deliveredCount();
-  const planning::EmergencySettings& e = emergency_.settings();
-  const bool failing = plan->consecutive_failures >= e.failed_ticks;
-  const double excess =
-      bodyExcess_m(*track_, plan->s_m, plan->n_m, plan->mu_rad, body_.edge_margin_m, body_.corner_length_m,
-                   body_.corner_width_m);
-  const bool unsafe =
-      failing || (!in_emergency_ && excess == 0.0 && plan->predicted_excess_m > e.predicted_excess_m);
-  TargetsMessage& m = message_;
-  m.t_s = plan->t_s;
-  m.computation_time_s = plan->solve_time_s;
-  if (unsafe || (in_emergency_ && t_s < emergency_until_s_)) {
-    if (unsafe) emergency_until_s_ = t_s + e.hold_s;
-    in_emergency_ = true;
-    m.targets = emergency_.plan(t_s, *track_, plan->s_m, plan->n_m, plan->mu_rad, plan->vx_mps);
-  } else {
-    in_emergency_ = false;
-    m.targets = plan->targets;
+  const planning::EmergencySettings& c = emergency_.settings();
+  const VehicleState* est = links_.estimate.receive(t_s);
+  const bool finite = est && finiteEstimate(*est);
+  if (finite) {
+    const track::FrenetPose f = have_pose_ ? track_->project(est->x_m, est->y_m, est->psi_rad, s_m_)
+                                           : track_->project(est->x_m, est->y_m, est->psi_rad);
+    s_m_ = f.s_m;
+    n_m_ = f.n_m;
+    mu_rad_ = f.mu_rad;
+    vx_mps_ = est->vx_mps;
+    have_pose_ = true;
   }
-  m.emergency = in_emergency_;
-  targets_.send(t_s, m);
+  const PlanMessage* plan = links_.plan.receive(t_s);
+  const bool new_plan = plan && links_.plan.deliveredCount() != plans_seen_;
+  if (new_plan) plans_seen_ = links_.plan.deliveredCount();
+
+  if (cause_ == TakeOver::kNone) {
+    if (est && !finite) {
+      cause_ = TakeOver::kNonFiniteEstimate;
+    } else if (new_plan && plan->consecutive_failures >= c.failed_ticks) {
+      cause_ = TakeOver::kMpcFailures;
+    } else if (new_plan && have_pose_) {
+      // judged only from a pose inside the track: outside, any plan back runs past the edge first
+      const bool inside = bodyExcess_m(*track_, s_m_, n_m_, mu_rad_, body_.edge_margin_m, body_.corner_length_m,
+                                       body_.corner_width_m) == 0.0;
+      if (inside && predictedExcess_m(*plan, c.predicted_stages) > c.predicted_excess_m)
+        cause_ = TakeOver::kPlanLeavesTrack;
+    }
+  }
+  TargetsMessage& m = message_;
+  m.t_s = t_s;
+  if (cause_ != TakeOver::kNone) {
+    m.emergency = true;
+    m.cause = cause_;
+    m.computation_time_s = 0.0;  // a few microseconds beside the MPC's solve
+    m.targets = emergency_.plan(t_s, *track_, s_m_, n_m_, mu_rad_, vx_mps_);
+    links_.targets.send(t_s, m);
+  } else if (new_plan) {
+    m.emergency = false;
+    m.cause = TakeOver::kNone;
+    m.t_s = plan->t_s;
+    m.computation_time_s = plan->solve_time_s;
+    m.targets = plan->targets;
+    links_.targets.send(t_s, m);
+  }
 }
 
 }  // namespace codrive::sim

@@ -1,10 +1,15 @@
 #pragma once
-// The safety layer, run after each MPC tick: it reads the MPC's plan message and hands the LLC
-// either the MPC's targets or the emergency planner's slow-down (planning::EmergencyPlanner).
-// It takes over when the MPC has failed failed_ticks times in a row, or (when enabled by
-// predicted_excess_m) when a plan from a pose inside the track leaves it (inside: the estimated
-// pose the MPC started from, as a car can know it); a take-over lasts at least hold_s, then the
-// MPC gets the car back unless it is still failing.
+// The safety layer, run after each MPC tick: it hands the LLC either the MPC's targets or the
+// emergency planner's stop (planning::EmergencyPlanner) along the centre line. It takes over
+// (emergency: section of config/mpc.yaml) when
+//   - the MPC has failed failed_ticks times in a row (at most its re-initialisation count),
+//   - a plan from an estimated pose inside the track runs the body more than predicted_excess_m
+//     past the real edge within its first predicted_stages stages (judged on the safety's own
+//     track and the body's corners, not on the planner's bounds), or
+//   - the state estimate is not finite.
+// A take-over is a safe stop: it holds until the end of the run (the car stands; driving on is
+// an operator's decision, as on the car). The stop is planned each tick from the newest finite
+// estimate, so a short burst of bad estimates does not leave it without a pose.
 #include <memory>
 
 #include "planning/emergency_planner.hpp"
@@ -22,20 +27,29 @@ struct BodyGeometry {
 
 class SafetyComponent final : public Component {
  public:
-  SafetyComponent(const model::VehicleParams& vehicle, std::shared_ptr<const track::ReferencePath> track,
-                  const BodyGeometry& body, Link<PlanMessage>& plan, Link<TargetsMessage>& targets);
+  struct Links {
+    Link<VehicleState>& estimate;
+    Link<PlanMessage>& plan;
+    Link<TargetsMessage>& targets;
+  };
+  SafetyComponent(const model::VehicleParams& vehicle, const planning::EmergencySettings& settings,
+                  std::shared_ptr<const track::ReferencePath> track, const BodyGeometry& body, Links links);
   void step(double t_s) override;
+
+  TakeOver cause() const { return cause_; }
+  /// Largest body excess past the real edges over the first `stages` poses of a plan [m].
+  double predictedExcess_m(const PlanMessage& plan, int stages) const;
 
  private:
   planning::EmergencyPlanner emergency_;
   std::shared_ptr<const track::ReferencePath> track_;
   BodyGeometry body_;
-  Link<PlanMessage>& plan_;
-  Link<TargetsMessage>& targets_;
+  Links links_;
   TargetsMessage message_;
   std::uint64_t plans_seen_ = 0;
-  bool in_emergency_ = false;
-  double emergency_until_s_ = -1.0;
+  TakeOver cause_ = TakeOver::kNone;
+  bool have_pose_ = false;
+  double s_m_ = 0.0, n_m_ = 0.0, mu_rad_ = 0.0, vx_mps_ = 0.0;  ///< newest finite estimate
 };
 
 }  // namespace codrive::sim

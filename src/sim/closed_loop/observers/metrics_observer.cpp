@@ -20,8 +20,12 @@ bool MetricsObserver::observe(double) {
   }
   if (links_.targets.sentCount() != targets_) {
     targets_ = links_.targets.sentCount();
-    const bool emergency = links_.targets.lastSent()->emergency;
-    if (emergency && !in_emergency_) ++emergency_activations_;
+    const TargetsMessage& t = *links_.targets.lastSent();
+    const bool emergency = t.emergency;
+    if (emergency && !in_emergency_) {
+      ++emergency_activations_;
+      if (first_cause_ == TakeOver::kNone) first_cause_ = t.cause;
+    }
     in_emergency_ = emergency;
   }
   if (in_emergency_) emergency_time_s_ += dt_s_;
@@ -38,6 +42,7 @@ bool MetricsObserver::observe(double) {
       ++yaw_samples_;
     }
   }
+  final_speed_mps_ = std::hypot(plant->truth.vx_mps, plant->truth.vy_mps);
   const CarOutputs& out = plant->outputs;
   if (plant->truth.vx_mps > 3.0) {
     max_ax_ = std::max(max_ax_, out.ax_mps2);
@@ -56,6 +61,8 @@ void MetricsObserver::writeTo(RunSummary& s) const {
   s.mpc_failures = mpc_failures_;
   s.emergency_activations = emergency_activations_;
   s.emergency_time_s = emergency_time_s_;
+  s.emergency_cause = toString(first_cause_);
+  s.final_speed_mps = final_speed_mps_;
   s.llc = TimingStats::of(llc_times_s_);
   s.max_ax_mps2 = max_ax_;
   s.min_ax_mps2 = min_ax_;

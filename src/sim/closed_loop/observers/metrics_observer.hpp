@@ -27,6 +27,8 @@ class MetricsObserver final : public Observer {
   int mpc_failures_ = 0, emergency_activations_ = 0;
   bool in_emergency_ = false;
   double emergency_time_s_ = 0.0;
+  TakeOver first_cause_ = TakeOver::kNone;
+  double final_speed_mps_ = 0.0;
   double yaw_err2_ = 0.0, yaw_ref2_ = 0.0;
   long yaw_samples_ = 0, slip_samples_ = 0, slip_inside_ = 0;
   double max_ax_ = 0.0, min_ax_ = 0.0, max_ay_ = 0.0, max_slip_ = 0.0;
