@@ -39,9 +39,12 @@ VehicleState state() {
   return s;
 }
 
+Llc make(const LlcGains& g) { return Llc(g, LlcVehicle{}); }
+BaselineLlc make(const BaselineLlcGains& g) { return BaselineLlc(g, LlcVehicle{}, 1.0 / 40.0); }  // held one MPC period
+
 template <class Controller, class Gains>
 void stepController(benchmark::State& bench) {
-  Controller llc(Gains{}, LlcVehicle{});
+  Controller llc = make(Gains{});
   llc.setTrajectory(horizon());
   const VehicleState s = state();
   double t = 0.0;

@@ -31,7 +31,7 @@ RunSummary driveWith(const LoopFaults& faults) {
   LoopOptions opt;
   opt.laps = 1;
   opt.keep_log = true;
-  opt.max_time_s = kFaultAt_s + 5.0;  // the stop from about 15 m/s takes 2-3 s
+  opt.max_time_s = kFaultAt_s + 10.0;  // the stop from about 18 m/s takes 2-3 s; then the run ends
   opt.faults = faults;
   return runOnCar(race, {in.vehicle_file, std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml"}, opt);
 }
@@ -47,6 +47,7 @@ void expectStoppedInside(const RunSummary& s, const std::string& cause) {
   EXPECT_GE(first->t_s, kFaultAt_s) << "no take-over before the fault";
   EXPECT_GT(first->vx_mps, 8.0) << "the fault came at speed";
   EXPECT_LT(s.final_speed_mps, 0.1) << "the car stands";
+  EXPECT_NE(s.failure.find("safe stop"), std::string::npos) << "the run ends in the safe stop: " << s.failure;
   EXPECT_EQ(s.max_abs_n_excess_m, 0.0) << "the body never went past the edge";
   EXPECT_FALSE(s.left_track);
   std::cout << cause << ": take-over at " << first->t_s << " s, " << first->vx_mps << " m/s; final speed "

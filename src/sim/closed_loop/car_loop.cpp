@@ -20,6 +20,7 @@
 #include "sim/closed_loop/observers/lap_observer.hpp"
 #include "sim/closed_loop/observers/log_observer.hpp"
 #include "sim/closed_loop/observers/metrics_observer.hpp"
+#include "sim/closed_loop/observers/safe_stop_observer.hpp"
 
 namespace codrive::sim {
 
@@ -116,7 +117,9 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
                           kPlantPeriod_s);
   LogObserver log(links, laps.monitor(), static_cast<int>(std::lround(kLlcPeriod_s / kPlantPeriod_s)), sum.log);
   ProgressObserver progress(opt.progress, [&laps] { return laps.fraction(); });
+  SafeStopObserver safe_stop(links.targets, links.truth);
   executor.observe(laps);
+  executor.observe(safe_stop);
   executor.observe(metrics);
   if (opt.keep_log) executor.observe(log);
   executor.observe(progress);
@@ -129,7 +132,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   sum.plant_params = car_params;
   sum.tro_lap_time_s = race.tro.lap_time_s;
   sum.completed = laps.completed();
-  sum.failure = laps.failure();
+  sum.failure = safe_stop.stopped() && !laps.completed() ? safe_stop.failure() : laps.failure();
   metrics.writeTo(sum);
   sum.close(laps.monitor(), metrics.mpcSolveTimes_s(), t_end, std::chrono::duration<double>(Clock::now() - wall0).count());
   sum.delays.steering_s = car_params.delays.steering_s;
