@@ -2,7 +2,9 @@
 // planner stops the car inside the track when a plan leaves the track, when the MPC fails
 // again and again, and when the state estimate turns NaN. The faults are injected into the
 // loop's messages after the car is up to speed; everything else is the shipped configuration.
-// The shipped settings themselves load strictly.
+// On its own, the safety layer keeps the MPC through fewer failures than the MPC's re-start and
+// judges plans against the real edges only from a pose inside the track. The shipped settings
+// load strictly.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +15,7 @@
 #include "core/error.hpp"
 #include "planning/emergency_planner.hpp"
 #include "sim/closed_loop/car_loop.hpp"
+#include "sim/closed_loop/components/safety_component.hpp"
 
 namespace codrive::sim {
 namespace {
@@ -84,6 +87,63 @@ TEST(EmergencyStop, ANonFiniteEstimate) {
     x.x_m = x.y_m = x.psi_rad = x.vx_mps = x.vy_mps = x.r_radps = nan;
   };
   expectStoppedInside(driveWith(f), "non_finite_estimate");
+}
+
+/// The safety layer alone, on the default circuit's start, fed over its links.
+struct SafetyAlone : ::testing::Test {
+  std::shared_ptr<const track::ReferencePath> track = std::make_shared<const track::ReferencePath>(
+      track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", {}));
+  model::VehicleParams vehicle;
+  Link<VehicleState> estimate{0.0, 2};
+  Link<PlanMessage> plan{0.0, 2};
+  Link<TargetsMessage> targets{0.0, 2};
+  SafetyComponent safety{vehicle, planning::EmergencySettings{}, track, {0.0, 1.0, 0.7}, {estimate, plan, targets}};
+  double t = 0.0;
+
+  /// One tick: the car at lateral offset n_m, a plan along the centre line at offset plan_n_m.
+  TakeOver tick(double n_m, double plan_n_m, int failures = 0) {
+    const Eigen::Vector2d p = track->position(5.0);
+    const double psi = track->heading(5.0);
+    VehicleState x;
+    x.x_m = p.x() - std::sin(psi) * n_m;
+    x.y_m = p.y() + std::cos(psi) * n_m;
+    x.psi_rad = psi;
+    x.vx_mps = 10.0;
+    estimate.send(t, x);
+    PlanMessage m;
+    m.t_s = t;
+    m.ok = failures == 0;
+    m.consecutive_failures = failures;
+    for (int k = 0; k <= 40; ++k) {
+      m.plan_s_m.push_back(5.0 + 0.375 * k);
+      m.plan_n_m.push_back(plan_n_m);
+      m.plan_mu_rad.push_back(0.0);
+    }
+    plan.send(t, m);
+    safety.step(t);
+    t += 0.025;
+    return safety.cause();
+  }
+};
+
+TEST_F(SafetyAlone, KeepsTheMpcThroughTwoFailuresAndTakesOverAtTheThird) {
+  EXPECT_EQ(tick(0.0, 0.0), TakeOver::kNone);
+  EXPECT_EQ(tick(0.0, 0.0, 1), TakeOver::kNone);
+  EXPECT_EQ(tick(0.0, 0.0, 2), TakeOver::kNone);
+  EXPECT_FALSE(targets.receive(t)->emergency);
+  EXPECT_EQ(tick(0.0, 0.0, 3), TakeOver::kMpcFailures);
+  EXPECT_TRUE(targets.receive(t)->emergency);
+  EXPECT_EQ(tick(0.0, 0.0), TakeOver::kMpcFailures) << "a take-over holds";
+}
+
+TEST_F(SafetyAlone, JudgesPlansAgainstTheRealEdgesOnlyFromAPoseInsideTheTrack) {
+  const double w = track->widthLeft(5.0);
+  // the body (0.7 m half width) 0.2 m past the edge: within the tolerance of 0.3 m
+  EXPECT_EQ(tick(0.0, w - 0.5), TakeOver::kNone);
+  // from outside the track any plan back starts past the edge: not a reason to stop
+  EXPECT_EQ(tick(w + 1.0, w + 1.0), TakeOver::kNone);
+  // from inside, a plan 0.5 m past the edge
+  EXPECT_EQ(tick(0.0, w - 0.2), TakeOver::kPlanLeavesTrack);
 }
 
 TEST(EmergencySettingsFile, ShippedTriggersAreFiniteAndConsistentWithTheMpc) {
