@@ -1,7 +1,9 @@
 // The full stack in closed loop on the four-wheel simulator: MPC-Curv 40 Hz, LLC 200 Hz, motor
-// control 1 kHz, noisy delayed estimates. It stays on the track lap after lap, close to the TRO
-// bound, on the bundled circuit and on real competition tracks; the paper's baseline (no M_tv,
-// steering-based LLC) laps the same circuit more slowly.
+// control 1 kHz, noisy, lagged and biased estimates, every link delay on (sensors, the MPC's
+// computation, steering dead time, torque bus). The planning model is the one identified from
+// the plant (the bundled vehicle file), not the plant's own figures. The stack stays on the
+// track for ten laps, close to the TRO bound, on the bundled circuit and on three competition
+// tracks; the paper's baseline (no M_tv, steering-based LLC) laps them more slowly.
 #include <gtest/gtest.h>
 
 #include "sim/closed_loop/car_loop.hpp"
@@ -28,6 +30,7 @@ RunSummary drive(const std::string& track_file, int laps, const std::string& sta
 }
 
 void expectFastAndOnTrack(const RunSummary& s, int laps, double max_ratio) {
+  EXPECT_GT(s.delays.mpc_computation_s, 0.0) << "the plan reaches the LLC after its computation time";
   ASSERT_TRUE(s.completed) << s.failure;
   ASSERT_EQ(static_cast<int>(s.laps.size()), laps);
   EXPECT_FALSE(s.left_track) << "body beyond the edge by " << s.max_abs_n_excess_m << " m";
@@ -71,21 +74,28 @@ void expectBaselineSlower(const std::string& track, const RunSummary& full, int 
             << full.tro_lap_time_s << " s, best " << full.best_lap_s << " s, mean " << full.mean_lap_s << " s\n";
 }
 
-/// Five laps of the full stack within 1.06 of TRO, then three of the baseline, more slowly.
-void expectFiveFastLapsAndTheBaselineSlower(const std::string& track) {
-  const RunSummary s = drive(track, 5);
-  expectFastAndOnTrack(s, 5, 1.07);
+/// Ten laps of the full stack within 1.06 of TRO, then three of the baseline, more slowly.
+void expectTenFastLapsAndTheBaselineSlower(const std::string& track) {
+  const RunSummary s = drive(track, 10);
+  expectFastAndOnTrack(s, 10, 1.07);
   EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
   expectBaselineSlower(track, s, 3);
 }
 
-TEST(FullStackOnCar, FiveLapsOnFsg2019AndTheBaselineSlower) {
-  expectFiveFastLapsAndTheBaselineSlower(std::string(CODRIVE_DATA_DIR) + "/data/tracks/fsg2019_cones.csv");
+TEST(FullStackOnCar, TenLapsOnFsg2019AndTheBaselineSlower) {
+  expectTenFastLapsAndTheBaselineSlower(std::string(CODRIVE_DATA_DIR) + "/data/tracks/fsg2019_cones.csv");
 }
 
-TEST(FullStackOnCar, FiveLapsOnFse2023AndTheBaselineSlower) {
+TEST(FullStackOnCar, TenLapsOnFse2023AndTheBaselineSlower) {
   // the tightest of the competition tracks: slaloms and hairpins at 8-12 m/s
-  expectFiveFastLapsAndTheBaselineSlower(std::string(CODRIVE_DATA_DIR) + "/data/tracks/fse2023_cones.csv");
+  expectTenFastLapsAndTheBaselineSlower(std::string(CODRIVE_DATA_DIR) + "/data/tracks/fse2023_cones.csv");
+}
+
+TEST(FullStackOnCar, TenLapsOnFsg2023) {
+  // the longest of them (316 m), from its cone map in the PacSim layout
+  const RunSummary s = drive(std::string(CODRIVE_DATA_DIR) + "/data/tracks/fsg2023_cones.yaml", 10);
+  expectFastAndOnTrack(s, 10, 1.07);
+  EXPECT_LE(s.best_lap_s, 1.06 * s.tro_lap_time_s);
 }
 
 TEST(BaselineOnCar, LapsTheDefaultCircuitSlowerThanTheFullStack) {
