@@ -14,9 +14,15 @@ full:
   fallback_decel_mps2: 5.0       # slow-down past the end of the last MPC trajectory: firm but
                                  # well inside the grip (about 0.3 of the tyre limit)
   fallback_stop_speed_mps: 1.0   # the slow-down fades out below this speed: stop, never reverse
-  yaw_kp_nm_per_radps: 5000.0    # tau_z per rad/s of yaw-rate error; with I_z = 110 kg m^2 a
-                                 # time constant near 55 ms before tyre damping: fast against
-                                 # mismatch, slow enough for the 200 Hz loop and yaw-rate noise
+  yaw_kp_nm_per_radps: 5000.0    # tau_z per rad/s of yaw-rate error at the reference loop delay;
+                                 # with I_z = 110 kg m^2 a crossover of 45 rad/s: fast against
+                                 # mismatch, 43 degrees of phase margin at 18 ms
+  yaw_reference_delay_s: 0.018   # the yaw loop's delay that gain is for: 10 ms sensor latency,
+                                 # 3 ms torque bus, 5 ms motor current loop. The gain scales with
+                                 # reference / (actuation + measured estimate age), never above
+                                 # itself: at 25 ms latency 2700 N m s, where 5000 limit-cycles
+  yaw_actuation_delay_s: 0.008   # torque bus and motor response, which the estimate's age does not
+                                 # show
   accel_kp_nm_per_mps2: 20.0     # total torque per m/s^2 error; about 0.4 of m_eq R = 51 N m, so
                                  # the loop on the noisy IMU a_x stays damped at 200 Hz
   accel_ki_nm_per_mps: 200.0     # integral time kp/ki = 0.1 s: removes mass/drag mismatch in a

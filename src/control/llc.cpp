@@ -40,7 +40,9 @@ ActuatorCommand Llc::step(double t_s, const VehicleState& est) {
   d.torque_limit_nm = wheelTorqueLimits_nm(vehicle_, est.omega_radps);
   const TorqueBox box = torqueBox(d.torque_limit_nm);
 
-  d.yaw_moment_demand_nm = yawMomentDemand_nm(gains_.yaw, d.targets.r_radps, r);
+  YawRateControllerParams yaw = gains_.yaw;
+  yaw.kp_nm_per_radps = scheduledYawGain_nm_per_radps(gains_.yaw, gains_.yaw_schedule, t_s - est.t_s);
+  d.yaw_moment_demand_nm = yawMomentDemand_nm(yaw, d.targets.r_radps, r);
   const AccelerationControllerOutput acc = acceleration_.step(
       d.targets.ax_mps2, est.ax_mps2, vx, dt, -box.total_nm, box.total_nm);
   d.total_torque_demand_nm = acc.total_torque_nm;

@@ -22,6 +22,7 @@ namespace codrive::control {
 struct LlcGains {
   TargetSamplerParams sampler;
   YawRateControllerParams yaw;
+  YawGainSchedule yaw_schedule{true};
   AccelerationControllerParams acceleration;
   SteeringCompensatorParams steering;
   NormalLoadEstimatorParams loads;

@@ -125,6 +125,8 @@ LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file) 
       {"fallback_decel_mps2", &f.sampler.fallback_decel_mps2, 0.0, kExclusive, 30.0},
       {"fallback_stop_speed_mps", &f.sampler.fallback_stop_speed_mps, 0.0, kExclusive, 10.0},
       {"yaw_kp_nm_per_radps", &f.yaw.kp_nm_per_radps, 0.0, kExclusive, 1e5},
+      {"yaw_reference_delay_s", &f.yaw_schedule.reference_delay_s, 0.0, kExclusive, 1.0},
+      {"yaw_actuation_delay_s", &f.yaw_schedule.actuation_delay_s, 0.0, kExclusive, 1.0},
       {"accel_kp_nm_per_mps2", &f.acceleration.kp_nm_per_mps2, 0.0, kExclusive, 1e4},
       {"accel_ki_nm_per_mps", &f.acceleration.ki_nm_per_mps, 0.0, kExclusive, 1e5},
       {"accel_kd_nms_per_mps2", &f.acceleration.kd_nms_per_mps2, 0.0, kExclusive, 1e3},

@@ -2,6 +2,7 @@
 // Yaw moment demand from the yaw-rate error: tau_z = K_P (r_target - r). Proportional only, as in
 // the paper: the MPC re-plans the yaw rate at 40 Hz, so the fast loop only has to remove the
 // model mismatch; an integrator would fight the planner.
+#include <algorithm>
 #include <cmath>
 
 namespace codrive::control {
@@ -9,6 +10,27 @@ namespace codrive::control {
 struct YawRateControllerParams {
   double kp_nm_per_radps = 2000.0;  ///< yaw moment per rad/s of yaw-rate error
 };
+
+/// The yaw loop is an integrator (I_z r' = tau_z) behind a delay tau: sensor latency, torque bus
+/// and the motors' response. Its crossover is K_P / I_z and its phase margin pi/2 - K_P tau / I_z,
+/// so a gain tuned at one loop delay keeps its margin at another when K_P tau stays constant.
+/// The sensor latency is measured on every tick (the estimate's age: its time stamp against the
+/// controller's clock); the actuation part is configured. The gain never rises above the tuned
+/// one (a fresher estimate does not make the car's own yaw damping any weaker).
+struct YawGainSchedule {
+  bool enabled = false;
+  double reference_delay_s = 0.018;  ///< the loop delay kp_nm_per_radps was tuned for
+  double actuation_delay_s = 0.008;  ///< the part the estimate's age does not show
+};
+
+/// K_P for an estimate latency_s old (non-finite or negative ages count as zero).
+inline double scheduledYawGain_nm_per_radps(const YawRateControllerParams& params, const YawGainSchedule& schedule,
+                                            double latency_s) {
+  if (!schedule.enabled) return params.kp_nm_per_radps;
+  const double age_s = std::isfinite(latency_s) ? std::clamp(latency_s, 0.0, 1.0) : 0.0;
+  const double ratio = schedule.reference_delay_s / (schedule.actuation_delay_s + age_s);
+  return params.kp_nm_per_radps * std::min(1.0, ratio);
+}
 
 inline double yawMomentDemand_nm(const YawRateControllerParams& params, double r_target_radps,
                                  double r_radps) {

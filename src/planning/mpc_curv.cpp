@@ -42,7 +42,10 @@ MpcCurv::MpcCurv(const model::VehicleParams& vehicle, const MpcSettings& setting
   n_ref_ = PeriodicProfile(line.s_m, std::move(n), track_->length());
 }
 
-void MpcCurv::reset() { have_solution_ = false; }
+void MpcCurv::reset() {
+  have_solution_ = false;
+  rolling_ = false;
+}
 
 void MpcCurv::initialiseFromLine(const MpcEstimate& e) {
   // Along the racing line from the current progress, at the line's speed but never faster than
@@ -147,7 +150,12 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
   // Below the dynamic model's speed the previous plan is a poor linearisation point (slip angles
   // over a small v_x are far from linear, and a plan that keeps the car at rest is a local
   // minimum warm starting never leaves): start each tick from the line, which ramps the speed up.
-  const bool slow = e.x(X::kVx) < settings_.low_speed.v_dynamic_mps;
+  // Hysteresis: once rolling above the dynamic speed, only a car slowed to the kinematic speed
+  // counts as slow again, so noise and latency around one threshold cannot make the ticks
+  // alternate between a launch from the line and a warm-started plan.
+  const double slow_below_mps = rolling_ ? settings_.low_speed.v_kinematic_mps : settings_.low_speed.v_dynamic_mps;
+  const bool slow = e.x(X::kVx) < slow_below_mps;
+  rolling_ = e.x(X::kVx) >= (slow ? settings_.low_speed.v_dynamic_mps : slow_below_mps);
   const bool failing = plan_.consecutive_failures >= settings_.reinit_after_failures;
   const bool fresh = !have_solution_ || slow || failing;
   plan_.reinitialised = fresh;
@@ -157,7 +165,8 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
   } else {
     shiftWarmStart(e.t_s - t_prev_, e);
   }
-  sqp_.settings().max_iterations = slow ? settings_.sqp_iterations_low_speed : settings_.sqp.max_iterations;
+  const bool below_dynamic = e.x(X::kVx) < settings_.low_speed.v_dynamic_mps;
+  sqp_.settings().max_iterations = below_dynamic ? settings_.sqp_iterations_low_speed : settings_.sqp.max_iterations;
   problem_.setInitialState(e.x);
   // the progress grid comes from the warm start; one refinement after the shift
   setPathData(e);

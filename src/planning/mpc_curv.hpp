@@ -83,6 +83,7 @@ class MpcCurv {
   Eigen::VectorXd xt_, xt_prev_;
   std::vector<double> s_pred_;
   bool have_solution_ = false;
+  bool rolling_ = false;  ///< has been above the dynamic speed since it was last slow
   double t_prev_ = 0.0;
   MpcPlan plan_;
 };

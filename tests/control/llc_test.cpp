@@ -64,6 +64,7 @@ TEST(Llc, TracksAccelerationAndYawRateDespiteMismatch) {
     if (k % 5 == 0) {
       ASSERT_TRUE(llc.setTrajectory(constantTargets(t, 2.0, 8.0, 0.3, 0.0)));
     }
+    plant.state.t_s = t;  // measured now
     plant.apply(llc.step(t, plant.state), dt);
     ASSERT_FALSE(llc.diagnostics().fallback);
   }
@@ -187,6 +188,37 @@ TEST(BaselineLlc, SlowsDownWithoutTrajectory) {
   EXPECT_TRUE(llc.diagnostics().fallback);
   const double total = cmd.torque_nm[0] + cmd.torque_nm[1] + cmd.torque_nm[2] + cmd.torque_nm[3];
   EXPECT_NEAR(total, LlcVehicle{}.equivalentMass_kg() * -5.0 * 0.231, 1e-9);
+}
+
+}  // namespace
+}  // namespace codrive::control
+
+namespace codrive::control {
+namespace {
+
+TEST(YawGainSchedule, KeepsTheGainTimesLoopDelayConstantAndNeverExceedsTheTunedGain) {
+  const YawRateControllerParams p{5000.0};
+  const YawGainSchedule s{true, 0.018, 0.008};
+  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, 0.010), 5000.0);  // the reference delay
+  EXPECT_NEAR(scheduledYawGain_nm_per_radps(p, s, 0.025), 5000.0 * 0.018 / 0.033, 1e-9);
+  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, 0.002), 5000.0);  // capped
+  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, std::nan("")), 5000.0);
+  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, YawGainSchedule{}, 0.1), 5000.0) << "off: fixed gain";
+}
+
+TEST(YawGainSchedule, AnOlderEstimateGivesASmallerYawMoment) {
+  Llc fresh(LlcGains{}, LlcVehicle{});
+  Llc stale(LlcGains{}, LlcVehicle{});
+  ASSERT_TRUE(fresh.setTrajectory(constantTargets(0.0, 0.0, 8.0, 0.3, 0.0)));
+  ASSERT_TRUE(stale.setTrajectory(constantTargets(0.0, 0.0, 8.0, 0.3, 0.0)));
+  VehicleState est;
+  est.vx_mps = 8.0;
+  est.t_s = 0.09;
+  fresh.step(0.1, est);
+  est.t_s = 0.075;
+  stale.step(0.1, est);
+  EXPECT_NEAR(stale.diagnostics().yaw_moment_demand_nm / fresh.diagnostics().yaw_moment_demand_nm,
+              0.018 / (0.008 + 0.025), 1e-6);
 }
 
 }  // namespace

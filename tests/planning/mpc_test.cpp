@@ -215,6 +215,29 @@ TEST_F(MpcDefaultTrack, NoisyLowSpeedEstimatesGiveOneLaunchPlan) {
   }
 }
 
+TEST_F(MpcDefaultTrack, LowSpeedRestartHasHysteresis) {
+  // From standstill every tick starts from the line until the dynamic speed; a car that has
+  // rolled above it and dips below (latency, a slow corner exit) keeps its warm-started plan
+  // down to the kinematic speed, so ticks near one threshold cannot alternate launch and plan.
+  MpcCurv mpc(race_->vehicle, race_->mpc, race_->line, race_->track);
+  const model::LowSpeedBlend& b = race_->mpc.low_speed;
+  const double speeds[] = {0.5 * (b.v_kinematic_mps + b.v_dynamic_mps), b.v_dynamic_mps + 0.5,
+                           0.5 * (b.v_kinematic_mps + b.v_dynamic_mps), 0.5 * b.v_kinematic_mps,
+                           0.5 * (b.v_kinematic_mps + b.v_dynamic_mps)};
+  const bool from_line[] = {true, false, false, true, true};
+  double s = 5.0;
+  for (int i = 0; i < 5; ++i) {
+    MpcEstimate e;
+    e.t_s = i * race_->mpc.stageTime_s();
+    e.s_m = s;
+    e.x.setZero();
+    e.x(X::kVx) = speeds[i];
+    const MpcPlan& p = mpc.step(e);
+    EXPECT_EQ(p.reinitialised, from_line[i]) << "tick " << i << " at " << speeds[i] << " m/s";
+    s += 0.1;
+  }
+}
+
 TEST(MpcSettingsFile, BadKeysNameFileAndLine) {
   std::ifstream in(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
