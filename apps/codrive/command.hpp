@@ -22,5 +22,6 @@ void addManeuverCommand(CLI::App& root, Action& action);
 void addCompareCommand(CLI::App& root, Action& action);
 void addReportCommand(CLI::App& root, Action& action);
 void addIdentifyCommand(CLI::App& root, Action& action);
+void addStudyCommand(CLI::App& root, Action& action);
 
 }  // namespace codrive::app

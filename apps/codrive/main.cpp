@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   app::addCompareCommand(root, action);
   app::addReportCommand(root, action);
   app::addIdentifyCommand(root, action);
+  app::addStudyCommand(root, action);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -55,7 +55,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   const bool baseline = opt.stack == "baseline";
   const MpcDelayMode mpc_mode = parseMpcDelayMode(opt.mpc_delay);
 
-  CarParams car_params = loadCarParams(files.vehicle_file);
+  CarParams car_params = files.plant ? *files.plant : loadCarParams(files.vehicle_file);
   car_params.sensors.noise_enabled = opt.noise;
   const control::LlcConfig llc_config = control::loadLlcConfig(files.llc_file);
   const control::LlcVehicle nominal = nominalVehicle(p);

@@ -9,6 +9,8 @@
 // messages (messages.hpp) over links that hold each link's latency (loop_links.hpp, from the
 // vehicle file's sim.delays and LoopOptions::mpc_delay); an executor (executor.hpp) runs them.
 // Laps, figures and the log are observers (observers/) of the links, not part of any controller.
+#include <optional>
+
 #include "sim/closed_loop/loop_options.hpp"
 #include "sim/closed_loop/race_setup.hpp"
 #include "sim/closed_loop/run_summary.hpp"
@@ -18,6 +20,8 @@ namespace codrive::sim {
 struct CarLoopFiles {
   std::string vehicle_file;  ///< its sim: section configures the plant
   std::string llc_file;      ///< LLC gains
+  /// When set, the plant instead of the vehicle file's sim: section (a perturbed car, codrive study).
+  std::optional<CarParams> plant = std::nullopt;
 };
 
 RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const LoopOptions& options);

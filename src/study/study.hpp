@@ -1,0 +1,52 @@
+#pragma once
+// codrive study: a Monte Carlo study of the closed loop under model mismatch. Run i drives the
+// four-wheel plant perturbed by draw i (perturbation.hpp) with each requested stack; TRO is
+// solved once per stack and shared read-only by all runs, which go in parallel on a small pool
+// of threads. The result is study.json (README: "codrive study"); shards of one study merge into
+// exactly the result of the unsharded study.
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "study/study_config.hpp"
+
+namespace codrive::study {
+
+struct StudyOptions {
+  std::string track_file, vehicle_file, mpc_file, llc_file, config_file;
+  double track_margin_m = 0.6;
+  double vmax_mps = std::numeric_limits<double>::infinity();
+  int runs = 1;
+  int laps = 1;
+  std::vector<std::string> stacks{"full"};  ///< "full" and/or "baseline", in this order
+  std::uint64_t seed = 1;
+  int jobs = 1;
+  int shard_index = 1, shard_count = 1;     ///< 1-based K of M: the runs i with i % M == K - 1
+  bool noise = true;
+};
+
+/// Called (serialised) after each finished run with its JSON, the runs done and the total.
+using StudyProgress = std::function<void(const nlohmann::json& run, int done, int total)>;
+
+/// Runs the study (its shard) and returns study.json. Bad input -> InputError.
+nlohmann::json runStudy(const StudyOptions& options, const StudyProgress& progress = {});
+
+/// Sorts the runs (by id, then stack in settings order) and computes `stacks` from them; the one
+/// place where both a study and a merge of its shards get their result, so the two are identical.
+/// tro_lap_time_s: per stack name.
+nlohmann::json assembleStudy(nlohmann::json settings, nlohmann::json runs, const nlohmann::json& tro_lap_time_s,
+                             nlohmann::json timing);
+
+/// Merges shards (each a study.json with its file name for messages) into the unsharded result.
+/// Shards of different studies (track, laps, seed, runs, stacks, ranges), a shard given twice or
+/// a missing shard -> InputError naming the file.
+nlohmann::json mergeStudies(const std::vector<std::pair<std::string, nlohmann::json>>& shards);
+
+/// The study's ranges as study.json writes them.
+nlohmann::json rangesJson(const StudyConfig& config);
+
+}  // namespace codrive::study

@@ -1,0 +1,67 @@
+#include "study/study_config.hpp"
+
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "core/yaml_strict.hpp"
+
+namespace codrive::study {
+
+namespace {
+struct Bounds {
+  const char* name;
+  double lo, hi;  ///< what the loader accepts for min and max
+};
+// Wide physical sanity bounds; the study's ranges themselves live in study.yaml.
+const Bounds kBounds[] = {
+    {"mass_rel_1", -0.5, 0.5},           {"yaw_inertia_rel_1", -0.5, 0.5},
+    {"peak_friction_rel_1", -0.5, 0.5},  {"load_sensitivity_1", -1.0, 0.0},
+    {"cog_shift_m", -0.3, 0.3},          {"lift_rel_1", -0.9, 1.0},
+    {"steering_dead_time_s", 0.0, 0.2},  {"sensor_latency_s", 0.0, 0.2},
+};
+}  // namespace
+
+const std::vector<std::string>& rangeNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const Bounds& b : kBounds) v.emplace_back(b.name);
+    return v;
+  }();
+  return names;
+}
+
+const Range& StudyConfig::range(const std::string& name) const {
+  for (const Range& r : ranges)
+    if (r.name == name) return r;
+  throw std::logic_error("no study range '" + name + "'");
+}
+
+StudyConfig loadStudyConfig(const std::string& path) {
+  core::YamlSection root(core::loadYamlFile(path), path, "");
+  StudyConfig c;
+  {
+    auto p = root.section("perturbation");
+    for (const Bounds& b : kBounds) {
+      auto s = p.section(b.name);
+      Range r;
+      r.name = b.name;
+      r.min = s.number("min", b.lo, b.hi);
+      r.max = s.number("max", b.lo, b.hi);
+      if (r.min > r.max)
+        throw InputError(path, s.lineOf("max"),
+                         "'perturbation." + r.name + "': max (" + std::to_string(r.max) + ") is below min (" +
+                             std::to_string(r.min) + ")");
+      s.finish();
+      c.ranges.push_back(r);
+    }
+    p.finish();
+  }
+  c.mpc_computation_delay = root.text("mpc_computation_delay");
+  if (c.mpc_computation_delay != "fixed" && c.mpc_computation_delay != "off")
+    throw InputError(path, root.lineOf("mpc_computation_delay"),
+                     "'mpc_computation_delay' must be fixed or off, not '" + c.mpc_computation_delay + "'");
+  root.finish();
+  return c;
+}
+
+}  // namespace codrive::study
