@@ -1,0 +1,230 @@
+// The study's pieces without running a car: its config loader, the draws (run i is the same car
+// whatever else), the perturbed plant, and the merge of shards (exact, and refusing foreign shards).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "study/perturbation.hpp"
+#include "study/study.hpp"
+#include "study/study_config.hpp"
+
+namespace codrive::study {
+namespace {
+
+using nlohmann::json;
+
+std::string bundledText() {
+  std::ifstream in(CODRIVE_STUDY_YAML);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string writeTemp(const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/study_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+int lineOf(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  if (at == std::string::npos) return -1;
+  int line = 1;
+  for (std::size_t i = 0; i < at; ++i) line += text[i] == '\n';
+  return line;
+}
+
+/// Loading `text` fails with InputError at `line` (0: any line) and a message containing `what`.
+void expectError(const std::string& text, int line, const std::string& what) {
+  const std::string path = writeTemp(text);
+  try {
+    loadStudyConfig(path);
+    ADD_FAILURE() << "no error for:\n" << text;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    if (line > 0) {
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(StudyConfig, BundledRangesAreTheStudysRanges) {
+  const StudyConfig c = loadStudyConfig(CODRIVE_STUDY_YAML);
+  ASSERT_EQ(c.ranges.size(), rangeNames().size());
+  EXPECT_DOUBLE_EQ(c.range("mass_rel_1").min, -0.10);
+  EXPECT_DOUBLE_EQ(c.range("mass_rel_1").max, 0.10);
+  EXPECT_DOUBLE_EQ(c.range("yaw_inertia_rel_1").max, 0.15);
+  EXPECT_DOUBLE_EQ(c.range("peak_friction_rel_1").min, -0.10);
+  EXPECT_DOUBLE_EQ(c.range("load_sensitivity_1").min, -0.25);
+  EXPECT_DOUBLE_EQ(c.range("load_sensitivity_1").max, -0.05);
+  EXPECT_DOUBLE_EQ(c.range("cog_shift_m").max, 0.05);
+  EXPECT_DOUBLE_EQ(c.range("lift_rel_1").min, -0.15);
+  EXPECT_DOUBLE_EQ(c.range("steering_dead_time_s").min, 0.010);
+  EXPECT_DOUBLE_EQ(c.range("steering_dead_time_s").max, 0.050);
+  EXPECT_DOUBLE_EQ(c.range("sensor_latency_s").min, 0.005);
+  EXPECT_DOUBLE_EQ(c.range("sensor_latency_s").max, 0.025);
+  EXPECT_EQ(c.mpc_computation_delay, "fixed");
+}
+
+TEST(StudyConfig, ErrorsNameFileLineAndKey) {
+  const std::string t = bundledText();
+  auto replaced = [&t](const std::string& from, const std::string& to) {
+    std::string s = t;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  // unknown key inside a range, and at the top
+  {
+    const std::string s = replaced("  mass_rel_1:  ", "  mass_rel_1:\n    mean: 0.0\n  ");
+    expectError(s, 0, "mean");
+  }
+  expectError(t + "extra_key: 1\n", lineOf(t + "extra_key: 1\n", "extra_key"), "extra_key");
+  // duplicate key
+  {
+    const std::string s = replaced("perturbation:\n", "perturbation:\n  lift_rel_1:\n    min: 0.0\n    max: 0.1\n");
+    const int second = static_cast<int>(std::count(s.begin(), s.begin() + s.rfind("  lift_rel_1:"), '\n')) + 1;
+    expectError(s, second, "duplicate");  // at its second occurrence
+  }
+  // missing range and missing bound
+  {
+    const std::string from = "  cog_shift_m:";
+    std::string s = t;
+    const std::size_t a = s.find(from), b = s.find("  lift_rel_1:");
+    s.erase(a, b - a);
+    expectError(s, 0, "cog_shift_m");
+  }
+  expectError(replaced("    min: -0.25\n", ""), 0, "load_sensitivity_1.min");
+  // out of range, min above max, a bad mode
+  {
+    const std::string s = replaced("    max: 0.050", "    max: 5.0");
+    expectError(s, lineOf(s, "max: 5.0"), "steering_dead_time_s");
+  }
+  {
+    const std::string s = replaced("    min: -0.15              #     least", "    min: 0.5              #     least");
+    expectError(s, lineOf(s, "yaw_inertia_rel_1") + 2, "below min");
+  }
+  {
+    const std::string s = replaced("mpc_computation_delay: fixed", "mpc_computation_delay: sometimes");
+    expectError(s, lineOf(s, "mpc_computation_delay: sometimes"), "fixed or off");
+  }
+}
+
+TEST(StudyDraw, RunIDependsOnSeedAndIdOnly) {
+  const StudyConfig c = loadStudyConfig(CODRIVE_STUDY_YAML);
+  // the draw takes no run count, thread count or shard: run i is (seed, i) alone
+  const RunDraw a = drawRun(c, 7, 3), b = drawRun(c, 7, 3);
+  EXPECT_EQ(a.noise_seed, b.noise_seed);
+  EXPECT_EQ(a.values, b.values);
+  EXPECT_NE(drawRun(c, 7, 4).values, a.values);
+  EXPECT_NE(drawRun(c, 8, 3).values, a.values);
+  EXPECT_NE(drawRun(c, 7, 4).noise_seed, a.noise_seed);
+  // every value inside its range, and the ranges are covered
+  for (int i = 0; i < 400; ++i) {
+    const RunDraw d = drawRun(c, 1, i);
+    ASSERT_EQ(d.values.size(), rangeNames().size());
+    for (const auto& [name, v] : d.values) {
+      EXPECT_GE(v, c.range(name).min) << name;
+      EXPECT_LE(v, c.range(name).max) << name;
+    }
+  }
+  double lo = 1.0, hi = -1.0;
+  for (int i = 0; i < 400; ++i) {
+    const double m = drawRun(c, 1, i).value("mass_rel_1");
+    lo = std::min(lo, m);
+    hi = std::max(hi, m);
+  }
+  EXPECT_LT(lo, -0.09);
+  EXPECT_GT(hi, 0.09);
+  // golden values: the stream must not change between builds or standard libraries
+  EXPECT_EQ(drawRun(c, 1, 0).noise_seed, 6791897765849424158ull);
+  EXPECT_DOUBLE_EQ(drawRun(c, 1, 0).value("mass_rel_1"), 0.0887128461729709);
+}
+
+TEST(StudyDraw, PerturbsThePlantAsConfigured) {
+  const StudyConfig c = loadStudyConfig(CODRIVE_STUDY_YAML);
+  const sim::CarParams nominal;
+  const RunDraw d = drawRun(c, 5, 2);
+  const sim::CarParams p = perturbedPlant(nominal, d, c);
+  EXPECT_DOUBLE_EQ(p.chassis.mass_kg, nominal.chassis.mass_kg * (1.0 + d.value("mass_rel_1")));
+  EXPECT_DOUBLE_EQ(p.chassis.yaw_inertia_kgm2, nominal.chassis.yaw_inertia_kgm2 * (1.0 + d.value("yaw_inertia_rel_1")));
+  const double mu = 1.0 + d.value("peak_friction_rel_1");
+  EXPECT_DOUBLE_EQ(p.tyre.longitudinal.d_1, nominal.tyre.longitudinal.d_1 * mu);
+  EXPECT_DOUBLE_EQ(p.tyre.lateral.d_1, nominal.tyre.lateral.d_1 * mu);
+  EXPECT_DOUBLE_EQ(p.tyre.load_sensitivity_1, d.value("load_sensitivity_1"));
+  EXPECT_NEAR(p.chassis.wheelbase_m(), nominal.chassis.wheelbase_m(), 1e-12);
+  EXPECT_DOUBLE_EQ(p.chassis.lf_m, nominal.chassis.lf_m - d.value("cog_shift_m"));
+  EXPECT_DOUBLE_EQ(p.aero.lift_coeff_ns2pm2, nominal.aero.lift_coeff_ns2pm2 * (1.0 + d.value("lift_rel_1")));
+  EXPECT_DOUBLE_EQ(p.delays.steering_s, d.value("steering_dead_time_s"));
+  EXPECT_DOUBLE_EQ(p.delays.sensors_s, d.value("sensor_latency_s"));
+  EXPECT_DOUBLE_EQ(p.delays.mpc_computation_s, nominal.delays.mpc_computation_s);
+  StudyConfig off = c;
+  off.mpc_computation_delay = "off";
+  EXPECT_DOUBLE_EQ(perturbedPlant(nominal, d, off).delays.mpc_computation_s, 0.0);
+}
+
+/// A synthetic study of `runs` runs (both stacks) as shard k of m.
+json fakeShard(int runs, int k, int m, std::uint64_t seed = 1) {
+  const StudyConfig c = loadStudyConfig(CODRIVE_STUDY_YAML);
+  json settings = {{"track", "t"},   {"track_length_m", 100.0}, {"laps", 2},
+                   {"runs", runs},   {"seed", seed},            {"stacks", {"full", "baseline"}},
+                   {"noise", true},  {"ranges", rangesJson(c)}, {"shard", {{"index", k}, {"count", m}}}};
+  json list = json::array();
+  for (int i = runs - 1; i >= 0; --i) {  // out of order on purpose
+    if (i % m != k - 1) continue;
+    for (const char* stack : {"baseline", "full"}) {
+      const bool ok = (i + (stack[0] == 'f')) % 3 != 0;
+      json r = {{"id", i},
+                {"stack", stack},
+                {"completed", ok},
+                {"left_track", !ok},
+                {"best_lap_s", 20.0 + 0.1 * i + (stack[0] == 'b' ? 1.0 : 0.0)},
+                {"mpc_max_ms", 3.0 + k}};
+      list.push_back(r);
+    }
+  }
+  return assembleStudy(settings, list, {{"full", 19.0}, {"baseline", 19.5}}, {{"wall_time_s", 1.0 * k}});
+}
+
+TEST(StudyMerge, ShardsMergeIntoTheUnshardedStudy) {
+  const json whole = fakeShard(7, 1, 1);
+  for (int m : {2, 3, 7, 9}) {
+    std::vector<std::pair<std::string, json>> shards;
+    for (int k = m; k >= 1; --k) shards.emplace_back("shard" + std::to_string(k), fakeShard(7, k, m));
+    json merged = mergeStudies(shards);
+    json a = whole;
+    a.erase("timing");
+    merged.erase("timing");
+    for (json* j : {&a, &merged})
+      for (json& r : (*j)["runs"]) r.erase("mpc_max_ms");
+    EXPECT_EQ(merged, a) << "M = " << m;
+  }
+  const json& full = whole.at("stacks").at("full");
+  EXPECT_EQ(full.at("runs"), 7);
+  EXPECT_EQ(whole.at("runs").front().at("stack"), "full");  // sorted by id, then stack order
+  EXPECT_EQ(whole.at("runs").front().at("id"), 0);
+}
+
+TEST(StudyMerge, RefusesShardsOfAnotherStudyAndIncompleteSets) {
+  auto expectRefused = [](const std::vector<std::pair<std::string, json>>& shards, const std::string& what) {
+    try {
+      mergeStudies(shards);
+      ADD_FAILURE() << "merged: " << what;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expectRefused({{"a", fakeShard(4, 1, 2)}, {"b", fakeShard(4, 2, 2, 9)}}, "another study");
+  expectRefused({{"a", fakeShard(4, 1, 2)}, {"b", fakeShard(5, 2, 2)}}, "another study");
+  expectRefused({{"a", fakeShard(4, 1, 2)}, {"b", fakeShard(4, 1, 2)}}, "twice");
+  expectRefused({{"a", fakeShard(4, 1, 3)}, {"b", fakeShard(4, 2, 3)}}, "3 missing");
+  expectRefused({{"a", fakeShard(4, 1, 2)}, {"b", fakeShard(4, 2, 3)}}, "shard of 3");
+}
+
+}  // namespace
+}  // namespace codrive::study
