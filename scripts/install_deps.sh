@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages codrive builds and runs with (run as root).
 set -euo pipefail
 packages=(cmake g++ make pkg-config coinor-libipopt-dev libopenblas0-serial libeigen3-dev libyaml-cpp-dev
-          nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev)
+          nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+          slurm-wlm munge parallel)  # the last three: scripts/slurm_study.sh and its test (a local Slurm)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then

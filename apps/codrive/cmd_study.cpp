@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "core/error.hpp"
 #include "report/output_file.hpp"
+#include "sim/car/car_params.hpp"
 #include "study/study.hpp"
 #include "track_options.hpp"
 
@@ -115,6 +116,8 @@ int runStudyCommand(const StudyCliOptions& o) {
   s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   s.noise = o.noise == "on";
   parseShard(o.shard, s.shard_index, s.shard_count);
+  study::loadStudyConfig(s.config_file);  // bad input before anything is printed
+  sim::loadCarParams(s.vehicle_file);
   report::ensureDirectory(o.out);
   std::cerr << "codrive: study of " << s.runs << " runs x " << s.laps << " laps on " << s.track_file << " (shard "
             << s.shard_index << "/" << s.shard_count << ", " << s.jobs << " jobs), ranges from " << s.config_file

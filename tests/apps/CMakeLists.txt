@@ -2,3 +2,8 @@ codrive_add_test(cli_tests
   SOURCES cli_test.cpp
   LIBS codrive_core codrive_model codrive_sim nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests codrive)
+codrive_add_test(study_cli_tests
+  SOURCES study_cli_test.cpp
+  LIBS codrive_core nlohmann_json::nlohmann_json)
+add_dependencies(study_cli_tests codrive)
+target_compile_definitions(study_cli_tests PRIVATE CODRIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
