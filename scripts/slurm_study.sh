@@ -28,7 +28,7 @@ case "$shards" in ''|*[!0-9]*) echo "slurm_study.sh: SHARDS must be a positive n
 [ "$shards" -ge 1 ] || { echo "slurm_study.sh: SHARDS must be >= 1" >&2; exit 2; }
 mkdir -p "$out/logs"
 out=$(cd "$out" && pwd)
-track=$(realpath "$track")
+[ -e "$track" ] && track=$(realpath "$track")   # else the name of a bundled track
 extra=(--jobs 1 "$@")   # a later --jobs in "$@" wins
 study_cmd() {  # the shard command with the task's index as $1 (quoted for a shell)
   printf '%q ' "$codrive" study --track "$track" --runs "$runs" --laps "$laps" "${extra[@]}"
