@@ -57,7 +57,9 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   const bool baseline = opt.stack == "baseline";
   const MpcDelayMode mpc_mode = parseMpcDelayMode(opt.mpc_delay);
 
+  // the plant: the vehicle file's car, or a perturbed one (a study); the stack knows only the file
   CarParams car_params = files.plant ? *files.plant : loadCarParams(files.vehicle_file);
+  const LinkDelays configured = files.plant ? loadCarParams(files.vehicle_file).delays : car_params.delays;
   car_params.sensors.noise_enabled = opt.noise;
   const control::LlcConfig llc_config = control::loadLlcConfig(files.llc_file);
   const control::LlcVehicle nominal = nominalVehicle(p);
@@ -73,8 +75,8 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
     llc = std::make_unique<control::Llc>(llc_config.full, nominal);
   LatencyPrediction latency;
   latency.predict = baseline;
-  latency.sensors_s = car_params.delays.sensors_s;
-  latency.computation_s = car_params.delays.mpc_computation_s;
+  latency.sensors_s = configured.sensors_s;
+  latency.computation_s = configured.mpc_computation_s;
 
   // components and the links between them; the links hold every latency
   LoopLinks links(car_params.delays, mpc_mode);

@@ -17,11 +17,13 @@
 
 namespace codrive::sim {
 
-/// The latency the baseline's MPC predicts over; predict = false (the full stack): none.
+/// The latency the baseline's MPC predicts over; predict = false (the full stack): none. Both
+/// are the stack's configured figures (the vehicle file's delays), not the plant's: in a study
+/// the car's own latencies differ from what the stack was set up for.
 struct LatencyPrediction {
   bool predict = false;
   double sensors_s = 0.0;        ///< age of the estimate at the MPC tick
-  /// MPC tick -> its first input acts: the configured link delay, under --mpc-delay measured
+  /// MPC tick -> its first input acts: the stack's configured delay, under --mpc-delay measured
   /// too (the stack knows its budget, not how long the next solve will take)
   double computation_s = 0.0;
 };
