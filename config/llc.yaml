@@ -11,6 +11,21 @@ full:
                                  # steering dead time and about 30 ms of the steering actuator's
                                  # second-order response (2 zeta / omega_n), less what the
                                  # steering compensator recovers
+  adaptive_delay_shift: true     # true: the shift moves with the steering lag measured online
+                                 # (steering command -> measured angle): shift = delay_shift_s +
+                                 # (estimate - steering_lag_reference_s). A car's steering dead
+                                 # time is known only roughly; 30 ms more of it turns the car in
+                                 # 30 ms late in every corner
+  steering_lag_reference_s: 0.061 # the lag delay_shift_s is tuned for: the nominal car's measured
+                                 # lag (20 ms dead time + the servo's response); also the estimate
+                                 # until the steering has moved enough to tell the candidates apart
+  steering_lag_min_s: 0.02       # candidate lags from min to max in steps (a bank of pure delays)
+  steering_lag_max_s: 0.12
+  steering_lag_step_s: 0.005     # 5 ms: the LLC period; a parabola refines between candidates
+  steering_lag_memory_s: 10.0    # forgetting time of each candidate's squared error: many corners
+  steering_lag_min_contrast_1: 1.0  # the worst candidate's error at least twice the best one's
+  steering_lag_min_spread_rad: 0.005  # and their RMS difference above the angle sensor's noise
+                                 # (2 mrad) before the estimate replaces the reference
   fallback_decel_mps2: 5.0       # slow-down past the end of the last MPC trajectory: firm but
                                  # well inside the grip (about 0.3 of the tyre limit)
   fallback_stop_speed_mps: 1.0   # the slow-down fades out below this speed: stop, never reverse

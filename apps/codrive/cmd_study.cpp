@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "core/error.hpp"
 #include "report/output_file.hpp"
+#include "report/summary_writer.hpp"
 #include "sim/car/car_params.hpp"
 #include "study/study.hpp"
 #include "track_options.hpp"
@@ -27,6 +28,7 @@ struct StudyCliOptions {
   int jobs = 0;
   std::string shard = "1/1";
   std::string noise = "on";
+  bool keep_runs = false;
   std::string config_file, mpc_file, llc_file;
   std::string out;
   std::vector<std::string> merge_dirs;
@@ -116,6 +118,13 @@ int runStudyCommand(const StudyCliOptions& o) {
   s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   s.noise = o.noise == "on";
   parseShard(o.shard, s.shard_index, s.shard_count);
+  if (o.keep_runs)
+    s.on_run = [dir = o.out](int id, const std::string& stack, const sim::RunSummary& run) {
+      const std::string run_dir = dir + "/runs/" + std::to_string(id) + "_" + stack;
+      report::ensureDirectory(run_dir);
+      report::writeSummaryJson(run, run_dir + "/summary.json");
+      report::writeLogCsv(run, run_dir + "/log.csv");
+    };
   study::loadStudyConfig(s.config_file);  // bad input before anything is printed
   sim::loadCarParams(s.vehicle_file);
   report::ensureDirectory(o.out);
@@ -173,6 +182,7 @@ void addStudyCommand(CLI::App& root, Action& action) {
   sub->add_option("--jobs", o->jobs, "runs in parallel (default: the number of cores)")->check(CLI::Range(1, 1024));
   sub->add_option("--shard", o->shard, "K/M: only the runs i with i % M == K - 1 (1-based K)");
   sub->add_option("--noise", o->noise, "sensor noise on|off")->check(CLI::IsMember({"on", "off"}));
+  sub->add_flag("--keep-runs", o->keep_runs, "also write each run's summary.json and log.csv to DIR/runs/ID_STACK/");
   sub->add_option("--config", o->config_file, "perturbation ranges (default: bundled config/study.yaml)");
   sub->add_option("--mpc-config", o->mpc_file, "MPC-Curv tuning (default: bundled config/mpc.yaml)");
   sub->add_option("--llc-config", o->llc_file, "LLC tuning (default: bundled config/llc.yaml)");

@@ -13,7 +13,8 @@ Llc::Llc(const LlcGains& gains, const LlcVehicle& vehicle)
       sampler_(gains.sampler),
       acceleration_(gains.acceleration, vehicle),
       loads_(gains.loads, vehicle),
-      allocator_(vehicle.geometry(), vehicle.wheel_radius_m) {}
+      allocator_(vehicle.geometry(), vehicle.wheel_radius_m),
+      steering_lag_(gains.steering_lag) {}
 
 bool Llc::setTrajectory(const TargetTrajectory& trajectory) {
   return sampler_.setTrajectory(trajectory);
@@ -23,6 +24,7 @@ void Llc::reset() {
   sampler_.clear();
   acceleration_.reset();
   loads_.reset();
+  steering_lag_.reset();
   clock_.reset();
   diagnostics_ = LlcDiagnostics{};
 }
@@ -34,7 +36,11 @@ ActuatorCommand Llc::step(double t_s, const VehicleState& est) {
 
   LlcDiagnostics& d = diagnostics_;
   d.t_s = t_s;
-  d.targets = sampler_.sample(t_s, vx);
+  steering_lag_.observe(est.t_s, est.delta_rad);
+  d.delay_shift_s = gains_.sampler.delay_shift_s;
+  if (gains_.adaptive_shift)
+    d.delay_shift_s = std::max(0.0, d.delay_shift_s + steering_lag_.lag_s() - gains_.steering_lag.configured_s);
+  d.targets = sampler_.sample(t_s, vx, d.delay_shift_s);
   d.fallback = d.targets.fallback;
   d.normal_load_n = loads_.update(vx, est.ax_mps2, est.ay_mps2, dt);
   d.torque_limit_nm = wheelTorqueLimits_nm(vehicle_, est.omega_radps);
@@ -68,6 +74,7 @@ ActuatorCommand Llc::step(double t_s, const VehicleState& est) {
                                                  est.ddelta_radps, vehicle_.delta_max_rad);
   command.brake_pressure_pa = 0.0;  // regenerative braking only, as in the paper's runs
   d.steering_command_rad = command.steering_rad;
+  steering_lag_.recordCommand(t_s, command.steering_rad);
   d.steering_saturated = std::abs(command.steering_rad) >= vehicle_.delta_max_rad;
   return command;
 }

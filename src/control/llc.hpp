@@ -5,6 +5,7 @@
 //   tau_total =  PID(a_x_target - a_x) + m a_x_target + q
 //   wheels    <- TorqueAllocator (load-proportional split + torque vectoring, wheel limits)
 //   delta_act =  delta_t + K_P (delta_t - delta) + K_D (ddelta_t - ddelta)
+//   shift     <- the configured delay shift, moved by the measured steering lag
 // Construct once; step() does not allocate and never throws.
 #include "control/acceleration_controller.hpp"
 #include "control/control_clock.hpp"
@@ -12,6 +13,7 @@
 #include "control/low_level_controller.hpp"
 #include "control/normal_load_estimator.hpp"
 #include "control/steering_compensator.hpp"
+#include "control/steering_lag_estimator.hpp"
 #include "control/target_sampler.hpp"
 #include "control/torque_allocator.hpp"
 #include "control/yaw_rate_controller.hpp"
@@ -25,6 +27,10 @@ struct LlcGains {
   YawGainSchedule yaw_schedule{true};
   AccelerationControllerParams acceleration;
   SteeringCompensatorParams steering;
+  /// The delay shift follows the measured steering lag: shift = sampler.delay_shift_s +
+  /// (estimate - steering_lag.configured_s), the configured lag being the one the shift is tuned for.
+  bool adaptive_shift = true;
+  SteeringLagEstimatorParams steering_lag;
   NormalLoadEstimatorParams loads;
 };
 
@@ -45,6 +51,7 @@ class Llc final : public LowLevelController {
   AccelerationController acceleration_;
   NormalLoadEstimator loads_;
   TorqueAllocator allocator_;
+  SteeringLagEstimator steering_lag_;
   ControlClock clock_;
   LlcDiagnostics diagnostics_;
 };

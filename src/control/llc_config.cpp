@@ -122,6 +122,13 @@ LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file) 
   constexpr bool kExclusive = false;
   const std::vector<NumberKey> full_keys = {
       {"delay_shift_s", &f.sampler.delay_shift_s, 0.0, kInclusive, 0.5},
+      {"steering_lag_reference_s", &f.steering_lag.configured_s, 0.0, kInclusive, 0.5},
+      {"steering_lag_min_s", &f.steering_lag.min_s, 0.0, kInclusive, 0.5},
+      {"steering_lag_max_s", &f.steering_lag.max_s, 0.0, kExclusive, 0.5},
+      {"steering_lag_step_s", &f.steering_lag.step_s, 0.0, kExclusive, 0.1},
+      {"steering_lag_memory_s", &f.steering_lag.forgetting_time_s, 0.0, kExclusive, 100.0},
+      {"steering_lag_min_contrast_1", &f.steering_lag.min_contrast_1, 0.0, kInclusive, 100.0},
+      {"steering_lag_min_spread_rad", &f.steering_lag.min_spread_rad, 0.0, kInclusive, 1.0},
       {"fallback_decel_mps2", &f.sampler.fallback_decel_mps2, 0.0, kExclusive, 30.0},
       {"fallback_stop_speed_mps", &f.sampler.fallback_stop_speed_mps, 0.0, kExclusive, 10.0},
       {"yaw_kp_nm_per_radps", &f.yaw.kp_nm_per_radps, 0.0, kExclusive, 1e5},
@@ -153,6 +160,7 @@ LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file) 
       {"kp_nm_per_mps", &m.kp_nm_per_mps, 0.0, kExclusive, 1e5},
       {"ki_nm_per_m", &m.ki_nm_per_m, 0.0, kExclusive, 1e7},
   };
+  const std::vector<BoolKey> full_bools = {{"adaptive_delay_shift", &f.adaptive_shift}};
   const std::vector<BoolKey> motor_bools = {{"traction_control", &m.traction_control}};
 
   std::set<std::string> seen;
@@ -161,7 +169,7 @@ LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file) 
     const std::string name = it->first.IsScalar() ? it->first.Scalar() : "";
     if (!seen.insert(name).second) throw InputError(file, line, "duplicate section " + name);
     if (name == "full") {
-      SectionReader(file, name).read(it->second, line, full_keys, {});
+      SectionReader(file, name).read(it->second, line, full_keys, full_bools);
     } else if (name == "baseline") {
       SectionReader(file, name).read(it->second, line, baseline_keys, {});
     } else if (name == "motor") {

@@ -21,6 +21,8 @@ struct LlcDiagnostics {
   WheelArray normal_load_n{};         ///< estimated wheel loads
   WheelArray torque_limit_nm{};       ///< per-wheel limit used (torque and power)
   double steering_command_rad = 0.0;
+  double delay_shift_s = 0.0;         ///< the targets' lead this tick (the full LLC's adapts to
+                                      ///< the measured steering lag; 0 for the baseline)
   bool fallback = false;              ///< targets are the slow-down (no valid trajectory)
   bool total_saturated = false;       ///< the total-torque demand hit the wheels' combined limit
   bool wheel_limited = false;         ///< at least one wheel torque was limited in the split

@@ -102,9 +102,9 @@ LlcTargets TargetSampler::fallback(double vx_mps) const {
   return out;
 }
 
-LlcTargets TargetSampler::sample(double t_s, double vx_mps) {
+LlcTargets TargetSampler::sample(double t_s, double vx_mps, double delay_shift_s) {
   if (trajectory_.empty() || !std::isfinite(t_s)) return fallback(vx_mps);
-  const double t = t_s + params_.delay_shift_s;
+  const double t = t_s + (std::isfinite(delay_shift_s) ? std::max(delay_shift_s, 0.0) : params_.delay_shift_s);
   const std::size_t n = trajectory_.size();
   const auto& ts = trajectory_.t_s;
   if (t > ts[n - 1]) return fallback(vx_mps);

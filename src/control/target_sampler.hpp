@@ -42,7 +42,9 @@ class TargetSampler {
   void clear();
 
   /// Targets for control time t_s at the current speed vx_mps (used by the slow-down).
-  LlcTargets sample(double t_s, double vx_mps);
+  LlcTargets sample(double t_s, double vx_mps) { return sample(t_s, vx_mps, params_.delay_shift_s); }
+  /// The same with another delay shift (>= 0) than the configured one.
+  LlcTargets sample(double t_s, double vx_mps, double delay_shift_s);
 
   bool hasTrajectory() const { return !trajectory_.empty(); }
   const TargetSamplerParams& params() const { return params_; }

@@ -213,7 +213,7 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
       lo.stack = t.stack;
       lo.noise = o.noise;
       lo.seed = t.draw.noise_seed;
-      lo.keep_log = false;
+      lo.keep_log = static_cast<bool>(o.on_run);
       lo.mpc_delay = "fixed";
       sim::RunSummary s;
       std::string error;
@@ -223,6 +223,7 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
         error = std::string("run failed: ") + e.what();
       }
       results[k] = runJson(t.draw, t.stack, s, error);
+      if (o.on_run && error.empty()) o.on_run(t.draw.id, t.stack, s);
       std::lock_guard<std::mutex> lock(report_mutex);
       ++done;
       if (progress) progress(results[k], done, static_cast<int>(tasks.size()));

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/closed_loop/run_summary.hpp"
 #include "study/study_config.hpp"
 
 namespace codrive::study {
@@ -27,6 +28,9 @@ struct StudyOptions {
   int jobs = 1;
   int shard_index = 1, shard_count = 1;     ///< 1-based K of M: the runs i with i % M == K - 1
   bool noise = true;
+  /// Called (concurrently, from the run's worker thread) with each finished run's summary and log,
+  /// e.g. to write them (`--keep-runs`); empty: runs keep no log.
+  std::function<void(int id, const std::string& stack, const sim::RunSummary& run)> on_run;
 };
 
 /// Called (serialised) after each finished run with its JSON, the runs done and the total.

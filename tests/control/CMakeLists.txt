@@ -6,4 +6,5 @@ codrive_add_test(control_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/acceleration_controller_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/llc_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/llc_config_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/steering_lag_estimator_test.cpp
   LIBS codrive_control)

@@ -20,6 +20,7 @@ struct LogRow {
   double target_ax_mps2, target_r_radps, target_delta_rad, delta_rad, delta_cmd_rad;
   double torque_fl_nm, torque_fr_nm, torque_rl_nm, torque_rr_nm, yaw_moment_nm, mtv_plan_nm, fm_plan_n;
   double slip_fl_1, slip_fr_1, slip_rl_1, slip_rr_1;
+  double delay_shift_s;  ///< the LLC's target lead (full: adapted to the measured steering lag)
   int lap;
   bool emergency;
 };
