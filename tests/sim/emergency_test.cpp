@@ -210,5 +210,23 @@ TEST(EmergencyPlanner, BrakesWithinTheGripToStandstillAlongTheCentreLine) {
   EXPECT_NEAR(t.ax_mps2.front(), -c.decel_mps2, 3.0);
 }
 
+TEST(EmergencyPlanner, BrakesForTheCornerAheadNotJustTheStraight) {
+  // the default circuit's first hairpin (from s = 29 m) seen from 17 m/s at s = 22 m: a firm 8 m/s^2
+  // stop would reach it too fast for the lateral limit
+  const track::ReferencePath track =
+      track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", {});
+  model::VehicleParams p;
+  planning::EmergencySettings c;
+  std::vector<track::FrenetPose> poses;
+  const TargetTrajectory t = planning::EmergencyPlanner(p, c).plan(0.0, track, 22.0, 0.0, 0.0, 17.0, &poses);
+  ASSERT_EQ(poses.size(), t.size());
+  EXPECT_LT(t.ax_mps2.front(), -c.decel_mps2 - 0.2) << "harder than on a straight";
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double kappa = std::abs(track.curvature(poses[k].s_m));
+    EXPECT_LE(t.vx_mps[k] * t.vx_mps[k] * kappa, c.lateral_accel_mps2 + 1.0) << "corner at s = " << poses[k].s_m;
+    EXPECT_LE(std::hypot(t.ax_mps2[k], t.vx_mps[k] * t.r_radps[k]), c.grip_mps2 + 1e-9) << k;
+  }
+}
+
 }  // namespace
 }  // namespace codrive::sim

@@ -24,6 +24,17 @@ double SafetyComponent::predictedExcess_m(const PlanMessage& plan, int stages) c
   return worst;
 }
 
+double SafetyComponent::predictedExcess_m(const std::vector<track::FrenetPose>& poses, double dt_s,
+                                          double horizon_s) const {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < poses.size() && k * dt_s <= horizon_s + 1e-9; ++k) {
+    const double e = bodyExcess_m(*track_, poses[k].s_m, poses[k].n_m, poses[k].mu_rad, body_.edge_margin_m,
+                                  body_.corner_length_m, body_.corner_width_m);
+    worst = std::max(worst, std::isfinite(e) ? e : 1e9);
+  }
+  return worst;
+}
+
 void SafetyComponent::step(double t_s) {
   const planning::EmergencySettings& c = emergency_.settings();
   const VehicleState* est = links_.estimate.receive(t_s);
@@ -50,8 +61,13 @@ void SafetyComponent::step(double t_s) {
       // judged only from a pose inside the track: outside, any plan back runs past the edge first
       const bool inside = bodyExcess_m(*track_, s_m_, n_m_, mu_rad_, body_.edge_margin_m, body_.corner_length_m,
                                        body_.corner_width_m) == 0.0;
-      if (inside && predictedExcess_m(*plan, c.predicted_stages) > c.predicted_excess_m)
-        cause_ = TakeOver::kPlanLeavesTrack;
+      const double plan_excess_m = inside ? predictedExcess_m(*plan, c.predicted_stages) : 0.0;
+      if (plan_excess_m > c.predicted_excess_m) {
+        emergency_.plan(t_s, *track_, s_m_, n_m_, mu_rad_, vx_mps_, &stop_poses_);
+        const auto& ts = plan->targets.t_s;
+        const double judged_s = ts.size() > 1 ? (ts.back() - ts.front()) * c.predicted_stages / (ts.size() - 1) : 0.0;
+        if (predictedExcess_m(stop_poses_, c.dt_s, judged_s) < plan_excess_m) cause_ = TakeOver::kPlanLeavesTrack;
+      }
     }
   }
   TargetsMessage& m = message_;

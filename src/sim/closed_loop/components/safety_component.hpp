@@ -5,12 +5,15 @@
 //   - the MPC has failed failed_ticks times in a row (at most its re-initialisation count),
 //   - a plan from an estimated pose inside the track runs the body more than predicted_excess_m
 //     past the real edge within its first predicted_stages stages (judged on the safety's own
-//     track and the body's corners, not on the planner's bounds), or
+//     track and the body's corners, not on the planner's bounds) and the stop, predicted over
+//     the same time, would run it less far (mid-corner at speed a stop that must keep its
+//     lateral acceleration within its friction circle runs wider than the plan: no safety), or
 //   - the state estimate is not finite.
 // A take-over is a safe stop: it holds until the end of the run (the car stands; driving on is
 // an operator's decision, as on the car). The stop is planned each tick from the newest finite
 // estimate, so a short burst of bad estimates does not leave it without a pose.
 #include <memory>
+#include <vector>
 
 #include "planning/emergency_planner.hpp"
 #include "sim/closed_loop/executor.hpp"
@@ -39,6 +42,8 @@ class SafetyComponent final : public Component {
   TakeOver cause() const { return cause_; }
   /// Largest body excess past the real edges over the first `stages` poses of a plan [m].
   double predictedExcess_m(const PlanMessage& plan, int stages) const;
+  /// The same for the predicted poses of a stop, up to horizon_s after its start [m].
+  double predictedExcess_m(const std::vector<track::FrenetPose>& poses, double dt_s, double horizon_s) const;
 
  private:
   planning::EmergencyPlanner emergency_;
@@ -46,6 +51,7 @@ class SafetyComponent final : public Component {
   BodyGeometry body_;
   Links links_;
   TargetsMessage message_;
+  std::vector<track::FrenetPose> stop_poses_;  ///< scratch: the stop's predicted poses
   std::uint64_t plans_seen_ = 0;
   TakeOver cause_ = TakeOver::kNone;
   bool have_pose_ = false;
