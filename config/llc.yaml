@@ -11,11 +11,16 @@ full:
                                  # steering dead time and about 30 ms of the steering actuator's
                                  # second-order response (2 zeta / omega_n), less what the
                                  # steering compensator recovers
-  adaptive_delay_shift: true     # true: the shift moves with the steering lag measured online
-                                 # (steering command -> measured angle): shift = delay_shift_s +
-                                 # (estimate - steering_lag_reference_s). A car's steering dead
-                                 # time is known only roughly; 30 ms more of it turns the car in
-                                 # 30 ms late in every corner
+  adaptive_delay_shift: true     # true: the shift moves with the delays measured online: the
+                                 # steering lag (steering command -> measured angle) and the
+                                 # estimate's age (its time stamp against the LLC's clock):
+                                 # shift = delay_shift_s + (lag - steering_lag_reference_s) +
+                                 # (age - estimate_age_reference_s). A car's steering dead time
+                                 # is known only roughly (30 ms more of it turns the car in 30 ms
+                                 # late in every corner), and the MPC plans from the estimate as
+                                 # if it were current, so its plan runs late by the estimate's age
+  estimate_age_reference_s: 0.010 # the age delay_shift_s is tuned for: 10 ms sensor latency
+                                 # (the sim.delays.sensors_s of the vehicle file)
   steering_lag_reference_s: 0.061 # the lag delay_shift_s is tuned for: the nominal car's measured
                                  # lag (20 ms dead time + the servo's response); also the estimate
                                  # until the steering has moved enough to tell the candidates apart

@@ -38,8 +38,11 @@ ActuatorCommand Llc::step(double t_s, const VehicleState& est) {
   d.t_s = t_s;
   steering_lag_.observe(est.t_s, est.delta_rad);
   d.delay_shift_s = gains_.sampler.delay_shift_s;
-  if (gains_.adaptive_shift)
-    d.delay_shift_s = std::max(0.0, d.delay_shift_s + steering_lag_.lag_s() - gains_.steering_lag.configured_s);
+  if (gains_.adaptive_shift) {
+    const double age_s = std::isfinite(t_s - est.t_s) ? std::clamp(t_s - est.t_s, 0.0, 0.2) : 0.0;
+    d.delay_shift_s = std::max(0.0, d.delay_shift_s + steering_lag_.lag_s() - gains_.steering_lag.configured_s +
+                                        age_s - gains_.estimate_age_reference_s);
+  }
   d.targets = sampler_.sample(t_s, vx, d.delay_shift_s);
   d.fallback = d.targets.fallback;
   d.normal_load_n = loads_.update(vx, est.ax_mps2, est.ay_mps2, dt);

@@ -27,9 +27,12 @@ struct LlcGains {
   YawGainSchedule yaw_schedule{true};
   AccelerationControllerParams acceleration;
   SteeringCompensatorParams steering;
-  /// The delay shift follows the measured steering lag: shift = sampler.delay_shift_s +
-  /// (estimate - steering_lag.configured_s), the configured lag being the one the shift is tuned for.
+  /// The delay shift follows the measured delays: shift = sampler.delay_shift_s + (steering lag
+  /// estimate - steering_lag.configured_s) + (estimate age - estimate_age_reference_s), the
+  /// configured values being those the shift is tuned for. The MPC plans from the estimate as if
+  /// it were current, so its plan runs late by the estimate's age.
   bool adaptive_shift = true;
+  double estimate_age_reference_s = 0.010;
   SteeringLagEstimatorParams steering_lag;
   NormalLoadEstimatorParams loads;
 };

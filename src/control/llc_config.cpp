@@ -123,6 +123,7 @@ LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file) 
   const std::vector<NumberKey> full_keys = {
       {"delay_shift_s", &f.sampler.delay_shift_s, 0.0, kInclusive, 0.5},
       {"steering_lag_reference_s", &f.steering_lag.configured_s, 0.0, kInclusive, 0.5},
+      {"estimate_age_reference_s", &f.estimate_age_reference_s, 0.0, kInclusive, 0.5},
       {"steering_lag_min_s", &f.steering_lag.min_s, 0.0, kInclusive, 0.5},
       {"steering_lag_max_s", &f.steering_lag.max_s, 0.0, kExclusive, 0.5},
       {"steering_lag_step_s", &f.steering_lag.step_s, 0.0, kExclusive, 0.1},

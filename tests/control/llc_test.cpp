@@ -87,6 +87,7 @@ TEST(Llc, StopsInAControlledWayWhenTrajectoriesStop) {
   ASSERT_TRUE(llc.setTrajectory(constantTargets(0.0, 0.0, 15.0, 0.0, 0.0)));
   double t = 0.0, v_at_fallback = -1.0, t_at_fallback = 0.0;
   for (int k = 0; k < 2400; ++k, t += dt) {  // 12 s, no new trajectory after the first
+    plant.state.t_s = t - 0.010;  // estimates of the age the delay shift is tuned for
     plant.apply(llc.step(t, plant.state), dt);
     if (llc.diagnostics().fallback && v_at_fallback < 0.0) {
       v_at_fallback = plant.state.vx_mps;
