@@ -61,3 +61,14 @@ emergency:              # the safety layer: when it takes MPC-Curv's place, and 
   dt_s: 0.025               # its sample time, the MPC's rate
   gain_n_radpm: 0.15        # steering per metre off the centre line (about 1 s to halve it at 10 m/s)
   gain_mu_1: 0.8            # steering per radian of heading error to the centre line
+
+grip_observer:          # the full stack's online correction of the model's longitudinal grip: where
+                        # the plan or the car brakes near the limit, planned against measured; the
+                        # friction ellipse's rho_long grows by their ratio (never shrinks below the
+                        # model's), so a car that brakes less than planned is planned to brake
+                        # earlier instead of arriving too fast (the baseline plans with the model)
+  enabled: true
+  active_above_mps2: 12.0   # planned or measured braking above this: two thirds of the limit
+  memory_s: 6.0             # forgetting time: the last few braking zones
+  min_weight_s: 0.5         # active time before the correction counts (one braking zone)
+  max_factor_1: 1.5         # at most a third less planned longitudinal force

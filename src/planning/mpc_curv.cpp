@@ -38,8 +38,13 @@ MpcCurv::MpcCurv(const model::VehicleParams& vehicle, const MpcSettings& setting
     v.push_back(std::min(line.x[k](X::kVx), settings.vmax_mps));
     n.push_back(line.x[k](X::kN));
   }
+  rho_long_nominal_1_ = vehicle_.ellipse_rho_long;
   v_ref_ = PeriodicProfile(line.s_m, std::move(v), track_->length());
   n_ref_ = PeriodicProfile(line.s_m, std::move(n), track_->length());
+}
+
+void MpcCurv::setLongitudinalGripFactor(double factor_1) {
+  vehicle_.ellipse_rho_long = rho_long_nominal_1_ * (std::isfinite(factor_1) ? std::max(factor_1, 1.0) : 1.0);
 }
 
 void MpcCurv::reset() {

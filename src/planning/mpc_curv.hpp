@@ -51,6 +51,9 @@ class MpcCurv {
   const MpcPlan& step(const MpcEstimate& estimate);
   /// Forget the warm start: the next tick starts from the TRO line.
   void reset();
+  /// Shrink the planned longitudinal force capacity by factor >= 1 (the friction ellipse's
+  /// rho_long times it): an online correction of the model's grip (GripObserver).
+  void setLongitudinalGripFactor(double factor_1);
 
   const MpcPlan& plan() const { return plan_; }
   const track::ReferencePath& track() const { return *track_; }
@@ -72,6 +75,7 @@ class MpcCurv {
   void writePlan(double t_s);
 
   model::VehicleParams vehicle_;
+  double rho_long_nominal_1_ = 1.0;
   MpcSettings settings_;
   std::shared_ptr<const track::ReferencePath> track_;
   const Raceline& line_;

@@ -56,7 +56,8 @@ MpcSettings loadMpcSettings(const std::string& path) {
     s.reinit_after_failures = static_cast<int>(c.number("reinit_after_failures_1", 1, 1000));
     c.finish();
   }
-  root.skip("emergency");  // the safety layer's (loadEmergencySettings)
+  root.skip("emergency");      // the safety layer's (loadEmergencySettings)
+  root.skip("grip_observer");  // the full stack's grip correction (loadGripObserverSettings)
   root.finish();
   return s;
 }

@@ -90,8 +90,11 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   FaultInjector<PlanMessage> plan_fault(plan_raw, links.plan, opt.faults.plan);
   EstimatorComponent estimator(car_params.sensors, opt.seed, links.sensors,
                                opt.faults.estimate ? estimate_raw : links.estimate);
+  // the grip correction is the full stack's: the paper's baseline plans with the model as it is
+  planning::GripObserverSettings grip = race.grip;
+  grip.enabled = grip.enabled && !baseline;
   MpcComponent mpc(p, mpc_settings, race.line, race.track, links.estimate, opt.faults.plan ? plan_raw : links.plan,
-                   latency);
+                   latency, grip);
   SafetyComponent safety(p, race.emergency, race.track, {race.track_margin_m, p.corner_length_m, p.corner_width_m},
                          {links.estimate, links.plan, links.targets});
   LlcComponent llc_component(std::move(llc),

@@ -133,6 +133,7 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
       r.delta_rad = r.delta_cmd_rad = r.target_delta_rad = s.q(X::kDelta);
       r.target_r_radps = plan ? plan->x.front()(X::kR) : 0.0;
       r.mtv_plan_nm = r.yaw_moment_nm = u(U::kMtv);
+      r.grip_factor_1 = 1.0;
       r.fm_plan_n = s.q(X::kFm);
       r.lap = static_cast<int>(laps.laps().size()) + 1;
       sum.log.push_back(r);

@@ -10,6 +10,7 @@ RaceSetup prepareRace(const RaceInputs& in) {
   r.mpc = planning::loadMpcSettings(in.mpc_file);
   r.mpc.vmax_mps = in.vmax_mps;
   r.emergency = planning::loadEmergencySettings(in.mpc_file, r.mpc.reinit_after_failures);
+  r.grip = planning::loadGripObserverSettings(in.mpc_file);
   track::TrackOptions opt;
   opt.safety_margin_m = in.track_margin_m;
   r.track = std::make_shared<const track::ReferencePath>(track::loadTrack(in.track_file, opt));

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "planning/emergency_settings.hpp"
+#include "planning/grip_observer.hpp"
 #include "planning/mpc_settings.hpp"
 #include "planning/raceline.hpp"
 
@@ -29,6 +30,7 @@ struct RaceSetup {
   planning::Raceline line;
   planning::MpcSettings mpc;
   planning::EmergencySettings emergency;  ///< the safety layer's (emergency: of the MPC file)
+  planning::GripObserverSettings grip;    ///< the full stack's grip correction (grip_observer:)
 };
 
 /// Loads and solves TRO. Bad input -> InputError; a failed TRO -> std::runtime_error.

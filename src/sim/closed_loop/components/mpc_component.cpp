@@ -1,6 +1,7 @@
 #include "sim/closed_loop/components/mpc_component.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "planning/state_predictor.hpp"
 
@@ -10,14 +11,30 @@ namespace X = model::X;
 
 MpcComponent::MpcComponent(const model::VehicleParams& vehicle, const planning::MpcSettings& settings,
                            const planning::Raceline& line, std::shared_ptr<const track::ReferencePath> track,
-                           Link<VehicleState>& estimate, Link<PlanMessage>& plan, const LatencyPrediction& latency)
+                           Link<VehicleState>& estimate, Link<PlanMessage>& plan, const LatencyPrediction& latency,
+                           const planning::GripObserverSettings& grip)
     : vehicle_(vehicle),
       settings_(settings),
       track_(track),
       mpc_(vehicle, settings, line, track),
       latency_(latency),
       estimate_(estimate),
-      plan_link_(plan) {}
+      plan_link_(plan),
+      grip_(grip) {}
+
+namespace {
+
+/// The a_x a sent plan predicted for time t_s (NaN outside it).
+double plannedAx_mps2(const TargetTrajectory& t, double t_s) {
+  const std::size_t n = t.t_s.size();
+  if (n < 2 || t_s < t.t_s.front() || t_s > t.t_s.back()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t i = std::min<std::size_t>(
+      static_cast<std::size_t>(std::upper_bound(t.t_s.begin(), t.t_s.end(), t_s) - t.t_s.begin()), n - 1);
+  const double w = (t_s - t.t_s[i - 1]) / (t.t_s[i] - t.t_s[i - 1]);
+  return (1.0 - w) * t.ax_mps2[i - 1] + w * t.ax_mps2[i];
+}
+
+}  // namespace
 
 void MpcComponent::step(double t_s) {
   const VehicleState* est = estimate_.receive(t_s);
@@ -56,6 +73,12 @@ void MpcComponent::step(double t_s) {
     e.s_m = to.s_m;
     e.x = to.x;
   }
+  if (have_plan_) {
+    // what the plan in force predicted for the estimate's time, against what the car did then
+    grip_.update(t_s - t_last_s_, plannedAx_mps2(message_.targets, est->t_s), est->ax_mps2);
+    mpc_.setLongitudinalGripFactor(grip_.factor());
+  }
+  t_last_s_ = t_s;
   const planning::MpcPlan& plan = mpc_.step(e);
   have_plan_ = true;
   PlanMessage& m = message_;
@@ -67,6 +90,7 @@ void MpcComponent::step(double t_s) {
   m.n_m = f.n_m;
   m.mu_rad = f.mu_rad;
   m.vx_mps = est->vx_mps;
+  m.grip_factor_1 = grip_.factor();
   m.plan_s_m.resize(plan.x.size());
   m.plan_n_m.resize(plan.x.size());
   m.plan_mu_rad.resize(plan.x.size());

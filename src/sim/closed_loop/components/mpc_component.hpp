@@ -10,6 +10,7 @@
 // stage is the state when its first input acts, and stamps the plan with that time.
 #include <memory>
 
+#include "planning/grip_observer.hpp"
 #include "planning/mpc_curv.hpp"
 #include "sim/closed_loop/executor.hpp"
 #include "sim/closed_loop/link.hpp"
@@ -32,7 +33,10 @@ class MpcComponent final : public Component {
  public:
   MpcComponent(const model::VehicleParams& vehicle, const planning::MpcSettings& settings,
                const planning::Raceline& line, std::shared_ptr<const track::ReferencePath> track,
-               Link<VehicleState>& estimate, Link<PlanMessage>& plan, const LatencyPrediction& latency = {});
+               Link<VehicleState>& estimate, Link<PlanMessage>& plan, const LatencyPrediction& latency = {},
+               const planning::GripObserverSettings& grip = {false});
+  /// The grip observer's factor in force (1: the model's grip).
+  double gripFactor() const { return grip_.factor(); }
   void step(double t_s) override;
 
  private:
@@ -44,6 +48,8 @@ class MpcComponent final : public Component {
   Link<VehicleState>& estimate_;
   Link<PlanMessage>& plan_link_;
   PlanMessage message_;
+  planning::GripObserver grip_;
+  double t_last_s_ = 0.0;
   double s_est_m_ = 0.0;
   bool have_plan_ = false;
 };
