@@ -1,18 +1,15 @@
-#include <algorithm>
-#include <cctype>
-
+// The cone CSV of the Formula Student simulators: tag,x,y (further columns ignored).
 #include "core/error.hpp"
 #include "track/cone_map.hpp"
 
 namespace codrive::track {
 namespace {
 
-std::string lowerUnquoted(std::string s) {
-  if (s.size() >= 2 && (s.front() == '"' || s.front() == '\'') && s.back() == s.front())
-    s = s.substr(1, s.size() - 2);
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
+bool isHeaderTag(std::string cell) {
+  cell = trim(cell);
+  if (cell.size() >= 2 && (cell.front() == '"' || cell.front() == '\'') && cell.back() == cell.front())
+    cell = cell.substr(1, cell.size() - 2);
+  return cell == "tag" || cell == "Tag" || cell == "TAG";
 }
 
 }  // namespace
@@ -26,11 +23,14 @@ ConeMap readConeCsv(const TextFile& file) {
     const std::string text = trim(file.lines[k]);
     if (text.empty() || text[0] == '#') continue;
     const auto cells = splitCells(text);
-    const std::string tag = lowerUnquoted(cells[0]);
+    const std::optional<ConeClass> cls = parseConeClass(cells[0]);
     if (first) {
       first = false;
-      if (tag == "tag") continue;  // header
+      if (!cls && isHeaderTag(cells[0])) continue;
     }
+    if (!cls)
+      throw InputError(file.path, line,
+                       "unknown cone tag '" + cells[0] + "' (expected " + coneClassList() + ")");
     if (cells.size() < 3)
       throw InputError(file.path, line,
                        "short row: expected tag,x,y, found " + std::to_string(cells.size()) +
@@ -39,14 +39,15 @@ ConeMap readConeCsv(const TextFile& file) {
     cone.position.x() = parseNumber(cells[1], file.path, line, "x", kMaxCoordinate_m);
     cone.position.y() = parseNumber(cells[2], file.path, line, "y", kMaxCoordinate_m);
     cone.line = line;
-    if (tag == "blue") map.left.push_back(cone);
-    else if (tag == "yellow") map.right.push_back(cone);
-    else if (tag == "orange") map.orange.push_back(cone);
-    else if (tag == "big_orange") map.big_orange.push_back(cone);
-    else
-      throw InputError(file.path, line,
-                       "unknown cone tag '" + cells[0] +
-                           "' (expected blue, yellow, orange or big_orange)");
+    switch (*cls) {
+      case ConeClass::kBlue: map.left.push_back(cone); break;
+      case ConeClass::kYellow: map.right.push_back(cone); break;
+      case ConeClass::kBigOrange: map.big_orange.push_back(cone); break;
+      case ConeClass::kSmallOrange:
+      case ConeClass::kUnknown: ++map.skipped[std::string(coneClassName(*cls)) + " (no side)"]; break;
+      case ConeClass::kTimekeeping:
+      case ConeClass::kInvisible: ++map.skipped[coneClassName(*cls)]; break;
+    }
   }
   return map;
 }

@@ -1,7 +1,10 @@
 #pragma once
-// Cone maps as read from a file: positions by role, each with its source line.
+// Cone maps as read from a file: boundary cones by side, start markers, each with its source
+// line, and what was read but bounds nothing.
 #include <Eigen/Core>
 
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,18 +17,42 @@ struct Cone {
   int line = 0;  ///< 1-based source line, 0 unknown
 };
 
+/// The cone classes the simulators write (PacSim: blue, yellow, small-orange, big-orange,
+/// timekeeping, invisible, unknown; the AMZ simulator and the cone CSVs: blue, yellow, orange,
+/// big_orange).
+enum class ConeClass { kBlue, kYellow, kSmallOrange, kBigOrange, kUnknown, kTimekeeping, kInvisible };
+
+/// Case-insensitive, '-' and '_' alike, "orange" is small orange; nullopt for any other name.
+std::optional<ConeClass> parseConeClass(const std::string& name);
+/// PacSim's spelling: "blue", "small-orange", "big-orange", ...
+const char* coneClassName(ConeClass c);
+/// The class names parseConeClass accepts, for error messages.
+const char* coneClassList();
+
+/// Counts of cones read but used for no boundary, by what they were ("timekeeping",
+/// "small-orange (no side)", ...), in a stable order.
+using SkippedCones = std::map<std::string, int>;
+/// "2 timekeeping, 1 invisible" ("" when nothing was skipped).
+std::string describeSkipped(const SkippedCones& skipped);
+
 struct ConeMap {
   std::string file;
-  std::vector<Cone> left;        ///< blue: left boundary in the driving direction
-  std::vector<Cone> right;       ///< yellow: right boundary
-  std::vector<Cone> orange;      ///< small orange (not used for the boundaries)
-  std::vector<Cone> big_orange;  ///< start/finish
+  std::vector<Cone> left;        ///< left boundary in the driving direction (blue, or the side list's)
+  std::vector<Cone> right;       ///< right boundary (yellow, or the side list's)
+  std::vector<Cone> big_orange;  ///< start/finish markers (those of a side list bound it too)
+  SkippedCones skipped;
 };
 
-/// `tag,x,y[,...]` rows, optional header; tags blue, yellow, orange, big_orange.
+/// `tag,x,y[,...]` rows, optional header. A flat list has no sides: blue is left, yellow right,
+/// big orange marks the start (and bounds nothing); small orange and unknown cones, which no
+/// side can be told for, and timekeeping and invisible ones are skipped and counted.
 ConeMap readConeCsv(const TextFile& file);
-/// fssim layout (cones_left / cones_right / cones_orange / cones_orange_big of [x, y]) or
-/// PacSim layout (track: left / right: [{position: [x, y, z], class}]).
+/// AMZ simulator (fssim) layout: cones_left / cones_right / cones_orange / cones_orange_big of
+/// [x, y] (cones_orange and tk_device are skipped and counted), or PacSim layout: track: left /
+/// right / time_keeping / unknown of {position: [x, y, z], class}. In PacSim's side lists the
+/// list is the side, whatever the colour (PacSim's own rule: its skidpad has yellow cones in
+/// left:); timekeeping and invisible cones bound nothing. Big orange cones of any list mark the
+/// start; the other cones of time_keeping / unknown are skipped and counted.
 ConeMap readConeYaml(const TextFile& file);
 
 }  // namespace codrive::track

@@ -1,6 +1,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "core/error.hpp"
@@ -60,35 +61,88 @@ std::vector<Cone> pointList(const YAML::Node& root, const std::string& key,
   return cones;
 }
 
-/// PacSim list: [{position: [x, y, z], class: blue}]. Cones of the lanes (left / right) are
-/// boundary cones; big orange ones in any list mark the start.
-void pacsimLane(const YAML::Node& track, const std::string& key, const std::string& file,
-                std::vector<Cone>* lane, std::vector<Cone>* big_orange) {
-  const YAML::Node list = track[key];
-  if (!list || list.IsNull()) return;
-  if (!list.IsSequence()) throw InputError(file, lineOf(list), key + " must be a list of cones");
-  static const std::set<std::string> kClasses = {"blue", "yellow", "orange", "big_orange",
-                                                 "timekeeping", "unknown", "invisible"};
-  for (const auto& item : list) {
-    if (!item.IsMap()) throw InputError(file, lineOf(item), key + ": expected {position, class}");
-    for (auto it = item.begin(); it != item.end(); ++it) {
-      const std::string k = it->first.Scalar();
-      if (k != "position" && k != "class")
-        throw InputError(file, lineOf(it->first), key + ": unknown cone key '" + k + "'");
-    }
-    if (!item["position"]) throw InputError(file, lineOf(item), key + ": cone without position");
-    const Cone cone = point(item["position"], file, key + " position");
-    std::string cls;
-    if (item["class"]) {
-      if (!item["class"].IsScalar())
-        throw InputError(file, lineOf(item["class"]), key + ": class must be a name");
-      cls = item["class"].Scalar();
-      if (!kClasses.count(cls))
-        throw InputError(file, lineOf(item["class"]), key + ": unknown cone class '" + cls + "'");
-    }
-    if (lane) lane->push_back(cone);
-    if (big_orange && cls == "big_orange") big_orange->push_back(cone);
+/// The class of a PacSim cone (nullopt when the entry has none).
+std::optional<ConeClass> pacsimClass(const YAML::Node& item, const std::string& file,
+                                     const std::string& key) {
+  const YAML::Node cls = item["class"];
+  if (!cls) return std::nullopt;
+  if (!cls.IsScalar()) throw InputError(file, lineOf(cls), key + ": class must be a name");
+  const std::optional<ConeClass> c = parseConeClass(cls.Scalar());
+  if (!c)
+    throw InputError(file, lineOf(cls), key + ": unknown cone class '" + cls.Scalar() +
+                                            "' (expected " + coneClassList() + ")");
+  return c;
+}
+
+/// One PacSim cone entry {position: [x, y, z], class: name}.
+Cone pacsimCone(const YAML::Node& item, const std::string& file, const std::string& key) {
+  if (!item.IsMap()) throw InputError(file, lineOf(item), key + ": expected {position, class}");
+  for (auto it = item.begin(); it != item.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (k != "position" && k != "class")
+      throw InputError(file, lineOf(it->first), key + ": unknown cone key '" + k + "'");
   }
+  if (!item["position"]) throw InputError(file, lineOf(item), key + ": cone without position");
+  return point(item["position"], file, key + " position");
+}
+
+YAML::Node pacsimList(const YAML::Node& track, const std::string& key, const std::string& file) {
+  const YAML::Node list = track[key];
+  if (!list || list.IsNull()) return YAML::Node(YAML::NodeType::Sequence);
+  if (!list.IsSequence()) throw InputError(file, lineOf(list), key + " must be a list of cones");
+  return list;
+}
+
+/// A side list (left / right): the list is the side, as PacSim itself reads it (its skidpad has
+/// yellow cones in left:), except for the cones that mark no boundary.
+void pacsimSide(const YAML::Node& track, const std::string& key, const std::string& file,
+                std::vector<Cone>& side, ConeMap& map) {
+  for (const auto& item : pacsimList(track, key, file)) {
+    const Cone cone = pacsimCone(item, file, key);
+    const std::optional<ConeClass> cls = pacsimClass(item, file, key);
+    if (cls == ConeClass::kTimekeeping || cls == ConeClass::kInvisible) {
+      ++map.skipped[coneClassName(*cls)];
+      continue;
+    }
+    side.push_back(cone);
+    if (cls == ConeClass::kBigOrange) map.big_orange.push_back(cone);
+  }
+}
+
+/// time_keeping (PacSim takes every entry as a timekeeping cone) and unknown (cones off the
+/// lanes): no side; big orange cones among the unknown ones mark the start.
+void pacsimOffLane(const YAML::Node& track, const std::string& key, const std::string& file,
+                   ConeMap& map) {
+  for (const auto& item : pacsimList(track, key, file)) {
+    const Cone cone = pacsimCone(item, file, key);
+    const ConeClass cls = pacsimClass(item, file, key).value_or(ConeClass::kUnknown);
+    if (key == "time_keeping") {
+      ++map.skipped[coneClassName(ConeClass::kTimekeeping)];
+    } else if (cls == ConeClass::kBigOrange) {
+      map.big_orange.push_back(cone);
+    } else if (cls == ConeClass::kUnknown || cls == ConeClass::kTimekeeping ||
+               cls == ConeClass::kInvisible) {
+      ++map.skipped[coneClassName(cls)];
+    } else {
+      ++map.skipped[std::string(coneClassName(cls)) + " (in " + key + ":)"];
+    }
+  }
+}
+
+/// Open layouts (acceleration, skidpad) have no lap to optimise.
+void requireClosedLanes(const YAML::Node& track, const std::string& file) {
+  const YAML::Node closed = track["lanesFirstWithLastConnected"];
+  if (!closed || !closed.IsScalar()) return;
+  bool value = true;
+  try {
+    value = closed.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw InputError(file, lineOf(closed), "lanesFirstWithLastConnected must be true or false");
+  }
+  if (!value)
+    throw InputError(file, lineOf(closed),
+                     "lanesFirstWithLastConnected: false is an open layout (acceleration, "
+                     "skidpad); a closed circuit is needed");
 }
 
 }  // namespace
@@ -107,15 +161,20 @@ ConeMap readConeYaml(const TextFile& file) {
   try {
     if (root["track"] && root["track"].IsMap()) {
       const YAML::Node track = root["track"];
-      pacsimLane(track, "left", file.path, &map.left, &map.big_orange);
-      pacsimLane(track, "right", file.path, &map.right, &map.big_orange);
-      pacsimLane(track, "time_keeping", file.path, nullptr, &map.big_orange);
-      pacsimLane(track, "unknown", file.path, nullptr, &map.big_orange);
+      requireClosedLanes(track, file.path);
+      pacsimSide(track, "left", file.path, map.left, map);
+      pacsimSide(track, "right", file.path, map.right, map);
+      pacsimOffLane(track, "time_keeping", file.path, map);
+      pacsimOffLane(track, "unknown", file.path, map);
     } else if (root["cones_left"] || root["cones_right"]) {
       map.left = pointList(root, "cones_left", file.path);
       map.right = pointList(root, "cones_right", file.path);
-      map.orange = pointList(root, "cones_orange", file.path);
       map.big_orange = pointList(root, "cones_orange_big", file.path);
+      // flat lists without a side: small orange cones bound nothing here
+      if (const std::size_t n = pointList(root, "cones_orange", file.path).size())
+        map.skipped[std::string(coneClassName(ConeClass::kSmallOrange)) + " (no side)"] += static_cast<int>(n);
+      if (const std::size_t n = pointList(root, "tk_device", file.path).size())
+        map.skipped[coneClassName(ConeClass::kTimekeeping)] += static_cast<int>(n);
     } else {
       throw InputError(file.path, 0,
                        "not a cone map: expected cones_left / cones_right lists or "

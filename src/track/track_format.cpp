@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "core/error.hpp"
+#include "track/cone_map.hpp"
 
 namespace codrive::track {
 
@@ -28,8 +29,7 @@ TrackFormat detectTrackFormat(const TextFile& file) {
     std::string tag = cells[0];
     std::transform(tag.begin(), tag.end(), tag.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (tag == "tag" || tag == "blue" || tag == "yellow" || tag == "orange" || tag == "big_orange")
-      return TrackFormat::kConeCsv;
+    if (tag == "tag" || parseConeClass(tag)) return TrackFormat::kConeCsv;
     if (cells.size() >= 3 && looksNumeric(cells[1]) && looksNumeric(cells[2]))
       return TrackFormat::kConeCsv;
     throw InputError(file.path, static_cast<int>(k) + 1,

@@ -3,8 +3,14 @@
 
 namespace codrive::track {
 
+/// The room the racing stack keeps free at each track edge [m], unless told otherwise
+/// (--track-margin): the cone's radius (about 0.1 m) plus the full stack's tracking error on the
+/// four-wheel car (0.5 m). The planning problems (TRO, MPC-Curv) and the lap monitor all use it.
+inline constexpr double kStackTrackMargin_m = 0.6;
+
 struct TrackOptions {
-  /// Subtracted from both widths [m] (e.g. half the car width plus a margin). >= 0.
+  /// Subtracted from both widths [m] (e.g. kStackTrackMargin_m). >= 0; 0 keeps the file's
+  /// geometry.
   double safety_margin_m = 0.0;
   /// Smoothing of the centre line and widths: a cut-off wavelength [m]. A ripple of this
   /// wavelength is halved, shorter ripples (survey noise, the kinks between cones) are removed,
