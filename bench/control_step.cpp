@@ -4,6 +4,7 @@
 
 #include "control/baseline_llc.hpp"
 #include "control/llc.hpp"
+#include "control/llc_config.hpp"
 #include "control/motor_controller.hpp"
 #include "control/normal_load_estimator.hpp"
 #include "control/torque_allocator.hpp"
@@ -39,12 +40,23 @@ VehicleState state() {
   return s;
 }
 
-Llc make(const LlcGains& g) { return Llc(g, LlcVehicle{}); }
-BaselineLlc make(const BaselineLlcGains& g) { return BaselineLlc(g, LlcVehicle{}, 1.0 / 40.0); }  // held one MPC period
+/// The bundled tuning and car (config/llc.yaml, config/vehicle.yaml), as the closed loop runs them.
+const LlcConfig& config() {
+  static const LlcConfig c = loadLlcConfig(std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml");
+  return c;
+}
+LlcVehicle car() {
+  return llcVehicleFrom(codrive::model::loadVehicleParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml"));
+}
+const LlcGains& gains(const LlcGains*) { return config().full; }
+const BaselineLlcGains& gains(const BaselineLlcGains*) { return config().baseline; }
+
+Llc make(const LlcGains& g) { return Llc(g, car()); }
+BaselineLlc make(const BaselineLlcGains& g) { return BaselineLlc(g, car(), 1.0 / 40.0); }  // held one MPC period
 
 template <class Controller, class Gains>
 void stepController(benchmark::State& bench) {
-  Controller llc = make(Gains{});
+  Controller llc = make(gains(static_cast<const Gains*>(nullptr)));
   llc.setTrajectory(horizon());
   const VehicleState s = state();
   double t = 0.0;
@@ -59,9 +71,9 @@ BENCHMARK_TEMPLATE(stepController, Llc, LlcGains);
 BENCHMARK_TEMPLATE(stepController, BaselineLlc, BaselineLlcGains);
 
 void allocate(benchmark::State& bench, double total_nm, double moment_nm) {
-  const LlcVehicle car;
-  const TorqueAllocator allocator(car.geometry(), car.wheel_radius_m);
-  const WheelArray fz = normalLoads_n(car, 15.0, 3.0, 12.0, 0.02);
+  const LlcVehicle vehicle = car();
+  const TorqueAllocator allocator(vehicle.geometry(), vehicle.wheel_radius_m);
+  const WheelArray fz = normalLoads_n(vehicle, 15.0, 3.0, 12.0, 0.02);
   const WheelArray lo{-375.0, -375.0, -375.0, -375.0};
   const WheelArray hi{375.0, 375.0, 375.0, 375.0};
   for (auto _ : bench) {
@@ -73,7 +85,7 @@ BENCHMARK_CAPTURE(allocate, within_limits, 600.0, 300.0);
 BENCHMARK_CAPTURE(allocate, limited, 1500.0, 400.0);
 
 void motorStep(benchmark::State& bench) {
-  MotorController mc(MotorControllerParams{});
+  MotorController mc(withVehicle(config().motor, car()));
   const WheelArray request{300.0, 300.0, 300.0, 300.0};
   const WheelArray omega{60.0, 50.0, 52.0, 70.0};
   const WheelArray v{12.0, 12.0, 12.0, 12.0};

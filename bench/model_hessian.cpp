@@ -12,7 +12,7 @@ using namespace codrive::model;
 using Z = Eigen::Matrix<double, kNz, 1>;
 
 struct Lagrangian {
-  VehicleParams p;
+  VehicleParams p = loadVehicleParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");  // the bundled car
   PathPoint pp{0.08, 1.6, 1.4, 0.3};
   CostWeights w{1e-9, 0.05, 1e-8, 1.0, 5.0};
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "control/llc_config.hpp"
 #include "control/motor_controller.hpp"
 #include "core/error.hpp"
 #include "report/output_file.hpp"
@@ -22,6 +23,7 @@ struct ManeuverOptions {
   std::string type;
   std::string vehicle;
   std::string traction_control = "on";
+  std::string llc_file;
   std::string out;
 };
 
@@ -61,8 +63,9 @@ class ManeuverLog {
   double last_t_s_ = -1.0;
 };
 
-nlohmann::json launch(const sim::CarParams& car, bool traction_control, bool& ok, ManeuverLog& log) {
-  control::MotorControllerParams mp;
+nlohmann::json launch(const sim::CarParams& car, control::MotorControllerParams mp, bool traction_control,
+                      bool& ok, ManeuverLog& log) {
+  // the LLC file's traction control on the plant's own motors and wheels
   mp.traction_control = true;
   mp.torque_max_nm = car.powertrain.motor_torque_max_nm;
   mp.wheel_radius_m = car.wheels.radius_m;
@@ -119,6 +122,8 @@ nlohmann::json coastdown(const sim::CarParams& car, bool& ok, ManeuverLog& log) 
 int runManeuver(const ManeuverOptions& o) {
   const std::string vehicle = o.vehicle.empty() ? defaultVehiclePath() : o.vehicle;
   const sim::CarParams car = sim::loadCarParams(vehicle);
+  const std::string llc_file = o.llc_file.empty() ? dataPath("config/llc.yaml") : o.llc_file;
+  const control::LlcConfig llc = control::loadLlcConfig(llc_file);
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (!std::filesystem::is_directory(o.out))
@@ -127,12 +132,13 @@ int runManeuver(const ManeuverOptions& o) {
   bool ok = false;
   nlohmann::json result;
   ManeuverLog log;
-  if (o.type == "launch") result = launch(car, o.traction_control == "on", ok, log);
+  if (o.type == "launch") result = launch(car, llc.motor, o.traction_control == "on", ok, log);
   if (o.type == "skidpad") result = skidpad(car, ok, log);
   if (o.type == "coastdown") result = coastdown(car, ok, log);
   log.write(o.out + "/log.csv");
   result["type"] = o.type;
   result["vehicle"] = vehicle;
+  if (o.type == "launch") result["llc_config"] = llc_file;
 
   const std::string path = o.out + "/maneuver.json";
   std::ofstream file(path);
@@ -152,9 +158,12 @@ void addManeuverCommand(CLI::App& root, Action& action) {
   sub->add_option("--type", o->type, "launch (0-100 km/h), skidpad (constant radius) or coastdown")
       ->required()
       ->check(CLI::IsMember({"launch", "skidpad", "coastdown"}));
-  sub->add_option("--vehicle", o->vehicle, "vehicle file (default: the bundled car)");
-  sub->add_option("--traction-control", o->traction_control, "launch with traction control")
-      ->check(CLI::IsMember({"on", "off"}));
+  sub->add_option("--vehicle", o->vehicle, "vehicle file: its sim: plant is driven (default: config/vehicle.yaml)");
+  sub->add_option("--traction-control", o->traction_control, "launch with traction control on|off")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  sub->add_option("--llc-config", o->llc_file, "traction control tuning of the launch, section motor: "
+                                               "(default: config/llc.yaml)");
   sub->add_option("--out", o->out, "output directory (created if missing)")->required();
   sub->callback([&action, o] { action = [o] { return runManeuver(*o); }; });
 }

@@ -7,15 +7,16 @@
 // Anti-windup: conditional integration (the integrator freezes while the output is saturated
 // in the direction the error pushes) plus a clamp of the integral term to the output range.
 #include "control/llc_vehicle.hpp"
+#include "control/unset.hpp"
 
 namespace codrive::control {
 
 struct AccelerationControllerParams {
-  double kp_nm_per_mps2 = 20.0;    ///< total torque per m/s^2 of acceleration error
-  double ki_nm_per_mps = 200.0;    ///< per m/s of integrated error
-  double kd_nms_per_mps2 = 0.1;    ///< per m/s^3 of error rate
-  double d_filter_time_s = 0.02;   ///< first-order filter on the derivative (IMU noise)
-  double roll_speed_band_mps = 0.5;///< rolling resistance fades in over this speed (standstill)
+  double kp_nm_per_mps2 = kUnset;       ///< total torque per m/s^2 of acceleration error
+  double ki_nm_per_mps = kUnset;        ///< per m/s of integrated error
+  double kd_nms_per_mps2 = kUnset;      ///< per m/s^3 of error rate
+  double d_filter_time_s = kUnset;      ///< first-order filter on the derivative (IMU noise)
+  double roll_speed_band_mps = kUnset;  ///< rolling resistance fades in over this speed (standstill)
 };
 
 struct AccelerationControllerOutput {
@@ -23,7 +24,7 @@ struct AccelerationControllerOutput {
   double feedforward_nm = 0.0;
   double feedback_nm = 0.0;        ///< P + I + D
   double integral_nm = 0.0;        ///< the I term
-  bool saturated = false;          ///< the unclamped demand was outside the range
+  bool saturated = false;               ///< the unclamped demand was outside the range
 };
 
 class AccelerationController {

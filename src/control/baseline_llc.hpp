@@ -17,15 +17,16 @@
 #include "control/target_sampler.hpp"
 #include "control/torque_allocator.hpp"
 #include "control/yaw_rate_controller.hpp"
+#include "control/unset.hpp"
 
 namespace codrive::control {
 
 /// Gains of the baseline (config/llc.yaml, section baseline:).
 struct BaselineLlcGains {
   /// fallback slow-down only; the delay shift stays 0: shifting is one of the paper's adaptations
-  TargetSamplerParams sampler{0.0, 5.0, 1.0};
+  TargetSamplerParams sampler{0.0, kUnset, kUnset};
   YawRateControllerParams yaw;
-  double understeer_gradient_rads2pm = 0.001;  ///< K_us in r = v delta / (L + K_us v^2)
+  double understeer_gradient_rads2pm = kUnset;  ///< K_us in r = v delta / (L + K_us v^2)
   NormalLoadEstimatorParams loads;
 };
 

@@ -4,8 +4,24 @@
 #include <cmath>
 
 #include "control/wheel_torque_limits.hpp"
+#include "core/error.hpp"
 
 namespace codrive::control {
+
+namespace {
+
+/// The gains the sub-controllers do not check themselves (unset ones are NaN).
+void validateGains(const LlcGains& g) {
+  auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (!nonNegative(g.yaw.kp_nm_per_radps) || !nonNegative(g.steering.kp_1) || !nonNegative(g.steering.kd_s))
+    throw InputError("", 0, "LLC: yaw and steering gains must be finite and >= 0");
+  if (g.yaw_schedule.enabled &&
+      !(std::isfinite(g.yaw_schedule.reference_delay_s) && g.yaw_schedule.reference_delay_s > 0.0 &&
+        std::isfinite(g.yaw_schedule.actuation_delay_s) && g.yaw_schedule.actuation_delay_s > 0.0))
+    throw InputError("", 0, "LLC: the yaw gain schedule's delays must be finite and > 0");
+}
+
+}  // namespace
 
 Llc::Llc(const LlcGains& gains, const LlcVehicle& vehicle)
     : gains_(gains),
@@ -13,7 +29,9 @@ Llc::Llc(const LlcGains& gains, const LlcVehicle& vehicle)
       sampler_(gains.sampler),
       acceleration_(gains.acceleration, vehicle),
       loads_(gains.loads, vehicle),
-      allocator_(vehicle.geometry(), vehicle.wheel_radius_m) {}
+      allocator_(vehicle.geometry(), vehicle.wheel_radius_m) {
+  validateGains(gains_);
+}
 
 bool Llc::setTrajectory(const TargetTrajectory& trajectory) {
   return sampler_.setTrajectory(trajectory);

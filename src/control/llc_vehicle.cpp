@@ -27,6 +27,24 @@ void requireNonNegative(double value, double hi, const char* name) {
 
 }  // namespace
 
+LlcVehicle llcVehicleFrom(const model::VehicleParams& p) {
+  LlcVehicle v;
+  v.mass_kg = p.mass_kg;
+  v.lf_m = p.lf_m;
+  v.lr_m = p.lr_m;
+  v.track_width_m = p.track_width_m;
+  v.cog_height_m = p.cog_height_m;
+  v.wheel_radius_m = p.wheel_radius_m;
+  v.wheel_inertia_kgm2 = p.wheel_inertia_kgm2;
+  v.lift_coeff_ns2pm2 = p.lift_coeff_ns2pm2;
+  v.drag_coeff_ns2pm2 = p.drag_coeff_ns2pm2;
+  v.rolling_resistance_n = p.rolling_resistance_n;
+  v.torque_max_nm = p.fm_max_n * p.wheel_radius_m / 2.0;
+  v.power_max_w = p.motor_power_max_w;
+  v.delta_max_rad = p.delta_max_rad;
+  return v;
+}
+
 void validateLlcVehicle(const LlcVehicle& v) {
   requireRange(v.mass_kg, 0.0, 1e5, "mass_kg");
   requireRange(v.lf_m, 0.0, 20.0, "lf_m");

@@ -1,24 +1,26 @@
 #pragma once
-// Nominal vehicle data the low-level controllers need. The caller fills it (the closed loop from
-// the vehicle file); the gains file holds tuning only.
+// Nominal vehicle data the low-level controllers need: the planning model's view of the car
+// (llcVehicleFrom); the gains file holds tuning only.
+#include "control/unset.hpp"
 #include "control/wheel_geometry.hpp"
+#include "model/vehicle_params.hpp"
 
 namespace codrive::control {
 
 struct LlcVehicle {
-  double mass_kg = 190.0;
-  double lf_m = 0.765;                  ///< CoG to front axle
-  double lr_m = 0.765;                  ///< CoG to rear axle
-  double track_width_m = 1.2;
-  double cog_height_m = 0.262;
-  double wheel_radius_m = 0.231;
-  double wheel_inertia_kgm2 = 0.4;      ///< per wheel, incl. motor
-  double lift_coeff_ns2pm2 = 1.9032;    ///< downforce = C_l v^2
-  double drag_coeff_ns2pm2 = 0.7;       ///< drag = C_d v^2
-  double rolling_resistance_n = 180.0;  ///< whole car
-  double torque_max_nm = 375.0;         ///< per wheel, drive and regen
-  double power_max_w = 38400.0;         ///< per motor
-  double delta_max_rad = 0.5;           ///< road-wheel steering limit
+  double mass_kg = kUnset;
+  double lf_m = kUnset;                 ///< CoG to front axle
+  double lr_m = kUnset;                 ///< CoG to rear axle
+  double track_width_m = kUnset;
+  double cog_height_m = kUnset;
+  double wheel_radius_m = kUnset;
+  double wheel_inertia_kgm2 = kUnset;   ///< per wheel, incl. motor
+  double lift_coeff_ns2pm2 = kUnset;    ///< downforce = C_l v^2
+  double drag_coeff_ns2pm2 = kUnset;    ///< drag = C_d v^2
+  double rolling_resistance_n = kUnset; ///< whole car
+  double torque_max_nm = kUnset;        ///< per wheel, drive and regen
+  double power_max_w = kUnset;          ///< per motor
+  double delta_max_rad = kUnset;        ///< road-wheel steering limit
   double gravity_mps2 = 9.81;
 
   double wheelbase_m() const { return lf_m + lr_m; }
@@ -28,6 +30,10 @@ struct LlcVehicle {
   }
   WheelGeometry geometry() const { return WheelGeometry{lf_m, lr_m, track_width_m}; }
 };
+
+/// What the controllers know of the car: the planning model's data (the vehicle file's planning
+/// sections); torque limit per wheel from the axle force limit.
+LlcVehicle llcVehicleFrom(const model::VehicleParams& p);
 
 /// Throws InputError naming the first field that is non-finite or outside a plausible range.
 void validateLlcVehicle(const LlcVehicle& vehicle);

@@ -9,18 +9,19 @@
 // so it stays well defined at standstill (v_min floor), and the integral action settles a
 // spinning wheel on the band edge, i.e. at the configured slip ratio.
 #include "core/signals.hpp"
+#include "control/unset.hpp"
 
 namespace codrive::control {
 
 struct MotorControllerParams {
-  bool traction_control = true;
-  double slip_ratio_max_1 = 0.12;     ///< upper slip bound, near the tyre's force peak
-  double slip_ratio_min_1 = -0.12;    ///< lower slip bound (braking)
-  double slip_speed_min_mps = 1.0;    ///< floor of the slip-ratio denominator (standstill)
-  double kp_nm_per_mps = 200.0;       ///< torque cut per m/s of wheel-speed excess
-  double ki_nm_per_m = 4000.0;        ///< integral gain, N m per (m/s * s)
-  double torque_max_nm = 375.0;       ///< per-wheel motor torque limit (drive and regen)
-  double wheel_radius_m = 0.231;      ///< dynamic tyre radius
+  bool traction_control = true;         ///< the file's motor.traction_control
+  double slip_ratio_max_1 = kUnset;     ///< upper slip bound, near the tyre's force peak
+  double slip_ratio_min_1 = kUnset;     ///< lower slip bound (braking)
+  double slip_speed_min_mps = kUnset;   ///< floor of the slip-ratio denominator (standstill)
+  double kp_nm_per_mps = kUnset;        ///< torque cut per m/s of wheel-speed excess
+  double ki_nm_per_m = kUnset;          ///< integral gain, N m per (m/s * s)
+  double torque_max_nm = kUnset;        ///< per-wheel motor torque limit (drive and regen)
+  double wheel_radius_m = kUnset;       ///< dynamic tyre radius
 };
 
 /// Throws InputError when a parameter is non-finite or outside its meaning

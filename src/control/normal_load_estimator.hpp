@@ -5,12 +5,13 @@
 // shared between the axles like the static load (no roll-stiffness data). The accelerations are
 // low-pass filtered first because the IMU is noisy and the loads follow the chassis slowly.
 #include "control/llc_vehicle.hpp"
+#include "control/unset.hpp"
 
 namespace codrive::control {
 
 struct NormalLoadEstimatorParams {
-  double accel_filter_time_s = 0.02;  ///< first-order filter on a_x, a_y (0 = unfiltered)
-  double min_load_fraction_1 = 0.02;  ///< floor per wheel, fraction of its static load
+  double accel_filter_time_s = kUnset;  ///< first-order filter on a_x, a_y (0 = unfiltered)
+  double min_load_fraction_1 = kUnset;  ///< floor per wheel, fraction of its static load
 };
 
 /// Loads for given (already filtered) accelerations; order FL, FR, RL, RR.

@@ -8,13 +8,14 @@
 #include <vector>
 
 #include "core/signals.hpp"
+#include "control/unset.hpp"
 
 namespace codrive::control {
 
 struct TargetSamplerParams {
-  double delay_shift_s = 0.05;         ///< targets are taken at t + shift (the system delay)
-  double fallback_decel_mps2 = 5.0;    ///< slow-down deceleration past the trajectory's end
-  double fallback_stop_speed_mps = 1.0;///< below this speed the slow-down fades to zero
+  double delay_shift_s = kUnset;        ///< targets are taken at t + shift (the system delay)
+  double fallback_decel_mps2 = kUnset;  ///< slow-down deceleration past the trajectory's end
+  double fallback_stop_speed_mps = kUnset;  ///< below this speed the slow-down fades to zero
 };
 
 /// The targets the LLC tracks at one tick.
@@ -26,7 +27,7 @@ struct LlcTargets {
   double ddelta_radps = 0.0;
   double fm_n = 0.0;     ///< planner's motor force per axle (0 in fallback)
   double mtv_nm = 0.0;   ///< planner's torque-vectoring moment (0 in fallback)
-  bool fallback = false; ///< true: no valid trajectory covers the sample time
+  bool fallback = false;                ///< true: no valid trajectory covers the sample time
 };
 
 class TargetSampler {

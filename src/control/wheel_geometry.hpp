@@ -1,14 +1,15 @@
 #pragma once
 // Where the wheels sit on the body, and the wheel-centre speeds that follow from the body motion.
+#include "control/unset.hpp"
 #include "core/signals.hpp"
 
 namespace codrive::control {
 
 /// Wheel positions relative to the centre of gravity (x forward, y left).
 struct WheelGeometry {
-  double lf_m = 0.765;          ///< CoG to front axle
-  double lr_m = 0.765;          ///< CoG to rear axle
-  double track_width_m = 1.2;   ///< left-right wheel distance (same front and rear)
+  double lf_m = kUnset;           ///< CoG to front axle
+  double lr_m = kUnset;           ///< CoG to rear axle
+  double track_width_m = kUnset;  ///< left-right wheel distance (same front and rear)
 };
 
 /// Velocity of each wheel centre along that wheel's heading (front wheels steered by delta,

@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/unset.hpp"
+
 namespace codrive::control {
 
 struct YawRateControllerParams {
-  double kp_nm_per_radps = 2000.0;  ///< yaw moment per rad/s of yaw-rate error
+  double kp_nm_per_radps = kUnset;      ///< yaw moment per rad/s of yaw-rate error
 };
 
 /// The yaw loop is an integrator (I_z r' = tau_z) behind a delay tau: sensor latency, torque bus
@@ -19,8 +21,8 @@ struct YawRateControllerParams {
 /// one (a fresher estimate does not make the car's own yaw damping any weaker).
 struct YawGainSchedule {
   bool enabled = false;
-  double reference_delay_s = 0.018;  ///< the loop delay kp_nm_per_radps was tuned for
-  double actuation_delay_s = 0.008;  ///< the part the estimate's age does not show
+  double reference_delay_s = kUnset;    ///< the loop delay kp_nm_per_radps was tuned for
+  double actuation_delay_s = kUnset;    ///< the part the estimate's age does not show
 };
 
 /// K_P for an estimate latency_s old (non-finite or negative ages count as zero).

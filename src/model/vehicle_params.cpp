@@ -1,5 +1,7 @@
 #include "model/vehicle_params.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "core/yaml_strict.hpp"
 
@@ -71,7 +73,41 @@ VehicleParams loadVehicleParams(const std::string& path) {
   return p;
 }
 
+std::vector<std::pair<std::string, double>> parameterList(const VehicleParams& p) {
+  return {{"chassis.mass_kg", p.mass_kg},
+          {"chassis.yaw_inertia_kgm2", p.yaw_inertia_kgm2},
+          {"chassis.lf_m", p.lf_m},
+          {"chassis.lr_m", p.lr_m},
+          {"chassis.corner_length_m", p.corner_length_m},
+          {"chassis.corner_width_m", p.corner_width_m},
+          {"chassis.wheel_radius_m", p.wheel_radius_m},
+          {"chassis.wheel_inertia_kgm2", p.wheel_inertia_kgm2},
+          {"chassis.track_width_m", p.track_width_m},
+          {"chassis.cog_height_m", p.cog_height_m},
+          {"tyre.front.pacejka_b_1", p.tyre_front.b_1},
+          {"tyre.front.pacejka_c_1", p.tyre_front.c_1},
+          {"tyre.front.pacejka_d_1", p.tyre_front.d_1},
+          {"tyre.rear.pacejka_b_1", p.tyre_rear.b_1},
+          {"tyre.rear.pacejka_c_1", p.tyre_rear.c_1},
+          {"tyre.rear.pacejka_d_1", p.tyre_rear.d_1},
+          {"aero.lift_coeff_ns2pm2", p.lift_coeff_ns2pm2},
+          {"aero.drag_coeff_ns2pm2", p.drag_coeff_ns2pm2},
+          {"aero.rolling_resistance_n", p.rolling_resistance_n},
+          {"limits.fm_max_n", p.fm_max_n},
+          {"limits.fm_min_n", p.fm_min_n},
+          {"limits.power_max_w", p.power_max_w},
+          {"limits.motor_power_max_w", p.motor_power_max_w},
+          {"limits.delta_max_rad", p.delta_max_rad},
+          {"limits.dfm_max_nps", p.dfm_max_nps},
+          {"limits.ddelta_max_radps", p.ddelta_max_radps},
+          {"limits.mtv_max_nm", p.mtv_max_nm},
+          {"friction_ellipse.rho_long_1", p.ellipse_rho_long},
+          {"friction_ellipse.lambda_1", p.ellipse_lambda}};
+}
+
 void validate(const VehicleParams& p, const std::string& file) {
+  for (const auto& [key, value] : parameterList(p))
+    if (!std::isfinite(value)) throw InputError(file, 0, key + " is not set (or not finite)");
   if (p.lf_m + p.lr_m <= 1e-3) throw InputError(file, 0, "chassis.lf_m + chassis.lr_m must be positive");
   if (p.corner_length_m < p.lf_m * 0.5 && p.corner_length_m < p.lr_m * 0.5)
     throw InputError(file, 0, "chassis.corner_length_m is shorter than half the axle distance: the body cannot enclose the wheels");

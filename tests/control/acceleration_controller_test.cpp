@@ -6,6 +6,7 @@
 
 #include "control/acceleration_controller.hpp"
 #include "control/steering_compensator.hpp"
+#include "support/bundled_llc.hpp"
 
 namespace codrive::control {
 namespace {
@@ -18,8 +19,8 @@ double pointMassAccel(const LlcVehicle& car, double total_torque_nm, double v) {
 }
 
 TEST(AccelerationController, FeedForwardAloneTracksConstantAcceleration) {
-  const LlcVehicle car;
-  AccelerationControllerParams no_feedback;
+  const LlcVehicle car = testing::bundledLlcVehicle();
+  AccelerationControllerParams no_feedback = testing::bundledLlcConfig().full.acceleration;
   no_feedback.kp_nm_per_mps2 = 0.0;
   no_feedback.ki_nm_per_mps = 0.0;
   no_feedback.kd_nms_per_mps2 = 0.0;
@@ -37,15 +38,17 @@ TEST(AccelerationController, FeedForwardAloneTracksConstantAcceleration) {
   EXPECT_NEAR(v, 5.0 + 3.0 * 2.0, 1e-9);
   // The number itself: R (m_eq a + C_d v^2 + C_r).
   EXPECT_NEAR(controller.feedforward_nm(3.0, 10.0),
-              0.231 * ((190.0 + 4.0 * 0.4 / (0.231 * 0.231)) * 3.0 + 70.0 + 180.0), 1e-9);
+              car.wheel_radius_m * ((car.mass_kg + 4.0 * car.wheel_inertia_kgm2 / (car.wheel_radius_m * car.wheel_radius_m)) * 3.0 +
+                                    car.drag_coeff_ns2pm2 * 100.0 + car.rolling_resistance_n),
+              1e-9);
   EXPECT_DOUBLE_EQ(controller.feedforward_nm(0.0, 0.0), 0.0);  // standstill: no creeping torque
 }
 
 TEST(AccelerationController, FeedbackRemovesMassMismatch) {
-  const LlcVehicle nominal;
+  const LlcVehicle nominal = testing::bundledLlcVehicle();
   LlcVehicle heavier = nominal;
   heavier.mass_kg = 230.0;  // +40 kg (a driver) the controller does not know about
-  AccelerationController controller(AccelerationControllerParams{}, nominal);
+  AccelerationController controller(testing::bundledLlcConfig().full.acceleration, nominal);
   double v = 5.0, a = 0.0;
   for (int k = 0; k < 400; ++k) {
     const auto out = controller.step(2.0, a, v, 0.005, -1500.0, 1500.0);
@@ -56,8 +59,8 @@ TEST(AccelerationController, FeedbackRemovesMassMismatch) {
 }
 
 TEST(AccelerationController, AntiWindupBoundsTheIntegratorUnderSaturation) {
-  const LlcVehicle car;
-  AccelerationController controller(AccelerationControllerParams{}, car);
+  const LlcVehicle car = testing::bundledLlcVehicle();
+  AccelerationController controller(testing::bundledLlcConfig().full.acceleration, car);
   const double limit = 600.0;  // the wheels cannot deliver the 20 m/s^2 asked for
   double v = 5.0, a = 0.0;
   AccelerationControllerOutput out;
@@ -71,7 +74,7 @@ TEST(AccelerationController, AntiWindupBoundsTheIntegratorUnderSaturation) {
   // never exceeds what brings the demand to the limit (plus one step's growth).
   const double error = 20.0 - a;
   const double ff = controller.feedforward_nm(20.0, v);
-  const double p = AccelerationControllerParams{}.kp_nm_per_mps2 * error;
+  const double p = testing::bundledLlcConfig().full.acceleration.kp_nm_per_mps2 * error;
   EXPECT_LE(out.integral_nm, std::max(limit - ff - p, 0.0) + 200.0 * error * 0.005 + 1e-9);
   // Without windup the output leaves saturation on the first tick of a reachable target.
   const auto recovered = controller.step(1.0, a, v, 0.005, -limit, limit);
@@ -80,8 +83,8 @@ TEST(AccelerationController, AntiWindupBoundsTheIntegratorUnderSaturation) {
 }
 
 TEST(AccelerationController, IgnoresANonFiniteMeasurement) {
-  const LlcVehicle car;
-  AccelerationController controller(AccelerationControllerParams{}, car);
+  const LlcVehicle car = testing::bundledLlcVehicle();
+  AccelerationController controller(testing::bundledLlcConfig().full.acceleration, car);
   const auto out = controller.step(2.0, NAN, 10.0, 0.005, -1500.0, 1500.0);
   EXPECT_TRUE(std::isfinite(out.total_torque_nm));
   EXPECT_DOUBLE_EQ(out.feedback_nm, 0.0);

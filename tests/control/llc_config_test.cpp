@@ -8,6 +8,7 @@
 
 #include "control/llc_config.hpp"
 #include "core/error.hpp"
+#include "support/bundled_llc.hpp"
 
 namespace codrive::control {
 namespace {
@@ -54,13 +55,30 @@ TEST(LlcConfig, BundledFileLoadsWithItsValues) {
   EXPECT_DOUBLE_EQ(c.baseline.understeer_gradient_rads2pm, 0.001);
   EXPECT_TRUE(c.motor.traction_control);
   EXPECT_DOUBLE_EQ(c.motor.slip_ratio_min_1, -0.12);
-  LlcVehicle car;
+  LlcVehicle car = testing::bundledLlcVehicle();
   car.torque_max_nm = 300.0;
   const MotorControllerParams m = withVehicle(c.motor, car);
   EXPECT_DOUBLE_EQ(m.torque_max_nm, 300.0);
   EXPECT_NO_THROW(MotorController{m});
   EXPECT_NO_THROW(Llc(c.full, car));
   EXPECT_NO_THROW(BaselineLlc(c.baseline, car, 0.025));
+}
+
+// The structs hold no tuning of their own: what no file set is rejected, not run with.
+TEST(LlcConfig, UnsetGainsAndVehicleDataAreRejected) {
+  const LlcConfig c = loadLlcConfig(defaultLlcConfigPath());
+  const LlcVehicle car = testing::bundledLlcVehicle();
+  EXPECT_THROW(Llc(LlcGains{}, car), InputError);
+  EXPECT_THROW(BaselineLlc(BaselineLlcGains{}, car, 0.025), InputError);
+  EXPECT_THROW(MotorController{MotorControllerParams{}}, InputError);
+  EXPECT_THROW(Llc(c.full, LlcVehicle{}), InputError);
+  EXPECT_THROW(BaselineLlc(c.baseline, LlcVehicle{}, 0.025), InputError);
+  LlcGains no_yaw = c.full;
+  no_yaw.yaw.kp_nm_per_radps = kUnset;
+  EXPECT_THROW(Llc(no_yaw, car), InputError);
+  LlcGains no_schedule = c.full;
+  no_schedule.yaw_schedule.actuation_delay_s = kUnset;
+  EXPECT_THROW(Llc(no_schedule, car), InputError);
 }
 
 TEST(LlcConfig, UnknownKeyNamesKeyAndLine) {

@@ -6,6 +6,7 @@
 #include "control/baseline_llc.hpp"
 #include "control/llc.hpp"
 #include "control/torque_allocator.hpp"
+#include "support/bundled_llc.hpp"
 
 namespace codrive::control {
 namespace {
@@ -28,15 +29,20 @@ TargetTrajectory constantTargets(double t0, double ax, double v0, double r, doub
   return tr;
 }
 
+/// The bundled tuning and car, as the closed loop runs them.
+const LlcGains& fullGains() { return testing::bundledLlcConfig().full; }
+const BaselineLlcGains& baselineGains() { return testing::bundledLlcConfig().baseline; }
+const LlcVehicle kCar = testing::bundledLlcVehicle();
+
 /// Chassis that only moves forward and yaws: longitudinal forces from the wheel torques, yaw
-/// from their moment, heavier than the controller believes and with twice the drag.
+/// from their moment, 25 kg heavier than the controller believes and with twice the drag.
 struct SimplePlant {
-  LlcVehicle truth;
+  LlcVehicle truth = kCar;
   double yaw_inertia_kgm2 = 110.0;
   VehicleState state;
   SimplePlant() {
-    truth.mass_kg = 215.0;
-    truth.drag_coeff_ns2pm2 = 1.4;
+    truth.mass_kg = kCar.mass_kg + 25.0;
+    truth.drag_coeff_ns2pm2 = 2.0 * kCar.drag_coeff_ns2pm2;
   }
   void apply(const ActuatorCommand& cmd, double dt) {
     const WheelArray& t = cmd.torque_nm;
@@ -55,7 +61,7 @@ struct SimplePlant {
 };
 
 TEST(Llc, TracksAccelerationAndYawRateDespiteMismatch) {
-  Llc llc(LlcGains{}, LlcVehicle{});
+  Llc llc(fullGains(), kCar);
   SimplePlant plant;
   plant.state.vx_mps = 8.0;
   const double dt = 0.005;
@@ -69,8 +75,10 @@ TEST(Llc, TracksAccelerationAndYawRateDespiteMismatch) {
     ASSERT_FALSE(llc.diagnostics().fallback);
   }
   // The unknown extra drag grows with speed, a ramp disturbance for the PI: its steady lag is
-  // (d drag / dt) R / K_I = 0.7 * 2 v a * 0.231 / 200 = 0.039 m/s^2 at v = 12 m/s.
-  const double ramp_lag = 0.7 * 2.0 * plant.state.vx_mps * 2.0 * 0.231 / 200.0;
+  // (d drag / dt) R / K_I = dC_d 2 v a R / K_I (0.034 m/s^2 at v = 12 m/s with the bundled car).
+  const double extra_drag = plant.truth.drag_coeff_ns2pm2 - kCar.drag_coeff_ns2pm2;
+  const double ramp_lag =
+      extra_drag * 2.0 * plant.state.vx_mps * 2.0 * kCar.wheel_radius_m / fullGains().acceleration.ki_nm_per_mps;
   EXPECT_NEAR(plant.state.ax_mps2, 2.0 - ramp_lag, 0.01);
   EXPECT_NEAR(plant.state.r_radps, 0.3, 0.005);
   const LlcDiagnostics& d = llc.diagnostics();
@@ -80,7 +88,7 @@ TEST(Llc, TracksAccelerationAndYawRateDespiteMismatch) {
 }
 
 TEST(Llc, StopsInAControlledWayWhenTrajectoriesStop) {
-  Llc llc(LlcGains{}, LlcVehicle{});
+  Llc llc(fullGains(), kCar);
   SimplePlant plant;
   plant.state.vx_mps = 15.0;
   const double dt = 0.005;
@@ -93,28 +101,29 @@ TEST(Llc, StopsInAControlledWayWhenTrajectoriesStop) {
       t_at_fallback = t;
     }
     if (t > t_at_fallback + 1.0 && v_at_fallback > 0.0 && t < t_at_fallback + 1.005) {
-      EXPECT_NEAR(plant.state.ax_mps2, -5.0, 0.2);  // the configured slow-down
+      EXPECT_NEAR(plant.state.ax_mps2, -fullGains().sampler.fallback_decel_mps2, 0.2);  // the configured slow-down
     }
   }
-  EXPECT_NEAR(t_at_fallback, 1.5 - 0.05, 0.006);  // trajectory end minus the delay shift
+  EXPECT_NEAR(t_at_fallback, 1.5 - fullGains().sampler.delay_shift_s, 0.006);  // trajectory end minus the delay shift
   EXPECT_GT(v_at_fallback, 14.0);
   EXPECT_LT(plant.state.vx_mps, 0.05);
   for (double torque : llc.step(t, plant.state).torque_nm) EXPECT_TRUE(std::isfinite(torque));
 }
 
 TEST(Llc, SteeringCommandIsTheCompensatedTarget) {
-  Llc llc(LlcGains{}, LlcVehicle{});
+  Llc llc(fullGains(), kCar);
   ASSERT_TRUE(llc.setTrajectory(constantTargets(0.0, 0.0, 10.0, 0.0, 0.2)));
   VehicleState s;
   s.vx_mps = 10.0;
   s.delta_rad = 0.1;
   s.ddelta_radps = 0.5;
   const ActuatorCommand cmd = llc.step(0.0, s);
-  EXPECT_NEAR(cmd.steering_rad, 0.2 + 0.5 * 0.1 + 0.02 * (0.0 - 0.5), 1e-12);
+  const SteeringCompensatorParams& k = fullGains().steering;
+  EXPECT_NEAR(cmd.steering_rad, 0.2 + k.kp_1 * 0.1 + k.kd_s * (0.0 - 0.5), 1e-12);
 }
 
 TEST(Llc, SurvivesGarbageState) {
-  Llc llc(LlcGains{}, LlcVehicle{});
+  Llc llc(fullGains(), kCar);
   VehicleState s;
   s.vx_mps = NAN;
   s.ax_mps2 = INFINITY;
@@ -125,36 +134,37 @@ TEST(Llc, SurvivesGarbageState) {
 }
 
 TEST(BaselineLlc, YawTargetFromTheUndersteerFormula) {
-  BaselineLlcGains gains;
+  BaselineLlcGains gains = baselineGains();
   gains.understeer_gradient_rads2pm = 0.002;
-  BaselineLlc llc(gains, LlcVehicle{}, 0.025);
+  BaselineLlc llc(gains, kCar, 0.025);
   ASSERT_TRUE(llc.setTrajectory(constantTargets(0.0, 0.0, 12.0, 0.9, 0.1, 200.0)));
   VehicleState s;
   s.vx_mps = 12.0;
   s.r_radps = 0.5;
   const ActuatorCommand cmd = llc.step(0.0, s);
-  const double r_target = 12.0 * 0.1 / (1.53 + 0.002 * 144.0);
+  const double L = kCar.wheelbase_m();
+  const double r_target = 12.0 * 0.1 / (L + 0.002 * 144.0);
   const LlcDiagnostics& d = llc.diagnostics();
   EXPECT_NEAR(d.targets.r_radps, r_target, 1e-12);  // not the planner's 0.9 rad/s
-  EXPECT_NEAR(steadyStateYawRate_radps(12.0, 0.1, 1.53, 0.002), r_target, 1e-15);
-  EXPECT_NEAR(d.yaw_moment_demand_nm, 2000.0 * (r_target - 0.5), 1e-9);
+  EXPECT_NEAR(steadyStateYawRate_radps(12.0, 0.1, L, 0.002), r_target, 1e-15);
+  EXPECT_NEAR(d.yaw_moment_demand_nm, gains.yaw.kp_nm_per_radps * (r_target - 0.5), 1e-9);
   EXPECT_NEAR(d.yaw_moment_nm, d.yaw_moment_demand_nm, 1e-9);
   EXPECT_DOUBLE_EQ(cmd.steering_rad, 0.1);  // no delay compensation
 }
 
 TEST(BaselineLlc, TotalTorqueIsTwiceTheDriveForceTimesRadius) {
-  BaselineLlc llc(BaselineLlcGains{}, LlcVehicle{}, 0.025);
+  BaselineLlc llc(baselineGains(), kCar, 0.025);
   ASSERT_TRUE(llc.setTrajectory(constantTargets(0.0, 3.0, 10.0, 0.0, 0.0, 900.0)));
   VehicleState s;
   s.vx_mps = 10.0;
   s.ax_mps2 = -1.0;  // measured acceleration is ignored: no tracking
   const ActuatorCommand cmd = llc.step(0.0, s);
   const WheelArray& t = cmd.torque_nm;
-  EXPECT_NEAR(t[0] + t[1] + t[2] + t[3], 2.0 * 900.0 * 0.231, 1e-9);
+  EXPECT_NEAR(t[0] + t[1] + t[2] + t[3], 2.0 * 900.0 * kCar.wheel_radius_m, 1e-9);
   s.ax_mps2 = 5.0;
   const ActuatorCommand again = llc.step(0.005, s);
   EXPECT_NEAR(again.torque_nm[0] + again.torque_nm[1] + again.torque_nm[2] + again.torque_nm[3],
-              2.0 * 900.0 * 0.231, 1e-9);
+              2.0 * 900.0 * kCar.wheel_radius_m, 1e-9);
 }
 
 TEST(BaselineLlc, HoldsTheFirstInputUntilTheNextTrajectory) {
@@ -165,7 +175,7 @@ TEST(BaselineLlc, HoldsTheFirstInputUntilTheNextTrajectory) {
     tr.delta_rad[k] = 0.1 + 1.0 * (tr.t_s[k] - 1.0);
     tr.fm_n[k] = 400.0 + 4000.0 * (tr.t_s[k] - 1.0);
   }
-  BaselineLlc llc(BaselineLlcGains{}, LlcVehicle{}, 0.025);
+  BaselineLlc llc(baselineGains(), kCar, 0.025);
   ASSERT_TRUE(llc.setTrajectory(tr));
   VehicleState s;
   s.vx_mps = 10.0;
@@ -181,13 +191,13 @@ TEST(BaselineLlc, HoldsTheFirstInputUntilTheNextTrajectory) {
 }
 
 TEST(BaselineLlc, SlowsDownWithoutTrajectory) {
-  BaselineLlc llc(BaselineLlcGains{}, LlcVehicle{}, 0.025);
+  BaselineLlc llc(baselineGains(), kCar, 0.025);
   VehicleState s;
   s.vx_mps = 10.0;
   const ActuatorCommand cmd = llc.step(0.0, s);
   EXPECT_TRUE(llc.diagnostics().fallback);
   const double total = cmd.torque_nm[0] + cmd.torque_nm[1] + cmd.torque_nm[2] + cmd.torque_nm[3];
-  EXPECT_NEAR(total, LlcVehicle{}.equivalentMass_kg() * -5.0 * 0.231, 1e-9);
+  EXPECT_NEAR(total, kCar.equivalentMass_kg() * -baselineGains().sampler.fallback_decel_mps2 * kCar.wheel_radius_m, 1e-9);
 }
 
 }  // namespace
@@ -207,8 +217,10 @@ TEST(YawGainSchedule, KeepsTheGainTimesLoopDelayConstantAndNeverExceedsTheTunedG
 }
 
 TEST(YawGainSchedule, AnOlderEstimateGivesASmallerYawMoment) {
-  Llc fresh(LlcGains{}, LlcVehicle{});
-  Llc stale(LlcGains{}, LlcVehicle{});
+  const LlcGains& g = testing::bundledLlcConfig().full;
+  const LlcVehicle car = testing::bundledLlcVehicle();
+  Llc fresh(g, car);
+  Llc stale(g, car);
   ASSERT_TRUE(fresh.setTrajectory(constantTargets(0.0, 0.0, 8.0, 0.3, 0.0)));
   ASSERT_TRUE(stale.setTrajectory(constantTargets(0.0, 0.0, 8.0, 0.3, 0.0)));
   VehicleState est;
@@ -218,7 +230,7 @@ TEST(YawGainSchedule, AnOlderEstimateGivesASmallerYawMoment) {
   est.t_s = 0.075;
   stale.step(0.1, est);
   EXPECT_NEAR(stale.diagnostics().yaw_moment_demand_nm / fresh.diagnostics().yaw_moment_demand_nm,
-              0.018 / (0.008 + 0.025), 1e-6);
+              g.yaw_schedule.reference_delay_s / (g.yaw_schedule.actuation_delay_s + 0.025), 1e-6);
 }
 
 }  // namespace

@@ -7,11 +7,19 @@
 #include "control/motor_controller.hpp"
 #include "control/wheel_geometry.hpp"
 #include "core/error.hpp"
+#include "support/bundled_llc.hpp"
 
 namespace codrive::control {
 namespace {
 
-MotorControllerParams defaults() { return MotorControllerParams{}; }
+/// The bundled traction control tuning on one of the paper's wheel-hub motors (375 N m, on the
+/// plant's 0.231 m wheels): the numbers below are written for them.
+MotorControllerParams defaults() {
+  MotorControllerParams p = testing::bundledLlcConfig().motor;
+  p.torque_max_nm = 375.0;
+  p.wheel_radius_m = 0.231;
+  return p;
+}
 
 WheelArray uniform(double v) { return WheelArray{v, v, v, v}; }
 
@@ -138,7 +146,7 @@ struct QuarterCarLaunch {
 };
 
 QuarterCarLaunch launch(bool traction_control) {
-  MotorControllerParams p;
+  MotorControllerParams p = defaults();
   p.traction_control = traction_control;
   MotorController mc(p);
   const double mass_kg = 220.0 / 4.0;  // quarter of chassis incl. wheel equivalent mass

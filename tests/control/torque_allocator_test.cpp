@@ -7,11 +7,12 @@
 #include "control/llc_vehicle.hpp"
 #include "control/normal_load_estimator.hpp"
 #include "control/torque_allocator.hpp"
+#include "support/bundled_llc.hpp"
 
 namespace codrive::control {
 namespace {
 
-const LlcVehicle kCar{};
+const LlcVehicle kCar = testing::bundledLlcVehicle();
 const WheelGeometry kGeometry = kCar.geometry();
 const double kRadius = kCar.wheel_radius_m;
 
@@ -19,7 +20,8 @@ const double kRadius = kCar.wheel_radius_m;
 /// the allocator's own arm computation).
 double momentFromForces(const WheelArray& tau, double delta) {
   const double x[4] = {kGeometry.lf_m, kGeometry.lf_m, -kGeometry.lr_m, -kGeometry.lr_m};
-  const double y[4] = {0.6, -0.6, 0.6, -0.6};
+  const double half = 0.5 * kGeometry.track_width_m;
+  const double y[4] = {half, -half, half, -half};
   double m = 0.0;
   for (int i = 0; i < 4; ++i) {
     const double heading = i < 2 ? delta : 0.0;
@@ -119,15 +121,18 @@ TEST(TorqueAllocator, NonFiniteInputsGiveFiniteTorques) {
 }
 
 TEST(NormalLoads, StaticAeroAndTransfer) {
-  const LlcVehicle car;
+  const LlcVehicle car = testing::bundledLlcVehicle();
+  const double m = car.mass_kg, h = car.cog_height_m;
   WheelArray fz = normalLoads_n(car, 0.0, 0.0, 0.0, 0.02);
-  for (double f : fz) EXPECT_NEAR(f, 190.0 * 9.81 / 4.0, 1e-9);
+  // a 50/50 weight split (lf = lr): a quarter of the weight on each wheel at rest
+  ASSERT_DOUBLE_EQ(car.lf_m, car.lr_m);
+  for (double f : fz) EXPECT_NEAR(f, m * 9.81 / 4.0, 1e-9);
   fz = normalLoads_n(car, 20.0, 5.0, 10.0, 0.02);
   const double sum = fz[0] + fz[1] + fz[2] + fz[3];
-  EXPECT_NEAR(sum, 190.0 * 9.81 + 1.9032 * 400.0, 1e-9);  // transfers conserve the total
-  const double long_transfer = 190.0 * 5.0 * 0.262 / 1.53;
+  EXPECT_NEAR(sum, m * 9.81 + car.lift_coeff_ns2pm2 * 400.0, 1e-9);  // transfers conserve the total
+  const double long_transfer = m * 5.0 * h / car.wheelbase_m();
   EXPECT_NEAR((fz[kRL] + fz[kRR]) - (fz[kFL] + fz[kFR]), 2.0 * long_transfer, 1e-9);
-  const double lat_transfer = 190.0 * 10.0 * 0.262 / 1.2;
+  const double lat_transfer = m * 10.0 * h / car.track_width_m;
   EXPECT_NEAR((fz[kFR] + fz[kRR]) - (fz[kFL] + fz[kRL]), 2.0 * lat_transfer, 1e-9);
   // Extreme lateral acceleration: inner wheels floored, never negative.
   fz = normalLoads_n(car, 5.0, 0.0, 60.0, 0.02);
@@ -136,7 +141,7 @@ TEST(NormalLoads, StaticAeroAndTransfer) {
 }
 
 TEST(NormalLoadEstimator, FiltersTheMeasuredAccelerations) {
-  const LlcVehicle car;
+  const LlcVehicle car = testing::bundledLlcVehicle();
   NormalLoadEstimator estimator({0.02, 0.02}, car);
   estimator.update(10.0, 0.0, 0.0, 0.0);
   // A step in a_x: after one filter time constant about 63 % of the transfer has appeared.

@@ -3,6 +3,7 @@
 
 #include "model/bicycle_model.hpp"
 #include "model/constraints.hpp"
+#include "support/bundled_vehicle.hpp"
 
 namespace codrive::model {
 namespace {
@@ -14,7 +15,7 @@ State straight(double vx) {
 }
 
 TEST(BicycleModel, SteeringLeftTurnsLeft) {
-  const VehicleParams p;
+  const VehicleParams& p = testing::bundledVehicle();
   State x = straight(10.0);
   x(X::kDelta) = 0.1;  // left
   const TyreForcesT<double> f = tyreForces(p, x);
@@ -26,7 +27,7 @@ TEST(BicycleModel, SteeringLeftTurnsLeft) {
 }
 
 TEST(BicycleModel, LateralForceOpposesSlip) {
-  const VehicleParams p;
+  const VehicleParams& p = testing::bundledVehicle();
   State x = straight(10.0);
   x(X::kVy) = 0.5;  // sliding to the left
   const TyreForcesT<double> f = tyreForces(p, x);
@@ -36,7 +37,7 @@ TEST(BicycleModel, LateralForceOpposesSlip) {
 }
 
 TEST(BicycleModel, StraightLineAcceleration) {
-  const VehicleParams p;
+  const VehicleParams& p = testing::bundledVehicle();
   for (double v : {5.0, 12.0, 20.0}) {
     State x = straight(v);
     x(X::kFm) = 1000.0;
@@ -50,7 +51,7 @@ TEST(BicycleModel, StraightLineAcceleration) {
 }
 
 TEST(BicycleModel, TorqueVectoringMomentActsOnYaw) {
-  const VehicleParams p;
+  const VehicleParams& p = testing::bundledVehicle();
   Input u = Input::Zero();
   u(U::kMtv) = 220.0;
   const State dx = timeDerivative<double>(p, straight(10.0), u, 0.0);
@@ -58,7 +59,7 @@ TEST(BicycleModel, TorqueVectoringMomentActsOnYaw) {
 }
 
 TEST(BicycleModel, AxleLoadsIncludeDownforce) {
-  const VehicleParams p;
+  const VehicleParams& p = testing::bundledVehicle();
   const double v = 20.0;
   const TyreForcesT<double> f = tyreForces(p, straight(v));
   EXPECT_NEAR(f.fn_front_n + f.fn_rear_n, p.mass_kg * 9.81 + p.lift_coeff_ns2pm2 * v * v, 1e-9);
@@ -66,7 +67,7 @@ TEST(BicycleModel, AxleLoadsIncludeDownforce) {
 }
 
 TEST(BicycleModel, CurvilinearKinematics) {
-  const VehicleParams p;
+  const VehicleParams& p = testing::bundledVehicle();
   State x = straight(10.0);
   x(X::kN) = 0.5;
   x(X::kMu) = 0.1;
@@ -79,7 +80,7 @@ TEST(BicycleModel, CurvilinearKinematics) {
 }
 
 TEST(BicycleModel, StandstillIsFiniteAndAtRest) {
-  const VehicleParams p;
+  const VehicleParams& p = testing::bundledVehicle();
   const State dx = timeDerivative<double>(p, State::Zero(), Input::Zero(), 0.1);
   EXPECT_TRUE(dx.allFinite());
   EXPECT_NEAR(dx.norm(), 0.0, 1e-12) << "no force, no motion at standstill";
@@ -95,7 +96,7 @@ TEST(BicycleModel, StandstillIsFiniteAndAtRest) {
 }
 
 TEST(BicycleModel, LowSpeedStateIsKinematicBelowAndMeasuredAbove) {
-  const VehicleParams p;
+  const VehicleParams& p = testing::bundledVehicle();
   const LowSpeedBlend blend{1.5, 3.0};
   State x = straight(1.0);
   x(X::kDelta) = 0.2;
@@ -114,7 +115,7 @@ TEST(BicycleModel, LowSpeedStateIsKinematicBelowAndMeasuredAbove) {
 }
 
 TEST(Constraints, TrackConstraintUsesBodyCorners) {
-  const VehicleParams p;
+  const VehicleParams& p = testing::bundledVehicle();
   State x = straight(10.0);
   const PathPoint pp{0.0, 2.0, 2.0};
   ConstraintsT<double> g = pathConstraints(p, x, pp);
@@ -130,7 +131,7 @@ TEST(Constraints, TrackConstraintUsesBodyCorners) {
 }
 
 TEST(Constraints, FrictionEllipse) {
-  const VehicleParams p;
+  const VehicleParams& p = testing::bundledVehicle();
   State x = straight(10.0);
   const TyreForcesT<double> f = tyreForces(p, x);
   x(X::kFm) = p.ellipse_lambda * p.tyre_front.d_1 * f.fn_front_n / p.ellipse_rho_long;
@@ -146,7 +147,7 @@ namespace codrive::model {
 namespace {
 
 TEST(TyreForces, EachAxleUsesItsOwnMagicFormula) {
-  VehicleParams p;
+  VehicleParams p = testing::bundledVehicle();
   p.tyre_rear = {16.0, 1.5, 1.2};
   State x = State::Zero();
   x(X::kVx) = 15.0;
@@ -154,7 +155,7 @@ TEST(TyreForces, EachAxleUsesItsOwnMagicFormula) {
   const TyreForcesT<double> f = tyreForces(p, x);
   ASSERT_NEAR(f.alpha_front_rad, f.alpha_rear_rad, 1e-12);
   const double a = f.alpha_front_rad;
-  EXPECT_NEAR(f.fy_front_n, -f.fn_front_n * 1.60 * std::sin(1.38 * std::atan(12.56 * a)), 1e-9);
+  EXPECT_NEAR(f.fy_front_n, -f.fn_front_n * p.tyre_front.d_1 * std::sin(p.tyre_front.c_1 * std::atan(p.tyre_front.b_1 * a)), 1e-9);
   EXPECT_NEAR(f.fy_rear_n, -f.fn_rear_n * 1.2 * std::sin(1.5 * std::atan(16.0 * a)), 1e-9);
   // each axle's slip row reaches zero at its own peak
   x(X::kVy) = slipSpeed(15.0) * std::tan(peakSlipAngle(p.tyre_rear));

@@ -7,6 +7,7 @@
 #include "model/autodiff.hpp"
 #include "model/constraints.hpp"
 #include "model/cost.hpp"
+#include "support/bundled_vehicle.hpp"
 
 namespace codrive::model {
 namespace {
@@ -36,7 +37,7 @@ constexpr int kOut = kNx + kNx + kNg + 1;
 template <class T>
 Eigen::Matrix<T, kOut, 1> allOutputs(const Eigen::Matrix<T, kNz, 1>& z) {
   static const VehicleParams p = [] {
-    VehicleParams q;  // distinct axles, so every per-axle term is checked on its own
+    VehicleParams q = testing::bundledVehicle();  // distinct axles, so every per-axle term is checked on its own
     q.tyre_front = {11.0, 1.45, 1.55};
     q.tyre_rear = {13.5, 1.32, 1.68};
     return q;

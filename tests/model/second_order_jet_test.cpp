@@ -9,6 +9,7 @@
 #include "model/constraints.hpp"
 #include "model/cost.hpp"
 #include "model/vehicle_params.hpp"
+#include "support/bundled_vehicle.hpp"
 
 namespace codrive::model {
 namespace {
@@ -117,7 +118,7 @@ Eigen::Matrix<double, N, N> nestedHessian(const F& f, const Eigen::Matrix<double
 }
 
 TEST(SecondOrderJet, ModelHessiansMatchNestedAutoDiff) {
-  const VehicleParams p;
+  const VehicleParams& p = testing::bundledVehicle();
   const PathPoint pp{0.08, 1.6, 1.4, 0.3};
   const CostWeights w{1e-9, 0.05, 1e-8, 1.0, 5.0};
   Eigen::Matrix<double, kNz, 1> z;

@@ -1,6 +1,7 @@
 // The vehicle file loader: the default file loads; every bad input names file, line and key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -64,6 +65,28 @@ TEST(VehicleParams, DefaultFileLoads) {
   EXPECT_DOUBLE_EQ(p.mass_kg, 190.0);
   EXPECT_DOUBLE_EQ(p.lf_m + p.lr_m, 1.53);
   EXPECT_NEAR(p.fm_max_n, 2.0 * 375.0 / 0.231, 1.0);
+}
+
+// No competing defaults: a car is what a file says, and an unset parameter is rejected by name.
+TEST(VehicleParams, UnsetParametersAreRejectedByKey) {
+  EXPECT_THROW(validate(VehicleParams{}, "none"), InputError);
+  const VehicleParams bundled = loadVehicleParams(kDefault);
+  const auto list = parameterList(bundled);
+  EXPECT_EQ(list.size(), 29u);
+  const std::string text = readAll(kDefault);
+  for (const auto& [key, value] : list) {
+    EXPECT_TRUE(std::isfinite(value)) << key;
+    const std::string leaf = key.substr(key.rfind('.') + 1);
+    EXPECT_NE(text.find(leaf + ":"), std::string::npos) << key << " is not a key of the vehicle file";
+  }
+  VehicleParams p = bundled;
+  p.ellipse_lambda = kUnset;
+  try {
+    validate(p, "car.yaml");
+    FAIL() << "an unset lambda was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("friction_ellipse.lambda_1"), std::string::npos) << e.what();
+  }
 }
 
 TEST(VehicleParams, TyreIsReadPerAxle) {

@@ -5,12 +5,13 @@
 #include <cmath>
 
 #include "planning/speed_profile.hpp"
+#include "support/bundled_vehicle.hpp"
 
 namespace codrive::planning {
 namespace {
 
 TEST(SpeedProfile, CircleCorneringSpeedBalancesGripAndDownforce) {
-  const model::VehicleParams p;
+  const model::VehicleParams& p = testing::bundledVehicle();
   const double radius = 15.0;
   const SpeedProfile sp = centreLineSpeedProfile(p, circleSamples(radius, 2.0, 2.0, 0.5), 1e9);
   const double grip = p.ellipse_lambda * std::min(p.tyre_front.d_1, p.tyre_rear.d_1);
@@ -21,13 +22,13 @@ TEST(SpeedProfile, CircleCorneringSpeedBalancesGripAndDownforce) {
 }
 
 TEST(SpeedProfile, SpeedLimitCaps) {
-  const model::VehicleParams p;
+  const model::VehicleParams& p = testing::bundledVehicle();
   const SpeedProfile sp = centreLineSpeedProfile(p, circleSamples(200.0, 2.0, 2.0, 0.5), 12.0);
   for (double vk : sp.vx_mps) EXPECT_NEAR(vk, 12.0, 1e-9);
 }
 
 TEST(SpeedProfile, TopSpeedWherePowerMeetsDrag) {
-  const model::VehicleParams p;
+  const model::VehicleParams& p = testing::bundledVehicle();
   const SpeedProfile sp = centreLineSpeedProfile(p, circleSamples(1e5, 2.0, 2.0, 5.0), 1e9);
   const double v = sp.vx_mps.front();
   EXPECT_NEAR(p.power_max_w / v, p.rolling_resistance_n + p.drag_coeff_ns2pm2 * v * v, 1.0);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "planning/state_predictor.hpp"
+#include "support/bundled_vehicle.hpp"
 
 namespace codrive::planning {
 namespace {
@@ -14,7 +15,7 @@ namespace X = model::X;
 namespace U = model::U;
 
 TEST(StatePredictor, StraightLineAtConstantAccelerationFromThePlansForce) {
-  model::VehicleParams p;
+  model::VehicleParams p = testing::bundledVehicle();
   p.drag_coeff_ns2pm2 = 0.0;
   p.rolling_resistance_n = 0.0;
   const double a = 4.0;  // m/s^2: 2 F_M = m a on a straight without resistance
@@ -38,7 +39,7 @@ TEST(StatePredictor, StraightLineAtConstantAccelerationFromThePlansForce) {
 }
 
 TEST(StatePredictor, TheInputRatesOfThePreviousPlanMoveTheLiftedStates) {
-  const model::VehicleParams p;
+  const model::VehicleParams& p = testing::bundledVehicle();
   MpcPlan prev;
   prev.t0_s = 0.0;
   prev.dt_s = 0.0375;
@@ -90,7 +91,7 @@ model::State steadyCircle(const model::VehicleParams& p, double rho, double v) {
 }
 
 TEST(StatePredictor, SteadyCircleStaysSteadyAndProgressesAtItsSpeed) {
-  const model::VehicleParams p;
+  const model::VehicleParams& p = testing::bundledVehicle();
   const double rho = 20.0, v = 9.0;  // a_y about 4 m/s^2: well inside the grip
   const model::State x0 = steadyCircle(p, rho, v);
   MpcPlan prev;  // no plan: F_M and delta held

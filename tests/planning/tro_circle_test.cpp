@@ -8,6 +8,7 @@
 
 #include "model/constraints.hpp"
 #include "planning/tro.hpp"
+#include "support/bundled_vehicle.hpp"
 
 namespace codrive::planning {
 namespace {
@@ -73,7 +74,7 @@ SteadyState maxSteadyState(const model::VehicleParams& p, double rho) {
 }
 
 void checkCircle(double radius_m) {
-  const model::VehicleParams p;
+  const model::VehicleParams& p = testing::bundledVehicle();
   const PathSamples path = circleSamples(radius_m, 2.0, 2.0, 0.5);
   TroSettings settings;
   const TroResult r = solveTro(p, path, settings);
@@ -95,7 +96,7 @@ TEST(TroCircle, TightCircleIsSteadyStateCornering) { checkCircle(15.0); }
 TEST(TroCircle, WideCircleIsSteadyStateCornering) { checkCircle(40.0); }
 
 TEST(TroCircle, SpeedLimitHolds) {
-  const model::VehicleParams p;
+  const model::VehicleParams& p = testing::bundledVehicle();
   TroSettings settings;
   settings.vmax_mps = 10.0;
   const TroResult r = solveTro(p, circleSamples(30.0, 2.0, 2.0, 0.5), settings);

@@ -16,6 +16,7 @@
 #include "planning/emergency_planner.hpp"
 #include "sim/closed_loop/car_loop.hpp"
 #include "sim/closed_loop/components/safety_component.hpp"
+#include "support/bundled_vehicle.hpp"
 
 namespace codrive::sim {
 namespace {
@@ -93,7 +94,7 @@ TEST(EmergencyStop, ANonFiniteEstimate) {
 struct SafetyAlone : ::testing::Test {
   std::shared_ptr<const track::ReferencePath> track = std::make_shared<const track::ReferencePath>(
       track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", {}));
-  model::VehicleParams vehicle;
+  model::VehicleParams vehicle = codrive::testing::bundledVehicle();
   Link<VehicleState> estimate{0.0, 2};
   Link<PlanMessage> plan{0.0, 2};
   Link<TargetsMessage> targets{0.0, 2};
@@ -194,7 +195,7 @@ TEST(EmergencySettingsFile, UnknownDuplicateMissingAndInconsistentKeys) {
 TEST(EmergencyPlanner, BrakesWithinTheGripToStandstillAlongTheCentreLine) {
   const track::ReferencePath track =
       track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", {});
-  model::VehicleParams p;
+  const model::VehicleParams& p = codrive::testing::bundledVehicle();
   planning::EmergencySettings c;
   c.horizon_s = 5.0;  // long enough to stand
   const TargetTrajectory t = planning::EmergencyPlanner(p, c).plan(2.0, track, 10.0, 0.5, 0.05, 15.0);

@@ -15,6 +15,7 @@
 #include "sim/closed_loop/executor.hpp"
 #include "sim/closed_loop/link.hpp"
 #include "sim/closed_loop/loop_links.hpp"
+#include "support/bundled_llc.hpp"
 
 namespace codrive::sim {
 namespace {
@@ -147,7 +148,7 @@ class LlcBehindMpcLink : public ::testing::Test {
     standing.vx_mps = 10.0;
     links.estimate.prime(standing);
     const control::LlcConfig config = control::loadLlcConfig(std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml");
-    LlcComponent llc(std::make_unique<control::Llc>(config.full, control::LlcVehicle{}),
+    LlcComponent llc(std::make_unique<control::Llc>(config.full, codrive::testing::bundledLlcVehicle()),
                      {links.targets, links.estimate, links.steering, links.torque_request, links.llc_report});
     Planner planner(links.targets, solve_s);
     Executor ex(1e-3);

@@ -5,6 +5,7 @@
 #include "control/motor_controller.hpp"
 #include "sim/car/maneuvers.hpp"
 #include "sim_test_util.hpp"
+#include "support/bundled_llc.hpp"
 
 namespace codrive::sim {
 namespace {
@@ -24,7 +25,7 @@ TEST(Maneuvers, LaunchWithoutTractionControl) {
 
 TEST(Maneuvers, LaunchWithTractionControl) {
   const CarParams& car = test::defaultCar();
-  control::MotorControllerParams mp;
+  control::MotorControllerParams mp = codrive::testing::bundledLlcConfig().motor;  // as codrive maneuver
   mp.traction_control = true;
   mp.torque_max_nm = car.powertrain.motor_torque_max_nm;
   mp.wheel_radius_m = car.wheels.radius_m;

@@ -29,25 +29,6 @@ namespace {
 constexpr double kPlantPeriod_s = 1e-3;  // plant, estimator and motor controller: 1 kHz
 constexpr double kLlcPeriod_s = 5e-3;    // LLC: 200 Hz
 
-control::LlcVehicle nominalVehicle(const model::VehicleParams& p) {
-  // what the controllers know of the car: the planning model's data
-  control::LlcVehicle v;
-  v.mass_kg = p.mass_kg;
-  v.lf_m = p.lf_m;
-  v.lr_m = p.lr_m;
-  v.track_width_m = p.track_width_m;
-  v.cog_height_m = p.cog_height_m;
-  v.wheel_radius_m = p.wheel_radius_m;
-  v.wheel_inertia_kgm2 = p.wheel_inertia_kgm2;
-  v.lift_coeff_ns2pm2 = p.lift_coeff_ns2pm2;
-  v.drag_coeff_ns2pm2 = p.drag_coeff_ns2pm2;
-  v.rolling_resistance_n = p.rolling_resistance_n;
-  v.torque_max_nm = p.fm_max_n * p.wheel_radius_m / 2.0;
-  v.power_max_w = p.motor_power_max_w;
-  v.delta_max_rad = p.delta_max_rad;
-  return v;
-}
-
 }  // namespace
 
 RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const LoopOptions& opt) {
@@ -62,7 +43,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   const LinkDelays configured = files.plant ? loadCarParams(files.vehicle_file).delays : car_params.delays;
   car_params.sensors.noise_enabled = opt.noise;
   const control::LlcConfig llc_config = control::loadLlcConfig(files.llc_file);
-  const control::LlcVehicle nominal = nominalVehicle(p);
+  const control::LlcVehicle nominal = control::llcVehicleFrom(p);  // what the controllers know of the car
   planning::MpcSettings mpc_settings = race.mpc;
   mpc_settings.torque_vectoring = !baseline;
   const double mpc_period_s = 1.0 / mpc_settings.rate_hz;
