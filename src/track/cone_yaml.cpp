@@ -173,8 +173,10 @@ ConeMap readConeYaml(const TextFile& file) {
       // flat lists without a side: small orange cones bound nothing here
       if (const std::size_t n = pointList(root, "cones_orange", file.path).size())
         map.skipped[std::string(coneClassName(ConeClass::kSmallOrange)) + " (no side)"] += static_cast<int>(n);
-      if (const std::size_t n = pointList(root, "tk_device", file.path).size())
-        map.skipped[coneClassName(ConeClass::kTimekeeping)] += static_cast<int>(n);
+      // the timing gate: counted, not read (the layout leaves other keys to their owners)
+      const YAML::Node gate = root["tk_device"];
+      if (gate && gate.IsSequence() && gate.size() > 0)
+        map.skipped[coneClassName(ConeClass::kTimekeeping)] += static_cast<int>(gate.size());
     } else {
       throw InputError(file.path, 0,
                        "not a cone map: expected cones_left / cones_right lists or "
