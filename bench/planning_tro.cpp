@@ -21,8 +21,8 @@ planning::PathSamples scaledCircuit(double length_m) {
   std::vector<double> wl, wr;
   for (double s = 0.0; s < base.length(); s += 1.0) {
     pts.push_back(k * base.position(s));
-    wl.push_back(base.widthLeft(s) - 0.6);
-    wr.push_back(base.widthRight(s) - 0.6);
+    wl.push_back(base.widthLeft(s) - track::kStackTrackMargin_m);
+    wr.push_back(base.widthRight(s) - track::kStackTrackMargin_m);
   }
   track::TrackOptions opt;
   opt.smoothing = 0.0;
@@ -31,7 +31,7 @@ planning::PathSamples scaledCircuit(double length_m) {
 
 void BM_TroDefaultCircuit(benchmark::State& state) {
   track::TrackOptions opt;
-  opt.safety_margin_m = 0.6;
+  opt.safety_margin_m = track::kStackTrackMargin_m;
   const track::ReferencePath t = track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", opt);
   const planning::PathSamples path = planning::samplePath(t, 0.5);
   planning::TroResult r;

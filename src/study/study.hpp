@@ -13,12 +13,13 @@
 #include <nlohmann/json.hpp>
 
 #include "study/study_config.hpp"
+#include "track/track_options.hpp"
 
 namespace codrive::study {
 
 struct StudyOptions {
   std::string track_file, vehicle_file, mpc_file, llc_file, config_file;
-  double track_margin_m = 0.6;
+  double track_margin_m = track::kStackTrackMargin_m;
   double vmax_mps = std::numeric_limits<double>::infinity();
   int runs = 1;
   int laps = 1;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "planning/raceline.hpp"
+#include "support/bundled_vehicle.hpp"
 
 namespace codrive::planning {
 namespace {
@@ -15,7 +16,7 @@ class TroDefaultTrack : public ::testing::Test {
   static void SetUpTestSuite() {
     vehicle_ = new model::VehicleParams(model::loadVehicleParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml"));
     track::TrackOptions opt;
-    opt.safety_margin_m = 0.6;
+    opt.safety_margin_m = track::kStackTrackMargin_m;
     track_ = new track::ReferencePath(track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", opt));
     tro_ = new TroResult(solveTro(*vehicle_, samplePath(*track_, 0.5)));
   }
@@ -109,7 +110,7 @@ TEST_F(TroDefaultTrack, RacelineGeometryIsConsistent) {
 }
 
 TEST(TroSpeedLimit, VmaxCapsTheLap) {
-  const model::VehicleParams p;
+  const model::VehicleParams& p = testing::bundledVehicle();
   const track::ReferencePath track = track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv");
   TroSettings s;
   s.vmax_mps = 18.0;
@@ -120,7 +121,7 @@ TEST(TroSpeedLimit, VmaxCapsTheLap) {
 
 // Out of iterations, the TRO says so, and what to try: the problem's size and a coarser grid.
 TEST(TroSettingsLimits, IterationLimitIsReportedWithTheProblemSize) {
-  const model::VehicleParams p;
+  const model::VehicleParams& p = testing::bundledVehicle();
   const track::ReferencePath track = track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv");
   TroSettings s;
   s.ipopt.max_iterations = 3;
@@ -138,7 +139,7 @@ TEST(TroSettingsLimits, IterationLimitIsReportedWithTheProblemSize) {
 TEST(TroSharedTracks, TightCompetitionTracksSolveAtTheDefaultMargin) {
   const model::VehicleParams p = model::loadVehicleParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
   track::TrackOptions opt;
-  opt.safety_margin_m = 0.6;
+  opt.safety_margin_m = track::kStackTrackMargin_m;
   for (const char* name : {"fse2023_cones.csv", "fss2019_cones.csv"}) {
     const track::ReferencePath track = track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/" + name, opt);
     const TroResult r = solveTro(p, samplePath(track, 0.5));

@@ -15,9 +15,11 @@ RaceSetup prepareRace(const RaceInputs& in) {
   r.track = std::make_shared<const track::ReferencePath>(track::loadTrack(in.track_file, opt));
   r.track_name = r.track->name();
   r.track_margin_m = in.track_margin_m;
+  r.track_options = opt;
   planning::TroSettings tro;
   tro.vmax_mps = in.vmax_mps;
   tro.torque_vectoring = in.torque_vectoring;
+  r.tro_settings = tro;
   r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
   if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + planning::troFailureText(r.tro));
   r.line = planning::makeRaceline(r.tro, *r.track);

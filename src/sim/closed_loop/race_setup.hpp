@@ -7,22 +7,28 @@
 #include "planning/emergency_settings.hpp"
 #include "planning/mpc_settings.hpp"
 #include "planning/raceline.hpp"
+#include "track/track_options.hpp"
 
 namespace codrive::sim {
+
+/// TRO's spatial step [m] unless told otherwise (--ds): the paper's.
+inline constexpr double kTroDs_m = 0.5;
 
 struct RaceInputs {
   std::string track_file;
   std::string vehicle_file;
   std::string mpc_file;
-  double track_margin_m = 0.6;   ///< room kept free at each edge (see the command line)
+  double track_margin_m = track::kStackTrackMargin_m;  ///< room kept free at each edge
   double vmax_mps = 1e9;
-  double ds_m = 0.5;
+  double ds_m = kTroDs_m;
   bool torque_vectoring = true;  ///< false: TRO without M_tv (the baseline's line)
 };
 
 struct RaceSetup {
   std::string track_name;
   double track_margin_m = 0.0;
+  track::TrackOptions track_options;  ///< how the track file became the track
+  planning::TroSettings tro_settings; ///< the TRO's, as solved
   model::VehicleParams vehicle;
   std::shared_ptr<const track::ReferencePath> track;      ///< centre line, widths less margin
   planning::TroResult tro;
