@@ -7,3 +7,20 @@ foreach(lib codrive_track codrive_model codrive_solver codrive_planning codrive_
     target_link_libraries(codrive PRIVATE ${lib})
   endif()
 endforeach()
+
+# codrive --version: the project version, and git describe of the sources at configure time
+# (empty outside a git checkout; nothing is fetched).
+set(CODRIVE_GIT_DESCRIBE "")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE CODRIVE_GIT_DESCRIBE
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET
+                  RESULT_VARIABLE git_status)
+  if(NOT git_status EQUAL 0)
+    set(CODRIVE_GIT_DESCRIBE "")
+  endif()
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "CODRIVE_VERSION=\"${PROJECT_VERSION}\";CODRIVE_GIT_DESCRIBE=\"${CODRIVE_GIT_DESCRIBE}\"")

@@ -8,6 +8,7 @@
 #include "race_run.hpp"
 #include "report/output_file.hpp"
 #include "report/raceline_writer.hpp"
+#include "run_settings.hpp"
 
 namespace codrive::app {
 
@@ -18,12 +19,15 @@ struct CompareOptions {
 };
 
 int runCompare(const CompareOptions& o) {
+  announceTrack(o.run.tv);
   report::ensureDirectory(o.out);
   const sim::RaceSetup race = prepareRaceFrom(o.run);
   report::ensureDirectory(o.out + "/tro");
   report::writeRacelineCsv(race.line, o.out + "/tro/raceline.csv");
   report::writeRacelineTum(race.line, o.out + "/tro/raceline_tum.csv");
-  report::writeTroJson(race.tro, race.line, o.out + "/tro/tro.json");
+  report::writeTroJson(race.tro, race.line, o.out + "/tro/tro.json",
+                       troSettingsJson(trackPath(o.run.tv), *race.track, race.track_options, vehiclePath(o.run.tv),
+                                       race.vehicle, race.tro_settings, o.run.ds_m));
   const sim::RunSummary full = runAndWrite(race, o.run, "full", "car", o.out + "/full");
   // the baseline cannot optimise torque vectoring: its line comes from TRO without M_tv
   const sim::RaceSetup race_base = prepareRaceFrom(o.run, false);
@@ -63,7 +67,7 @@ void addCompareCommand(CLI::App& root, Action& action) {
   auto* sub = root.add_subcommand("compare", "TRO, full stack and baseline on one track: the paper's lap-time table");
   auto o = std::make_shared<CompareOptions>();
   addRunOptions(sub, o->run);
-  sub->add_option("--out", o->out, "output directory")->required();
+  sub->add_option("--out", o->out, "output directory (created if missing)")->required();
   sub->callback([&action, o] { action = [o] { return runCompare(*o); }; });
 }
 

@@ -176,7 +176,8 @@ void addIdentifyCommand(CLI::App& root, Action& action) {
                                            "the starting values and the measured chassis")
       ->required();
   sub->add_option("--log", o->logs, "recorded log CSV(s) to fit instead of driving manoeuvres (the last of "
-                                    "two or more is held back for validation)");
+                                    "two or more is held back for validation) (default: none, the manoeuvres "
+                                    "are driven)");
   sub->add_option("--out", o->out, "output directory (created if missing)")->required();
   sub->callback([&action, o] { action = [o] { return runIdentify(*o); }; });
 }

@@ -6,6 +6,8 @@
 #include "planning/raceline.hpp"
 #include "report/output_file.hpp"
 #include "report/raceline_writer.hpp"
+#include "run_settings.hpp"
+#include "sim/closed_loop/race_setup.hpp"
 #include "track_options.hpp"
 
 namespace codrive::app {
@@ -13,13 +15,15 @@ namespace codrive::app {
 namespace {
 struct OptimizeOptions {
   TrackVehicleOptions tv;
-  double ds_m = 0.5;
+  double ds_m = sim::kTroDs_m;
   std::string out;
 };
 
 int runOptimize(const OptimizeOptions& o) {
+  announceTrack(o.tv);
   const model::VehicleParams vehicle = loadVehicleFrom(o.tv);
-  const track::ReferencePath track = loadTrackFrom(o.tv);
+  const track::TrackOptions track_options = trackOptionsFrom(o.tv);
+  const track::ReferencePath track = track::loadTrack(trackPath(o.tv), track_options);
   if (o.ds_m * 8.0 > track.length()) throw InputError("", 0, "--ds is too large for a track of " + std::to_string(track.length()) + " m");
   report::ensureDirectory(o.out);
   std::cerr << "codrive optimize: " << track.name() << ", " << track.length() << " m, ds " << o.ds_m << " m\n";
@@ -35,7 +39,8 @@ int runOptimize(const OptimizeOptions& o) {
   const planning::Raceline line = planning::makeRaceline(tro, track);
   report::writeRacelineCsv(line, o.out + "/raceline.csv");
   report::writeRacelineTum(line, o.out + "/raceline_tum.csv");
-  report::writeTroJson(tro, line, o.out + "/tro.json");
+  report::writeTroJson(tro, line, o.out + "/tro.json",
+                       troSettingsJson(trackPath(o.tv), track, track_options, vehiclePath(o.tv), vehicle, settings, o.ds_m));
   if (!tro.optimal) {
     std::cerr << "codrive: error: trajectory optimisation did not converge: " << planning::troFailureText(tro) << "\n";
     return 3;
@@ -48,8 +53,8 @@ void addOptimizeCommand(CLI::App& root, Action& action) {
   auto* sub = root.add_subcommand("optimize", "offline trajectory optimisation (TRO) of a track");
   auto o = std::make_shared<OptimizeOptions>();
   addTrackVehicleOptions(sub, o->tv);
-  sub->add_option("--ds", o->ds_m, "spatial discretisation [m]")->check(CLI::Range(0.05, 10.0));
-  sub->add_option("--out", o->out, "output directory")->required();
+  sub->add_option("--ds", o->ds_m, "spatial discretisation [m]")->check(CLI::Range(0.05, 10.0))->capture_default_str();
+  sub->add_option("--out", o->out, "output directory (created if missing)")->required();
   sub->callback([&action, o] { action = [o] { return runOptimize(*o); }; });
 }
 

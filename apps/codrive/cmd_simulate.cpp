@@ -16,6 +16,7 @@ struct SimulateOptions {
 };
 
 int runSimulate(const SimulateOptions& o) {
+  announceTrack(o.run.tv);
   const sim::RaceSetup race = prepareRaceFrom(o.run, o.stack != "baseline");
   const sim::RunSummary s = runAndWrite(race, o.run, o.stack, o.plant, o.out);
   std::printf("%s stack on the %s, %s: best flying lap %.3f s, mean %.3f s (TRO %.3f s), left track: %s\n",
@@ -32,10 +33,12 @@ void addSimulateCommand(CLI::App& root, Action& action) {
   auto o = std::make_shared<SimulateOptions>();
   addRunOptions(sub, o->run);
   sub->add_option("--stack", o->stack, "full (the paper's stack) or baseline (its ablation)")
-      ->check(CLI::IsMember({"full", "baseline"}));
+      ->check(CLI::IsMember({"full", "baseline"}))
+      ->capture_default_str();
   sub->add_option("--plant", o->plant, "car (four-wheel simulator) or model (the planning model itself)")
-      ->check(CLI::IsMember({"car", "model"}));
-  sub->add_option("--out", o->out, "output directory")->required();
+      ->check(CLI::IsMember({"car", "model"}))
+      ->capture_default_str();
+  sub->add_option("--out", o->out, "output directory (created if missing)")->required();
   sub->callback([&action, o] { action = [o] { return runSimulate(*o); }; });
 }
 

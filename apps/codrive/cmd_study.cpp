@@ -102,7 +102,7 @@ int runStudyCommand(const StudyCliOptions& o) {
   if (o.laps < 1) throw InputError("", 0, "study: --laps L (L >= 1) is required");
   if (o.out.empty()) throw InputError("", 0, "study: --out DIR is required");
   study::StudyOptions s;
-  s.track_file = o.tv.track_file.empty() ? defaultTrackPath() : o.tv.track_file;
+  s.track_file = announceTrack(o.tv);
   s.vehicle_file = vehiclePath(o.tv);
   s.mpc_file = o.mpc_file.empty() ? dataPath("config/mpc.yaml") : o.mpc_file;
   s.llc_file = o.llc_file.empty() ? dataPath("config/llc.yaml") : o.llc_file;
@@ -167,19 +167,20 @@ void addStudyCommand(CLI::App& root, Action& action) {
   addTrackVehicleOptions(sub, o->tv);
   sub->add_option("--runs", o->runs, "number of perturbed cars (required)")->check(CLI::Range(1, 1000000));
   sub->add_option("--laps", o->laps, "laps per run, lap 1 from standstill (required)")->check(CLI::Range(1, 1000));
-  sub->add_option("--stack", o->stack, "full, baseline or both (default)")
-      ->check(CLI::IsMember({"full", "baseline", "both"}));
-  sub->add_option("--seed", o->seed, "study seed: run i's car and noise depend on (seed, i) only");
+  sub->add_option("--stack", o->stack, "full, baseline or both")
+      ->check(CLI::IsMember({"full", "baseline", "both"}))
+      ->capture_default_str();
+  sub->add_option("--seed", o->seed, "study seed: run i's car and noise depend on (seed, i) only")->capture_default_str();
   sub->add_option("--jobs", o->jobs, "runs in parallel (default: the number of cores)")->check(CLI::Range(1, 1024));
-  sub->add_option("--shard", o->shard, "K/M: only the runs i with i % M == K - 1 (1-based K)");
-  sub->add_option("--noise", o->noise, "sensor noise on|off")->check(CLI::IsMember({"on", "off"}));
-  sub->add_option("--config", o->config_file, "perturbation ranges (default: bundled config/study.yaml)");
-  sub->add_option("--mpc-config", o->mpc_file, "MPC-Curv tuning (default: bundled config/mpc.yaml)");
-  sub->add_option("--llc-config", o->llc_file, "LLC tuning (default: bundled config/llc.yaml)");
-  sub->add_option("--out", o->out, "output directory (study.json)");
+  sub->add_option("--shard", o->shard, "K/M: only the runs i with i % M == K - 1 (1-based K)")->capture_default_str();
+  sub->add_option("--noise", o->noise, "sensor noise on|off")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  sub->add_option("--config", o->config_file, "perturbation ranges (default: config/study.yaml)");
+  sub->add_option("--mpc-config", o->mpc_file, "MPC-Curv tuning (default: config/mpc.yaml)");
+  sub->add_option("--llc-config", o->llc_file, "LLC tuning (default: config/llc.yaml)");
+  sub->add_option("--out", o->out, "output directory (study.json; created if missing; required)");
   auto* merge = sub->add_subcommand("merge", "merge the shards of one study into its unsharded study.json");
   merge->add_option("dirs", o->merge_dirs, "shard directories (each with study.json)")->required();
-  merge->add_option("--out", o->merge_out, "output directory")->required();
+  merge->add_option("--out", o->merge_out, "output directory (created if missing)")->required();
   sub->require_subcommand(0, 1);
   merge->callback([&action, o] { action = [o] { return runMergeCommand(*o); }; });
   sub->callback([&action, o, merge] {

@@ -23,5 +23,6 @@ void addCompareCommand(CLI::App& root, Action& action);
 void addReportCommand(CLI::App& root, Action& action);
 void addIdentifyCommand(CLI::App& root, Action& action);
 void addStudyCommand(CLI::App& root, Action& action);
+void addTracksCommand(CLI::App& root, Action& action);
 
 }  // namespace codrive::app

@@ -5,6 +5,7 @@
 
 #include "command.hpp"
 #include "core/error.hpp"
+#include "version.hpp"
 
 namespace codrive::app {
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   using namespace codrive;
   CLI::App root{"codrive: motion planning and control for autonomous racing"};
   root.require_subcommand(1);
+  root.set_version_flag("--version", app::versionText(), "print the version and exit");
   app::Action action;
   app::addOptimizeCommand(root, action);
   app::addSimulateCommand(root, action);
@@ -29,11 +31,14 @@ int main(int argc, char** argv) {
   app::addReportCommand(root, action);
   app::addIdentifyCommand(root, action);
   app::addStudyCommand(root, action);
+  app::addTracksCommand(root, action);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return root.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return root.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "codrive: error: " << e.what() << "\n";

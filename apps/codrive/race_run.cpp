@@ -7,28 +7,39 @@
 #include "progress.hpp"
 #include "report/output_file.hpp"
 #include "report/summary_writer.hpp"
+#include "run_settings.hpp"
 
 namespace codrive::app {
 
-void addRunOptions(CLI::App* sub, RunOptions& o, bool) {
+void addRunOptions(CLI::App* sub, RunOptions& o) {
   addTrackVehicleOptions(sub, o.tv);
-  sub->add_option("--laps", o.laps, "laps to drive (lap 1 from standstill)")->check(CLI::Range(1, 1000));
-  sub->add_option("--seed", o.seed, "seed of the sensor noise");
-  sub->add_option("--noise", o.noise, "sensor noise on|off")->check(CLI::IsMember({"on", "off"}));
+  sub->add_option("--laps", o.laps, "laps to drive (lap 1 from standstill)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sub->add_option("--ds", o.ds_m, "TRO's spatial discretisation [m]")
+      ->check(CLI::Range(0.05, 10.0))
+      ->capture_default_str();
+  sub->add_option("--seed", o.seed, "seed of the sensor noise")->capture_default_str();
+  sub->add_option("--noise", o.noise, "sensor noise on|off")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   sub->add_option("--mpc-delay", o.mpc_delay,
                   "MPC -> LLC latency: fixed (sim.delays.mpc_computation_s, reproducible) or measured "
                   "(each solve's time)")
-      ->check(CLI::IsMember({"fixed", "measured"}));
-  sub->add_option("--mpc-config", o.mpc_file, "MPC-Curv tuning (default: bundled config/mpc.yaml)");
-  sub->add_option("--llc-config", o.llc_file, "LLC tuning (default: bundled config/llc.yaml)");
+      ->check(CLI::IsMember({"fixed", "measured"}))
+      ->capture_default_str();
+  sub->add_option("--mpc-config", o.mpc_file, "MPC-Curv tuning (default: config/mpc.yaml)");
+  sub->add_option("--llc-config", o.llc_file, "LLC tuning (default: config/llc.yaml)");
 }
+
+std::string mpcConfigPath(const RunOptions& o) { return o.mpc_file.empty() ? dataPath("config/mpc.yaml") : o.mpc_file; }
+std::string llcConfigPath(const RunOptions& o) { return o.llc_file.empty() ? dataPath("config/llc.yaml") : o.llc_file; }
 
 sim::RaceSetup prepareRaceFrom(const RunOptions& o, bool torque_vectoring) {
   sim::RaceInputs in;
-  in.track_file = o.tv.track_file.empty() ? defaultTrackPath() : o.tv.track_file;
+  in.track_file = trackPath(o.tv);
   in.vehicle_file = vehiclePath(o.tv);
-  in.mpc_file = o.mpc_file.empty() ? dataPath("config/mpc.yaml") : o.mpc_file;
+  in.mpc_file = mpcConfigPath(o);
   in.track_margin_m = o.tv.track_margin_m;
+  in.ds_m = o.ds_m;
   in.vmax_mps = o.tv.vmax_mps;
   in.torque_vectoring = torque_vectoring;
   std::cerr << "codrive: trajectory optimisation of " << in.track_file << "\n";
@@ -52,11 +63,11 @@ sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, con
   if (plant == "model") {
     s = sim::runOnModel(race, lo);
   } else {
-    sim::CarLoopFiles files{vehiclePath(o.tv), o.llc_file.empty() ? dataPath("config/llc.yaml") : o.llc_file};
+    sim::CarLoopFiles files{vehiclePath(o.tv), llcConfigPath(o)};
     s = sim::runOnCar(race, files, lo);
   }
   progressDone();
-  report::writeSummaryJson(s, dir + "/summary.json");
+  report::writeSummaryJson(s, dir + "/summary.json", runSettingsJson(race, o, stack, plant));
   report::writeLogCsv(s, dir + "/log.csv");
   return s;
 }

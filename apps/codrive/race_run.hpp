@@ -13,13 +13,16 @@ namespace codrive::app {
 struct RunOptions {
   TrackVehicleOptions tv;
   int laps = 5;
+  double ds_m = sim::kTroDs_m;
   std::uint64_t seed = 1;
   std::string noise = "on";
   std::string mpc_delay = "fixed";
   std::string mpc_file, llc_file;
 };
 
-void addRunOptions(CLI::App* sub, RunOptions& o, bool with_laps_default_note = true);
+void addRunOptions(CLI::App* sub, RunOptions& o);
+std::string mpcConfigPath(const RunOptions& o);
+std::string llcConfigPath(const RunOptions& o);
 /// TRO and everything the runs need; torque_vectoring false for the baseline's line.
 sim::RaceSetup prepareRaceFrom(const RunOptions& o, bool torque_vectoring = true);
 /// Runs one stack on one plant and writes DIR/summary.json and DIR/log.csv.

@@ -1,21 +1,37 @@
 #include "track_options.hpp"
 
+#include <iostream>
+
+#include "bundled_tracks.hpp"
 #include "command.hpp"
+#include "track/track_file_info.hpp"
 
 namespace codrive::app {
 
 void addTrackVehicleOptions(CLI::App* sub, TrackVehicleOptions& o) {
-  sub->add_option("--track", o.track_file, "track file: centre-line CSV, cone CSV or cone YAML (default: bundled)");
-  sub->add_option("--vehicle", o.vehicle_file, "vehicle YAML (default: bundled)");
-  sub->add_option("--vmax", o.vmax_mps, "speed limit [m/s]")->check(CLI::Range(0.5, 200.0));
-  sub->add_option("--track-margin", o.track_margin_m, "margin kept free at each track edge [m]")
-      ->check(CLI::Range(0.0, 5.0));
+  sub->add_option("--track", o.track_file,
+                  "track: a file (centre-line CSV, cone CSV or cone YAML) or the name of a bundled track "
+                  "(codrive tracks lists them) (default: data/tracks/default_circuit.csv)");
+  sub->add_option("--vehicle", o.vehicle_file, "vehicle YAML (default: config/vehicle.yaml)");
+  sub->add_option("--vmax", o.vmax_mps, "speed limit [m/s] (default: none)")->check(CLI::Range(0.5, 200.0));
+  sub->add_option("--track-margin", o.track_margin_m, "room kept free at each track edge [m]")
+      ->check(CLI::Range(0.0, 5.0))
+      ->capture_default_str();
 }
 
-track::ReferencePath loadTrackFrom(const TrackVehicleOptions& o) {
+std::string trackPath(const TrackVehicleOptions& o) { return resolveTrackArgument(o.track_file); }
+
+std::string announceTrack(const TrackVehicleOptions& o) {
+  const std::string path = trackPath(o);
+  const std::string note = track::skippedConesNote(track::inspectTrackFile(path));
+  if (!note.empty()) std::cerr << "codrive: note: " << note << "\n";
+  return path;
+}
+
+track::TrackOptions trackOptionsFrom(const TrackVehicleOptions& o) {
   track::TrackOptions opt;
   opt.safety_margin_m = o.track_margin_m;
-  return track::loadTrack(o.track_file.empty() ? defaultTrackPath() : o.track_file, opt);
+  return opt;
 }
 
 std::string vehiclePath(const TrackVehicleOptions& o) {

@@ -11,14 +11,19 @@
 namespace codrive::app {
 
 struct TrackVehicleOptions {
-  std::string track_file;
+  std::string track_file;  ///< as given: a path or a bundled track's name ("" = the default track)
   std::string vehicle_file;
-  double track_margin_m = 0.6;   ///< kept free at each edge: cone radius plus the stack's tracking error on the car
+  double track_margin_m = track::kStackTrackMargin_m;
   double vmax_mps = std::numeric_limits<double>::infinity();
 };
 
 void addTrackVehicleOptions(CLI::App* sub, TrackVehicleOptions& o);
-track::ReferencePath loadTrackFrom(const TrackVehicleOptions& o);
+/// The track file --track means (see resolveTrackArgument).
+std::string trackPath(const TrackVehicleOptions& o);
+/// Checks the track file and says once on stderr which of its cones mark no boundary (one
+/// line); the commands call it first. Returns trackPath(o).
+std::string announceTrack(const TrackVehicleOptions& o);
+track::TrackOptions trackOptionsFrom(const TrackVehicleOptions& o);
 model::VehicleParams loadVehicleFrom(const TrackVehicleOptions& o);
 std::string vehiclePath(const TrackVehicleOptions& o);
 

@@ -34,7 +34,8 @@ void writeRacelineTum(const planning::Raceline& line, const std::string& path) {
   }
 }
 
-void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line, const std::string& path) {
+void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line, const std::string& path,
+                  const nlohmann::json& settings) {
   nlohmann::json j;
   j["status"] = tro.status;
   j["lap_time_s"] = tro.lap_time_s;
@@ -49,6 +50,7 @@ void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line
   double vmax = 0.0;
   for (double v : line.speed_mps) vmax = std::max(vmax, v);
   j["max_speed_mps"] = vmax;
+  j["settings"] = settings;
   openOutput(path) << j.dump(2) << '\n';
 }
 

@@ -2,6 +2,8 @@
 // Writers of the optimiser's outputs (design contract): raceline.csv, raceline_tum.csv, tro.json.
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "planning/raceline.hpp"
 
 namespace codrive::report {
@@ -10,6 +12,8 @@ void writeRacelineCsv(const planning::Raceline& line, const std::string& path);
 /// The 7-column exchange format of the public raceline optimisers: `# s_m; x_m; y_m; psi_rad;
 /// kappa_radpm; vx_mps; ax_mps2`, s along the driven line, heading 0 = north.
 void writeRacelineTum(const planning::Raceline& line, const std::string& path);
-void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line, const std::string& path);
+/// settings: what the optimisation was made with (written as `settings`).
+void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line, const std::string& path,
+                  const nlohmann::json& settings = nlohmann::json::object());
 
 }  // namespace codrive::report

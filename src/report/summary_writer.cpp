@@ -81,7 +81,7 @@ nlohmann::json carParamsJson(const sim::CarParams& p) {
   return j;
 }
 
-nlohmann::json summaryJson(const sim::RunSummary& s) {
+nlohmann::json summaryJson(const sim::RunSummary& s, const nlohmann::json& settings) {
   nlohmann::json j;
   j["stack"] = s.stack;
   j["track"] = s.track;
@@ -120,11 +120,12 @@ nlohmann::json summaryJson(const sim::RunSummary& s) {
   j["max_ay_mps2"] = s.max_ay_mps2;
   j["max_ax_mps2"] = s.max_ax_mps2;
   j["min_ax_mps2"] = s.min_ax_mps2;
+  j["settings"] = settings;
   return j;
 }
 
-void writeSummaryJson(const sim::RunSummary& run, const std::string& path) {
-  openOutput(path) << summaryJson(run).dump(2) << '\n';
+void writeSummaryJson(const sim::RunSummary& run, const std::string& path, const nlohmann::json& settings) {
+  openOutput(path) << summaryJson(run, settings).dump(2) << '\n';
 }
 
 void writeLogCsv(const sim::RunSummary& run, const std::string& path) {

@@ -11,8 +11,10 @@ namespace codrive::report {
 /// The four-wheel car's parameters as summary.json's plant object (sections as in the vehicle
 /// file's sim: section).
 nlohmann::json carParamsJson(const sim::CarParams& params);
-nlohmann::json summaryJson(const sim::RunSummary& run);
-void writeSummaryJson(const sim::RunSummary& run, const std::string& path);
+/// settings: what the run was made with (written as `settings`; see the command line).
+nlohmann::json summaryJson(const sim::RunSummary& run, const nlohmann::json& settings = nlohmann::json::object());
+void writeSummaryJson(const sim::RunSummary& run, const std::string& path,
+                      const nlohmann::json& settings = nlohmann::json::object());
 void writeLogCsv(const sim::RunSummary& run, const std::string& path);
 
 }  // namespace codrive::report

@@ -1,6 +1,6 @@
 codrive_add_test(cli_tests
   SOURCES cli_test.cpp
-  LIBS codrive_core codrive_model codrive_sim nlohmann_json::nlohmann_json)
+  LIBS codrive_core codrive_model codrive_control codrive_sim nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests codrive)
 codrive_add_test(study_cli_tests
   SOURCES study_cli_test.cpp

@@ -10,10 +10,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "control/llc_config.hpp"
 #include "model/vehicle_params.hpp"
 #include "sim/car/car_params.hpp"
 
@@ -22,19 +25,26 @@ namespace {
 struct Result {
   int status = -1;
   std::string err;
+  std::string out;
 };
 
-/// Runs the codrive binary with arguments (stderr captured, stdout discarded), 120 s limit.
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// Runs the codrive binary with arguments (stderr and stdout captured), 120 s limit.
 Result run(const std::string& args) {
   // one file per test: ctest runs the cases in parallel
-  const std::string err_file = ::testing::TempDir() + "/codrive_cli_err_" +
-                               ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
-  const std::string cmd = "timeout 120 " + std::string(CODRIVE_BINARY) + " " + args + " >/dev/null 2>" + err_file;
+  const std::string base = ::testing::TempDir() + "/codrive_cli_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string cmd = "timeout 120 " + std::string(CODRIVE_BINARY) + " " + args + " >" + base + "_out.txt 2>" +
+                          base + "_err.txt";
   const int raw = std::system(cmd.c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  r.err = readText(base + "_err.txt");
+  r.out = readText(base + "_out.txt");
   return r;
 }
 
@@ -131,6 +141,20 @@ TEST(Cli, OptimizeWritesTheContractOutputs) {
   std::ifstream json(dir + "/tro.json");
   std::string body((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
   EXPECT_NE(body.find("\"status\": \"optimal\""), std::string::npos) << body;
+  // the settings in effect: the bundled car's planning values, the track's options, the TRO's step
+  const nlohmann::json settings = nlohmann::json::parse(body)["settings"];
+  const codrive::model::VehicleParams car = codrive::model::loadVehicleParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
+  EXPECT_DOUBLE_EQ(settings["vehicle"]["planning"]["friction_ellipse"]["lambda_1"].get<double>(), car.ellipse_lambda);
+  EXPECT_DOUBLE_EQ(settings["vehicle"]["planning"]["limits"]["mtv_max_nm"].get<double>(), car.mtv_max_nm);
+  EXPECT_DOUBLE_EQ(settings["vehicle"]["planning"]["tyre"]["rear"]["pacejka_b_1"].get<double>(), car.tyre_rear.b_1);
+  EXPECT_NE(settings["vehicle"]["file"].get<std::string>().find("config/vehicle.yaml"), std::string::npos);
+  EXPECT_NE(settings["track"]["file"].get<std::string>().find("fsg2019_cones.csv"), std::string::npos);
+  EXPECT_EQ(settings["track"]["name"], "fsg2019_cones");
+  EXPECT_DOUBLE_EQ(settings["track"]["margin_m"].get<double>(), 0.6);
+  EXPECT_GT(settings["track"]["length_m"].get<double>(), 250.0);
+  EXPECT_DOUBLE_EQ(settings["tro"]["ds_m"].get<double>(), 0.5);
+  EXPECT_TRUE(settings["tro"]["vmax_mps"].is_null()) << "no speed limit";
+  EXPECT_TRUE(settings["tro"]["torque_vectoring"].get<bool>());
 }
 
 nlohmann::json readJson(const std::string& path) {
@@ -163,14 +187,35 @@ void expectPlantAndDelays(const nlohmann::json& j, const std::string& mpc_mode) 
     EXPECT_NEAR(d.value("mpc_computation", -1.0), 1e-3 * j["mpc"].value("median_ms", -1.0), 1e-12);
 }
 
+/// summary.json records the settings in effect: files and the values they held.
+void expectRunSettings(const nlohmann::json& j, double ds_m) {
+  ASSERT_TRUE(j.contains("settings") && j["settings"].is_object()) << j.dump(2);
+  const nlohmann::json& s = j["settings"];
+  EXPECT_DOUBLE_EQ(s["tro"]["ds_m"].get<double>(), ds_m);
+  EXPECT_DOUBLE_EQ(s["track"]["margin_m"].get<double>(), 0.6);
+  EXPECT_NE(s["track"]["file"].get<std::string>().find("default_circuit.csv"), std::string::npos);
+  EXPECT_TRUE(s["vehicle"]["planning"]["chassis"].contains("mass_kg"));
+  EXPECT_NE(s["mpc"]["file"].get<std::string>().find("config/mpc.yaml"), std::string::npos);
+  EXPECT_EQ(s["mpc"]["values"]["horizon"]["stages_1"].get<double>(), 40.0);
+  EXPECT_TRUE(s["mpc"]["torque_vectoring"].get<bool>());
+  EXPECT_NE(s["llc"]["file"].get<std::string>().find("config/llc.yaml"), std::string::npos);
+  const codrive::control::LlcConfig llc = codrive::control::loadLlcConfig(std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml");
+  EXPECT_DOUBLE_EQ(s["llc"]["values"]["full"]["yaw_kp_nm_per_radps"].get<double>(), llc.full.yaw.kp_nm_per_radps);
+  EXPECT_EQ(s["llc"]["values"]["motor"]["traction_control"], true);
+  EXPECT_EQ(s["run"]["stack"], "full");
+  EXPECT_EQ(s["run"]["laps"], 1);
+}
+
 TEST(Cli, SimulateSummaryHasThePlantAndTheDelays) {
   for (const std::string mode : {"fixed", "measured"}) {
     const std::string dir = ::testing::TempDir() + "/cli_simulate_" + mode;
-    const Result r = run("simulate --laps 1 --mpc-delay " + mode + " --out " + dir);
+    const std::string ds = mode == "fixed" ? "0.5" : "0.75";  // --ds as optimize takes it
+    const Result r = run("simulate --laps 1 --ds " + ds + " --mpc-delay " + mode + " --out " + dir);
     ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json j = readJson(dir + "/summary.json");
     ASSERT_FALSE(j.is_discarded()) << "summary.json is not JSON";
     expectPlantAndDelays(j, mode);
+    expectRunSettings(j, std::stod(ds));
     EXPECT_TRUE(std::filesystem::exists(dir + "/log.csv"));
   }
 }
@@ -235,6 +280,173 @@ TEST(Cli, IdentifyFromLogsAndBadLogs) {
   std::string no_delta = good;
   no_delta.replace(no_delta.find("delta_rad"), 9, "steer_rad");
   expectBadInput("identify" + vehicle + " --log " + temp("column.csv", no_delta) + kOut, "column.csv", 1);
+}
+
+
+// --- the command line a team expects: names of bundled tracks, real cone files, help, version ---
+
+TEST(Cli, VersionNamesTheProjectVersion) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("codrive 0.1.0", 0), 0u) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+}
+
+/// The long options a command's --help lists.
+std::vector<std::string> helpOptions(const std::string& help) {
+  std::vector<std::string> names;
+  std::istringstream in(help);
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t at = line.find("--");
+    if (at == std::string::npos || line.find_first_not_of(' ') != at) continue;
+    const std::size_t end = line.find_first_of(" =,", at);
+    names.push_back(line.substr(at, end == std::string::npos ? std::string::npos : end - at));
+  }
+  return names;
+}
+
+/// The --help entry of one option: its line and the description lines under it.
+std::string helpLine(const std::string& help, const std::string& option) {
+  std::istringstream in(help);
+  std::string entry;
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t first = line.find_first_not_of(' ');
+    const bool starts_option = first != std::string::npos && line[first] == '-';
+    if (starts_option) {
+      if (inside) break;
+      const std::size_t end = line.find_first_of(" =,", first);
+      inside = line.substr(first, end - first) == option;
+    } else if (inside && first == std::string::npos) {
+      break;
+    }
+    if (inside) entry += line + "\n";
+  }
+  return entry;
+}
+
+TEST(Cli, EveryOptionShowsItsDefaultAndIsInTheReadme) {
+  const std::string readme = readText(std::string(CODRIVE_DATA_DIR) + "/README.md");
+  ASSERT_FALSE(readme.empty());
+  for (const std::string command : {"optimize", "simulate", "maneuver", "compare", "report", "identify", "study",
+                                    "study merge", "tracks"}) {
+    const Result r = run(command + " --help");
+    ASSERT_EQ(r.status, 0) << command << "\n" << r.err;
+    ASSERT_FALSE(r.out.empty()) << command;
+    EXPECT_NE(readme.find("codrive " + command), std::string::npos) << command << " is not in the README";
+    for (const std::string& option : helpOptions(r.out)) {
+      if (option == "--help") continue;
+      // the README's option table lists each option in backticks
+      EXPECT_NE(readme.find("`" + option), std::string::npos) << command << " " << option << " is not in the README";
+      const std::string line = helpLine(r.out, option);
+      // a default (CLI11's "=value" or "(default: ...)") or REQUIRED
+      const bool says = line.find("=") != std::string::npos || line.find("(default: ") != std::string::npos ||
+                        line.find("REQUIRED") != std::string::npos || line.find("required") != std::string::npos;
+      EXPECT_TRUE(says) << command << " " << option << ": no default in --help: " << line;
+    }
+  }
+  // the defaults with their units, as the code has them
+  const Result optimize = run("optimize --help");
+  EXPECT_EQ(helpOptions(optimize.out).size(), 6u) << optimize.out;  // --track --vehicle --vmax --track-margin --ds --out
+  EXPECT_NE(helpLine(optimize.out, "--ds").find("[m]"), std::string::npos) << optimize.out;
+  EXPECT_NE(helpLine(optimize.out, "--ds").find("=0.5"), std::string::npos) << optimize.out;
+  EXPECT_NE(helpLine(optimize.out, "--track-margin").find("=0.6"), std::string::npos) << optimize.out;
+  EXPECT_NE(helpLine(optimize.out, "--vmax").find("[m/s] (default: none)"), std::string::npos) << optimize.out;
+  const Result simulate = run("simulate --help");
+  EXPECT_NE(helpLine(simulate.out, "--laps").find("=5"), std::string::npos) << simulate.out;
+  EXPECT_NE(helpLine(simulate.out, "--ds").find("=0.5"), std::string::npos) << simulate.out;
+  const Result compare = run("compare --help");
+  EXPECT_NE(helpLine(compare.out, "--ds").find("=0.5"), std::string::npos) << compare.out;
+  const Result maneuver = run("maneuver --help");
+  EXPECT_NE(helpLine(maneuver.out, "--traction-control").find("=on"), std::string::npos) << maneuver.out;
+  // --ds is checked like optimize's
+  EXPECT_EQ(run("simulate --ds 0" + kOut).status, 2);
+  EXPECT_EQ(run("compare --ds -1" + kOut).status, 2);
+}
+
+TEST(Cli, TracksListsEveryBundledTrackWithKindLengthAndSource) {
+  const Result r = run("tracks");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(CODRIVE_DATA_DIR) + "/data/tracks")) {
+    const std::string ext = e.path().extension().string();
+    if (ext != ".csv" && ext != ".yaml") continue;
+    const std::string stem = e.path().stem().string();
+    EXPECT_NE(r.out.find("\n" + stem), std::string::npos) << stem << " missing:\n" << r.out;
+  }
+  auto row = [&](const std::string& name) {
+    const std::size_t at = r.out.find("\n" + name + " ");
+    return at == std::string::npos ? std::string() : r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
+  };
+  const std::string fsg = row("fsg2019_cones");
+  EXPECT_NE(fsg.find("cones"), std::string::npos) << fsg;
+  EXPECT_NE(fsg.find("PacSim/pacsim: tracks/FSG19.yaml"), std::string::npos) << fsg;
+  EXPECT_NE(fsg.find("MIT"), std::string::npos) << fsg;
+  const std::string monza = row("monza_centerline");
+  EXPECT_NE(monza.find("centre line"), std::string::npos) << monza;
+  EXPECT_NE(monza.find("LGPL-3.0"), std::string::npos) << monza;
+  EXPECT_NE(monza.find(" m "), std::string::npos) << monza;
+  const std::string circle = row("circle_r15");
+  EXPECT_NE(circle.find("94.2 m"), std::string::npos) << circle;  // 2 pi 15 m
+  EXPECT_FALSE(row("fsg2019_cones.csv").empty()) << "the CSV that shares the YAML's name: " << r.out;
+  EXPECT_TRUE(row("fsg2019_cones.yaml").empty()) << "the YAML has the bare name: " << r.out;
+}
+
+TEST(Cli, TrackByBundledNameAndUnknownNames) {
+  const std::string dir = ::testing::TempDir() + "/cli_by_name";
+  const Result r = run("optimize --track fse2023_cones --ds 1.0 --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  // the simulator's own file, its timing gate said once
+  const nlohmann::json tro = readJson(dir + "/tro.json");
+  EXPECT_NE(tro["settings"]["track"]["file"].get<std::string>().find("data/tracks/fse2023_cones.yaml"), std::string::npos);
+  const std::string note = "codrive: note: ";
+  ASSERT_NE(r.err.find(note), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(note), r.err.rfind(note)) << "said once:\n" << r.err;
+  EXPECT_NE(r.err.find("skipped 2 timekeeping"), std::string::npos) << r.err;
+  // an unknown name: one line naming it and the names there are
+  const Result bad = run("optimize --track fsg2099" + kOut);
+  expectBadInput("optimize --track fsg2099" + kOut, "fsg2099");
+  EXPECT_NE(bad.err.find("fsg2019_cones"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("codrive tracks"), std::string::npos) << bad.err;
+  // the same for every command that takes --track
+  expectBadInput("simulate --track fsg2099" + kOut, "fsg2099");
+  expectBadInput("compare --track fsg2099" + kOut, "fsg2099");
+  expectBadInput("study --track fsg2099 --runs 1 --laps 1" + kOut, "fsg2099");
+}
+
+/// A PacSim ring as PacSim writes a competition track: start cones (big-orange) inside the right
+/// list, small orange cones in both lists, the timing gate, cones off the lanes in unknown:.
+std::string pacsimRing(const std::string& left_class = "blue") {
+  std::ostringstream o;
+  o << "track:\n  version: 1.0\n  lanesFirstWithLastConnected: true\n  start:\n    position: [0.0, 0.0, 0.0]\n"
+    << "    orientation: [0.0, 0.0, 0.0]\n  left:\n";
+  auto cone = [&](double r, int i, const std::string& cls) {
+    const double a = 2.0 * M_PI * i / 40;
+    o << "  - position: [" << r * std::cos(a) << ", " << r * std::sin(a) << ", 0.0]\n    class: " << cls << "\n";
+  };
+  for (int i = 0; i < 40; ++i) cone(18.0, i, i == 20 ? "small-orange" : left_class);
+  o << "  right:\n";
+  for (int i = 0; i < 40; ++i) cone(22.0, i, i < 2 ? "big-orange" : (i == 20 ? "small-orange" : "yellow"));
+  o << "  time_keeping:\n  - position: [0.0, 17.0, 0.0]\n    class: timekeeping\n"
+    << "  - position: [0.0, 23.0, 0.0]\n    class: timekeeping\n"
+    << "  unknown:\n  - position: [40.0, 40.0, 0.0]\n    class: unknown\n";
+  return o.str();
+}
+
+TEST(Cli, RealPacsimFilesAreReadAsTheyAre) {
+  const std::string dir = ::testing::TempDir() + "/cli_pacsim";
+  const Result r = run("optimize --track " + temp("ring.yaml", pacsimRing()) + " --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("codrive: note: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("skipped 2 timekeeping, 1 unknown (they mark no boundary)"), std::string::npos) << r.err;
+  EXPECT_NEAR(readJson(dir + "/tro.json")["track_length_m"].get<double>(), 2.0 * M_PI * 20.0, 1.0);
+  // bad input names file and line, exit 2
+  std::string purple = pacsimRing();
+  purple.replace(purple.find("class: blue"), 11, "class: purple");
+  expectBadInput("optimize --track " + temp("purple.yaml", purple) + kOut, "purple.yaml", 9);
+  std::string open = pacsimRing();
+  open.replace(open.find("true"), 4, "false");
+  expectBadInput("optimize --track " + temp("open.yaml", open) + kOut, "open.yaml", 3);
+  expectBadInput("optimize --track " + temp("green.csv", "tag,x,y\nblue,1,2\ngreen,3,4\n") + kOut, "green.csv", 3);
 }
 
 }  // namespace

@@ -1,0 +1,23 @@
+#pragma once
+// What summary.json and tro.json record as `settings`: the files and the values in effect.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "planning/tro.hpp"
+#include "race_run.hpp"
+
+namespace codrive::app {
+
+/// tro.json: the track (file, options), the vehicle (file, planning parameters) and the TRO's
+/// settings (requested ds, speed limit, torque vectoring).
+nlohmann::json troSettingsJson(const std::string& track_file, const track::ReferencePath& track,
+                               const track::TrackOptions& track_options, const std::string& vehicle_file,
+                               const model::VehicleParams& vehicle, const planning::TroSettings& tro, double ds_m);
+
+/// summary.json: troSettingsJson of the run's line, plus the MPC and LLC files with their values as
+/// run, and the run's own options.
+nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunOptions& o, const std::string& stack,
+                               const std::string& plant);
+
+}  // namespace codrive::app

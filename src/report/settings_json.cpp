@@ -1,0 +1,60 @@
+#include "report/settings_json.hpp"
+
+#include <cmath>
+
+#include "core/yaml_strict.hpp"
+
+namespace codrive::report {
+namespace {
+
+nlohmann::json yamlNodeJson(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (auto it = node.begin(); it != node.end(); ++it) j[it->first.as<std::string>()] = yamlNodeJson(it->second);
+    return j;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const YAML::Node& item : node) j.push_back(yamlNodeJson(item));
+    return j;
+  }
+  if (!node.IsScalar()) return nullptr;
+  const std::string& text = node.Scalar();
+  if (text == "true" || text == "false") return text == "true";
+  long long whole = 0;
+  if (YAML::convert<long long>::decode(node, whole)) return whole;
+  double value = 0.0;
+  if (YAML::convert<double>::decode(node, value) && std::isfinite(value)) return value;
+  return text;
+}
+
+}  // namespace
+
+nlohmann::json vehicleParamsJson(const model::VehicleParams& p) {
+  nlohmann::json j = nlohmann::json::object();
+  for (auto [key, value] : model::parameterList(p)) {
+    for (char& c : key)
+      if (c == '.') c = '/';  // "tyre.front.pacejka_b_1" -> /tyre/front/pacejka_b_1
+    j[nlohmann::json::json_pointer("/" + key)] = value;
+  }
+  return j;
+}
+
+nlohmann::json trackSettingsJson(const std::string& file, const track::ReferencePath& track,
+                                 const track::TrackOptions& options) {
+  return {{"file", file},
+          {"name", track.name()},
+          {"length_m", track.length()},
+          {"margin_m", options.safety_margin_m},
+          {"smoothing_m", options.smoothing},
+          {"resample_spacing_m", options.resample_spacing_m}};
+}
+
+nlohmann::json yamlFileJson(const std::string& path) { return yamlNodeJson(core::loadYamlFile(path)); }
+
+nlohmann::json finiteOrNull(double value) {
+  if (std::isfinite(value)) return value;
+  return nullptr;
+}
+
+}  // namespace codrive::report
