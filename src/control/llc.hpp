@@ -31,8 +31,8 @@ struct LlcGains {
   /// estimate - steering_lag.configured_s) + (estimate age - estimate_age_reference_s), the
   /// configured values being those the shift is tuned for. The MPC plans from the estimate as if
   /// it were current, so its plan runs late by the estimate's age.
-  bool adaptive_shift = true;
-  double estimate_age_reference_s = 0.010;
+  bool adaptive_shift = false;
+  double estimate_age_reference_s = kUnset;
   SteeringLagEstimatorParams steering_lag;
   NormalLoadEstimatorParams loads;
 };

@@ -14,18 +14,21 @@
 #include <array>
 #include <cstddef>
 
+#include "control/unset.hpp"
+
 namespace codrive::control {
 
+/// Set by config/llc.yaml (full:, steering_lag_*); unset (NaN) values are refused.
 struct SteeringLagEstimatorParams {
-  double min_s = 0.02;               ///< candidate lags: min_s, min_s + step_s, ..., max_s
-  double max_s = 0.12;
-  double step_s = 0.005;
-  double forgetting_time_s = 4.0;    ///< memory of the error sums
-  double min_contrast_1 = 1.0;       ///< (worst - best) / best error sum before the estimate counts
-  double min_spread_rad = 0.005;     ///< and the RMS of that difference per sample at least this
+  double min_s = kUnset;             ///< candidate lags: min_s, min_s + step_s, ..., max_s
+  double max_s = kUnset;
+  double step_s = kUnset;
+  double forgetting_time_s = kUnset; ///< memory of the error sums
+  double min_contrast_1 = kUnset;    ///< (worst - best) / best error sum before the estimate counts
+  double min_spread_rad = kUnset;    ///< and the RMS of that difference per sample at least this
                                      ///< (above the angle sensor's noise: a launch's tiny steering
                                      ///< moves tell the candidates apart by chance)
-  double configured_s = 0.05;        ///< the lag until then
+  double configured_s = kUnset;      ///< the lag until then
 };
 
 class SteeringLagEstimator {

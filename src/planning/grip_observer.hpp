@@ -14,12 +14,13 @@
 
 namespace codrive::planning {
 
+/// Set by config/mpc.yaml (grip_observer:); the defaults are "off".
 struct GripObserverSettings {
-  bool enabled = true;
-  double active_above_mps2 = 12.0;  ///< only ticks planning or measuring braking above this
-  double memory_s = 6.0;            ///< forgetting time of the sums
-  double min_weight_s = 0.5;        ///< active time before the factor counts
-  double max_factor_1 = 1.5;        ///< the planned force shrinks at most to 1 / this
+  bool enabled = false;
+  double active_above_mps2 = 0.0;   ///< only ticks planning or measuring braking above this
+  double memory_s = 1.0;            ///< forgetting time of the sums
+  double min_weight_s = 0.0;        ///< active time before the factor counts
+  double max_factor_1 = 1.0;        ///< the planned force shrinks at most to 1 / this
 };
 
 /// Reads the grip_observer: section of an MPC settings file (strict, like the others).

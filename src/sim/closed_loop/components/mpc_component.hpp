@@ -34,7 +34,7 @@ class MpcComponent final : public Component {
   MpcComponent(const model::VehicleParams& vehicle, const planning::MpcSettings& settings,
                const planning::Raceline& line, std::shared_ptr<const track::ReferencePath> track,
                Link<VehicleState>& estimate, Link<PlanMessage>& plan, const LatencyPrediction& latency = {},
-               const planning::GripObserverSettings& grip = {false});
+               const planning::GripObserverSettings& grip = {});
   /// The grip observer's factor in force (1: the model's grip).
   double gripFactor() const { return grip_.factor(); }
   void step(double t_s) override;
