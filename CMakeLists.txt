@@ -12,6 +12,8 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(CODRIVE_BUILD_TESTS "Build the unit tests" ON)
 option(CODRIVE_BUILD_BENCH "Build the benchmarks" ON)
+option(CODRIVE_BUILD_FUZZ "Build the libFuzzer targets of the file readers (clang; scripts/fuzz.sh)" OFF)
+option(CODRIVE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test_sanitizers.sh)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -22,6 +24,20 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Sanitizer builds: every library and program instrumented, the first report fatal, and the
+# standard library's own bounds checks on. The fuzz build adds libFuzzer's coverage hooks.
+if(CODRIVE_SANITIZE OR CODRIVE_BUILD_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(CODRIVE_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CODRIVE_BUILD_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Project data shipped with the sources (default track, vehicle, tuning).
 add_compile_definitions(CODRIVE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -44,4 +60,7 @@ endif()
 if(CODRIVE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(CODRIVE_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

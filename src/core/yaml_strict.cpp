@@ -39,10 +39,14 @@ YAML::Node loadYamlFile(const std::string& path) {
 YamlSection::YamlSection(const YAML::Node& node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)) {
   if (!node_.IsMap()) throw InputError(file_, line(), "'" + path_ + "' must be a map of keys");
-  // yaml-cpp keeps duplicate keys as separate pairs: reject them here.
+  // yaml-cpp keeps duplicate keys as separate pairs: reject them here. A key that is a list or a
+  // map (`? [a, b]`) or null names nothing; every later lookup reads keys as text.
   std::set<std::string> seen;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar())
+      throw InputError(file_, kv.first.Mark().line + 1,
+                       "a key of '" + (path_.empty() ? std::string("the top level") : path_) + "' is not a name");
+    const std::string key = kv.first.Scalar();
     if (!seen.insert(key).second)
       throw InputError(file_, kv.first.Mark().line + 1, "duplicate key '" + path_ + "." + key + "'");
   }
@@ -52,19 +56,19 @@ int YamlSection::line() const { return node_.Mark().line + 1; }
 
 int YamlSection::lineOf(const std::string& key) const {
   for (const auto& kv : node_)
-    if (kv.first.as<std::string>() == key) return kv.first.Mark().line + 1;
+    if (kv.first.Scalar() == key) return kv.first.Mark().line + 1;
   return line();
 }
 
 bool YamlSection::has(const std::string& key) const {
   for (const auto& kv : node_)
-    if (kv.first.as<std::string>() == key) return true;
+    if (kv.first.Scalar() == key) return true;
   return false;
 }
 
 YAML::Node YamlSection::lookup(const std::string& key) const {
   for (const auto& kv : node_)
-    if (kv.first.as<std::string>() == key) return kv.second;
+    if (kv.first.Scalar() == key) return kv.second;
   throw InputError(file_, line(), "missing key '" + path_ + "." + key + "'");
 }
 
@@ -125,7 +129,7 @@ void YamlSection::skip(const std::string& key) { used_.insert(key); }
 
 void YamlSection::finish() const {
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = kv.first.Scalar();
     if (!used_.count(key))
       throw InputError(file_, kv.first.Mark().line + 1,
                        "unknown key '" + (path_.empty() ? key : path_ + "." + key) + "'");

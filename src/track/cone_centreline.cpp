@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "track/planar_spline.hpp"
@@ -169,7 +170,8 @@ Loop thinned(const Loop& pts, double min_gap) {
 
 }  // namespace
 
-RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) {
+// A function-try-block: a spline refusing degenerate geometry becomes an InputError too.
+RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) try {
   const std::string& file = cones.file;
   if (cones.left.empty() || cones.right.empty()) {
     std::ostringstream msg;
@@ -183,6 +185,14 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
     throw InputError(file, 0, "at least 3 blue and 3 yellow cones are needed (found " +
                                   std::to_string(left.size()) + " and " +
                                   std::to_string(right.size()) + ")");
+  // A cone of both colours at one place leaves no track between the boundaries there.
+  for (const auto& b : left)
+    for (const auto& y : right)
+      if ((b.position - y.position).norm() < kDuplicate_m)
+        throw InputError(file, y.line,
+                         describe("yellow", y) + " is also a blue cone" +
+                             (b.line > 0 ? " (line " + std::to_string(b.line) + ")" : "") +
+                             ": the boundaries touch");
 
   // First point (start when there are no big orange cones): from the file order.
   const Eigen::Vector2d first_left = left.front().position;
@@ -247,6 +257,7 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
       moved = std::max(moved, (next[j] - c).norm());
     }
     centre = thinned(next, 0.25 * kCentreSpacing_m);
+    if (centre.size() < 4) throw InputError(file, 0, "the blue and yellow boundaries leave no room for a centre line");
     if (moved < kCentreTolerance_m) break;
   }
 
@@ -275,6 +286,8 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
     }
   }
   return raw;
+} catch (const std::invalid_argument& e) {
+  throw InputError(cones.file, 0, std::string("degenerate cone map (") + e.what() + ")");
 }
 
 }  // namespace codrive::track

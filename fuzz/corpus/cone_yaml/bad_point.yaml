@@ -1,0 +1,3 @@
+cones_left:
+- [1, a]
+cones_right: []

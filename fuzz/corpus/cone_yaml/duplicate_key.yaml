@@ -1,0 +1,2 @@
+cones_left: []
+cones_left: []

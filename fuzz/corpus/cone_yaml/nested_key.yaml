@@ -1,0 +1,3 @@
+track:
+  left:
+  - {position: [0, 0], class: blue, ? [a]: 1}

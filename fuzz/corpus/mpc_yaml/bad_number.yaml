@@ -1,0 +1,2 @@
+horizon:
+  stages_1: forty

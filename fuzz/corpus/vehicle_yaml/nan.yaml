@@ -1,0 +1,2 @@
+chassis:
+  mass_kg: .nan
