@@ -19,6 +19,7 @@ constexpr double kCentreTolerance_m = 1e-3;
 constexpr double kOutlierLinkFactor = 50.0;  // link / median link marking an outlier cone ...
 constexpr double kOutlierLinkFloor_m = 100.0;  // ... when also longer than this
 constexpr double kMaxBoundarySamples = 20000.0;  // bounds the work on huge cone maps
+constexpr double kMaxCentreGrowth = 1.5;  // centre length / longer boundary that means divergence
 
 std::string describe(const std::string& side, const Cone& cone) {
   std::ostringstream s;
@@ -231,10 +232,21 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
   if (centre.size() < 4) throw InputError(file, 0, "cone map too small for a centre line");
 
   const double lambda = core::PeriodicSpline::lambdaForWavelength(options.smoothing);
+  // Between two boundaries the centre is about as long as they are. Where they cross, the
+  // midpoints fold back and forth and the centre grows by half each iteration: stop there
+  // rather than spend 30 times the work on a map that will be refused.
+  const double max_centre_length = kMaxCentreGrowth * std::max(perimeter(boundary_left), perimeter(boundary_right));
   for (int it = 0; it < kMaxCentreIterations; ++it) {
     const PlanarSpline curve = fitClosed(centre, lambda);
     const auto cum = curve.cumulativeLengths();
     const double length = cum.back();
+    if (!(length <= max_centre_length)) {
+      std::ostringstream msg;
+      msg << "the blue and yellow boundaries cross or swap sides: the centre line between them does not settle ("
+          << length << " m long, the boundaries " << perimeter(boundary_left) << " and "
+          << perimeter(boundary_right) << " m)";
+      throw InputError(file, 0, msg.str());
+    }
     const auto count = static_cast<std::size_t>(std::max(8.0, std::round(length / kCentreSpacing_m)));
     Loop next(count);
     double moved = 0.0;

@@ -75,6 +75,14 @@ TEST(VehicleParams, TyreIsReadPerAxle) {
   EXPECT_DOUBLE_EQ(p.tyre_rear.d_1, 1.45);
 }
 
+TEST(VehicleParams, KeyThatIsNotANameIsBadInput) {
+  // Found by fuzzing: a list as a key made yaml-cpp's bad conversion escape the loader.
+  const std::string base = readAll(kDefault);
+  const std::string t = replaced(base, "mass_kg: 190.0", "mass_kg: 190.0\n  ? [mass_kg]\n  : 1");
+  expectError(writeTemp("list_key.yaml", t), "a key of 'chassis' is not a name", lineOf(t, "? [mass_kg]"));
+  expectError(writeTemp("top_list_key.yaml", "? [a, b]\n: 1\n" + base), "a key of 'the top level' is not a name", 1);
+}
+
 TEST(VehicleParams, BadInputsNameFileLineAndKey) {
   const std::string base = readAll(kDefault);
   expectError("/nonexistent/vehicle.yaml", "cannot open");

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 
+#include "planning/emergency_settings.hpp"
 #include "planning/mpc_curv.hpp"
 #include "sim/closed_loop/model_loop.hpp"
 #include "solver/nlp/ipopt_ocp_solver.hpp"
@@ -252,6 +253,27 @@ TEST(MpcSettingsFile, BadKeysNameFileAndLine) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), line);
     EXPECT_NE(std::string(e.what()).find("bogus"), std::string::npos);
+  }
+}
+
+TEST(MpcSettingsFile, KeyThatIsNotANameIsBadInput) {
+  // Found by fuzzing: a list as a key made yaml-cpp's bad conversion escape both loaders of
+  // the file (MPC-Curv's and the safety layer's).
+  std::ifstream in(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text = "? [horizon]\n: 1\n" + text;
+  const std::string path = ::testing::TempDir() + "/mpc_list_key.yaml";
+  std::ofstream(path) << text;
+  for (int loader = 0; loader < 2; ++loader) {
+    try {
+      if (loader == 0) loadMpcSettings(path);
+      else loadEmergencySettings(path, 3);
+      ADD_FAILURE() << "accepted a list as a key";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_EQ(e.line(), 1);
+      EXPECT_NE(e.message().find("is not a name"), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -72,6 +72,14 @@ TEST(StudyConfig, BundledRangesAreTheStudysRanges) {
   EXPECT_EQ(c.mpc_computation_delay, "fixed");
 }
 
+TEST(StudyConfig, KeyThatIsNotANameIsBadInput) {
+  // Found by fuzzing: a map as a key made yaml-cpp's bad conversion escape the loader.
+  const std::string t = bundledText();
+  const std::string s = t.substr(0, t.find("perturbation:\n") + 14) + "  {mass: 1}: 2\n" +
+                        t.substr(t.find("perturbation:\n") + 14);
+  expectError(s, lineOf(s, "{mass: 1}"), "a key of 'perturbation' is not a name");
+}
+
 TEST(StudyConfig, ErrorsNameFileLineAndKey) {
   const std::string t = bundledText();
   auto replaced = [&t](const std::string& from, const std::string& to) {

@@ -52,5 +52,46 @@ TEST_F(FuzzFinding, ConeCsvWithAConeOfBothColours) {
   expectRejected("both.csv", o.str(), 42, "also a blue cone (line 2)");
 }
 
+TEST_F(FuzzFinding, CrossingConeBoundariesAreRefusedWithoutDivergingFirst) {
+  // cone_csv (timeout): a yellow cone moved outside the blue ring. The centre iteration
+  // between the crossing boundaries grew by half each time (to 30 times the boundaries'
+  // length) before the map was refused; now the growth itself is the error.
+  const std::string map =
+      "tag,x,y\n"
+      "blue,22.00,0.00\n"
+      "blue,20.33,8.42\n"
+      "blue,15.56,15.56\n"
+      "blue,8.42,20.33\n"
+      "blue,0.00,22.00\n"
+      "blue,-8.42,20.33\n"
+      "blue,-15.56,15.56\n"
+      "blue,-20.33,8.42\n"
+      "blue,-22.00,0.00\n"
+      "blue,-20.33,-8.42\n"
+      "blue,-15.56,-15.56\n"
+      "blue,-8.42,-20.33\n"
+      "blue,-0.00,-22.00\n"
+      "blue,8.42,-20.33\n"
+      "blue,15.56,-15.56\n"
+      "blue,20.33,-8.42\n"
+      "yellow,18.00,0.00\n"
+      "yellow,16.63,6.89\n"
+      "yellow,12,73,12.73\n"
+      "yellow,6.89,16.63\n"
+      "yellow,0.00,18.00\n"
+      "yellow,-6.89,16.63\n"
+      "yellow,-12.73,12.73\n"
+      "yellow,-16.63,6.89\n"
+      "yellow,-47.00,0.00\n"
+      "yellow,-16.63,-6.89\n"
+      "yellow,-12.73,-12.73\n"
+      "yellow,-6.89,-16.63\n"
+      "yellow,-0.00,-18.00\n"
+      "yellow,6.89,-16.63\n"
+      "yellow,0x1p3,-12.73\n"
+      "yellow,16.63,-6.89\n";
+  expectRejected("crossing.csv", map, 0, "does not settle");
+}
+
 }  // namespace
 }  // namespace codrive::track
