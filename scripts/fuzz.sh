@@ -4,11 +4,15 @@
 #   bash scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     e.g. bash scripts/fuzz.sh 60 cone_csv
 # Seeds: fuzz/corpus/TARGET/ (small well-formed and malformed files) and the bundled tracks and
 # config files; what the fuzzer adds goes to build-fuzz/corpus/TARGET/. A crash, sanitizer
-# report, exception other than codrive::InputError, an input taking over TIMEOUT_S seconds
-# (default 10) or a process above RSS_MB megabytes (default 2048) is a finding: its input is
-# saved as build-fuzz/findings/TARGET/KIND-HASH (crash-, timeout-, oom-, leak-), and the script
-# exits 1 after all targets ran. Each target runs in libFuzzer's fork mode with one worker, so a
-# finding does not end its run: the whole time is spent and every distinct finding is kept.
+# report, exception other than codrive::InputError, an input taking over HANG_CPU_S seconds of
+# CPU time (default 10; the bundled cone maps take about 1.5 s in this build) or a process above
+# RSS_MB megabytes (default 2048) is a finding: its input is saved as
+# build-fuzz/findings/TARGET/KIND-HASH (crash-, timeout-, oom-, leak-), and the script exits 1
+# after all targets ran. libFuzzer's own timeout is wall-clock, 3 x HANG_CPU_S: on a loaded
+# machine an input can pass it without being slow, so every timeout is replayed under a CPU-time
+# limit and moved to build-fuzz/findings/TARGET/load/ (not a finding) when it finishes within it.
+# Each target runs in libFuzzer's fork mode with one worker, so a finding does not end its run:
+# the whole time is spent and every distinct finding is kept.
 # Reproduce one with: build-fuzz/fuzz/TARGET_fuzz build-fuzz/findings/TARGET/FILE
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +21,8 @@ shift || true
 all_targets=(centreline_csv cone_csv cone_yaml vehicle_yaml mpc_yaml llc_yaml study_yaml log_csv)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
-timeout_s=${TIMEOUT_S:-10}
+hang_cpu_s=${HANG_CPU_S:-10}
+timeout_s=$((3 * hang_cpu_s))
 rss_mb=${RSS_MB:-2048}
 
 bash scripts/install_deps.sh
@@ -59,17 +64,26 @@ for t in "${targets[@]}"; do
   mkdir -p "$corpus" "$findings" "$seed_dir"
   cp fuzz/corpus/"$t"/* "$seed_dir"/
   for f in $seeds; do cp "$f" "$seed_dir"/; done
-  echo "== $t: ${seconds} s, timeout ${timeout_s} s, rss limit ${rss_mb} MB"
+  echo "== $t: ${seconds} s, hang above ${hang_cpu_s} s CPU, rss limit ${rss_mb} MB"
   status=0
   build-fuzz/fuzz/"$t"_fuzz -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
     -max_total_time="$seconds" -timeout="$timeout_s" -rss_limit_mb="$rss_mb" -malloc_limit_mb="$rss_mb" \
     -max_len=16384 -dict=fuzz/dict/"$t".dict -artifact_prefix="$findings"/ "$corpus" "$seed_dir" \
     >build-fuzz/"$t".log 2>&1 || status=$?
-  count=$(find "$findings" -type f | wc -l)
+  rm -f "$findings"/slow-unit-*  # libFuzzer's notes on slow inputs: the timeouts below decide
+  for f in "$findings"/timeout-*; do
+    [ -e "$f" ] || continue
+    if (ulimit -t "$hang_cpu_s"; build-fuzz/fuzz/"$t"_fuzz -timeout=0 "$f" >/dev/null 2>&1); then
+      mkdir -p "$findings"/load
+      mv "$f" "$findings"/load/
+      echo "   $(basename "$f"): within ${hang_cpu_s} s CPU on replay (a timeout of the machine's load)"
+    fi
+  done
+  count=$(find "$findings" -maxdepth 1 -type f | wc -l)
   grep -E '^#[0-9]+: cov:' build-fuzz/"$t".log | tail -1 || true
   if [ "$status" -ne 0 ] || [ "$count" -gt 0 ]; then
     echo "== $t: $count FINDING(S) (exit $status), see build-fuzz/$t.log and $findings/"
-    ls "$findings"
+    find "$findings" -maxdepth 1 -type f -printf '   %f\n'
     failed+=("$t")
   else
     echo "== $t: clean"
