@@ -217,6 +217,14 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
   left = orderedLoop(left, file, "blue");
   right = orderedLoop(right, file, "yellow");
   Loop boundary_left = positions(left), boundary_right = positions(right);
+  // Bounds the work below (a centre sample every metre) by what a real track needs.
+  for (const Loop* boundary : {&boundary_left, &boundary_right})
+    if (perimeter(*boundary) > kMaxLapLength_m) {
+      std::ostringstream msg;
+      msg << "the " << (boundary == &boundary_left ? "blue" : "yellow") << " boundary is "
+          << perimeter(*boundary) << " m long, longer than any track (at most " << kMaxLapLength_m << " m)";
+      throw InputError(file, 0, msg.str());
+    }
   // Blue on the left: driving counter-clockwise puts the left boundary inside.
   const bool ccw = std::abs(signedArea(boundary_left)) < std::abs(signedArea(boundary_right));
   if ((signedArea(boundary_left) > 0.0) != ccw)

@@ -12,16 +12,21 @@ namespace {
 int lineOf(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
 
 /// Duplicate keys anywhere in the document are an error (yaml-cpp keeps the first silently).
-void checkUniqueKeys(const YAML::Node& node, const std::string& file) {
+/// `budget` counts the nodes left to visit: a document holds fewer nodes than it has bytes, so
+/// running out means aliases of aliases expanding it exponentially (a "billion laughs").
+void checkUniqueKeys(const YAML::Node& node, const std::string& file, std::size_t& budget) {
+  if (budget == 0)
+    throw InputError(file, lineOf(node), "YAML aliases expand the document far beyond its size");
+  --budget;
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (it->first.IsScalar() && !seen.insert(it->first.Scalar()).second)
         throw InputError(file, lineOf(it->first), "duplicate key '" + it->first.Scalar() + "'");
-      checkUniqueKeys(it->second, file);
+      checkUniqueKeys(it->second, file, budget);
     }
   } else if (node.IsSequence()) {
-    for (const auto& child : node) checkUniqueKeys(child, file);
+    for (const auto& child : node) checkUniqueKeys(child, file, budget);
   }
 }
 
@@ -101,7 +106,8 @@ ConeMap readConeYaml(const TextFile& file) {
     throw InputError(file.path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML syntax: " + e.msg);
   }
   if (!root.IsMap()) throw InputError(file.path, 0, "expected a YAML map of cone lists");
-  checkUniqueKeys(root, file.path);
+  std::size_t node_budget = file.content.size();
+  checkUniqueKeys(root, file.path, node_budget);
   ConeMap map;
   map.file = file.path;
   try {

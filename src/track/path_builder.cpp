@@ -19,7 +19,7 @@ constexpr double kArcLengthTolerance = 1e-7;    // |segment length / knot gap - 
 constexpr int kMaxArcLengthIterations = 30;
 constexpr double kOutlierGapFactor = 50.0;      // gap / median gap that marks an outlier ...
 constexpr double kOutlierGapFloor_m = 100.0;    // ... when also longer than this
-constexpr double kMaxKnots = 2e6;               // length / resample spacing
+constexpr double kMaxKnots = 4e5;               // length / resample spacing (100 km at 0.25 m)
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -185,6 +185,8 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
   const double length = cum.back();
   if (!(length > 0.25 * chord_period))
     at.fail("smoothing of " + fmt(options.smoothing) + " m collapses the centre line");
+  if (length > kMaxLapLength_m)
+    at.fail("lap of " + fmt(length) + " m is longer than any track (at most " + fmt(kMaxLapLength_m) + " m)");
 
   // 2. Start/finish and equal-arc-length samples from it.
   const double s0 = raw.start ? smooth.arcLengthAt(smooth.closestParameter(*raw.start), cum) : 0.0;

@@ -34,5 +34,8 @@ double parseNumber(const std::string& cell, const std::string& file, int line,
 inline constexpr double kMaxCoordinate_m = 1e6;
 /// No track is wider than this to one side [m].
 inline constexpr double kMaxWidth_m = 1e3;
+/// No lap is longer than this [m] (the longest circuits are about 25 km): a few points far
+/// apart would otherwise make a lap of 1e6 m that takes minutes to build at 0.5 m spacing.
+inline constexpr double kMaxLapLength_m = 1e5;
 
 }  // namespace codrive::track

@@ -1,6 +1,7 @@
-// Inputs found by fuzzing the track readers (fuzz/, README "Bad input and fuzzing"): each was a
-// crash, a hang or an exception other than InputError before its fix, and must stay an
-// InputError naming the file (and the line where one is at fault).
+// Inputs found by fuzzing the track readers (fuzz/, README "Bad input and fuzzing"), or by
+// hand while reviewing what the fuzzers reach: each was a crash, a hang or an exception other
+// than InputError before its fix, and must stay an InputError naming the file (and the line
+// where one is at fault).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,6 +92,38 @@ TEST_F(FuzzFinding, CrossingConeBoundariesAreRefusedWithoutDivergingFirst) {
       "yellow,0x1p3,-12.73\n"
       "yellow,16.63,-6.89\n";
   expectRejected("crossing.csv", map, 0, "does not settle");
+}
+
+TEST_F(FuzzFinding, LapLongerThanAnyTrack) {
+  // By hand: four points 220 km apart made a 964 km lap, built at 0.5 m spacing (1.9 million
+  // knots, minutes of work) and accepted.
+  expectRejected("huge.csv",
+                 "# x_m,y_m,w_tr_right_m,w_tr_left_m\n0,0,5,5\n220000,0,5,5\n220000,220000,5,5\n0,220000,5,5\n", 0,
+                 "longer than any track");
+}
+
+TEST_F(FuzzFinding, ConeMapLargerThanAnyTrack) {
+  // By hand: six blue and six yellow cones on rings of 100 km radius took 40 s to refuse (a
+  // centre sample every metre of a 600 km boundary, eight times over).
+  std::ostringstream o;
+  for (int i = 0; i < 6; ++i) o << "blue," << 1e5 * std::cos(kTwoPi * i / 6) << ',' << 1e5 * std::sin(kTwoPi * i / 6) << '\n';
+  for (int i = 0; i < 6; ++i) o << "yellow," << 0.99e5 * std::cos(kTwoPi * i / 6) << ',' << 0.99e5 * std::sin(kTwoPi * i / 6) << '\n';
+  expectRejected("huge_cones.csv", o.str(), 0, "longer than any track");
+}
+
+TEST_F(FuzzFinding, ConeYamlAliasBomb) {
+  // By hand: ten aliases of ten aliases ... (a "billion laughs") made the duplicate-key check
+  // visit 10^10 nodes of a 600-byte file.
+  std::ostringstream o;
+  o << "cones_left: &a [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  std::string previous = "a";
+  for (const char* name : {"b", "c", "d", "e", "f", "g", "h", "i", "j"}) {
+    o << name << ": &" << name << " [";
+    for (int k = 0; k < 10; ++k) o << (k ? ", *" : "*") << previous;
+    o << "]\n";
+    previous = name;
+  }
+  expectRejected("laughs.yaml", o.str(), -1, "aliases expand the document");
 }
 
 }  // namespace
