@@ -31,18 +31,37 @@ ReferencePath pathOf(const FourierCurve& c) {
                            "fourier", options);
 }
 
-/// Arc length from theta = 0 to theta (composite Simpson, far below the tolerances asked).
-double arcLengthTo(const FourierCurve& c, double theta) {
-  const int m = 2 * static_cast<int>(std::ceil(2000.0 * theta / kTwoPi) + 1);
-  const double h = theta / m;
-  double sum = c.speed(0.0) + c.speed(theta);
-  for (int i = 1; i < m; ++i) sum += (i % 2 ? 4.0 : 2.0) * c.speed(i * h);
-  return sum * h / 3.0;
-}
+/// Arc length from theta = 0 along the curve: a table at 2048 steps of theta (Simpson on each),
+/// then Simpson from the nearest node below; far below the tolerances asked.
+class ArcLength {
+ public:
+  explicit ArcLength(const FourierCurve& c) : c_(c), s_(kNodes + 1, 0.0) {
+    for (int k = 0; k < kNodes; ++k) s_[k + 1] = s_[k] + simpson(step() * k, step() * (k + 1));
+  }
+  double to(double theta) const {
+    const double turns = std::floor(theta / kTwoPi), local = theta - turns * kTwoPi;
+    const int k = std::min(kNodes - 1, static_cast<int>(local / step()));
+    return turns * s_[kNodes] + s_[k] + simpson(step() * k, local);
+  }
 
-/// Distance from p to the path by brute force: every 5 cm, then golden-section refinement.
+ private:
+  static constexpr int kNodes = 2048;
+  static double step() { return kTwoPi / kNodes; }
+  double simpson(double a, double b) const {
+    const int m = 8;
+    const double h = (b - a) / m;
+    double sum = c_.speed(a) + c_.speed(b);
+    for (int i = 1; i < m; ++i) sum += (i % 2 ? 4.0 : 2.0) * c_.speed(a + i * h);
+    return sum * h / 3.0;
+  }
+  const FourierCurve& c_;
+  std::vector<double> s_;
+};
+
+/// Distance from p to the path by brute force: every 10 cm, then golden-section refinement
+/// around the best sample.
 double bruteForceDistance(const ReferencePath& path, const Eigen::Vector2d& p) {
-  const int m = static_cast<int>(path.length() / 0.05);
+  const int m = static_cast<int>(path.length() / 0.1);
   double best_s = 0.0, best = INFINITY;
   for (int i = 0; i < m; ++i) {
     const double s = path.length() * i / m, d = (path.position(s) - p).norm();
@@ -51,7 +70,7 @@ double bruteForceDistance(const ReferencePath& path, const Eigen::Vector2d& p) {
       best_s = s;
     }
   }
-  double lo = best_s - 0.05, hi = best_s + 0.05;
+  double lo = best_s - 0.1, hi = best_s + 0.1;
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   for (int it = 0; it < 60; ++it) {
     const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
@@ -63,9 +82,10 @@ double bruteForceDistance(const ReferencePath& path, const Eigen::Vector2d& p) {
 
 class FourierCurves : public ::testing::TestWithParam<unsigned> {
  protected:
-  FourierCurves() : curve_(FourierCurve::random(GetParam())), path_(pathOf(curve_)) {}
+  FourierCurves() : curve_(FourierCurve::random(GetParam())), path_(pathOf(curve_)), arc_(curve_) {}
   FourierCurve curve_;
   ReferencePath path_;
+  ArcLength arc_;
 };
 
 TEST_P(FourierCurves, LengthIsTheCurvesArcLength) {
@@ -83,7 +103,7 @@ TEST_P(FourierCurves, ParameterIsArcLengthAndMatchesTheCurvesOwn) {
     const double theta = utheta(rng);
     const Eigen::Vector2d p = curve_.point(theta);
     const FrenetPose pose = path_.project(p.x(), p.y());
-    ASSERT_NEAR(path_.deltaS(arcLengthTo(curve_, theta), pose.s_m), 0.0, 1e-5) << "theta = " << theta;
+    ASSERT_NEAR(path_.deltaS(arc_.to(theta), pose.s_m), 0.0, 1e-5) << "theta = " << theta;
     ASSERT_NEAR(pose.n_m, 0.0, 1e-5) << "theta = " << theta;  // the interpolation error, ~1 um
   }
 }
@@ -92,7 +112,7 @@ TEST_P(FourierCurves, HeadingAndCurvatureAreTheCurves) {
   double worst_kappa = 0.0, worst_dkappa = 0.0, worst_heading = 0.0;
   for (int i = 0; i < 2000; ++i) {
     const double theta = kTwoPi * (i + 0.37) / 2000;
-    const double s = path_.wrap(arcLengthTo(curve_, theta));
+    const double s = path_.wrap(arc_.to(theta));
     worst_heading = std::max(worst_heading, std::abs(core::wrapAngle(path_.heading(s) - curve_.heading(theta))));
     worst_kappa = std::max(worst_kappa, std::abs(path_.curvature(s) - curve_.curvature(theta)));
     worst_dkappa = std::max(worst_dkappa, std::abs(path_.curvatureDerivative(s) - curve_.curvatureDerivative(theta)));
