@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "track/planar_spline.hpp"
@@ -18,6 +19,7 @@ constexpr double kCentreTolerance_m = 1e-3;
 constexpr double kOutlierLinkFactor = 50.0;  // link / median link marking an outlier cone ...
 constexpr double kOutlierLinkFloor_m = 100.0;  // ... when also longer than this
 constexpr double kMaxBoundarySamples = 20000.0;  // bounds the work on huge cone maps
+constexpr double kMaxCentreGrowth = 1.5;  // centre length / longer boundary that means divergence
 
 std::string describe(const std::string& side, const Cone& cone) {
   std::ostringstream s;
@@ -169,7 +171,8 @@ Loop thinned(const Loop& pts, double min_gap) {
 
 }  // namespace
 
-RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) {
+// A function-try-block: a spline refusing degenerate geometry becomes an InputError too.
+RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) try {
   const std::string& file = cones.file;
   if (cones.left.empty() || cones.right.empty()) {
     std::ostringstream msg;
@@ -183,6 +186,14 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
     throw InputError(file, 0, "at least 3 blue and 3 yellow cones are needed (found " +
                                   std::to_string(left.size()) + " and " +
                                   std::to_string(right.size()) + ")");
+  // A cone of both colours at one place leaves no track between the boundaries there.
+  for (const auto& b : left)
+    for (const auto& y : right)
+      if ((b.position - y.position).norm() < kDuplicate_m)
+        throw InputError(file, y.line,
+                         describe("yellow", y) + " is also a blue cone" +
+                             (b.line > 0 ? " (line " + std::to_string(b.line) + ")" : "") +
+                             ": the boundaries touch");
 
   // First point (start when there are no big orange cones): from the file order.
   const Eigen::Vector2d first_left = left.front().position;
@@ -206,6 +217,14 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
   left = orderedLoop(left, file, "blue");
   right = orderedLoop(right, file, "yellow");
   Loop boundary_left = positions(left), boundary_right = positions(right);
+  // Bounds the work below (a centre sample every metre) by what a real track needs.
+  for (const Loop* boundary : {&boundary_left, &boundary_right})
+    if (perimeter(*boundary) > kMaxLapLength_m) {
+      std::ostringstream msg;
+      msg << "the " << (boundary == &boundary_left ? "blue" : "yellow") << " boundary is "
+          << perimeter(*boundary) << " m long, longer than any track (at most " << kMaxLapLength_m << " m)";
+      throw InputError(file, 0, msg.str());
+    }
   // Blue on the left: driving counter-clockwise puts the left boundary inside.
   const bool ccw = std::abs(signedArea(boundary_left)) < std::abs(signedArea(boundary_right));
   if ((signedArea(boundary_left) > 0.0) != ccw)
@@ -221,10 +240,21 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
   if (centre.size() < 4) throw InputError(file, 0, "cone map too small for a centre line");
 
   const double lambda = core::PeriodicSpline::lambdaForWavelength(options.smoothing);
+  // Between two boundaries the centre is about as long as they are. Where they cross, the
+  // midpoints fold back and forth and the centre grows by half each iteration: stop there
+  // rather than spend 30 times the work on a map that will be refused.
+  const double max_centre_length = kMaxCentreGrowth * std::max(perimeter(boundary_left), perimeter(boundary_right));
   for (int it = 0; it < kMaxCentreIterations; ++it) {
     const PlanarSpline curve = fitClosed(centre, lambda);
     const auto cum = curve.cumulativeLengths();
     const double length = cum.back();
+    if (!(length <= max_centre_length)) {
+      std::ostringstream msg;
+      msg << "the blue and yellow boundaries cross or swap sides: the centre line between them does not settle ("
+          << length << " m long, the boundaries " << perimeter(boundary_left) << " and "
+          << perimeter(boundary_right) << " m)";
+      throw InputError(file, 0, msg.str());
+    }
     const auto count = static_cast<std::size_t>(std::max(8.0, std::round(length / kCentreSpacing_m)));
     Loop next(count);
     double moved = 0.0;
@@ -247,6 +277,7 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
       moved = std::max(moved, (next[j] - c).norm());
     }
     centre = thinned(next, 0.25 * kCentreSpacing_m);
+    if (centre.size() < 4) throw InputError(file, 0, "the blue and yellow boundaries leave no room for a centre line");
     if (moved < kCentreTolerance_m) break;
   }
 
@@ -275,6 +306,8 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
     }
   }
   return raw;
+} catch (const std::invalid_argument& e) {
+  throw InputError(cones.file, 0, std::string("degenerate cone map (") + e.what() + ")");
 }
 
 }  // namespace codrive::track
