@@ -7,3 +7,6 @@ foreach(lib codrive_track codrive_model codrive_solver codrive_planning codrive_
     target_link_libraries(codrive PRIVATE ${lib})
   endif()
 endforeach()
+# The report's plotting library, inlined into each page (Debian: libjs-chart.js).
+set(CODRIVE_CHARTJS "/usr/share/javascript/chart.js/chart.min.js" CACHE FILEPATH "Chart.js browser bundle for codrive report")
+target_compile_definitions(codrive PRIVATE CODRIVE_CHARTJS="${CODRIVE_CHARTJS}")

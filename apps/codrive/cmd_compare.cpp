@@ -8,6 +8,7 @@
 #include "race_run.hpp"
 #include "report/output_file.hpp"
 #include "report/raceline_writer.hpp"
+#include "report/track_writer.hpp"
 
 namespace codrive::app {
 
@@ -24,6 +25,7 @@ int runCompare(const CompareOptions& o) {
   report::writeRacelineCsv(race.line, o.out + "/tro/raceline.csv");
   report::writeRacelineTum(race.line, o.out + "/tro/raceline_tum.csv");
   report::writeTroJson(race.tro, race.line, o.out + "/tro/tro.json");
+  report::writeTrackFiles(*race.track, race.track_margin_m, trackPath(o.run.tv), o.out + "/tro");
   const sim::RunSummary full = runAndWrite(race, o.run, "full", "car", o.out + "/full");
   // the baseline cannot optimise torque vectoring: its line comes from TRO without M_tv
   const sim::RaceSetup race_base = prepareRaceFrom(o.run, false);
@@ -54,6 +56,7 @@ int runCompare(const CompareOptions& o) {
   row("baseline (no M_tv, basic LLC)", base);
   // The baseline is the ablation being measured: its leaving the track is a result of the
   // comparison (reported above and in compare.json), not a failure of the command.
+  writeReportOf(o.out);
   if (!base.completed || base.left_track) std::cerr << "codrive: note: the baseline did not complete its laps on track\n";
   return runStatus(full);
 }

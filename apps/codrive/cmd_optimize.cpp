@@ -6,6 +6,7 @@
 #include "planning/raceline.hpp"
 #include "report/output_file.hpp"
 #include "report/raceline_writer.hpp"
+#include "report/track_writer.hpp"
 #include "track_options.hpp"
 
 namespace codrive::app {
@@ -36,6 +37,7 @@ int runOptimize(const OptimizeOptions& o) {
   report::writeRacelineCsv(line, o.out + "/raceline.csv");
   report::writeRacelineTum(line, o.out + "/raceline_tum.csv");
   report::writeTroJson(tro, line, o.out + "/tro.json");
+  report::writeTrackFiles(track, o.tv.track_margin_m, trackPath(o.tv), o.out);
   if (!tro.optimal) {
     std::cerr << "codrive: error: trajectory optimisation did not converge: " << planning::troFailureText(tro) << "\n";
     return 3;

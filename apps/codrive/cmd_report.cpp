@@ -1,4 +1,4 @@
-// codrive report: figures and a lap-time table from the outputs in a directory.
+// codrive report: one self-contained HTML page of figures from the outputs in a directory.
 #include <iostream>
 
 #include "command.hpp"
@@ -7,12 +7,12 @@
 namespace codrive::app {
 
 void addReportCommand(CLI::App& root, Action& action) {
-  auto* sub = root.add_subcommand("report", "figures and tables (HTML, SVG) from the outputs of optimize/simulate/compare");
+  auto* sub = root.add_subcommand("report", "DIR/report.html: figures, tables and a replay of the outputs of compare/simulate/optimize/study");
   auto dir = std::make_shared<std::string>();
-  sub->add_option("DIR", *dir, "output directory of a previous run")->required();
+  sub->add_option("DIR", *dir, "the --out directory of a compare, simulate, optimize or study run")->required();
   sub->callback([&action, dir] {
     action = [dir] {
-      std::cout << report::writeReport(*dir) << "\n";
+      std::cout << report::writeReport(*dir, reportAssets()) << "\n";
       return 0;
     };
   });

@@ -23,12 +23,13 @@ int runSimulate(const SimulateOptions& o) {
               s.best_lap_s, s.mean_lap_s, s.tro_lap_time_s, s.left_track ? "yes" : "no");
   std::printf("MPC step: median %.2f ms, p99 %.2f ms, max %.2f ms, %d failures; %.1fx real time\n", s.mpc.median_ms,
               s.mpc.p99_ms, s.mpc.max_ms, s.mpc_failures, s.realtime_factor);
+  writeReportOf(o.out);
   return runStatus(s);
 }
 }  // namespace
 
 void addSimulateCommand(CLI::App& root, Action& action) {
-  auto* sub = root.add_subcommand("simulate", "drive laps in closed loop and write summary.json and log.csv");
+  auto* sub = root.add_subcommand("simulate", "drive laps in closed loop and write summary.json, log.csv and report.html");
   auto o = std::make_shared<SimulateOptions>();
   addRunOptions(sub, o->run);
   sub->add_option("--stack", o->stack, "full (the paper's stack) or baseline (its ablation)")

@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include "report/html_report.hpp"
+
 namespace codrive::app {
 
 using Action = std::function<int()>;
@@ -15,6 +17,9 @@ using Action = std::function<int()>;
 std::string dataPath(const std::string& relative);
 std::string defaultTrackPath();
 std::string defaultVehiclePath();
+/// The report's page template (data/report) and Chart.js (CODRIVE_CHARTJS overrides the path
+/// configured at build time, by default Debian's libjs-chart.js).
+report::ReportAssets reportAssets();
 
 void addOptimizeCommand(CLI::App& root, Action& action);
 void addSimulateCommand(CLI::App& root, Action& action);

@@ -5,8 +5,11 @@
 #include "command.hpp"
 #include "core/error.hpp"
 #include "progress.hpp"
+#include "report/html_report.hpp"
 #include "report/output_file.hpp"
+#include "report/raceline_writer.hpp"
 #include "report/summary_writer.hpp"
+#include "report/track_writer.hpp"
 
 namespace codrive::app {
 
@@ -25,7 +28,7 @@ void addRunOptions(CLI::App* sub, RunOptions& o, bool) {
 
 sim::RaceSetup prepareRaceFrom(const RunOptions& o, bool torque_vectoring) {
   sim::RaceInputs in;
-  in.track_file = o.tv.track_file.empty() ? defaultTrackPath() : o.tv.track_file;
+  in.track_file = trackPath(o.tv);
   in.vehicle_file = vehiclePath(o.tv);
   in.mpc_file = o.mpc_file.empty() ? dataPath("config/mpc.yaml") : o.mpc_file;
   in.track_margin_m = o.tv.track_margin_m;
@@ -58,7 +61,20 @@ sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, con
   progressDone();
   report::writeSummaryJson(s, dir + "/summary.json");
   report::writeLogCsv(s, dir + "/log.csv");
+  report::writeMpcStepsCsv(s, dir + "/mpc_steps.csv");
+  // what the report draws the run against: the line it tracked and the track's real edges
+  report::writeRacelineCsv(race.line, dir + "/raceline.csv");
+  report::writeTrackFiles(*race.track, race.track_margin_m, trackPath(o.tv), dir);
   return s;
+}
+
+void writeReportOf(const std::string& dir) {
+  try {
+    std::cerr << "codrive: report " << report::writeReport(dir, reportAssets()) << "\n";
+  } catch (const InputError& e) {
+    // the run's outputs stand without their page; `codrive report DIR` can draw it later
+    std::cerr << "codrive: warning: report not written: " << e.what() << "\n";
+  }
 }
 
 int runStatus(const sim::RunSummary& s) {

@@ -22,9 +22,12 @@ struct RunOptions {
 void addRunOptions(CLI::App* sub, RunOptions& o, bool with_laps_default_note = true);
 /// TRO and everything the runs need; torque_vectoring false for the baseline's line.
 sim::RaceSetup prepareRaceFrom(const RunOptions& o, bool torque_vectoring = true);
-/// Runs one stack on one plant and writes DIR/summary.json and DIR/log.csv.
+/// Runs one stack on one plant and writes DIR/summary.json, log.csv, mpc_steps.csv, and for the
+/// report raceline.csv (the line it tracked), track.csv and cones.csv.
 sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& stack,
                             const std::string& plant, const std::string& dir);
+/// DIR/report.html; a missing asset is a warning on stderr (the run's outputs stand).
+void writeReportOf(const std::string& dir);
 /// 0 when the run completed on track, 3 otherwise (with a line on stderr saying why).
 int runStatus(const sim::RunSummary& s);
 

@@ -15,8 +15,10 @@ void addTrackVehicleOptions(CLI::App* sub, TrackVehicleOptions& o) {
 track::ReferencePath loadTrackFrom(const TrackVehicleOptions& o) {
   track::TrackOptions opt;
   opt.safety_margin_m = o.track_margin_m;
-  return track::loadTrack(o.track_file.empty() ? defaultTrackPath() : o.track_file, opt);
+  return track::loadTrack(trackPath(o), opt);
 }
+
+std::string trackPath(const TrackVehicleOptions& o) { return o.track_file.empty() ? defaultTrackPath() : o.track_file; }
 
 std::string vehiclePath(const TrackVehicleOptions& o) {
   return o.vehicle_file.empty() ? defaultVehiclePath() : o.vehicle_file;

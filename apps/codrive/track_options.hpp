@@ -19,6 +19,7 @@ struct TrackVehicleOptions {
 
 void addTrackVehicleOptions(CLI::App* sub, TrackVehicleOptions& o);
 track::ReferencePath loadTrackFrom(const TrackVehicleOptions& o);
+std::string trackPath(const TrackVehicleOptions& o);  ///< --track, else the bundled default
 model::VehicleParams loadVehicleFrom(const TrackVehicleOptions& o);
 std::string vehiclePath(const TrackVehicleOptions& o);
 

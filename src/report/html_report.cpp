@@ -1,149 +1,109 @@
 #include "report/html_report.hpp"
 
-#include <filesystem>
+#include <algorithm>
+#include <cctype>
 #include <fstream>
-#include <map>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "report/output_file.hpp"
-#include "report/svg_plot.hpp"
+#include "report/report_data.hpp"
 
 namespace codrive::report {
 
 namespace {
 
-namespace fs = std::filesystem;
+std::string readAsset(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot read " + what);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
-/// Columns of a comma-separated file with a header line, by name.
-std::map<std::string, std::vector<double>> readColumns(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream hs(line);
-  for (std::string n; std::getline(hs, n, ',');) names.push_back(n);
-  std::map<std::string, std::vector<double>> cols;
-  int row = 1;
-  while (std::getline(in, line)) {
-    ++row;
-    std::stringstream ls(line);
-    std::string cell;
-    for (std::size_t i = 0; i < names.size() && std::getline(ls, cell, ','); ++i) {
-      try {
-        cols[names[i]].push_back(std::stod(cell));
-      } catch (const std::exception&) {
-        throw InputError(path, row, "not a number in column '" + names[i] + "': '" + cell + "'");
-      }
+/// Text placed inside a <script> element must not close it.
+void checkInlineable(const std::string& text, const std::string& path) {
+  std::string lower(text.size(), ' ');
+  std::transform(text.begin(), text.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (lower.find("</script") != std::string::npos) throw InputError(path, 0, "contains '</script', cannot be inlined");
+}
+
+std::string escapeHtml(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
     }
   }
-  return cols;
+  return out;
 }
 
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw InputError(path, 0, std::string("not a codrive JSON file: ") + e.what());
+/// Replaces each mark of the template (there exactly once) by its text; the marks are found in
+/// the template alone, never in the inserted texts.
+std::string fill(const std::string& page, std::vector<std::pair<std::string, std::string>> parts,
+                 const std::string& template_path) {
+  std::vector<std::pair<std::size_t, std::size_t>> at;  // position in page, index in parts
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::size_t p = page.find(parts[i].first);
+    if (p == std::string::npos || page.find(parts[i].first, p + 1) != std::string::npos)
+      throw InputError(template_path, 0, "must hold the placeholder " + parts[i].first + " exactly once");
+    at.emplace_back(p, i);
   }
+  std::sort(at.begin(), at.end());
+  std::string out;
+  std::size_t from = 0;
+  for (const auto& [p, i] : at) {
+    out.append(page, from, p - from);
+    out += parts[i].second;
+    from = p + parts[i].first.size();
+  }
+  out.append(page, from, std::string::npos);
+  return out;
 }
-
-/// Samples of one lap of a log (the best flying lap, else the last one).
-Series lapSeries(const std::map<std::string, std::vector<double>>& log, int lap, const std::string& xcol,
-                 const std::string& ycol, const std::string& label, const std::string& colour) {
-  Series s{label, colour, {}, {}, false};
-  const auto& laps = log.at("lap");
-  for (std::size_t i = 0; i < laps.size(); ++i)
-    if (static_cast<int>(laps[i]) == lap) s.x.push_back(log.at(xcol)[i]), s.y.push_back(log.at(ycol)[i]);
-  return s;
-}
-
-int bestLap(const nlohmann::json& summary) {
-  int best = 1;
-  double t = 1e18;
-  for (const auto& l : summary["laps"])
-    if (l["lap"].get<int>() >= 2 && l["time_s"].get<double>() < t) t = l["time_s"], best = l["lap"];
-  return best;
-}
-
-struct Run {
-  std::string name, colour;
-  nlohmann::json summary;
-  std::map<std::string, std::vector<double>> log;
-};
 
 }  // namespace
 
-std::string writeReport(const std::string& dir) {
-  if (!fs::is_directory(dir)) throw InputError(dir, 0, "not a directory of codrive outputs");
-  std::vector<Run> runs;
-  std::map<std::string, std::vector<double>> tro;
-  const bool compare = fs::exists(dir + "/compare.json");
-  const std::string tro_csv = compare ? dir + "/tro/raceline.csv" : dir + "/raceline.csv";
-  if (fs::exists(tro_csv)) tro = readColumns(tro_csv);
-  for (const auto& [sub, colour] : std::vector<std::pair<std::string, std::string>>{{"full", "#d62728"}, {"baseline", "#1f77b4"}, {"", "#d62728"}}) {
-    const std::string d = sub.empty() ? dir : dir + "/" + sub;
-    if ((sub.empty() && compare) || !fs::exists(d + "/summary.json")) continue;
-    Run r;
-    r.summary = readJson(d + "/summary.json");
-    r.name = r.summary.value("stack", sub.empty() ? "run" : sub);
-    r.colour = colour;
-    if (fs::exists(d + "/log.csv")) r.log = readColumns(d + "/log.csv");
-    runs.push_back(std::move(r));
+std::string writeReport(const std::string& dir, const ReportAssets& assets) {
+  nlohmann::json data;
+  try {
+    data = reportData(dir);
+  } catch (const nlohmann::json::exception& e) {
+    // a key of the wrong kind deep in a codrive file: still bad input, never a crash
+    throw InputError(dir, 0, std::string("unexpected content in a codrive output: ") + e.what());
   }
-  if (runs.empty() && tro.empty()) throw InputError(dir, 0, "holds neither summary.json nor raceline.csv");
 
-  std::vector<std::pair<std::string, Chart>> figs;
-  Chart speed{"Longitudinal velocity along the track (best flying lap)", "s [m]", "v_x [m/s]", {}, false};
-  if (!tro.empty()) speed.series.push_back({"TRO", "#2ca02c", tro["s_m"], tro["vx_mps"], false});
-  for (const Run& r : runs)
-    if (!r.log.empty()) speed.series.push_back(lapSeries(r.log, bestLap(r.summary), "s_m", "vx_mps", r.name, r.colour));
-  figs.push_back({"fig_speed.svg", speed});
+  const std::string template_path = assets.template_dir + "/report.html";
+  const std::string script_path = assets.template_dir + "/report.js";
+  const std::string page = readAsset(template_path, "the report's page template");
+  const std::string script = readAsset(script_path, "the report's figures script");
+  std::ifstream probe(assets.library_js);
+  if (!probe)
+    throw InputError(assets.library_js, 0,
+                     "Chart.js not found: install the Debian package libjs-chart.js (bash scripts/install_deps.sh) "
+                     "or point CODRIVE_CHARTJS at chart.min.js");
+  const std::string library = readAsset(assets.library_js, "Chart.js");
+  checkInlineable(library, assets.library_js);
+  checkInlineable(script, script_path);
 
-  Chart path{"Driven line (best flying lap)", "x [m]", "y [m]", {}, true, 720, 540};
-  if (!tro.empty()) path.series.push_back({"TRO", "#2ca02c", tro["x_m"], tro["y_m"], false});
-  for (const Run& r : runs)
-    if (!r.log.empty()) path.series.push_back(lapSeries(r.log, bestLap(r.summary), "x_m", "y_m", r.name, r.colour));
-  figs.push_back({"fig_path.svg", path});
+  // JSON inside <script type="application/json">: "</" may not appear, "<\/" is the same string
+  std::string blob = data.dump();
+  for (std::size_t at = blob.find("</"); at != std::string::npos; at = blob.find("</", at + 3)) blob.replace(at, 2, "<\\/");
 
-  Chart gg{"Accelerations (g-g diagram)", "a_y [m/s^2]", "a_x [m/s^2]", {}, true, 540, 480};
-  for (const Run& r : runs)
-    if (!r.log.empty()) gg.series.push_back({r.name, r.colour, r.log.at("ay_mps2"), r.log.at("ax_mps2"), true});
-  figs.push_back({"fig_gg.svg", gg});
-
-  Chart laps{"Lap times", "lap", "time [s]", {}, false};
-  for (const Run& r : runs) {
-    Series s{r.name, r.colour, {}, {}, true};
-    for (const auto& l : r.summary["laps"]) s.x.push_back(l["lap"].get<double>()), s.y.push_back(l["time_s"].get<double>());
-    laps.series.push_back(s);
-  }
-  figs.push_back({"fig_laps.svg", laps});
-
-  std::ostringstream html;
-  html << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>codrive report</title></head><body "
-          "style='font-family:sans-serif'>\n<h1>codrive report</h1>\n<table border='1' cellpadding='4' "
-          "style='border-collapse:collapse'><tr><th></th><th>best lap [s]</th><th>mean lap [s]</th><th>left track</th>"
-          "<th>MPC median / max [ms]</th></tr>\n";
-  if (!runs.empty()) html << "<tr><td>TRO</td><td>" << runs.front().summary.value("tro_lap_time_s", 0.0) << "</td><td></td><td></td><td></td></tr>\n";
-  for (const Run& r : runs)
-    html << "<tr><td>" << r.name << "</td><td>" << r.summary.value("best_lap_s", 0.0) << "</td><td>"
-         << r.summary.value("mean_lap_s", 0.0) << "</td><td>" << (r.summary.value("left_track", false) ? "yes" : "no")
-         << "</td><td>" << r.summary["mpc"].value("median_ms", 0.0) << " / " << r.summary["mpc"].value("max_ms", 0.0)
-         << "</td></tr>\n";
-  html << "</table>\n";
-  for (const auto& [file, chart] : figs) {
-    if (chart.series.empty()) continue;
-    const std::string svg = renderSvg(chart);
-    openOutput(dir + "/" + file) << svg;
-    html << "<p>" << svg << "</p>\n";
-  }
-  html << "</body></html>\n";
-  openOutput(dir + "/report.html") << html.str();
-  return dir + "/report.html";
+  const std::string html = fill(page,
+                                {{"/*@CODRIVE_LIBRARY@*/", library},
+                                 {"/*@CODRIVE_SCRIPT@*/", script},
+                                 {"@CODRIVE_DATA@", blob},
+                                 {"@CODRIVE_TITLE@", escapeHtml(data.value("title", std::string("codrive report")))}},
+                                template_path);
+  const std::string path = dir + "/report.html";
+  openOutput(path) << html;
+  return path;
 }
 
 }  // namespace codrive::report

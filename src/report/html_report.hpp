@@ -1,12 +1,19 @@
 #pragma once
-// `codrive report DIR`: the paper's figures from the outputs of optimize / simulate / compare
-// (speed along the track, lap times, g-g diagram, driven lines) as SVG files and one HTML page.
+// `codrive report DIR`: one self-contained HTML page of figures drawn with Chart.js (the Debian
+// package libjs-chart.js), the library, the figures' code and the data inline, so the page opens
+// offline and can be mailed as one file.
 #include <string>
 
 namespace codrive::report {
 
-/// Writes DIR/report.html and DIR/fig_*.svg; returns the path of the page. InputError when DIR
-/// holds no outputs of codrive.
-std::string writeReport(const std::string& dir);
+/// Where the page's parts are found.
+struct ReportAssets {
+  std::string template_dir;  ///< report.html and report.js (data/report of the sources)
+  std::string library_js;    ///< Chart.js's browser bundle (chart.min.js)
+};
+
+/// Writes DIR/report.html and returns its path. InputError when DIR holds no codrive outputs, one
+/// of its files is bad or truncated, or an asset is missing (naming it and how to install it).
+std::string writeReport(const std::string& dir, const ReportAssets& assets);
 
 }  // namespace codrive::report

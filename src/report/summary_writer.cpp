@@ -144,4 +144,11 @@ void writeLogCsv(const sim::RunSummary& run, const std::string& path) {
   }
 }
 
+void writeMpcStepsCsv(const sim::RunSummary& run, const std::string& path) {
+  std::ofstream out = openOutput(path);
+  out.precision(9);
+  out << "t_s,solve_ms,ok\n";
+  for (const sim::MpcStepRecord& m : run.mpc_steps) out << m.t_s << ',' << 1e3 * m.solve_s << ',' << (m.ok ? 1 : 0) << '\n';
+}
+
 }  // namespace codrive::report

@@ -1,5 +1,6 @@
 #pragma once
-// Writers of a closed-loop run's outputs (design contract): summary.json and log.csv.
+// Writers of a closed-loop run's outputs: summary.json and log.csv (design contract), and
+// mpc_steps.csv (one row per MPC-Curv step, for the report's timing figure).
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -14,5 +15,7 @@ nlohmann::json carParamsJson(const sim::CarParams& params);
 nlohmann::json summaryJson(const sim::RunSummary& run);
 void writeSummaryJson(const sim::RunSummary& run, const std::string& path);
 void writeLogCsv(const sim::RunSummary& run, const std::string& path);
+/// `t_s,solve_ms,ok`: each MPC-Curv step's tick, measured solve time and success (1/0).
+void writeMpcStepsCsv(const sim::RunSummary& run, const std::string& path);
 
 }  // namespace codrive::report

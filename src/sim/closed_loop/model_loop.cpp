@@ -92,6 +92,7 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
       e.x(X::kMu) = f.mu_rad;
       plan = &mpc.step(e);
       mpc_times.push_back(plan->solve_time_s);
+      sum.mpc_steps.push_back({t, plan->solve_time_s, plan->ok});
       if (!plan->ok) ++sum.mpc_failures;
       u = plan->u.front();
       if (opt.progress && step % (plant_per_mpc * 40) == 0)

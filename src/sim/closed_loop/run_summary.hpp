@@ -24,6 +24,13 @@ struct LogRow {
   bool emergency;
 };
 
+/// One MPC-Curv step: its tick, the solve's measured wall time, whether it succeeded
+/// (mpc_steps.csv).
+struct MpcStepRecord {
+  double t_s = 0.0, solve_s = 0.0;
+  bool ok = false;
+};
+
 /// The latencies a run had, per link (summary.json `delays_s`).
 struct RunDelays {
   double steering_s = 0.0, torque_bus_s = 0.0, sensors_s = 0.0;
@@ -58,6 +65,7 @@ struct RunSummary {
   double slip_band_fraction_1 = 0.0;         ///< share of wheel samples inside the TC band
   double max_abs_n_excess_m = 0.0;
   std::vector<LogRow> log;
+  std::vector<MpcStepRecord> mpc_steps;
   void finalise();  ///< best/mean over the flying laps (2..N), left_track
   /// The end of a run: laps and body excess from the monitor (the unfinished lap included),
   /// MPC timing, simulated and wall time; then finalise().

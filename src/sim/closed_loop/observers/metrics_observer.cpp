@@ -8,6 +8,7 @@ namespace codrive::sim {
 MetricsObserver::MetricsObserver(const LoopLinks& links, double slip_min_1, double slip_max_1, double base_period_s)
     : links_(links), slip_lo_(slip_min_1), slip_hi_(slip_max_1), dt_s_(base_period_s) {
   mpc_times_s_.reserve(1 << 16);
+  mpc_steps_.reserve(1 << 16);
   llc_times_s_.reserve(1 << 18);
 }
 
@@ -16,6 +17,7 @@ bool MetricsObserver::observe(double) {
     plans_ = links_.plan.sentCount();
     const PlanMessage& p = *links_.plan.lastSent();
     mpc_times_s_.push_back(p.solve_time_s);
+    mpc_steps_.push_back({p.t_s, p.solve_time_s, p.ok});
     if (!p.ok) ++mpc_failures_;
   }
   if (links_.targets.sentCount() != targets_) {
@@ -59,6 +61,7 @@ bool MetricsObserver::observe(double) {
 
 void MetricsObserver::writeTo(RunSummary& s) const {
   s.mpc_failures = mpc_failures_;
+  s.mpc_steps = mpc_steps_;
   s.emergency_activations = emergency_activations_;
   s.emergency_time_s = emergency_time_s_;
   s.emergency_cause = toString(first_cause_);

@@ -24,6 +24,7 @@ class MetricsObserver final : public Observer {
   double slip_lo_, slip_hi_, dt_s_;
   std::uint64_t plans_ = 0, targets_ = 0, llc_ticks_ = 0;
   std::vector<double> mpc_times_s_, llc_times_s_;
+  std::vector<MpcStepRecord> mpc_steps_;
   int mpc_failures_ = 0, emergency_activations_ = 0;
   bool in_emergency_ = false;
   double emergency_time_s_ = 0.0;

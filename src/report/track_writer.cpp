@@ -1,0 +1,52 @@
+#include "report/track_writer.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "report/output_file.hpp"
+#include "track/cone_map.hpp"
+#include "track/track_format.hpp"
+
+namespace codrive::report {
+
+void writeTrackCsv(const track::ReferencePath& track, double edge_margin_m, const std::string& path) {
+  std::ofstream out = openOutput(path);
+  out.precision(6);
+  out << "s_m,x_m,y_m,left_x_m,left_y_m,right_x_m,right_y_m\n";
+  const double length_m = track.length();
+  const int n = std::max(8, static_cast<int>(std::ceil(length_m)));
+  for (int i = 0; i <= n; ++i) {
+    const double s = length_m * i / n;
+    const Eigen::Vector2d c = track.position(s);
+    const Eigen::Vector2d l = track.toCartesian(s, track.widthLeft(s) + edge_margin_m);
+    const Eigen::Vector2d r = track.toCartesian(s, -(track.widthRight(s) + edge_margin_m));
+    out << s << ',' << c.x() << ',' << c.y() << ',' << l.x() << ',' << l.y() << ',' << r.x() << ',' << r.y() << '\n';
+  }
+}
+
+bool writeConesCsv(const std::string& track_file, const std::string& path) {
+  const track::TextFile file = track::readTextFile(track_file);
+  const track::TrackFormat format = track::detectTrackFormat(file);
+  if (format == track::TrackFormat::kCentreLineCsv) return false;
+  const track::ConeMap cones = format == track::TrackFormat::kConeCsv ? track::readConeCsv(file) : track::readConeYaml(file);
+  std::ofstream out = openOutput(path);
+  out.precision(6);
+  out << "tag,x_m,y_m\n";
+  auto put = [&out](const char* tag, const std::vector<track::Cone>& list) {
+    for (const track::Cone& c : list) out << tag << ',' << c.position.x() << ',' << c.position.y() << '\n';
+  };
+  put("blue", cones.left);
+  put("yellow", cones.right);
+  put("orange", cones.orange);
+  put("big_orange", cones.big_orange);
+  return true;
+}
+
+void writeTrackFiles(const track::ReferencePath& track, double edge_margin_m, const std::string& track_file,
+                     const std::string& dir) {
+  writeTrackCsv(track, edge_margin_m, dir + "/track.csv");
+  // a stale cones.csv from an earlier run on a cone map would draw the wrong cones
+  if (!writeConesCsv(track_file, dir + "/cones.csv")) std::filesystem::remove(dir + "/cones.csv");
+}
+
+}  // namespace codrive::report

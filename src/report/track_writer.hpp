@@ -1,0 +1,20 @@
+#pragma once
+// The track's geometry beside a run's outputs, for the report's maps: track.csv (centre line and
+// the real edges) and, for a cone map, cones.csv.
+#include <string>
+
+#include "track/reference_path.hpp"
+
+namespace codrive::report {
+
+/// `s_m,x_m,y_m,left_x_m,left_y_m,right_x_m,right_y_m` about every metre, the last row closing
+/// the loop at s = length. edge_margin_m is added back to the path's widths (the real edges).
+void writeTrackCsv(const track::ReferencePath& track, double edge_margin_m, const std::string& path);
+/// `tag,x_m,y_m` of the cones when track_file is a cone map (CSV or YAML); returns false (and
+/// writes nothing) for a centre-line file.
+bool writeConesCsv(const std::string& track_file, const std::string& path);
+/// Both, into dir.
+void writeTrackFiles(const track::ReferencePath& track, double edge_margin_m, const std::string& track_file,
+                     const std::string& dir);
+
+}  // namespace codrive::report
