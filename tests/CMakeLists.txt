@@ -8,7 +8,7 @@ function(codrive_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-foreach(layer core track model solver planning control sim identify study apps)
+foreach(layer core track model solver planning control sim identify report study apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -587,8 +587,8 @@
     const ds = trackDatasets(TRACK, false);
     const tro = troFor('full') || TRO[0];
     if (tro) {
-      ds.push(line(`${tro.label} line`, tro.x_m, tro.y_m, rgba(TRO_COLOUR, 0.7),
-                   {borderWidth: 1, borderDash: [4, 3], noTooltip: true, order: LAYER.lines}));
+      ds.push(line(`${tro.label} line`, tro.x_m, tro.y_m, TRO_COLOUR,
+                   {borderWidth: 1.2, borderDash: [5, 3], noTooltip: true, order: LAYER.lines}));
     }
     const trailIndex = [], carIndex = [];
     for (const c of cars) {
@@ -678,20 +678,23 @@
       slider.value = String(t);
       clock.textContent = `t = ${fmt(t, 2)} s / ${fmt(tEnd, 2)} s`;
     }
-    function frame(now) {
+    // a timer, not requestAnimationFrame: it also runs in a headless browser's virtual time
+    const FRAME_MS = 20;
+    function frame() {
       if (!playing) return;
+      const now = performance.now();
       if (last !== null) t = Math.min(tEnd, t + (now - last) / 1000 * Number(speed.value));
       last = now;
       render();
       if (t >= tEnd) pause();
-      else requestAnimationFrame(frame);
+      else setTimeout(frame, FRAME_MS);
     }
     function play() {
       if (t >= tEnd) t = 0;
       playing = true;
       last = null;
       button.textContent = '❚❚ pause';
-      requestAnimationFrame(frame);
+      frame();
     }
     function pause() {
       playing = false;
@@ -706,7 +709,9 @@
     const start = /[?&]t=([0-9.]+)/.exec(location.search);
     if (start) t = Math.min(tEnd, Number(start[1]));
     render();
-    player = {chart, play, pause, time: () => t, car: (k) => chart.data.datasets[carIndex[k]].data[0]};
+    player = {chart, play, pause, time: () => t, end: () => tEnd,
+              seek: (to) => { t = Math.max(0, Math.min(tEnd, to)); render(); },
+              car: (k) => chart.data.datasets[carIndex[k]].data[0]};
   }
 
   // ---------------------------------------------------------------- a study
@@ -824,8 +829,11 @@
     setTimeout(() => {
       player.pause();
       const end = player.car(0);
-      out.replay = {t_s: player.time(), moved_m: Math.hypot(end.x - start.x, end.y - start.y),
-                    coloured_px: colouredPixels(player.chart)};
+      out.replay = {t_s: player.time(), moved_m: Math.hypot(end.x - start.x, end.y - start.y)};
+      // mid-run, the cars with their trails
+      player.seek(Math.min(10, player.end()));
+      out.replay.seek_t_s = player.time();
+      out.replay.coloured_px = colouredPixels(player.chart);
       finish();
     }, 1500);
   }

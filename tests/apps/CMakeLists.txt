@@ -7,3 +7,12 @@ codrive_add_test(study_cli_tests
   LIBS codrive_core nlohmann_json::nlohmann_json)
 add_dependencies(study_cli_tests codrive)
 target_compile_definitions(study_cli_tests PRIVATE CODRIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+codrive_add_test(report_cli_tests
+  SOURCES report_cli_test.cpp
+  LIBS codrive_report)
+add_dependencies(report_cli_tests codrive)
+target_include_directories(report_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/report)
+codrive_add_test(report_browser_tests
+  SOURCES report_browser_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(report_browser_tests codrive)
