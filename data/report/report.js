@@ -549,7 +549,7 @@
                    {borderDash: [8, 4], borderWidth: 1.5, noTooltip: true}));
     plot('fig-mpc-histogram', canvasIn(grid), hist, {
       x: 'solve time [ms]', y: 'share of steps [%]', title: 'Distribution of the step times', hoverAxis: 'x',
-      xScale: {min: 0, max: Math.ceil(xmax)}, yScale: {min: 0},
+      xScale: {min: 0, max: 5 * Math.ceil(xmax / 5)}, yScale: {min: 0},
       tooltipLabel: (c) => `${c.dataset.label}: from ${fmt(c.parsed.x, 1)} ms, ${fmt(c.parsed.y, 1)} %`,
     });
   }

@@ -7,6 +7,7 @@
 
 #include <sys/wait.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -42,10 +43,13 @@ Result shell(const std::string& cmd, const std::string& tag, int timeout_s) {
   return r;
 }
 
+/// chromium on PATH, "" when there is none.
 std::string chromium() {
-  const Result r = shell("sh -c 'command -v chromium'", "which", 10);
-  std::string path = r.out.substr(0, r.out.find('\n'));
-  return r.status == 0 ? path : "";
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');)
+    if (!d.empty() && fs::exists(d + "/chromium")) return d + "/chromium";
+  return "";
 }
 
 /// Headless Chromium on a file, its own profile (tests run in parallel), root's sandbox off.
@@ -53,6 +57,19 @@ std::string chromiumCommand(const std::string& profile) {
   return chromium() + " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --hide-scrollbars "
                       "--no-first-run --user-data-dir=" + profile + " --enable-logging=stderr --v=0 "
                       "--virtual-time-budget=15000";
+}
+
+/// The bundled MPC tuning without its wall-clock limit: what the runs drive does not depend on
+/// how loaded the machine is (a step cut short at launch can end a run in a safe stop).
+std::string deterministicMpc(const std::string& tag) {
+  std::string text = readText(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml");
+  const std::string from = "time_limit_s: 0.010";
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "config/mpc.yaml has no '" << from << "'";
+  if (at != std::string::npos) text.replace(at, from.size(), "time_limit_s: 1.0");
+  const std::string path = ::testing::TempDir() + "/report_browser_mpc_" + tag + ".yaml";
+  std::ofstream(path) << text;
+  return path;
 }
 
 struct PageCheck {
@@ -126,7 +143,8 @@ TEST(ReportBrowser, CompareReportRendersEveryFigureAndTheReplay) {
   const std::string dir = ::testing::TempDir() + "/report_browser_compare";
   fs::remove_all(dir);
   // compare writes the report itself; 3 = a stack did not complete, its outputs and the page stand
-  const Result run = shell(std::string(CODRIVE_BINARY) + " compare --laps 2 --out " + dir, "compare", 900);
+  const Result run = shell(std::string(CODRIVE_BINARY) + " compare --laps 2 --mpc-config " + deterministicMpc("compare") +
+                               " --out " + dir, "compare", 900);
   ASSERT_TRUE(run.status == 0 || run.status == 3) << run.err;
   ASSERT_TRUE(fs::exists(dir + "/report.html")) << run.err;
   const std::string html = readText(dir + "/report.html");
@@ -155,7 +173,8 @@ TEST(ReportBrowser, StudyReportRendersCompletionAndSpread) {
   ASSERT_FALSE(chromium().empty()) << "chromium not found: bash scripts/install_deps.sh installs it";
   const std::string dir = ::testing::TempDir() + "/report_browser_study";
   fs::remove_all(dir);
-  const Result run = shell(std::string(CODRIVE_BINARY) + " study --runs 2 --laps 1 --jobs 2 --out " + dir, "study", 900);
+  const Result run = shell(std::string(CODRIVE_BINARY) + " study --runs 2 --laps 1 --jobs 2 --mpc-config " +
+                               deterministicMpc("study") + " --out " + dir, "study", 900);
   ASSERT_EQ(run.status, 0) << run.err;
   const Result page = shell(std::string(CODRIVE_BINARY) + " report " + dir, "study_report", 120);
   ASSERT_EQ(page.status, 0) << page.err;
