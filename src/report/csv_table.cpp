@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "core/error.hpp"
 
@@ -20,8 +21,8 @@ std::string readAll(const std::string& path) {
   return text.str();
 }
 
-/// The cells of one line [begin, end), without a trailing '\r'.
-std::vector<std::string_view> splitLine(std::string_view line, std::vector<std::string_view>& cells) {
+/// The cells of one line (a trailing '\r' dropped) into cells.
+void splitLine(std::string_view line, std::vector<std::string_view>& cells) {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   cells.clear();
   std::size_t start = 0;
@@ -31,7 +32,6 @@ std::vector<std::string_view> splitLine(std::string_view line, std::vector<std::
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
-  return cells;
 }
 
 bool parseNumber(std::string_view cell, double& value) {
