@@ -24,3 +24,6 @@ if(GIT_FOUND)
 endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/version.cpp PROPERTIES COMPILE_DEFINITIONS
   "CODRIVE_VERSION=\"${PROJECT_VERSION}\";CODRIVE_GIT_DESCRIBE=\"${CODRIVE_GIT_DESCRIBE}\"")
+# The report's plotting library, inlined into each page (Debian: libjs-chart.js).
+set(CODRIVE_CHARTJS "/usr/share/javascript/chart.js/chart.min.js" CACHE FILEPATH "Chart.js browser bundle for codrive report")
+target_compile_definitions(codrive PRIVATE CODRIVE_CHARTJS="${CODRIVE_CHARTJS}")

@@ -8,6 +8,7 @@
 #include "report/raceline_writer.hpp"
 #include "run_settings.hpp"
 #include "sim/closed_loop/race_setup.hpp"
+#include "report/track_writer.hpp"
 #include "track_options.hpp"
 
 namespace codrive::app {
@@ -41,6 +42,7 @@ int runOptimize(const OptimizeOptions& o) {
   report::writeRacelineTum(line, o.out + "/raceline_tum.csv");
   report::writeTroJson(tro, line, o.out + "/tro.json",
                        troSettingsJson(trackPath(o.tv), track, track_options, vehiclePath(o.tv), vehicle, settings, o.ds_m));
+  report::writeTrackFiles(track, o.tv.track_margin_m, trackPath(o.tv), o.out);
   if (!tro.optimal) {
     std::cerr << "codrive: error: trajectory optimisation did not converge: " << planning::troFailureText(tro) << "\n";
     return 3;

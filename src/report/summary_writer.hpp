@@ -1,5 +1,6 @@
 #pragma once
-// Writers of a closed-loop run's outputs (design contract): summary.json and log.csv.
+// Writers of a closed-loop run's outputs: summary.json and log.csv (design contract), and
+// mpc_steps.csv (one row per MPC-Curv step, for the report's timing figure).
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -16,5 +17,7 @@ nlohmann::json summaryJson(const sim::RunSummary& run, const nlohmann::json& set
 void writeSummaryJson(const sim::RunSummary& run, const std::string& path,
                       const nlohmann::json& settings = nlohmann::json::object());
 void writeLogCsv(const sim::RunSummary& run, const std::string& path);
+/// `t_s,solve_ms,ok`: each MPC-Curv step's tick, measured solve time and success (1/0).
+void writeMpcStepsCsv(const sim::RunSummary& run, const std::string& path);
 
 }  // namespace codrive::report
