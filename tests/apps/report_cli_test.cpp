@@ -84,7 +84,10 @@ TEST(ReportCli, TruncatedLogNamesFileAndLine) {
   const std::size_t line4 = shortened.find('\n', shortened.find('\n', shortened.find('\n') + 1) + 1) + 1;
   shortened.erase(shortened.find(",", line4), shortened.find("\n", line4) - shortened.find(",", line4));
   std::ofstream(dir + "/log.csv", std::ios::binary) << shortened;
-  expectBadInput(report(dir), {dir + "/log.csv:4: ", "truncated row: 1 cells where the header has 31"});
+  const std::string header = log.substr(0, log.find('\n'));
+  const long columns = std::count(header.begin(), header.end(), ',') + 1;
+  expectBadInput(report(dir), {dir + "/log.csv:4: ",
+                               "truncated row: 1 cells where the header has " + std::to_string(columns)});
 }
 
 TEST(ReportCli, TruncatedSummaryAndMpcStepsNameTheirFile) {
