@@ -3,13 +3,14 @@
 # the standard library's bounds checks on; any report is fatal) into ./build-asan and runs the
 # tests there, less the long closed-loop runs: multi-lap drives on the four-wheel car
 # (FullStackOnCar.*, BaselineOnCar.*), the planning-model laps
-# (MpcDefaultTrack.FiveLaps*), the closed-loop CLI run (Cli.SimulateSummary*) and the
-# Monte Carlo studies (StudyCli.*, StudySlurm.*). They drive the same code as the tests kept,
+# (MpcDefaultTrack.FiveLaps*), the closed-loop CLI run (Cli.SimulateSummary*), the report's
+# browser test (ReportBrowser.*: a 2-lap compare of both stacks) and the Monte Carlo studies
+# (StudyCli.*, StudySlurm.*). They drive the same code as the tests kept,
 # for minutes instead of seconds (scripts/test.sh runs them without sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-long_closed_loop='^(FullStackOnCar|BaselineOnCar|StudyCli|StudySlurm)\.|^MpcDefaultTrack\.FiveLaps|^Cli\.SimulateSummary'
+long_closed_loop='^(FullStackOnCar|BaselineOnCar|StudyCli|StudySlurm|ReportBrowser)\.|^MpcDefaultTrack\.FiveLaps|^Cli\.SimulateSummary'
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
   -DCODRIVE_SANITIZE=ON -DCODRIVE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"
