@@ -142,8 +142,9 @@ TEST(QpSoft, InfeasibleStateBoundsBecomeLeastViolation) {
   ASSERT_EQ(solver.solve(qp, sol), QpStatus::Solved) << solver.stats().message;
   const double expected[] = {0.0, 3.0, 2.0, 1.0, 0.0, 0.0, 0.0};
   for (int k = 1; k <= 6; ++k) {
-    EXPECT_NEAR(sol.slack_upper[k][1], expected[k], 1e-7) << "stage " << k;
-    EXPECT_NEAR(sol.slack_lower[k][1], 0.0, 1e-7) << "stage " << k;
+    const int x_row = qp.dims.nu[k];  // the box on x follows the box on u (none at the last stage)
+    EXPECT_NEAR(sol.slack_upper[k][x_row], expected[k], 1e-7) << "stage " << k;
+    EXPECT_NEAR(sol.slack_lower[k][x_row], 0.0, 1e-7) << "stage " << k;
   }
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(sol.u[k][0], -1.0, 1e-7);
 }
