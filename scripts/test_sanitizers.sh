@@ -6,12 +6,14 @@
 # tests there, less the long closed-loop runs: multi-lap drives on the four-wheel car
 # (FullStackOnCar.*, BaselineOnCar.*), the planning-model laps
 # (MpcDefaultTrack.FiveLaps*), the closed-loop CLI run (Cli.SimulateSummary*) and the
-# Monte Carlo studies (StudyCli.*, StudySlurm.*). They drive the same code as the tests kept,
-# for minutes instead of seconds (scripts/test.sh runs them without sanitizers).
+# Monte Carlo studies (StudyCli.*, StudySlurm.*), and the safety layer's closed-loop stops
+# (EmergencyStop.*: 10 s drives whose outcome rests on the MPC's 1 s wall-clock limit, which the
+# sanitizers' slowdown on a loaded machine can trip). They drive the same code as the tests
+# kept, for minutes instead of seconds (scripts/test.sh runs them without sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-long_closed_loop='^(FullStackOnCar|BaselineOnCar|StudyCli|StudySlurm)\.|^MpcDefaultTrack\.FiveLaps|^Cli\.SimulateSummary'
+long_closed_loop='^(FullStackOnCar|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop)\.|^MpcDefaultTrack\.FiveLaps|^Cli\.SimulateSummary'
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${SANITIZE_CXXFLAGS:--O1}" \
   -DCODRIVE_SANITIZE=ON -DCODRIVE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"
