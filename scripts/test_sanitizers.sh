@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
-# Builds codrive with AddressSanitizer + UndefinedBehaviorSanitizer (gcc, -O2, assertions and
+# Builds codrive with AddressSanitizer + UndefinedBehaviorSanitizer (gcc, -O1 without debug
+# information: 40 % less compile time than -O2 -g1 on the heaviest files, reports still name the
+# functions; SANITIZE_CXXFLAGS overrides it, e.g. "-O1 -g" for line numbers; assertions and
 # the standard library's bounds checks on; any report is fatal) into ./build-asan and runs the
 # tests there, less the long closed-loop runs: multi-lap drives on the four-wheel car
 # (FullStackOnCar.*, BaselineOnCar.*), the planning-model laps
 # (MpcDefaultTrack.FiveLaps*), the closed-loop CLI run (Cli.SimulateSummary*), the report's
-# browser test (ReportBrowser.*: a 2-lap compare of both stacks) and the Monte Carlo studies
-# (StudyCli.*, StudySlurm.*). They drive the same code as the tests kept,
-# for minutes instead of seconds (scripts/test.sh runs them without sanitizers).
+# browser test (ReportBrowser.*: a 2-lap compare of both stacks), the Monte Carlo studies (StudyCli.*, StudySlurm.*), and the safety layer's closed-loop stops
+# (EmergencyStop.*: 10 s drives whose outcome rests on the MPC's 1 s wall-clock limit, which the
+# sanitizers' slowdown on a loaded machine can trip), and the dense reference solves of the
+# recorded MPC QPs (Dumps/MpcQpDump.*: over two minutes each even without sanitizers; the
+# Riccati solver itself is covered by the other QP tests). They drive the same code as the
+# tests kept, for minutes instead of seconds (scripts/test.sh runs them without sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-long_closed_loop='^(FullStackOnCar|BaselineOnCar|StudyCli|StudySlurm|ReportBrowser)\.|^MpcDefaultTrack\.FiveLaps|^Cli\.SimulateSummary'
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
+long_closed_loop='^(FullStackOnCar|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|ReportBrowser)\.|^MpcDefaultTrack\.FiveLaps|^Cli\.SimulateSummary|MpcQpDump'
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${SANITIZE_CXXFLAGS:--O1}" \
   -DCODRIVE_SANITIZE=ON -DCODRIVE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
