@@ -4,8 +4,26 @@
 #include <cmath>
 
 #include "control/wheel_torque_limits.hpp"
+#include "core/error.hpp"
 
 namespace codrive::control {
+
+namespace {
+
+/// The gains the sub-controllers do not check themselves (unset ones are NaN).
+void validateGains(const LlcGains& g) {
+  auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (!nonNegative(g.yaw.kp_nm_per_radps) || !nonNegative(g.steering.kp_1) || !nonNegative(g.steering.kd_s))
+    throw InputError("", 0, "LLC: yaw and steering gains must be finite and >= 0");
+  if (g.yaw_schedule.enabled &&
+      !(std::isfinite(g.yaw_schedule.reference_delay_s) && g.yaw_schedule.reference_delay_s > 0.0 &&
+        std::isfinite(g.yaw_schedule.actuation_delay_s) && g.yaw_schedule.actuation_delay_s > 0.0))
+    throw InputError("", 0, "LLC: the yaw gain schedule's delays must be finite and > 0");
+  if (g.adaptive_shift && !(std::isfinite(g.estimate_age_reference_s) && g.estimate_age_reference_s >= 0.0))
+    throw InputError("", 0, "LLC: the adaptive delay shift's estimate_age_reference_s must be finite and >= 0");
+}
+
+}  // namespace
 
 Llc::Llc(const LlcGains& gains, const LlcVehicle& vehicle)
     : gains_(gains),
@@ -13,7 +31,10 @@ Llc::Llc(const LlcGains& gains, const LlcVehicle& vehicle)
       sampler_(gains.sampler),
       acceleration_(gains.acceleration, vehicle),
       loads_(gains.loads, vehicle),
-      allocator_(vehicle.geometry(), vehicle.wheel_radius_m) {}
+      allocator_(vehicle.geometry(), vehicle.wheel_radius_m),
+      steering_lag_(gains.steering_lag) {
+  validateGains(gains_);
+}
 
 bool Llc::setTrajectory(const TargetTrajectory& trajectory) {
   return sampler_.setTrajectory(trajectory);
@@ -23,6 +44,7 @@ void Llc::reset() {
   sampler_.clear();
   acceleration_.reset();
   loads_.reset();
+  steering_lag_.reset();
   clock_.reset();
   diagnostics_ = LlcDiagnostics{};
 }
@@ -34,7 +56,14 @@ ActuatorCommand Llc::step(double t_s, const VehicleState& est) {
 
   LlcDiagnostics& d = diagnostics_;
   d.t_s = t_s;
-  d.targets = sampler_.sample(t_s, vx);
+  steering_lag_.observe(est.t_s, est.delta_rad);
+  d.delay_shift_s = gains_.sampler.delay_shift_s;
+  if (gains_.adaptive_shift) {
+    const double age_s = std::isfinite(t_s - est.t_s) ? std::clamp(t_s - est.t_s, 0.0, 0.2) : 0.0;
+    d.delay_shift_s = std::max(0.0, d.delay_shift_s + steering_lag_.lag_s() - gains_.steering_lag.configured_s +
+                                        age_s - gains_.estimate_age_reference_s);
+  }
+  d.targets = sampler_.sample(t_s, vx, d.delay_shift_s);
   d.fallback = d.targets.fallback;
   d.normal_load_n = loads_.update(vx, est.ax_mps2, est.ay_mps2, dt);
   d.torque_limit_nm = wheelTorqueLimits_nm(vehicle_, est.omega_radps);
@@ -68,6 +97,7 @@ ActuatorCommand Llc::step(double t_s, const VehicleState& est) {
                                                  est.ddelta_radps, vehicle_.delta_max_rad);
   command.brake_pressure_pa = 0.0;  // regenerative braking only, as in the paper's runs
   d.steering_command_rad = command.steering_rad;
+  steering_lag_.recordCommand(t_s, command.steering_rad);
   d.steering_saturated = std::abs(command.steering_rad) >= vehicle_.delta_max_rad;
   return command;
 }

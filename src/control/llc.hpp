@@ -5,6 +5,7 @@
 //   tau_total =  PID(a_x_target - a_x) + m a_x_target + q
 //   wheels    <- TorqueAllocator (load-proportional split + torque vectoring, wheel limits)
 //   delta_act =  delta_t + K_P (delta_t - delta) + K_D (ddelta_t - ddelta)
+//   shift     <- the configured delay shift, moved by the measured steering lag
 // Construct once; step() does not allocate and never throws.
 #include "control/acceleration_controller.hpp"
 #include "control/control_clock.hpp"
@@ -12,6 +13,7 @@
 #include "control/low_level_controller.hpp"
 #include "control/normal_load_estimator.hpp"
 #include "control/steering_compensator.hpp"
+#include "control/steering_lag_estimator.hpp"
 #include "control/target_sampler.hpp"
 #include "control/torque_allocator.hpp"
 #include "control/yaw_rate_controller.hpp"
@@ -25,6 +27,13 @@ struct LlcGains {
   YawGainSchedule yaw_schedule{true};
   AccelerationControllerParams acceleration;
   SteeringCompensatorParams steering;
+  /// The delay shift follows the measured delays: shift = sampler.delay_shift_s + (steering lag
+  /// estimate - steering_lag.configured_s) + (estimate age - estimate_age_reference_s), the
+  /// configured values being those the shift is tuned for. The MPC plans from the estimate as if
+  /// it were current, so its plan runs late by the estimate's age.
+  bool adaptive_shift = false;
+  double estimate_age_reference_s = kUnset;
+  SteeringLagEstimatorParams steering_lag;
   NormalLoadEstimatorParams loads;
 };
 
@@ -45,6 +54,7 @@ class Llc final : public LowLevelController {
   AccelerationController acceleration_;
   NormalLoadEstimator loads_;
   TorqueAllocator allocator_;
+  SteeringLagEstimator steering_lag_;
   ControlClock clock_;
   LlcDiagnostics diagnostics_;
 };

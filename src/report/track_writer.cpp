@@ -35,9 +35,9 @@ bool writeConesCsv(const std::string& track_file, const std::string& path) {
   auto put = [&out](const char* tag, const std::vector<track::Cone>& list) {
     for (const track::Cone& c : list) out << tag << ',' << c.position.x() << ',' << c.position.y() << '\n';
   };
+  // by the side they bound, in the colours of the Formula Student rules
   put("blue", cones.left);
   put("yellow", cones.right);
-  put("orange", cones.orange);
   put("big_orange", cones.big_orange);
   return true;
 }

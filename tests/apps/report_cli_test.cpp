@@ -84,7 +84,9 @@ TEST(ReportCli, TruncatedLogNamesFileAndLine) {
   const std::size_t line4 = shortened.find('\n', shortened.find('\n', shortened.find('\n') + 1) + 1) + 1;
   shortened.erase(shortened.find(",", line4), shortened.find("\n", line4) - shortened.find(",", line4));
   std::ofstream(dir + "/log.csv", std::ios::binary) << shortened;
-  expectBadInput(report(dir), {dir + "/log.csv:4: ", "truncated row: 1 cells where the header has 31"});
+  const std::string header = log.substr(0, log.find('\n'));
+  const std::string columns = std::to_string(1 + std::count(header.begin(), header.end(), ','));
+  expectBadInput(report(dir), {dir + "/log.csv:4: ", "truncated row: 1 cells where the header has " + columns});
 }
 
 TEST(ReportCli, TruncatedSummaryAndMpcStepsNameTheirFile) {

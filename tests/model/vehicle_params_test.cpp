@@ -1,6 +1,7 @@
 // The vehicle file loader: the default file loads; every bad input names file, line and key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -66,6 +67,28 @@ TEST(VehicleParams, DefaultFileLoads) {
   EXPECT_NEAR(p.fm_max_n, 2.0 * 375.0 / 0.231, 1.0);
 }
 
+// No competing defaults: a car is what a file says, and an unset parameter is rejected by name.
+TEST(VehicleParams, UnsetParametersAreRejectedByKey) {
+  EXPECT_THROW(validate(VehicleParams{}, "none"), InputError);
+  const VehicleParams bundled = loadVehicleParams(kDefault);
+  const auto list = parameterList(bundled);
+  EXPECT_EQ(list.size(), 29u);
+  const std::string text = readAll(kDefault);
+  for (const auto& [key, value] : list) {
+    EXPECT_TRUE(std::isfinite(value)) << key;
+    const std::string leaf = key.substr(key.rfind('.') + 1);
+    EXPECT_NE(text.find(leaf + ":"), std::string::npos) << key << " is not a key of the vehicle file";
+  }
+  VehicleParams p = bundled;
+  p.ellipse_lambda = kUnset;
+  try {
+    validate(p, "car.yaml");
+    FAIL() << "an unset lambda was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("friction_ellipse.lambda_1"), std::string::npos) << e.what();
+  }
+}
+
 TEST(VehicleParams, TyreIsReadPerAxle) {
   const std::string base = readAll(kDefault);
   const std::string t = replacedLine(replacedLine(base, "    pacejka_d_1:", 0, "    pacejka_d_1: 1.55"),
@@ -73,6 +96,14 @@ TEST(VehicleParams, TyreIsReadPerAxle) {
   const VehicleParams p = loadVehicleParams(writeTemp("axles.yaml", t));
   EXPECT_DOUBLE_EQ(p.tyre_front.d_1, 1.55);
   EXPECT_DOUBLE_EQ(p.tyre_rear.d_1, 1.45);
+}
+
+TEST(VehicleParams, KeyThatIsNotANameIsBadInput) {
+  // Found by fuzzing: a list as a key made yaml-cpp's bad conversion escape the loader.
+  const std::string base = readAll(kDefault);
+  const std::string t = replaced(base, "mass_kg: 190.0", "mass_kg: 190.0\n  ? [mass_kg]\n  : 1");
+  expectError(writeTemp("list_key.yaml", t), "a key of 'chassis' is not a name", lineOf(t, "? [mass_kg]"));
+  expectError(writeTemp("top_list_key.yaml", "? [a, b]\n: 1\n" + base), "a key of 'the top level' is not a name", 1);
 }
 
 TEST(VehicleParams, BadInputsNameFileLineAndKey) {

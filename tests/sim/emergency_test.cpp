@@ -16,6 +16,7 @@
 #include "planning/emergency_planner.hpp"
 #include "sim/closed_loop/car_loop.hpp"
 #include "sim/closed_loop/components/safety_component.hpp"
+#include "support/bundled_vehicle.hpp"
 
 namespace codrive::sim {
 namespace {
@@ -93,7 +94,7 @@ TEST(EmergencyStop, ANonFiniteEstimate) {
 struct SafetyAlone : ::testing::Test {
   std::shared_ptr<const track::ReferencePath> track = std::make_shared<const track::ReferencePath>(
       track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", {}));
-  model::VehicleParams vehicle;
+  model::VehicleParams vehicle = codrive::testing::bundledVehicle();
   Link<VehicleState> estimate{0.0, 2};
   Link<PlanMessage> plan{0.0, 2};
   Link<TargetsMessage> targets{0.0, 2};
@@ -194,7 +195,7 @@ TEST(EmergencySettingsFile, UnknownDuplicateMissingAndInconsistentKeys) {
 TEST(EmergencyPlanner, BrakesWithinTheGripToStandstillAlongTheCentreLine) {
   const track::ReferencePath track =
       track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", {});
-  model::VehicleParams p;
+  const model::VehicleParams& p = codrive::testing::bundledVehicle();
   planning::EmergencySettings c;
   c.horizon_s = 5.0;  // long enough to stand
   const TargetTrajectory t = planning::EmergencyPlanner(p, c).plan(2.0, track, 10.0, 0.5, 0.05, 15.0);
@@ -208,6 +209,24 @@ TEST(EmergencyPlanner, BrakesWithinTheGripToStandstillAlongTheCentreLine) {
   }
   EXPECT_LT(t.vx_mps.back(), 0.05);
   EXPECT_NEAR(t.ax_mps2.front(), -c.decel_mps2, 3.0);
+}
+
+TEST(EmergencyPlanner, BrakesForTheCornerAheadNotJustTheStraight) {
+  // the default circuit's first hairpin (from s = 29 m) seen from 17 m/s at s = 22 m: a firm 8 m/s^2
+  // stop would reach it too fast for the lateral limit
+  const track::ReferencePath track =
+      track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", {});
+  const model::VehicleParams& p = codrive::testing::bundledVehicle();
+  planning::EmergencySettings c;
+  std::vector<track::FrenetPose> poses;
+  const TargetTrajectory t = planning::EmergencyPlanner(p, c).plan(0.0, track, 22.0, 0.0, 0.0, 17.0, &poses);
+  ASSERT_EQ(poses.size(), t.size());
+  EXPECT_LT(t.ax_mps2.front(), -c.decel_mps2 - 0.2) << "harder than on a straight";
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double kappa = std::abs(track.curvature(poses[k].s_m));
+    EXPECT_LE(t.vx_mps[k] * t.vx_mps[k] * kappa, c.lateral_accel_mps2 + 1.0) << "corner at s = " << poses[k].s_m;
+    EXPECT_LE(std::hypot(t.ax_mps2[k], t.vx_mps[k] * t.r_radps[k]), c.grip_mps2 + 1e-9) << k;
+  }
 }
 
 }  // namespace
