@@ -6,9 +6,9 @@
 #include "planning/raceline.hpp"
 #include "report/output_file.hpp"
 #include "report/raceline_writer.hpp"
-#include "report/track_writer.hpp"
 #include "run_settings.hpp"
 #include "sim/closed_loop/race_setup.hpp"
+#include "report/track_writer.hpp"
 #include "track_options.hpp"
 
 namespace codrive::app {

@@ -9,8 +9,8 @@
 #include "report/output_file.hpp"
 #include "report/raceline_writer.hpp"
 #include "report/summary_writer.hpp"
-#include "report/track_writer.hpp"
 #include "run_settings.hpp"
+#include "report/track_writer.hpp"
 
 namespace codrive::app {
 

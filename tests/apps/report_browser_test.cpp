@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -25,6 +26,16 @@ struct Result {
   std::string out, err;
 };
 
+/// A path in this process's own scratch folder: checkouts that test at once share /tmp.
+std::string scratch(const std::string& name) {
+  static const std::string dir = [] {
+    const std::string d = ::testing::TempDir() + "/codrive_report_browser_" + std::to_string(::getpid());
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir + "/" + name;
+}
+
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
@@ -33,7 +44,7 @@ std::string readText(const std::string& path) {
 }
 
 Result shell(const std::string& cmd, const std::string& tag, int timeout_s) {
-  const std::string base = ::testing::TempDir() + "/report_browser_" + tag;
+  const std::string base = scratch(tag);
   const int raw = std::system(("timeout " + std::to_string(timeout_s) + " " + cmd + " >" + base + ".out 2>" + base +
                                ".err </dev/null").c_str());
   Result r;
@@ -67,7 +78,7 @@ std::string deterministicMpc(const std::string& tag) {
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "config/mpc.yaml has no '" << from << "'";
   if (at != std::string::npos) text.replace(at, from.size(), "time_limit_s: 1.0");
-  const std::string path = ::testing::TempDir() + "/report_browser_mpc_" + tag + ".yaml";
+  const std::string path = scratch("mpc_" + tag + ".yaml");
   std::ofstream(path) << text;
   return path;
 }
@@ -79,9 +90,10 @@ struct PageCheck {
 
 /// Opens the report with ?selftest and reads the page's verdict from the dumped DOM.
 PageCheck openInChromium(const std::string& html, const std::string& tag) {
-  const std::string profile = ::testing::TempDir() + "/report_browser_profile_" + tag;
+  const std::string profile = scratch("profile_" + tag);
   fs::remove_all(profile);
   const Result r = shell(chromiumCommand(profile) + " --dump-dom 'file://" + html + "?selftest'", tag + "_dom", 180);
+  fs::remove_all(profile);
   EXPECT_EQ(r.status, 0) << r.err;
   PageCheck c;
   for (std::istringstream lines(r.err); !lines.eof();) {
@@ -124,13 +136,14 @@ void expectFigures(const PageCheck& c, const std::set<std::string>& ids, int min
 
 /// report.png beside the report: the whole page, the replay at t_s.
 void screenshot(const std::string& dir, const std::string& tag, double t_s) {
-  const std::string profile = ::testing::TempDir() + "/report_browser_profile_" + tag + "_png";
+  const std::string profile = scratch("profile_" + tag + "_png");
   fs::remove_all(profile);
   const std::string png = dir + "/report.png";
   fs::remove(png);
   const Result r = shell(chromiumCommand(profile) + " --window-size=1400,7400 --screenshot=" + png + " 'file://" + dir +
                              "/report.html?t=" + std::to_string(t_s) + "'",
                          tag + "_png", 180);
+  fs::remove_all(profile);
   EXPECT_EQ(r.status, 0) << r.err;
   ASSERT_TRUE(fs::exists(png));
   EXPECT_GT(fs::file_size(png), 100'000u) << "a page of figures, not a blank one";
@@ -140,7 +153,7 @@ void screenshot(const std::string& dir, const std::string& tag, double t_s) {
 
 TEST(ReportBrowser, CompareReportRendersEveryFigureAndTheReplay) {
   ASSERT_FALSE(chromium().empty()) << "chromium not found: bash scripts/install_deps.sh installs it";
-  const std::string dir = ::testing::TempDir() + "/report_browser_compare";
+  const std::string dir = scratch("compare");
   fs::remove_all(dir);
   // compare writes the report itself; 3 = a stack did not complete, its outputs and the page stand
   const Result run = shell(std::string(CODRIVE_BINARY) + " compare --laps 2 --mpc-config " + deterministicMpc("compare") +
@@ -171,7 +184,7 @@ TEST(ReportBrowser, CompareReportRendersEveryFigureAndTheReplay) {
 
 TEST(ReportBrowser, StudyReportRendersCompletionAndSpread) {
   ASSERT_FALSE(chromium().empty()) << "chromium not found: bash scripts/install_deps.sh installs it";
-  const std::string dir = ::testing::TempDir() + "/report_browser_study";
+  const std::string dir = scratch("study");
   fs::remove_all(dir);
   const Result run = shell(std::string(CODRIVE_BINARY) + " study --runs 2 --laps 1 --jobs 2 --mpc-config " +
                                deterministicMpc("study") + " --out " + dir, "study", 900);

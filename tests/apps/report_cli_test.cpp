@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -24,7 +25,7 @@ struct Result {
 };
 
 Result report(const std::string& dir, const std::string& env = "") {
-  const std::string err_file = ::testing::TempDir() + "/codrive_report_err_" +
+  const std::string err_file = ::testing::TempDir() + "/codrive_report_err_" + std::to_string(::getpid()) + "_" +
                                ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   const std::string cmd =
       env + " timeout 120 " + std::string(CODRIVE_BINARY) + " report '" + dir + "' >/dev/null 2>" + err_file;
@@ -37,7 +38,7 @@ Result report(const std::string& dir, const std::string& env = "") {
 }
 
 std::string freshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/report_cli_" + name;
+  const std::string dir = ::testing::TempDir() + "/report_cli_" + std::to_string(::getpid()) + "_" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -85,8 +86,9 @@ TEST(ReportCli, TruncatedLogNamesFileAndLine) {
   shortened.erase(shortened.find(",", line4), shortened.find("\n", line4) - shortened.find(",", line4));
   std::ofstream(dir + "/log.csv", std::ios::binary) << shortened;
   const std::string header = log.substr(0, log.find('\n'));
-  const std::string columns = std::to_string(1 + std::count(header.begin(), header.end(), ','));
-  expectBadInput(report(dir), {dir + "/log.csv:4: ", "truncated row: 1 cells where the header has " + columns});
+  const long columns = std::count(header.begin(), header.end(), ',') + 1;
+  expectBadInput(report(dir), {dir + "/log.csv:4: ",
+                               "truncated row: 1 cells where the header has " + std::to_string(columns)});
 }
 
 TEST(ReportCli, TruncatedSummaryAndMpcStepsNameTheirFile) {

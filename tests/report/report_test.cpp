@@ -3,6 +3,8 @@
 // written with the real writers, and the page itself (everything inline, the data intact).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -22,7 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string tempDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/report_" +
+  // one folder per process: checkouts that test at once share /tmp
+  const std::string dir = ::testing::TempDir() + "/report_" + std::to_string(::getpid()) + "_" +
                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -193,6 +196,7 @@ TEST(ReportData, TenLapComparePageStaysLight) {
   const std::size_t page_bytes = reportData(dir).dump().size();
   EXPECT_GT(log_bytes, 5'000'000u) << "50000 rows of 31 columns a stack";
   EXPECT_LT(page_bytes, 1'500'000u) << "the data of two 10-lap runs";
+  fs::remove_all(dir);  // 18 MB of logs
 }
 
 TEST(ReportData, NoRunOrBadFilesAreBadInput) {
