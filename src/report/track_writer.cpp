@@ -35,6 +35,7 @@ bool writeConesCsv(const std::string& track_file, const std::string& path) {
   auto put = [&out](const char* tag, const std::vector<track::Cone>& list) {
     for (const track::Cone& c : list) out << tag << ',' << c.position.x() << ',' << c.position.y() << '\n';
   };
+  // by the side they bound, in the colours of the Formula Student rules
   put("blue", cones.left);
   put("yellow", cones.right);
   put("big_orange", cones.big_orange);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -24,7 +25,7 @@ struct Result {
 };
 
 Result report(const std::string& dir, const std::string& env = "") {
-  const std::string err_file = ::testing::TempDir() + "/codrive_report_err_" +
+  const std::string err_file = ::testing::TempDir() + "/codrive_report_err_" + std::to_string(::getpid()) + "_" +
                                ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   const std::string cmd =
       env + " timeout 120 " + std::string(CODRIVE_BINARY) + " report '" + dir + "' >/dev/null 2>" + err_file;
@@ -37,7 +38,7 @@ Result report(const std::string& dir, const std::string& env = "") {
 }
 
 std::string freshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/report_cli_" + name;
+  const std::string dir = ::testing::TempDir() + "/report_cli_" + std::to_string(::getpid()) + "_" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
