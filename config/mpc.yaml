@@ -65,13 +65,24 @@ emergency:              # the safety layer: when it takes MPC-Curv's place, and 
   gain_n_radpm: 0.15        # steering per metre off the centre line (about 1 s to halve it at 10 m/s)
   gain_mu_1: 0.8            # steering per radian of heading error to the centre line
 
-grip_observer:          # the full stack's online correction of the model's longitudinal grip: where
-                        # the plan or the car brakes near the limit, planned against measured; the
-                        # friction ellipse's rho_long grows by their ratio (never shrinks below the
-                        # model's), so a car that brakes less than planned is planned to brake
-                        # earlier instead of arriving too fast (the baseline plans with the model)
+planning_grip:          # the share of the planning model's usable grip (the vehicle file's
+                        # friction_ellipse.lambda_1) each stack's TRO and MPC-Curv plan with: a
+                        # margin for a car that is not its model, chosen by study (codrive study)
+  full_1: 1.0
+  baseline_1: 1.0
+
+grip_observer:          # the full stack's online correction of the model's grip: where the plan or
+                        # the car is near the limit, planned against measured. A car that brakes
+                        # less than planned gets a larger rho_long (planned to brake earlier instead
+                        # of arriving too fast), one that corners less (its yaw rate below the plan's
+                        # while the steering follows) a smaller lambda. Never more grip than the
+                        # model's; the baseline plans with the model as it is
   enabled: true
-  active_above_mps2: 12.0   # planned or measured braking above this: two thirds of the limit
-  memory_s: 6.0             # forgetting time: the last few braking zones
-  min_weight_s: 0.5         # active time before the correction counts (one braking zone)
-  max_factor_1: 1.5         # at most a third less planned longitudinal force
+  memory_s: 6.0             # forgetting time: the last few braking zones and corners
+  min_weight_s: 0.5         # active time before a correction counts (one braking zone)
+  braking:                  # planned against measured deceleration -> rho_long x factor
+    active_above_mps2: 12.0 # planned or measured braking above this: two thirds of the limit
+    max_factor_1: 1.5       # at most a third less planned longitudinal force
+  lateral:                  # planned against measured |v_x r| -> lambda / factor
+    active_above_mps2: 12.0 # planned or measured cornering above this
+    max_factor_1: 1.15      # at most 13 % less planned grip: beyond it the car is not the model's

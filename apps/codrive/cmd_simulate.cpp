@@ -17,7 +17,7 @@ struct SimulateOptions {
 
 int runSimulate(const SimulateOptions& o) {
   announceTrack(o.run.tv);
-  const sim::RaceSetup race = prepareRaceFrom(o.run, o.stack != "baseline");
+  const sim::RaceSetup race = prepareRaceFrom(o.run, o.stack);
   const sim::RunSummary s = runAndWrite(race, o.run, o.stack, o.plant, o.out);
   std::printf("%s stack on the %s, %s: best flying lap %.3f s, mean %.3f s (TRO %.3f s), left track: %s\n",
               o.stack.c_str(), o.plant == "car" ? "four-wheel car" : "planning model", race.track_name.c_str(),

@@ -36,7 +36,7 @@ void addRunOptions(CLI::App* sub, RunOptions& o) {
 std::string mpcConfigPath(const RunOptions& o) { return o.mpc_file.empty() ? dataPath("config/mpc.yaml") : o.mpc_file; }
 std::string llcConfigPath(const RunOptions& o) { return o.llc_file.empty() ? dataPath("config/llc.yaml") : o.llc_file; }
 
-sim::RaceSetup prepareRaceFrom(const RunOptions& o, bool torque_vectoring) {
+sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack) {
   sim::RaceInputs in;
   in.track_file = trackPath(o.tv);
   in.vehicle_file = vehiclePath(o.tv);
@@ -44,7 +44,7 @@ sim::RaceSetup prepareRaceFrom(const RunOptions& o, bool torque_vectoring) {
   in.track_margin_m = o.tv.track_margin_m;
   in.ds_m = o.ds_m;
   in.vmax_mps = o.tv.vmax_mps;
-  in.torque_vectoring = torque_vectoring;
+  in.stack = stack;
   std::cerr << "codrive: trajectory optimisation of " << in.track_file << "\n";
   sim::RaceSetup race = sim::prepareRace(in);
   std::cerr << "codrive: TRO lap " << race.tro.lap_time_s << " s (" << race.tro.iterations << " Ipopt iterations, "

@@ -24,7 +24,7 @@ void addRunOptions(CLI::App* sub, RunOptions& o);
 std::string mpcConfigPath(const RunOptions& o);
 std::string llcConfigPath(const RunOptions& o);
 /// TRO and everything the runs need; torque_vectoring false for the baseline's line.
-sim::RaceSetup prepareRaceFrom(const RunOptions& o, bool torque_vectoring = true);
+sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack = "full");
 /// Runs one stack on one plant and writes DIR/summary.json, log.csv, mpc_steps.csv, and for the
 /// report raceline.csv (the line it tracked), track.csv and cones.csv.
 sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& stack,

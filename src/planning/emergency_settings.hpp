@@ -3,26 +3,29 @@
 // then stops the car on the track (config/mpc.yaml, section emergency:; every key required,
 // with its unit; unknown, duplicate or missing keys and numbers out of range are InputErrors
 // naming file and line).
+#include <limits>
 #include <string>
 
 namespace codrive::planning {
 
+/// No values of its own: loadEmergencySettings sets every field from the file (NaN and 0 until then).
 struct EmergencySettings {
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
   // --- triggers
   /// consecutive MPC failures -> take over; at most MpcSettings::reinit_after_failures, where
   /// MPC-Curv starts over from the TRO line and its count of failures restarts
-  int failed_ticks = 3;
-  double predicted_excess_m = 0.3;  ///< plan's body beyond the real edge -> take over
-  int predicted_stages = 12;        ///< stages of each plan judged (the near future)
+  int failed_ticks = 0;
+  double predicted_excess_m = kUnset;  ///< plan's body beyond the real edge -> take over
+  int predicted_stages = 0;            ///< stages of each plan judged (the near future)
   // --- the stop
-  double decel_mps2 = 8.0;          ///< braking on a straight (regenerative only)
-  double grip_mps2 = 12.0;          ///< combined a_x, a_y budget (a friction circle)
-  double lateral_accel_mps2 = 10.0; ///< yaw-rate targets keep v r below this
-  double stop_speed_mps = 1.0;      ///< the braking fades out below this speed: stop, never reverse
-  double horizon_s = 1.5;
-  double dt_s = 0.025;
-  double gain_n_radpm = 0.15;       ///< steering per metre off the centre line
-  double gain_mu_1 = 0.8;           ///< steering per radian of heading error
+  double decel_mps2 = kUnset;          ///< braking on a straight (regenerative only)
+  double grip_mps2 = kUnset;           ///< combined a_x, a_y budget (a friction circle)
+  double lateral_accel_mps2 = kUnset;  ///< yaw-rate targets keep v r below this
+  double stop_speed_mps = kUnset;      ///< the braking fades out below this speed: stop, never reverse
+  double horizon_s = kUnset;
+  double dt_s = kUnset;
+  double gain_n_radpm = kUnset;        ///< steering per metre off the centre line
+  double gain_mu_1 = kUnset;           ///< steering per radian of heading error
 };
 
 /// Reads the emergency: section of an MPC settings file (the file's other sections are left to

@@ -39,12 +39,15 @@ MpcCurv::MpcCurv(const model::VehicleParams& vehicle, const MpcSettings& setting
     n.push_back(line.x[k](X::kN));
   }
   rho_long_nominal_1_ = vehicle_.ellipse_rho_long;
+  lambda_nominal_1_ = vehicle_.ellipse_lambda;
   v_ref_ = PeriodicProfile(line.s_m, std::move(v), track_->length());
   n_ref_ = PeriodicProfile(line.s_m, std::move(n), track_->length());
 }
 
-void MpcCurv::setLongitudinalGripFactor(double factor_1) {
-  vehicle_.ellipse_rho_long = rho_long_nominal_1_ * (std::isfinite(factor_1) ? std::max(factor_1, 1.0) : 1.0);
+void MpcCurv::setGripFactors(double braking_1, double lateral_1) {
+  auto atLeastOne = [](double f) { return std::isfinite(f) ? std::max(f, 1.0) : 1.0; };
+  vehicle_.ellipse_rho_long = rho_long_nominal_1_ * atLeastOne(braking_1);
+  vehicle_.ellipse_lambda = lambda_nominal_1_ / atLeastOne(lateral_1);
 }
 
 void MpcCurv::reset() {

@@ -51,9 +51,10 @@ class MpcCurv {
   const MpcPlan& step(const MpcEstimate& estimate);
   /// Forget the warm start: the next tick starts from the TRO line.
   void reset();
-  /// Shrink the planned longitudinal force capacity by factor >= 1 (the friction ellipse's
-  /// rho_long times it): an online correction of the model's grip (GripObserver).
-  void setLongitudinalGripFactor(double factor_1);
+  /// Shrink the planned force capacity by factors >= 1, an online correction of the model's grip
+  /// (GripObserver): the friction ellipse's rho_long times `braking_1`, its lambda divided by
+  /// `lateral_1`.
+  void setGripFactors(double braking_1, double lateral_1);
 
   const MpcPlan& plan() const { return plan_; }
   const track::ReferencePath& track() const { return *track_; }
@@ -76,6 +77,7 @@ class MpcCurv {
 
   model::VehicleParams vehicle_;
   double rho_long_nominal_1_ = 1.0;
+  double lambda_nominal_1_ = 1.0;
   MpcSettings settings_;
   std::shared_ptr<const track::ReferencePath> track_;
   const Raceline& line_;

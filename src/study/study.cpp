@@ -180,7 +180,7 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
     in.mpc_file = o.mpc_file;
     in.track_margin_m = o.track_margin_m;
     in.vmax_mps = o.vmax_mps;
-    in.torque_vectoring = stack != "baseline";
+    in.stack = stack;
     races.emplace(stack, sim::prepareRace(in));
     const sim::RaceSetup& r = races.at(stack);
     tro[stack] = r.tro.lap_time_s;

@@ -25,6 +25,11 @@ constexpr double kFaultAt_s = 4.0;  // well after the launch, at racing speed
 
 const std::string kMpcFile = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
 
+/// The shipped safety layer (the settings have no values of their own).
+planning::EmergencySettings bundledEmergency() {
+  return planning::loadEmergencySettings(kMpcFile, planning::loadMpcSettings(kMpcFile).reinit_after_failures);
+}
+
 RunSummary driveWith(const LoopFaults& faults) {
   RaceInputs in;
   in.track_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
@@ -98,7 +103,7 @@ struct SafetyAlone : ::testing::Test {
   Link<VehicleState> estimate{0.0, 2};
   Link<PlanMessage> plan{0.0, 2};
   Link<TargetsMessage> targets{0.0, 2};
-  SafetyComponent safety{vehicle, planning::EmergencySettings{}, track, {0.0, 1.0, 0.7}, {estimate, plan, targets}};
+  SafetyComponent safety{vehicle, bundledEmergency(), track, {0.0, 1.0, 0.7}, {estimate, plan, targets}};
   double t = 0.0;
 
   /// One tick: the car at lateral offset n_m, a plan along the centre line at offset plan_n_m.
@@ -196,7 +201,7 @@ TEST(EmergencyPlanner, BrakesWithinTheGripToStandstillAlongTheCentreLine) {
   const track::ReferencePath track =
       track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", {});
   const model::VehicleParams& p = codrive::testing::bundledVehicle();
-  planning::EmergencySettings c;
+  planning::EmergencySettings c = bundledEmergency();
   c.horizon_s = 5.0;  // long enough to stand
   const TargetTrajectory t = planning::EmergencyPlanner(p, c).plan(2.0, track, 10.0, 0.5, 0.05, 15.0);
   ASSERT_GT(t.size(), 100u);
@@ -217,7 +222,7 @@ TEST(EmergencyPlanner, BrakesForTheCornerAheadNotJustTheStraight) {
   const track::ReferencePath track =
       track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", {});
   const model::VehicleParams& p = codrive::testing::bundledVehicle();
-  planning::EmergencySettings c;
+  planning::EmergencySettings c = bundledEmergency();
   std::vector<track::FrenetPose> poses;
   const TargetTrajectory t = planning::EmergencyPlanner(p, c).plan(0.0, track, 22.0, 0.0, 0.0, 17.0, &poses);
   ASSERT_EQ(poses.size(), t.size());

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "control/baseline_llc.hpp"
 #include "control/llc.hpp"
@@ -36,6 +37,8 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   const auto wall0 = Clock::now();
   const model::VehicleParams& p = race.vehicle;
   const bool baseline = opt.stack == "baseline";
+  if (!race.stack.empty() && race.stack != opt.stack)
+    throw std::invalid_argument("a " + race.stack + " stack's race driven by the " + opt.stack + " stack");
   const MpcDelayMode mpc_mode = parseMpcDelayMode(opt.mpc_delay);
 
   // the plant: the vehicle file's car, or a perturbed one (a study); the stack knows only the file
@@ -72,8 +75,9 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   EstimatorComponent estimator(car_params.sensors, opt.seed, links.sensors,
                                opt.faults.estimate ? estimate_raw : links.estimate);
   // the grip correction is the full stack's: the paper's baseline plans with the model as it is
-  planning::GripObserverSettings grip = race.grip;
-  grip.enabled = grip.enabled && !baseline;
+  planning::GripCorrectionSettings grip = race.grip;
+  grip.braking.enabled = grip.braking.enabled && !baseline;
+  grip.lateral.enabled = grip.lateral.enabled && !baseline;
   MpcComponent mpc(p, mpc_settings, race.line, race.track, links.estimate, opt.faults.plan ? plan_raw : links.plan,
                    latency, grip);
   SafetyComponent safety(p, race.emergency, race.track, {race.track_margin_m, p.corner_length_m, p.corner_width_m},

@@ -24,7 +24,8 @@ struct PlanMessage {
   /// to judge against the real edges: it trusts its own track, not the planner's bounds)
   std::vector<double> plan_s_m, plan_n_m, plan_mu_rad;
   double vx_mps = 0.0;
-  double grip_factor_1 = 1.0;        ///< the grip observer's longitudinal correction in force
+  double grip_factor_1 = 1.0;        ///< the grip observer's braking correction in force
+  double lateral_grip_factor_1 = 1.0;  ///< and its cornering correction
   TargetTrajectory targets;          ///< the LLC's targets from the plan
 };
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "planning/mpc_curv.hpp"
 
@@ -50,6 +51,8 @@ PlanarState rk4(const model::VehicleParams& p, const model::LowSpeedBlend& blend
 RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
+  if (!race.stack.empty() && race.stack != opt.stack)
+    throw std::invalid_argument("a " + race.stack + " stack's race driven by the " + opt.stack + " stack");
   const model::VehicleParams& p = race.vehicle;
   planning::MpcSettings mpc_settings = race.mpc;
   mpc_settings.torque_vectoring = opt.stack != "baseline";
@@ -135,6 +138,7 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
       r.target_r_radps = plan ? plan->x.front()(X::kR) : 0.0;
       r.mtv_plan_nm = r.yaw_moment_nm = u(U::kMtv);
       r.grip_factor_1 = 1.0;
+      r.lateral_grip_factor_1 = 1.0;
       r.fm_plan_n = s.q(X::kFm);
       r.lap = static_cast<int>(laps.laps().size()) + 1;
       sum.log.push_back(r);

@@ -6,7 +6,11 @@ namespace codrive::sim {
 
 RaceSetup prepareRace(const RaceInputs& in) {
   RaceSetup r;
-  r.vehicle = model::loadVehicleParams(in.vehicle_file);
+  if (in.stack != "full" && in.stack != "baseline")
+    throw std::invalid_argument("unknown stack '" + in.stack + "' (full or baseline)");
+  r.stack = in.stack;
+  r.planning_grip_1 = planning::loadPlanningGrip(in.mpc_file).forStack(in.stack);
+  r.vehicle = planning::withPlanningGrip(model::loadVehicleParams(in.vehicle_file), r.planning_grip_1);
   r.mpc = planning::loadMpcSettings(in.mpc_file);
   r.mpc.vmax_mps = in.vmax_mps;
   r.emergency = planning::loadEmergencySettings(in.mpc_file, r.mpc.reinit_after_failures);
@@ -19,7 +23,7 @@ RaceSetup prepareRace(const RaceInputs& in) {
   r.track_options = opt;
   planning::TroSettings tro;
   tro.vmax_mps = in.vmax_mps;
-  tro.torque_vectoring = in.torque_vectoring;
+  tro.torque_vectoring = in.stack != "baseline";
   r.tro_settings = tro;
   r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
   if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + planning::troFailureText(r.tro));

@@ -7,6 +7,7 @@
 #include "planning/emergency_settings.hpp"
 #include "planning/grip_observer.hpp"
 #include "planning/mpc_settings.hpp"
+#include "planning/planning_grip.hpp"
 #include "planning/raceline.hpp"
 #include "track/track_options.hpp"
 
@@ -22,21 +23,25 @@ struct RaceInputs {
   double track_margin_m = track::kStackTrackMargin_m;  ///< room kept free at each edge
   double vmax_mps = 1e9;
   double ds_m = kTroDs_m;
-  bool torque_vectoring = true;  ///< false: TRO without M_tv (the baseline's line)
+  /// "full" or "baseline": the baseline's TRO has no M_tv; each plans with its own share of the
+  /// model's grip (planning_grip: of the MPC file)
+  std::string stack = "full";
 };
 
 struct RaceSetup {
+  std::string stack;                  ///< whose line and planning model these are
   std::string track_name;
   double track_margin_m = 0.0;
   track::TrackOptions track_options;  ///< how the track file became the track
   planning::TroSettings tro_settings; ///< the TRO's, as solved
-  model::VehicleParams vehicle;
+  double planning_grip_1 = 1.0;        ///< the stack's share of the model's grip (planning_grip:)
+  model::VehicleParams vehicle;        ///< the planning model, its lambda scaled by that share
   std::shared_ptr<const track::ReferencePath> track;      ///< centre line, widths less margin
   planning::TroResult tro;
   planning::Raceline line;
   planning::MpcSettings mpc;
   planning::EmergencySettings emergency;  ///< the safety layer's (emergency: of the MPC file)
-  planning::GripObserverSettings grip;    ///< the full stack's grip correction (grip_observer:)
+  planning::GripCorrectionSettings grip;  ///< the full stack's grip correction (grip_observer:)
 };
 
 /// Loads and solves TRO. Bad input -> InputError; a failed TRO -> std::runtime_error.

@@ -21,7 +21,8 @@ struct LogRow {
   double torque_fl_nm, torque_fr_nm, torque_rl_nm, torque_rr_nm, yaw_moment_nm, mtv_plan_nm, fm_plan_n;
   double slip_fl_1, slip_fr_1, slip_rl_1, slip_rr_1;
   double delay_shift_s;  ///< the LLC's target lead (full: adapted to the measured steering lag)
-  double grip_factor_1;  ///< the MPC's longitudinal grip correction (full: grip observer)
+  double grip_factor_1;  ///< the MPC's braking grip correction (full: grip observer)
+  double lateral_grip_factor_1;  ///< its cornering grip correction
   int lap;
   bool emergency;
 };

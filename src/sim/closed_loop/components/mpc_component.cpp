@@ -1,6 +1,7 @@
 #include "sim/closed_loop/components/mpc_component.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "planning/state_predictor.hpp"
@@ -12,7 +13,7 @@ namespace X = model::X;
 MpcComponent::MpcComponent(const model::VehicleParams& vehicle, const planning::MpcSettings& settings,
                            const planning::Raceline& line, std::shared_ptr<const track::ReferencePath> track,
                            Link<VehicleState>& estimate, Link<PlanMessage>& plan, const LatencyPrediction& latency,
-                           const planning::GripObserverSettings& grip)
+                           const planning::GripCorrectionSettings& grip)
     : vehicle_(vehicle),
       settings_(settings),
       track_(track),
@@ -20,18 +21,24 @@ MpcComponent::MpcComponent(const model::VehicleParams& vehicle, const planning::
       latency_(latency),
       estimate_(estimate),
       plan_link_(plan),
-      grip_(grip) {}
+      braking_grip_(grip.braking),
+      lateral_grip_(grip.lateral) {}
 
 namespace {
 
-/// The a_x a sent plan predicted for time t_s (NaN outside it).
-double plannedAx_mps2(const TargetTrajectory& t, double t_s) {
+/// What a sent plan predicted for time t_s: its a_x and its v_x r (NaN outside it).
+struct PlannedAcceleration {
+  double ax_mps2 = std::numeric_limits<double>::quiet_NaN();
+  double vr_mps2 = std::numeric_limits<double>::quiet_NaN();
+};
+PlannedAcceleration plannedAt(const TargetTrajectory& t, double t_s) {
   const std::size_t n = t.t_s.size();
-  if (n < 2 || t_s < t.t_s.front() || t_s > t.t_s.back()) return std::numeric_limits<double>::quiet_NaN();
+  if (n < 2 || t_s < t.t_s.front() || t_s > t.t_s.back()) return {};
   const std::size_t i = std::min<std::size_t>(
       static_cast<std::size_t>(std::upper_bound(t.t_s.begin(), t.t_s.end(), t_s) - t.t_s.begin()), n - 1);
   const double w = (t_s - t.t_s[i - 1]) / (t.t_s[i] - t.t_s[i - 1]);
-  return (1.0 - w) * t.ax_mps2[i - 1] + w * t.ax_mps2[i];
+  auto at = [&](const std::vector<double>& v) { return (1.0 - w) * v[i - 1] + w * v[i]; };
+  return {at(t.ax_mps2), at(t.vx_mps) * at(t.r_radps)};
 }
 
 }  // namespace
@@ -75,8 +82,11 @@ void MpcComponent::step(double t_s) {
   }
   if (have_plan_) {
     // what the plan in force predicted for the estimate's time, against what the car did then
-    grip_.update(t_s - t_last_s_, plannedAx_mps2(message_.targets, est->t_s), est->ax_mps2);
-    mpc_.setLongitudinalGripFactor(grip_.factor());
+    const PlannedAcceleration planned = plannedAt(message_.targets, est->t_s);
+    const double dt_s = t_s - t_last_s_;
+    braking_grip_.update(dt_s, -planned.ax_mps2, -est->ax_mps2);
+    lateral_grip_.update(dt_s, std::abs(planned.vr_mps2), std::abs(est->vx_mps * est->r_radps));
+    mpc_.setGripFactors(braking_grip_.factor(), lateral_grip_.factor());
   }
   t_last_s_ = t_s;
   const planning::MpcPlan& plan = mpc_.step(e);
@@ -90,7 +100,8 @@ void MpcComponent::step(double t_s) {
   m.n_m = f.n_m;
   m.mu_rad = f.mu_rad;
   m.vx_mps = est->vx_mps;
-  m.grip_factor_1 = grip_.factor();
+  m.grip_factor_1 = braking_grip_.factor();
+  m.lateral_grip_factor_1 = lateral_grip_.factor();
   m.plan_s_m.resize(plan.x.size());
   m.plan_n_m.resize(plan.x.size());
   m.plan_mu_rad.resize(plan.x.size());

@@ -34,9 +34,10 @@ class MpcComponent final : public Component {
   MpcComponent(const model::VehicleParams& vehicle, const planning::MpcSettings& settings,
                const planning::Raceline& line, std::shared_ptr<const track::ReferencePath> track,
                Link<VehicleState>& estimate, Link<PlanMessage>& plan, const LatencyPrediction& latency = {},
-               const planning::GripObserverSettings& grip = {});
-  /// The grip observer's factor in force (1: the model's grip).
-  double gripFactor() const { return grip_.factor(); }
+               const planning::GripCorrectionSettings& grip = {});
+  /// The grip observers' factors in force (1: the model's grip).
+  double brakingGripFactor() const { return braking_grip_.factor(); }
+  double lateralGripFactor() const { return lateral_grip_.factor(); }
   void step(double t_s) override;
 
  private:
@@ -48,7 +49,8 @@ class MpcComponent final : public Component {
   Link<VehicleState>& estimate_;
   Link<PlanMessage>& plan_link_;
   PlanMessage message_;
-  planning::GripObserver grip_;
+  planning::GripObserver braking_grip_;
+  planning::GripObserver lateral_grip_;
   double t_last_s_ = 0.0;
   double s_est_m_ = 0.0;
   bool have_plan_ = false;

@@ -43,6 +43,7 @@ bool LogObserver::observe(double t_s) {
   r.delay_shift_s = d.delay_shift_s;
   const PlanMessage* plan = links_.plan.lastSent();
   r.grip_factor_1 = plan ? plan->grip_factor_1 : 1.0;
+  r.lateral_grip_factor_1 = plan ? plan->lateral_grip_factor_1 : 1.0;
   r.fm_plan_n = d.targets.fm_n;
   r.slip_fl_1 = out.slip_ratio_1[kFL];
   r.slip_fr_1 = out.slip_ratio_1[kFR];
