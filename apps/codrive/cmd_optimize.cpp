@@ -4,6 +4,7 @@
 #include "command.hpp"
 #include "core/error.hpp"
 #include "planning/raceline.hpp"
+#include "planning/tro_accuracy.hpp"
 #include "report/output_file.hpp"
 #include "report/raceline_writer.hpp"
 #include "run_settings.hpp"
@@ -40,8 +41,11 @@ int runOptimize(const OptimizeOptions& o) {
   const planning::Raceline line = planning::makeRaceline(tro, track);
   report::writeRacelineCsv(line, o.out + "/raceline.csv");
   report::writeRacelineTum(line, o.out + "/raceline_tum.csv");
+  const planning::TroAccuracy accuracy = planning::troAccuracy(vehicle, tro);
+  std::cerr << "codrive optimize: " << planning::troAccuracyText(accuracy) << "\n";
   report::writeTroJson(tro, line, o.out + "/tro.json",
-                       troSettingsJson(trackPath(o.tv), track, track_options, vehiclePath(o.tv), vehicle, settings, o.ds_m));
+                       troSettingsJson(trackPath(o.tv), track, track_options, vehiclePath(o.tv), vehicle, settings, o.ds_m),
+                       &accuracy);
   report::writeTrackFiles(track, o.tv.track_margin_m, trackPath(o.tv), o.out);
   if (!tro.optimal) {
     std::cerr << "codrive: error: trajectory optimisation did not converge: " << planning::troFailureText(tro) << "\n";

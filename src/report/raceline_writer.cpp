@@ -35,7 +35,7 @@ void writeRacelineTum(const planning::Raceline& line, const std::string& path) {
 }
 
 void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line, const std::string& path,
-                  const nlohmann::json& settings) {
+                  const nlohmann::json& settings, const planning::TroAccuracy* accuracy) {
   nlohmann::json j;
   j["status"] = tro.status;
   j["lap_time_s"] = tro.lap_time_s;
@@ -51,6 +51,21 @@ void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line
   for (double v : line.speed_mps) vmax = std::max(vmax, v);
   j["max_speed_mps"] = vmax;
   j["settings"] = settings;
+  if (accuracy) {
+    nlohmann::json defect, where;
+    for (int i = 0; i < model::kNx; ++i) {
+      defect[model::stateName(i)] = accuracy->max_defect[i];
+      where[model::stateName(i)] = accuracy->max_defect_s_m[i];
+    }
+    j["accuracy"] = {{"fine_step_s", accuracy->fine_step_s},
+                     {"lap_time_fine_s", accuracy->lap_time_fine_s},
+                     {"lap_time_euler_s", accuracy->lap_time_euler_s},
+                     {"max_stage_defect", defect},
+                     {"max_stage_defect_s_m", where},
+                     {"euler_unstable_stages", accuracy->euler_unstable_stages},
+                     {"fastest_unstable_vx_mps", accuracy->fastest_unstable_vx_mps},
+                     {"slowest_vx_mps", accuracy->slowest_vx_mps}};
+  }
   openOutput(path) << j.dump(2) << '\n';
 }
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planning/raceline.hpp"
+#include "planning/tro_accuracy.hpp"
 
 namespace codrive::report {
 
@@ -12,8 +13,10 @@ void writeRacelineCsv(const planning::Raceline& line, const std::string& path);
 /// The 7-column exchange format of the public raceline optimisers: `# s_m; x_m; y_m; psi_rad;
 /// kappa_radpm; vx_mps; ax_mps2`, s along the driven line, heading 0 = north.
 void writeRacelineTum(const planning::Raceline& line, const std::string& path);
-/// settings: what the optimisation was made with (written as `settings`).
+/// settings: what the optimisation was made with (written as `settings`); accuracy: the RK4
+/// re-integration of the lap (written as `accuracy` when given).
 void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line, const std::string& path,
-                  const nlohmann::json& settings = nlohmann::json::object());
+                  const nlohmann::json& settings = nlohmann::json::object(),
+                  const planning::TroAccuracy* accuracy = nullptr);
 
 }  // namespace codrive::report

@@ -155,6 +155,14 @@ TEST(Cli, OptimizeWritesTheContractOutputs) {
   EXPECT_DOUBLE_EQ(settings["tro"]["ds_m"].get<double>(), 0.5);
   EXPECT_TRUE(settings["tro"]["vmax_mps"].is_null()) << "no speed limit";
   EXPECT_TRUE(settings["tro"]["torque_vectoring"].get<bool>());
+  EXPECT_DOUBLE_EQ(settings["tro"]["planning_grip_1"].get<double>(), 1.0) << "optimize: the model's own grip";
+  // the lap re-integrated by RK4: the Euler lap's time within half a percent
+  const nlohmann::json accuracy = nlohmann::json::parse(body)["accuracy"];
+  const double lap_s = nlohmann::json::parse(body)["lap_time_s"].get<double>();
+  EXPECT_NEAR(accuracy["lap_time_fine_s"].get<double>(), lap_s, 0.005 * lap_s);
+  EXPECT_GT(accuracy["max_stage_defect"]["n_m"].get<double>(), 0.0);
+  EXPECT_LT(accuracy["max_stage_defect"]["n_m"].get<double>(), 0.1);
+  EXPECT_GE(accuracy["euler_unstable_stages"].get<int>(), 0);
 }
 
 nlohmann::json readJson(const std::string& path) {

@@ -1,0 +1,55 @@
+// TRO's Euler lap re-integrated stage by stage with RK4: exact where the optimum is steady
+// (a circle), a second-order local defect where it is not (the default circuit), and the
+// lateral modes' Euler instability found where the car is slow.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planning/tro_accuracy.hpp"
+#include "support/bundled_vehicle.hpp"
+
+namespace codrive::planning {
+namespace {
+
+namespace X = model::X;
+
+TEST(TroAccuracy, ASteadyCircleIsExactAndEulerStableAtSpeed) {
+  const model::VehicleParams& p = codrive::testing::bundledVehicle();
+  const TroResult r = solveTro(p, circleSamples(15.0, 2.0, 2.0, 0.5));
+  ASSERT_TRUE(r.optimal) << r.status;
+  const TroAccuracy a = troAccuracy(p, r);
+  EXPECT_NEAR(a.lap_time_fine_s, r.lap_time_s, 1e-4 * r.lap_time_s) << "steady state: dx/ds = 0 on every stage";
+  EXPECT_NEAR(a.lap_time_euler_s, r.lap_time_s, 1e-9);
+  EXPECT_LT(a.max_defect[X::kN], 1e-3);
+  EXPECT_LT(a.max_defect[X::kVx], 1e-3);
+  EXPECT_EQ(a.euler_unstable_stages, 0) << "at " << a.slowest_vx_mps << " m/s";
+  EXPECT_GT(a.slowest_vx_mps, 9.0);
+}
+
+TEST(TroAccuracy, EulerIsUnstableForTheLateralModesAtLowSpeed) {
+  // m v / (2 C_alpha) shrinks with speed: at 4 m/s a 0.5 m Euler step overshoots the lateral modes
+  const model::VehicleParams& p = codrive::testing::bundledVehicle();
+  TroSettings slow;
+  slow.vmax_mps = 4.0;
+  const TroResult r = solveTro(p, circleSamples(15.0, 2.0, 2.0, 0.5), slow);
+  ASSERT_TRUE(r.optimal) << r.status;
+  const TroAccuracy a = troAccuracy(p, r);
+  EXPECT_EQ(a.euler_unstable_stages, r.path.size());
+  EXPECT_LE(a.fastest_unstable_vx_mps, 4.0 + 1e-6);
+  EXPECT_NE(troAccuracyText(a).find("unstable"), std::string::npos);
+}
+
+TEST(TroAccuracy, TheFineIntegrationHasConverged) {
+  const model::VehicleParams& p = codrive::testing::bundledVehicle();
+  TroResult r = solveTro(p, circleSamples(15.0, 2.0, 2.0, 0.5));
+  ASSERT_TRUE(r.optimal) << r.status;
+  // a lap that is not steady: every stage steers at 0.3 rad/s more than the optimum
+  for (model::Input& u : r.u) u(model::U::kDDelta) += 0.3;
+  const TroAccuracy a1 = troAccuracy(p, r, 1e-3), a2 = troAccuracy(p, r, 2.5e-4);
+  EXPECT_NEAR(a1.lap_time_fine_s, a2.lap_time_fine_s, 1e-6 * a2.lap_time_fine_s);
+  for (int i = 0; i < model::kNx; ++i) EXPECT_NEAR(a1.max_defect[i], a2.max_defect[i], 1e-6 + 1e-4 * a2.max_defect[i]);
+  EXPECT_GT(a1.max_defect[X::kDelta], 0.3 * 0.5 / 15.0 * 0.5) << "the steering moved a stage's worth away from TRO's";
+}
+
+}  // namespace
+}  // namespace codrive::planning
