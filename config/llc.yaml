@@ -45,6 +45,10 @@ full:
                                  # itself: at 25 ms latency 2700 N m s, where 5000 limit-cycles
   yaw_actuation_delay_s: 0.008   # torque bus and motor response, which the estimate's age does not
                                  # show
+  yaw_full_gain_below_mps: 17.0  # above this speed the gain falls as 1 / v_x (2500 N m s at 34 m/s):
+                                 # the tyres' yaw damping falls as 1 / v_x, and at the full gain a
+                                 # car 10 % lighter in yaw than its model limit-cycled at 4 Hz on the
+                                 # straight (+-3000 N m of yaw moment, no torque left to brake)
   accel_kp_nm_per_mps2: 20.0     # total torque per m/s^2 error; about 0.4 of m_eq R = 51 N m, so
                                  # the loop on the noisy IMU a_x stays damped at 200 Hz
   accel_ki_nm_per_mps: 200.0     # integral time kp/ki = 0.1 s: removes mass/drag mismatch in a

@@ -17,7 +17,8 @@ void validateGains(const LlcGains& g) {
     throw InputError("", 0, "LLC: yaw and steering gains must be finite and >= 0");
   if (g.yaw_schedule.enabled &&
       !(std::isfinite(g.yaw_schedule.reference_delay_s) && g.yaw_schedule.reference_delay_s > 0.0 &&
-        std::isfinite(g.yaw_schedule.actuation_delay_s) && g.yaw_schedule.actuation_delay_s > 0.0))
+        std::isfinite(g.yaw_schedule.actuation_delay_s) && g.yaw_schedule.actuation_delay_s > 0.0 &&
+        std::isfinite(g.yaw_schedule.full_gain_below_mps) && g.yaw_schedule.full_gain_below_mps > 0.0))
     throw InputError("", 0, "LLC: the yaw gain schedule's delays must be finite and > 0");
   if (g.adaptive_shift && !(std::isfinite(g.estimate_age_reference_s) && g.estimate_age_reference_s >= 0.0))
     throw InputError("", 0, "LLC: the adaptive delay shift's estimate_age_reference_s must be finite and >= 0");
@@ -70,7 +71,7 @@ ActuatorCommand Llc::step(double t_s, const VehicleState& est) {
   const TorqueBox box = torqueBox(d.torque_limit_nm);
 
   YawRateControllerParams yaw = gains_.yaw;
-  yaw.kp_nm_per_radps = scheduledYawGain_nm_per_radps(gains_.yaw, gains_.yaw_schedule, t_s - est.t_s);
+  yaw.kp_nm_per_radps = scheduledYawGain_nm_per_radps(gains_.yaw, gains_.yaw_schedule, t_s - est.t_s, vx);
   d.yaw_moment_demand_nm = yawMomentDemand_nm(yaw, d.targets.r_radps, r);
   const AccelerationControllerOutput acc = acceleration_.step(
       d.targets.ax_mps2, est.ax_mps2, vx, dt, -box.total_nm, box.total_nm);

@@ -135,6 +135,7 @@ LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file) 
       {"yaw_kp_nm_per_radps", &f.yaw.kp_nm_per_radps, 0.0, kExclusive, 1e5},
       {"yaw_reference_delay_s", &f.yaw_schedule.reference_delay_s, 0.0, kExclusive, 1.0},
       {"yaw_actuation_delay_s", &f.yaw_schedule.actuation_delay_s, 0.0, kExclusive, 1.0},
+      {"yaw_full_gain_below_mps", &f.yaw_schedule.full_gain_below_mps, 0.0, kExclusive, 200.0},
       {"accel_kp_nm_per_mps2", &f.acceleration.kp_nm_per_mps2, 0.0, kExclusive, 1e4},
       {"accel_ki_nm_per_mps", &f.acceleration.ki_nm_per_mps, 0.0, kExclusive, 1e5},
       {"accel_kd_nms_per_mps2", &f.acceleration.kd_nms_per_mps2, 0.0, kExclusive, 1e3},

@@ -209,12 +209,23 @@ namespace {
 
 TEST(YawGainSchedule, KeepsTheGainTimesLoopDelayConstantAndNeverExceedsTheTunedGain) {
   const YawRateControllerParams p{5000.0};
-  const YawGainSchedule s{true, 0.018, 0.008};
-  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, 0.010), 5000.0);  // the reference delay
-  EXPECT_NEAR(scheduledYawGain_nm_per_radps(p, s, 0.025), 5000.0 * 0.018 / 0.033, 1e-9);
-  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, 0.002), 5000.0);  // capped
-  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, std::nan("")), 5000.0);
-  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, YawGainSchedule{}, 0.1), 5000.0) << "off: fixed gain";
+  const YawGainSchedule s{true, 0.018, 0.008, 17.0};
+  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, 0.010, 10.0), 5000.0);  // the reference delay
+  EXPECT_NEAR(scheduledYawGain_nm_per_radps(p, s, 0.025, 10.0), 5000.0 * 0.018 / 0.033, 1e-9);
+  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, 0.002, 10.0), 5000.0);  // capped
+  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, std::nan(""), 10.0), 5000.0);
+  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, YawGainSchedule{}, 0.1, 30.0), 5000.0) << "off: fixed gain";
+}
+
+TEST(YawGainSchedule, FallsAsOneOverSpeedAboveItsSpeed) {
+  const YawRateControllerParams p{5000.0};
+  const YawGainSchedule s{true, 0.018, 0.008, 17.0};
+  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, 0.010, 17.0), 5000.0);
+  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, 0.010, 34.0), 2500.0);
+  EXPECT_NEAR(scheduledYawGain_nm_per_radps(p, s, 0.025, 34.0), 2500.0 * 0.018 / 0.033, 1e-9) << "both at once";
+  EXPECT_DOUBLE_EQ(scheduledYawGain_nm_per_radps(p, s, 0.010, std::nan("")), 5000.0);
+  const LlcGains& g = testing::bundledLlcConfig().full;
+  EXPECT_GT(g.yaw_schedule.full_gain_below_mps, 10.0) << "the full gain through the corners";
 }
 
 TEST(YawGainSchedule, AnOlderEstimateGivesASmallerYawMoment) {
