@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "planning/ad_stage_nlp.hpp"
 #include "planning/speed_profile.hpp"
+#include "planning/tro_initial_guess.hpp"
+#include "solver/ocp_ipm/ocp_ipm_solver.hpp"
 
 namespace codrive::planning {
 
@@ -33,6 +36,7 @@ class TroNlp : public AdStageNlp<TroNlp, model::kNgTro> {
   TroNlp(const model::VehicleParams& p, const PathSamples& path, const TroSettings& s, const SpeedProfile& guess)
       : p_(p), path_(path), s_(s), guess_(guess), bounds_(model::boxBounds(p, s.vx_min_mps, std::min(s.vmax_mps, 90.0))) {
     if (!s.torque_vectoring) bounds_.u_lo(model::U::kMtv) = bounds_.u_hi(model::U::kMtv) = 0.0;
+    if (s.trim_initial_guess) trim_ = troInitialGuess(p, path, guess, s.vx_min_mps);
   }
 
   int stages() const override { return path_.size(); }
@@ -84,6 +88,12 @@ class TroNlp : public AdStageNlp<TroNlp, model::kNgTro> {
   }
 
   void initialGuess(int k, Eigen::Ref<Eigen::VectorXd> z) const override {
+    if (s_.trim_initial_guess) {
+      z.head<kNx>() = trim_.x[k].cwiseQuotient(stateScale());
+      z.tail<kNu>() = trim_.u[k].cwiseQuotient(inputScale());
+      return;
+    }
+    // The speed profile on the centre line with zero lateral states.
     const int n = stages(), k1 = (k + 1) % n;
     const double l = p_.wheelbase_m();
     const double v = std::max(guess_.vx_mps[k], s_.vx_min_mps), v1 = std::max(guess_.vx_mps[k1], s_.vx_min_mps);
@@ -107,11 +117,13 @@ class TroNlp : public AdStageNlp<TroNlp, model::kNgTro> {
   const TroSettings& s_;
   const SpeedProfile& guess_;
   model::Bounds bounds_;
+  TroInitialGuess trim_;
 };
 
 /// The worst violation in physical terms: which row or variable, by how much, where.
-std::string describeViolation(const solver::IpoptOcpResult& sol, const PathSamples& path) {
-  using Kind = solver::IpoptOcpResult::Violation::Kind;
+template <class Solution>
+std::string describeViolation(const Solution& sol, const PathSamples& path) {
+  using Kind = typename Solution::Violation::Kind;
   const auto& w = sol.worst;
   if (w.kind == Kind::kNone || sol.max_constraint_violation <= 1e-6) return "";
   std::ostringstream os;
@@ -147,22 +159,37 @@ TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path,
   const SpeedProfile guess = centreLineSpeedProfile(vehicle, path, settings.vmax_mps);
   r.centre_line_lap_time_s = guess.lap_time_s;
   TroNlp nlp(vehicle, path, settings, guess);
-  const solver::IpoptOcpResult sol = solver::solveWithIpopt(nlp, settings.ipopt);
-  r.status = sol.status;
-  r.optimal = sol.optimal;
-  r.iterations = sol.iterations;
-  r.solve_time_s = sol.solve_time_s;
-  r.max_constraint_violation = sol.max_constraint_violation;
-  r.worst_violation = describeViolation(sol, path);
+  checkTroSolverName(settings.solver);
+  r.solver = settings.solver;
+  std::vector<Eigen::VectorXd> z;
+  if (settings.solver == "ipopt") {
+    solver::IpoptOcpResult sol = solver::solveWithIpopt(nlp, settings.ipopt);
+    r.status = sol.status;
+    r.optimal = sol.optimal;
+    r.iterations = sol.iterations;
+    r.solve_time_s = sol.solve_time_s;
+    r.max_constraint_violation = sol.max_constraint_violation;
+    r.worst_violation = describeViolation(sol, path);
+    z = std::move(sol.z);
+  } else {
+    solver::OcpIpmResult sol = solver::solveWithOcpIpm(nlp, settings.ocp_ipm);
+    r.status = solver::statusName(sol.status);
+    r.optimal = sol.optimal;
+    r.iterations = sol.iterations;
+    r.solve_time_s = sol.solve_time_s;
+    r.max_constraint_violation = sol.max_constraint_violation;
+    r.worst_violation = describeViolation(sol, path);
+    z = std::move(sol.z);
+  }
   const int n = path.size();
-  if (static_cast<int>(sol.z.size()) != n) return r;
+  if (static_cast<int>(z.size()) != n) return r;
   r.x.resize(n);
   r.u.resize(n);
   r.t_s.resize(n);
   double t = 0.0;
   for (int k = 0; k < n; ++k) {
-    r.x[k] = sol.z[k].head<kNx>().cwiseProduct(stateScale());
-    r.u[k] = sol.z[k].tail<kNu>().cwiseProduct(inputScale());
+    r.x[k] = z[k].head<kNx>().cwiseProduct(stateScale());
+    r.u[k] = z[k].tail<kNu>().cwiseProduct(inputScale());
     r.t_s[k] = t;
     t += path.ds_m / model::progressRate(r.x[k], path.kappa_radpm[k]);
   }
@@ -170,8 +197,13 @@ TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path,
   return r;
 }
 
+void checkTroSolverName(const std::string& name) {
+  if (name != "codrive" && name != "ipopt")
+    throw std::invalid_argument("unknown TRO solver '" + name + "' (expected codrive or ipopt)");
+}
+
 std::string troFailureText(const TroResult& r) {
-  std::string text = r.status;
+  std::string text = (r.solver.empty() ? std::string() : r.solver + ": ") + r.status;
   if (!r.worst_violation.empty()) text += " (worst: " + r.worst_violation + ")";
   if (r.status == "time_limit" || r.status == "max_iterations")
     text += "; " + std::to_string(r.path.size()) + " stages after " + std::to_string(r.iterations) +

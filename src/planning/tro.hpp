@@ -1,8 +1,8 @@
 #pragma once
 // Offline trajectory optimisation (the paper's TRO, problem (6)): a periodic lap in the spatial
 // domain, forward Euler with step ds, cost -s_dot + u^T R u + q_beta (beta_dyn - beta_kin)^2,
-// track, friction-ellipse, power and box constraints; solved with Ipopt using exact sparse
-// derivatives of the templated model.
+// track, friction-ellipse, power and box constraints; solved by codrive's interior-point solver
+// (or Ipopt, the reference) using exact derivatives of the templated model.
 #include <limits>
 #include <string>
 #include <vector>
@@ -11,6 +11,7 @@
 #include "model/cost.hpp"
 #include "planning/path_samples.hpp"
 #include "solver/nlp/ipopt_ocp_solver.hpp"
+#include "solver/ocp_ipm/ipm_settings.hpp"
 
 namespace codrive::planning {
 
@@ -23,11 +24,21 @@ struct TroSettings {
   /// false: M_tv = 0, the line of a car without optimised torque vectoring (the paper's baseline)
   bool torque_vectoring = true;
   model::CostWeights weights{};
+  /// Start every stage in the model's quasi-steady trim (tro_initial_guess.hpp); false: the
+  /// speed profile with zero lateral states.
+  bool trim_initial_guess = true;
+  /// "codrive": codrive's own interior-point solver (solver/ocp_ipm); "ipopt": the reference.
+  std::string solver = "codrive";
+  solver::OcpIpmSettings ocp_ipm{};
   solver::IpoptSettings ipopt{};
 };
 
+/// The TRO solvers by name ("codrive", "ipopt"); throws std::invalid_argument on another name.
+void checkTroSolverName(const std::string& name);
+
 struct TroResult {
-  std::string status;           ///< Ipopt's status, as reported
+  std::string status;           ///< the solver's status, as reported ("optimal", "max_iterations", ...)
+  std::string solver;           ///< which solver ran ("codrive" or "ipopt")
   bool optimal = false;
   int iterations = 0;
   double solve_time_s = 0.0;
@@ -44,7 +55,7 @@ struct TroResult {
 
 TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path, const TroSettings& settings = {});
 
-/// Why a TRO is not optimal, for the user: Ipopt's status, where the worst violation is, and
+/// Why a TRO is not optimal, for the user: the solver and its status, where the worst violation is, and
 /// what to try when the solver ran out of time or iterations (a coarser grid).
 std::string troFailureText(const TroResult& r);
 

@@ -1,0 +1,39 @@
+#pragma once
+// A vector of variables with (possibly one-sided or infinite) bounds lo <= v <= hi and the
+// multipliers of those bounds: the pieces of the interior-point method that act variable by
+// variable (barrier, its Hessian Sigma, complementarity, fraction to the boundary).
+#include <Eigen/Core>
+
+namespace codrive::solver {
+
+struct BoundedBlock {
+  Eigen::VectorXd v, lo, hi;           ///< value, bounds (relaxed)
+  Eigen::VectorXd has_lo, has_hi;      ///< 1 for a finite side, 0 else
+  Eigen::VectorXd zl, zu;              ///< bound multipliers (0 on infinite sides)
+  Eigen::VectorXd dv, dzl, dzu;        ///< Newton step
+  Eigen::VectorXd trial;               ///< v + alpha dv
+
+  void resize(int n);
+  /// Bounds from the problem: |b| >= 1e19 is infinite; finite ones relaxed by `relax` (relative).
+  void setBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, double relax);
+  /// Moves v strictly inside its bounds (Ipopt's bound_push) and sets unit bound multipliers.
+  void pushInside(double push);
+
+  double barrier(const Eigen::VectorXd& x, double mu) const;  ///< -mu sum log(slacks) at x
+  /// Gradient of the barrier at v: -mu / (v - lo) + mu / (hi - v).
+  void barrierGradient(double mu, Eigen::Ref<Eigen::VectorXd> out) const;
+  /// Primal-dual barrier Hessian zl / (v - lo) + zu / (hi - v).
+  void sigma(Eigen::Ref<Eigen::VectorXd> out) const;
+  /// Bound multiplier steps from the primal step dv.
+  void multiplierStep(double mu);
+  /// Largest alpha in (0, alpha] that keeps a fraction tau of every slack (primal: v; dual: z).
+  double maxPrimalStep(double tau, double alpha) const;
+  double maxDualStep(double tau, double alpha) const;
+  /// Ipopt's safeguard: keeps z within [mu / (kappa s), kappa mu / s] of its slack s.
+  void clampMultipliers(double mu, double kappa);
+  double complementarityError(double mu) const;  ///< max |s z - mu| over finite sides
+  double multiplierSum() const;                  ///< sum |zl| + |zu|
+  int sides() const;
+};
+
+}  // namespace codrive::solver

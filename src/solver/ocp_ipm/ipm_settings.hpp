@@ -1,0 +1,59 @@
+#pragma once
+// Settings, status and result of codrive's interior-point solver for stage-wise NLPs (OcpNlp).
+// The defaults follow Ipopt's (Waechter & Biegler 2006) where the algorithm is the same.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace codrive::solver {
+
+struct OcpIpmSettings {
+  double tolerance = 1e-8;             ///< scaled optimality error to stop at (Ipopt `tol`)
+  double constraint_tolerance = 1e-8;  ///< largest constraint violation at the optimum
+  double acceptable_tolerance = 1e-6;  ///< "acceptable" after acceptable_iterations in a row
+  int acceptable_iterations = 15;
+  int max_iterations = 1000;
+  double max_time_s = 120.0;
+  double mu_init = 0.1;                ///< first barrier parameter
+  double bound_push = 1e-2;            ///< initial point kept this far inside its bounds
+  double bound_relax = 1e-8;           ///< bounds relaxed by this (relative) amount, as Ipopt
+  int threads = 2;                     ///< derivative evaluation threads (1: nothing allocates per iteration)
+  int print_level = 0;                 ///< 0 silent, 1 one line per iteration on stderr
+};
+
+enum class OcpIpmStatus {
+  kOptimal,
+  kAcceptable,
+  kMaxIterations,
+  kTimeLimit,
+  kInfeasible,          ///< the iterates converged to a stationary point of the infeasibility
+  kRestorationFailed,   ///< the line search found no acceptable step away from the infeasible point
+  kNonFinite,           ///< the problem returned NaN or Inf
+  kLinearSolverFailed,  ///< no Hessian regularisation gave the stage factorisation the right inertia
+};
+
+/// Name of a status, the words Ipopt's results use ("optimal", "max_iterations", ...).
+const char* statusName(OcpIpmStatus s);
+
+struct OcpIpmResult {
+  OcpIpmStatus status = OcpIpmStatus::kLinearSolverFailed;
+  bool optimal = false;  ///< kOptimal
+  int iterations = 0;
+  double objective = 0.0;
+  double solve_time_s = 0.0;
+  double max_constraint_violation = 0.0;
+  /// Where the largest violation is (stage -1 when there is none).
+  struct Violation {
+    enum class Kind { kNone, kDynamics, kPathConstraint, kStageBound, kTerminalBound };
+    Kind kind = Kind::kNone;
+    int stage = -1;
+    int index = -1;  ///< state row (dynamics), constraint row, or variable of z_k / x_N
+  } worst;
+  double final_mu = 0.0;
+  double final_error = 0.0;       ///< scaled optimality error at the last iterate
+  std::vector<Eigen::VectorXd> z;  ///< N stage vectors [x_k; u_k]
+  Eigen::VectorXd x_terminal;      ///< x_N (non-periodic problems)
+};
+
+}  // namespace codrive::solver
