@@ -17,6 +17,7 @@ namespace {
 struct OptimizeOptions {
   TrackVehicleOptions tv;
   double ds_m = sim::kTroDs_m;
+  std::string solver = "codrive";
   std::string out;
 };
 
@@ -30,8 +31,9 @@ int runOptimize(const OptimizeOptions& o) {
   std::cerr << "codrive optimize: " << track.name() << ", " << track.length() << " m, ds " << o.ds_m << " m\n";
   planning::TroSettings settings;
   settings.vmax_mps = o.tv.vmax_mps;
+  settings.solver = o.solver;
   const planning::TroResult tro = planning::solveTro(vehicle, planning::samplePath(track, o.ds_m), settings);
-  std::cerr << "codrive optimize: Ipopt " << tro.status << " after " << tro.iterations << " iterations, "
+  std::cerr << "codrive optimize: " << tro.solver << " " << tro.status << " after " << tro.iterations << " iterations, "
             << tro.solve_time_s << " s; lap time " << tro.lap_time_s << " s\n";
   if (tro.x.empty()) {
     std::cerr << "codrive: error: trajectory optimisation returned no solution (" << tro.status << ")\n";
@@ -56,6 +58,9 @@ void addOptimizeCommand(CLI::App& root, Action& action) {
   auto o = std::make_shared<OptimizeOptions>();
   addTrackVehicleOptions(sub, o->tv);
   sub->add_option("--ds", o->ds_m, "spatial discretisation [m]")->check(CLI::Range(0.05, 10.0))->capture_default_str();
+  sub->add_option("--solver", o->solver, "TRO's NLP solver: codrive's own interior-point method or Ipopt (the reference)")
+      ->check(CLI::IsMember({"codrive", "ipopt"}))
+      ->capture_default_str();
   sub->add_option("--out", o->out, "output directory (created if missing)")->required();
   sub->callback([&action, o] { action = [o] { return runOptimize(*o); }; });
 }

@@ -17,6 +17,7 @@ struct RunOptions {
   std::uint64_t seed = 1;
   std::string noise = "on";
   std::string mpc_delay = "fixed";
+  std::string solver = "codrive";  ///< TRO's NLP solver
   std::string mpc_file, llc_file;
 };
 

@@ -13,7 +13,8 @@ nlohmann::json troSettingsJson(const std::string& track_file, const track::Refer
   j["tro"] = {{"ds_m", ds_m},
               {"vmax_mps", report::finiteOrNull(tro.vmax_mps)},
               {"vx_min_mps", tro.vx_min_mps},
-              {"torque_vectoring", tro.torque_vectoring}};
+              {"torque_vectoring", tro.torque_vectoring},
+              {"solver", tro.solver}};
   return j;
 }
 

@@ -73,6 +73,35 @@ class AdStageNlp : public solver::OcpNlp {
     });
   }
 
+  /// Values, Jacobians and the Lagrangian's Hessian from one second-order pass.
+  void evalStageDerivatives(int k, const Eigen::VectorXd& zv, double sigma, const Eigen::VectorXd& lam_next,
+                            const Eigen::VectorXd& lam_g, double& cost, Eigen::Ref<Eigen::VectorXd> next,
+                            Eigen::Ref<Eigen::VectorXd> g, Eigen::Ref<Eigen::VectorXd> cost_grad,
+                            Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g,
+                            Eigen::Ref<Eigen::MatrixXd> hess) const override {
+    using J = model::Jet2<kNz>;
+    Eigen::Matrix<J, kNz, 1> za;
+    for (int i = 0; i < kNz; ++i) za(i) = J::variable(zv(i), i);
+    const Eigen::Matrix<J, kNx + kNg, 1> out = self().stageFunctions(k, za);
+    const J c = self().stageCost(k, za);
+    J lag = sigma * c;
+    for (int i = 0; i < kNx; ++i) {
+      next(i) = out(i).v;
+      for (int j = 0; j < kNz; ++j) jac_next(i, j) = out(i).g[j];
+      if (lam_next(i) != 0.0) lag += lam_next(i) * out(i);
+    }
+    for (int i = 0; i < kNg; ++i) {
+      const J& gi = out(kNx + i);
+      g(i) = gi.v;
+      for (int j = 0; j < kNz; ++j) jac_g(i, j) = gi.g[j];
+      if (lam_g(i) != 0.0) lag += lam_g(i) * gi;
+    }
+    cost = c.v;
+    for (int j = 0; j < kNz; ++j) cost_grad(j) = c.g[j];
+    for (int i = 0, p = 0; i < kNz; ++i)
+      for (int j = i; j < kNz; ++j, ++p) hess(i, j) = hess(j, i) = lag.h[p];
+  }
+
   void evalStageCostHessian(int k, const Eigen::VectorXd& zv, Eigen::Ref<Eigen::MatrixXd> hess) const override {
     hessianOf(zv, hess, [&](const auto& zz) { return self().stageCost(k, zz); });
   }

@@ -38,6 +38,7 @@ void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line
                   const nlohmann::json& settings) {
   nlohmann::json j;
   j["status"] = tro.status;
+  j["solver"] = tro.solver;
   j["lap_time_s"] = tro.lap_time_s;
   j["stages"] = tro.path.size();
   j["ds_m"] = tro.path.ds_m;

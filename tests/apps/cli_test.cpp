@@ -155,11 +155,24 @@ TEST(Cli, OptimizeWritesTheContractOutputs) {
   EXPECT_DOUBLE_EQ(settings["tro"]["ds_m"].get<double>(), 0.5);
   EXPECT_TRUE(settings["tro"]["vmax_mps"].is_null()) << "no speed limit";
   EXPECT_TRUE(settings["tro"]["torque_vectoring"].get<bool>());
+  EXPECT_EQ(settings["tro"]["solver"], "codrive");
+  EXPECT_EQ(nlohmann::json::parse(body)["solver"], "codrive");
 }
 
 nlohmann::json readJson(const std::string& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in, nullptr, false);
+}
+
+TEST(Cli, OptimizeWithIpoptRecordsTheSolver) {
+  const std::string dir = ::testing::TempDir() + "/cli_optimize_ipopt";
+  const Result r = run("optimize --track " + bundled("tracks/fsg2019_cones.csv") + " --solver ipopt --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json tro = readJson(dir + "/tro.json");
+  EXPECT_EQ(tro["solver"], "ipopt");
+  EXPECT_EQ(tro["status"], "optimal");
+  EXPECT_EQ(tro["settings"]["tro"]["solver"], "ipopt");
+  EXPECT_EQ(run("optimize --solver snopt" + kOut).status, 2) << "an unknown solver is a usage error";
 }
 
 /// summary.json records the plant in effect and every link's latency.
@@ -347,7 +360,8 @@ TEST(Cli, EveryOptionShowsItsDefaultAndIsInTheReadme) {
   }
   // the defaults with their units, as the code has them
   const Result optimize = run("optimize --help");
-  EXPECT_EQ(helpOptions(optimize.out).size(), 6u) << optimize.out;  // --track --vehicle --vmax --track-margin --ds --out
+  EXPECT_EQ(helpOptions(optimize.out).size(), 7u) << optimize.out;  // --track --vehicle --vmax --track-margin --ds --solver --out
+  EXPECT_NE(helpLine(optimize.out, "--solver").find("=codrive"), std::string::npos) << optimize.out;
   EXPECT_NE(helpLine(optimize.out, "--ds").find("[m]"), std::string::npos) << optimize.out;
   EXPECT_NE(helpLine(optimize.out, "--ds").find("=0.5"), std::string::npos) << optimize.out;
   EXPECT_NE(helpLine(optimize.out, "--track-margin").find("=0.6"), std::string::npos) << optimize.out;

@@ -1,4 +1,4 @@
-// TRO on the bundled default circuit: Ipopt converges, the solution satisfies every constraint
+// TRO on the bundled default circuit: the solver converges, the solution satisfies every constraint
 // at every stage, the lap closes, the inputs reproduce the states, and the optimised line beats
 // the same car held on the centre line.
 #include <gtest/gtest.h>
@@ -33,7 +33,7 @@ model::VehicleParams* TroDefaultTrack::vehicle_ = nullptr;
 track::ReferencePath* TroDefaultTrack::track_ = nullptr;
 TroResult* TroDefaultTrack::tro_ = nullptr;
 
-TEST_F(TroDefaultTrack, IpoptReportsOptimal) {
+TEST_F(TroDefaultTrack, SolverReportsOptimal) {
   EXPECT_TRUE(tro_->optimal) << tro_->status;
   EXPECT_EQ(tro_->status, "optimal");
   EXPECT_EQ(static_cast<int>(tro_->x.size()), tro_->path.size());
@@ -124,6 +124,7 @@ TEST(TroSettingsLimits, IterationLimitIsReportedWithTheProblemSize) {
   const model::VehicleParams& p = testing::bundledVehicle();
   const track::ReferencePath track = track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv");
   TroSettings s;
+  s.ocp_ipm.max_iterations = 3;  // the default solver's
   s.ipopt.max_iterations = 3;
   const TroResult r = solveTro(p, samplePath(track, 0.5), s);
   EXPECT_FALSE(r.optimal);

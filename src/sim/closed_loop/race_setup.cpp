@@ -20,6 +20,7 @@ RaceSetup prepareRace(const RaceInputs& in) {
   planning::TroSettings tro;
   tro.vmax_mps = in.vmax_mps;
   tro.torque_vectoring = in.torque_vectoring;
+  tro.solver = in.tro_solver;
   r.tro_settings = tro;
   r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
   if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + planning::troFailureText(r.tro));

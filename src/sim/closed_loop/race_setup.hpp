@@ -23,6 +23,7 @@ struct RaceInputs {
   double vmax_mps = 1e9;
   double ds_m = kTroDs_m;
   bool torque_vectoring = true;  ///< false: TRO without M_tv (the baseline's line)
+  std::string tro_solver = "codrive";  ///< TRO's NLP solver: codrive or ipopt
 };
 
 struct RaceSetup {

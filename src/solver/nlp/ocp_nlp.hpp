@@ -44,6 +44,17 @@ class OcpNlp {
   /// Hessian of  sigma l_k + lam_next^T F_k + lam_g^T g_k  with respect to z (nz x nz).
   virtual void evalStageHessian(int k, const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lam_next,
                                 const Eigen::VectorXd& lam_g, Eigen::Ref<Eigen::MatrixXd> hess) const = 0;
+  /// Everything a Newton step needs at once: values, first derivatives and the Hessian of
+  /// sigma l_k + lam_next^T F_k + lam_g^T g_k. By default the calls above; automatic
+  /// differentiation gets all of them from one second-order pass.
+  virtual void evalStageDerivatives(int k, const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lam_next,
+                                    const Eigen::VectorXd& lam_g, double& cost, Eigen::Ref<Eigen::VectorXd> next,
+                                    Eigen::Ref<Eigen::VectorXd> g, Eigen::Ref<Eigen::VectorXd> cost_grad,
+                                    Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g,
+                                    Eigen::Ref<Eigen::MatrixXd> hess) const {
+    evalStageLinearization(k, z, cost, next, g, cost_grad, jac_next, jac_g);
+    evalStageHessian(k, z, sigma, lam_next, lam_g, hess);
+  }
   /// Hessian of the stage cost alone (the SQP's default curvature). Problems with a cheap cost
   /// should override this; the default differentiates the whole stage.
   virtual void evalStageCostHessian(int k, const Eigen::VectorXd& z, Eigen::Ref<Eigen::MatrixXd> hess) const {

@@ -10,7 +10,10 @@ namespace codrive::solver {
 
 struct OcpIpmSettings {
   double tolerance = 1e-8;             ///< scaled optimality error to stop at (Ipopt `tol`)
-  double constraint_tolerance = 1e-8;  ///< largest constraint violation at the optimum
+  /// Largest constraint violation at the optimum. Tighter than Ipopt's default: the dynamics
+  /// defects of a lap whose open loop is unstable add up when its inputs are re-integrated, and
+  /// the last Newton steps make them that small at the cost of an iteration or two.
+  double constraint_tolerance = 1e-10;
   double acceptable_tolerance = 1e-6;  ///< "acceptable" after acceptable_iterations in a row
   int acceptable_iterations = 15;
   int max_iterations = 1000;
@@ -50,6 +53,9 @@ struct OcpIpmResult {
     int stage = -1;
     int index = -1;  ///< state row (dynamics), constraint row, or variable of z_k / x_N
   } worst;
+  /// Where the time went: derivatives (Jacobians and Hessians), Newton steps (condensing,
+  /// factorisation, solve), line search (trial evaluations).
+  double derivatives_s = 0.0, newton_step_s = 0.0, line_search_s = 0.0;
   double final_mu = 0.0;
   double final_error = 0.0;       ///< scaled optimality error at the last iterate
   std::vector<Eigen::VectorXd> z;  ///< N stage vectors [x_k; u_k]

@@ -118,8 +118,7 @@ struct OcpIpmSolver::Impl {
   bool evalDerivatives() {
     std::atomic<bool> ok{true};
     core::parallelFor(N, set.threads, [&](int k) {
-      p.evalStageLinearization(k, zb[k].v, cost[k], next[k], g[k], grad[k], jf[k], jg[k]);
-      p.evalStageHessian(k, zb[k].v, 1.0, pi[k + 1], y[k], W[k]);
+      p.evalStageDerivatives(k, zb[k].v, 1.0, pi[k + 1], y[k], cost[k], next[k], g[k], grad[k], jf[k], jg[k], W[k]);
       if (!(std::isfinite(cost[k]) && next[k].allFinite() && g[k].allFinite() && grad[k].allFinite() &&
             jf[k].allFinite() && jg[k].allFinite() && W[k].allFinite()))
         ok = false;
@@ -428,6 +427,9 @@ struct OcpIpmSolver::Impl {
       r.iterations = iter;
       fillResult(r);
       r.solve_time_s = elapsed();
+      if (set.print_level > 0)
+        std::fprintf(stderr, "%s after %d iterations, %.3f s: derivatives %.3f s, Newton steps %.3f s, line search %.3f s\n",
+                     statusName(status), iter, r.solve_time_s, r.derivatives_s, r.newton_step_s, r.line_search_s);
       return r;
     };
     if (!initialise()) return finish(OcpIpmStatus::kNonFinite, 0);
@@ -436,8 +438,12 @@ struct OcpIpmSolver::Impl {
     const double theta0 = theta(false);
     const double theta_max = 1e4 * std::max(1.0, theta0), theta_min = 1e-4 * std::max(1.0, theta0);
     int acceptable_count = 0;
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
     for (int iter = 0;; ++iter) {
+      auto tic = Clock::now();
       if (!evalDerivatives()) return finish(OcpIpmStatus::kNonFinite, iter);
+      r.derivatives_s += since(tic);
       double sd, sc;
       scales(sd, sc);
       const double dual = dualInfeasibility(), primal = thetaMax();
@@ -459,6 +465,7 @@ struct OcpIpmSolver::Impl {
       }
       const double tau = std::max(kTauMin, 1.0 - mu);
 
+      tic = Clock::now();
       buildNewtonSystem(mu);
       double delta_w = 0.0;
       if (!factorWithInertiaCorrection(delta_w)) return finish(OcpIpmStatus::kLinearSolverFailed, iter);
@@ -466,6 +473,8 @@ struct OcpIpmSolver::Impl {
       recoverStep(mu);
       const double alpha_max = maxPrimalStep(tau);
       double alpha_dual = maxDualStep(tau);
+      r.newton_step_s += since(tic);
+      tic = Clock::now();
 
       // Filter line search with second-order correction.
       const double theta_k = theta(false), phi_k = phi(false, mu);
@@ -541,6 +550,7 @@ struct OcpIpmSolver::Impl {
         return finish(primal > set.constraint_tolerance ? OcpIpmStatus::kInfeasible : OcpIpmStatus::kRestorationFailed,
                       iter);
       }
+      r.line_search_s += since(tic);
       if (h_type) filter.add((1.0 - kGammaTheta) * theta_k, phi_k - kGammaPhi * theta_k);
       if (set.print_level > 0)
         std::fprintf(stderr, "%4d f %+.8e th %.2e du %.2e mu %.1e dw %.1e a %.2e ad %.2e ls %d\n", iter,
