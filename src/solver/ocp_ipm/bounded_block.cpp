@@ -7,6 +7,9 @@ namespace codrive::solver {
 
 namespace {
 constexpr double kInfinity = 1e19;
+/// Ipopt's kappa_d: a linear barrier term on variables bounded on one side only, so that the
+/// barrier problem stays bounded along them.
+constexpr double kKappaD = 1e-5;
 }
 
 void BoundedBlock::resize(int n) {
@@ -45,6 +48,8 @@ double BoundedBlock::barrier(const Eigen::VectorXd& x, double mu) const {
   for (int i = 0; i < x.size(); ++i) {
     if (has_lo(i) > 0) b -= std::log(x(i) - lo(i));
     if (has_hi(i) > 0) b -= std::log(hi(i) - x(i));
+    if (has_lo(i) > 0 && has_hi(i) == 0) b += kKappaD * (x(i) - lo(i));
+    if (has_hi(i) > 0 && has_lo(i) == 0) b += kKappaD * (hi(i) - x(i));
   }
   return mu * b;
 }
@@ -54,6 +59,8 @@ void BoundedBlock::barrierGradient(double mu, Eigen::Ref<Eigen::VectorXd> out) c
     double g = 0.0;
     if (has_lo(i) > 0) g -= mu / (v(i) - lo(i));
     if (has_hi(i) > 0) g += mu / (hi(i) - v(i));
+    if (has_lo(i) > 0 && has_hi(i) == 0) g += kKappaD * mu;
+    if (has_hi(i) > 0 && has_lo(i) == 0) g -= kKappaD * mu;
     out(i) = g;
   }
 }

@@ -19,8 +19,9 @@ struct BoundedBlock {
   /// Moves v strictly inside its bounds (Ipopt's bound_push) and sets unit bound multipliers.
   void pushInside(double push);
 
-  double barrier(const Eigen::VectorXd& x, double mu) const;  ///< -mu sum log(slacks) at x
-  /// Gradient of the barrier at v: -mu / (v - lo) + mu / (hi - v).
+  /// -mu sum log(slacks) at x, plus Ipopt's small linear term on one-sided variables.
+  double barrier(const Eigen::VectorXd& x, double mu) const;
+  /// Gradient of the barrier at v: -mu / (v - lo) + mu / (hi - v) (and the linear term's).
   void barrierGradient(double mu, Eigen::Ref<Eigen::VectorXd> out) const;
   /// Primal-dual barrier Hessian zl / (v - lo) + zu / (hi - v).
   void sigma(Eigen::Ref<Eigen::VectorXd> out) const;

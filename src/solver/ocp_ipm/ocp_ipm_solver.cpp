@@ -17,12 +17,16 @@ namespace codrive::solver {
 namespace {
 // Ipopt's constants (Waechter & Biegler 2006, and Ipopt's option defaults).
 constexpr double kKappaEpsilon = 10.0;  // barrier problem solved to kappa_eps mu
-constexpr double kKappaMu = 0.2, kThetaMu = 1.5;
+// The barrier parameter falls linearly (mu <- kappa_mu mu), without Ipopt's superlinear
+// mu^1.5: that jump lands the last barrier problems at a tiny mu, where a long lap whose optimum
+// chatters (M_tv on the straights) has to change many active bounds at once and the steps stall.
+constexpr double kKappaMu = 0.2;
 constexpr double kTauMin = 0.99;
 constexpr double kKappaSigma = 1e10;
 constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8, kDelta = 1.0, kSTheta = 1.1, kSPhi = 2.3, kEta = 1e-4;
 constexpr double kGammaAlpha = 0.05;
 constexpr int kMaxSoc = 4;
+constexpr int kFilterResetTrigger = 5, kMaxFilterResets = 5;
 constexpr double kKappaSoc = 0.99;
 constexpr double kDeltaW0 = 1e-4, kDeltaWMin = 1e-20, kDeltaWMax = 1e40;
 constexpr double kKappaWMinus = 1.0 / 3.0, kKappaWPlus = 8.0, kKappaWPlusFirst = 100.0;
@@ -437,7 +441,7 @@ struct OcpIpmSolver::Impl {
     filter.clear();
     const double theta0 = theta(false);
     const double theta_max = 1e4 * std::max(1.0, theta0), theta_min = 1e-4 * std::max(1.0, theta0);
-    int acceptable_count = 0;
+    int acceptable_count = 0, filter_blocked = 0, filter_resets = 0;
     using Clock = std::chrono::steady_clock;
     auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
     for (int iter = 0;; ++iter) {
@@ -456,11 +460,12 @@ struct OcpIpmSolver::Impl {
       if (iter >= set.max_iterations) return finish(OcpIpmStatus::kMaxIterations, iter);
       if (elapsed() > set.max_time_s) return finish(OcpIpmStatus::kTimeLimit, iter);
 
-      // Monotone barrier update: leave mu once the barrier problem is solved to kappa_eps mu.
+      // Monotone (Fiacco-McCormick) barrier update: a smaller mu once the barrier problem is
+      // solved to kappa_eps mu.
       const double mu_floor = set.tolerance / 10.0;
       while (mu > mu_floor &&
              std::max({dual / sd, primal, complementarity(mu) / sc}) <= kKappaEpsilon * mu) {
-        mu = std::max(mu_floor, std::min(kKappaMu * mu, std::pow(mu, kThetaMu)));
+        mu = std::max(mu_floor, kKappaMu * mu);
         filter.clear();
       }
       const double tau = std::max(kTauMin, 1.0 - mu);
@@ -469,7 +474,7 @@ struct OcpIpmSolver::Impl {
       buildNewtonSystem(mu);
       double delta_w = 0.0;
       if (!factorWithInertiaCorrection(delta_w)) return finish(OcpIpmStatus::kLinearSolverFailed, iter);
-      kkt.solveRefined(kMaxRefinements);
+      const double step_residual = kkt.solveRefined(kMaxRefinements);
       recoverStep(mu);
       const double alpha_max = maxPrimalStep(tau);
       double alpha_dual = maxDualStep(tau);
@@ -492,16 +497,27 @@ struct OcpIpmSolver::Impl {
         if (theta_k <= theta_min) alpha_min = std::min(alpha_min, kDelta * std::pow(theta_k, kSTheta) / std::pow(-dphi, kSPhi));
       }
       alpha_min = std::max(kGammaAlpha * alpha_min, 1e-16);
+      bool filter_rejected = false;  // the last rejected trial point failed the filter itself
       auto acceptable = [&](double th, double ph, double a, bool& h) {
-        if (!(th <= theta_max) || !std::isfinite(ph) || !filter.acceptable(th, ph)) return false;
+        if (!(th <= theta_max) || !std::isfinite(ph)) {
+          filter_rejected = false;
+          return false;
+        }
+        if (!filter.acceptable(th, ph)) {
+          filter_rejected = true;
+          return false;
+        }
         const bool switching = dphi < 0.0 && a * std::pow(-dphi, kSPhi) > kDelta * std::pow(theta_k, kSTheta);
+        bool ok;
         if (theta_k <= theta_min && switching) {
           h = false;
-          return lessEqual(ph - phi_k, kEta * a * dphi, phi_k);
+          ok = lessEqual(ph - phi_k, kEta * a * dphi, phi_k);
+        } else {
+          h = true;
+          ok = lessEqual(th, (1.0 - kGammaTheta) * theta_k, theta_k) || lessEqual(ph - phi_k, -kGammaPhi * theta_k, phi_k);
         }
-        h = true;
-        return lessEqual(th, (1.0 - kGammaTheta) * theta_k, theta_k) ||
-               lessEqual(ph - phi_k, -kGammaPhi * theta_k, phi_k);
+        if (!ok) filter_rejected = false;
+        return ok;
       };
       while (!accepted && alpha >= alpha_min) {
         ++trials;
@@ -551,10 +567,18 @@ struct OcpIpmSolver::Impl {
                       iter);
       }
       r.line_search_s += since(tic);
+      // Ipopt's filter reset: when the filter alone has blocked steps in several successive
+      // iterations, it holds stale entries from early in this barrier problem.
+      filter_blocked = trials > 1 && filter_rejected ? filter_blocked + 1 : 0;
+      if (filter_blocked >= kFilterResetTrigger && filter_resets < kMaxFilterResets) {
+        filter.clear();
+        filter_blocked = 0;
+        ++filter_resets;
+      }
       if (h_type) filter.add((1.0 - kGammaTheta) * theta_k, phi_k - kGammaPhi * theta_k);
       if (set.print_level > 0)
-        std::fprintf(stderr, "%4d f %+.8e th %.2e du %.2e mu %.1e dw %.1e a %.2e ad %.2e ls %d\n", iter,
-                     phi_k, primal, dual, mu, delta_w, alpha, alpha_dual, trials);
+        std::fprintf(stderr, "%4d f %+.8e th %.2e du %.2e mu %.1e dw %.1e a %.2e ad %.2e ls %d res %.1e\n", iter,
+                     phi_k, primal, dual, mu, delta_w, alpha, alpha_dual, trials, step_residual);
       acceptTrial(alpha, alpha_dual, mu);
     }
   }

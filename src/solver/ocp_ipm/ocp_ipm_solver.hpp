@@ -2,8 +2,9 @@
 // codrive's interior-point solver for stage-wise NLPs (OcpNlp), periodic or not. It follows
 // Ipopt's primal-dual barrier method (Waechter & Biegler 2006): slacks for the path-constraint
 // rows, bounds as log barriers with a monotone (Fiacco-McCormick) barrier update, fraction to the
-// boundary, a filter line search with second-order correction, and inertia correction by
-// regularising the Hessian. Exact stage Hessians come from the problem. Each Newton step
+// boundary, a filter line search with second-order correction (and Ipopt's filter reset), and
+// inertia correction by regularising the Hessian. No restoration phase: a line search that finds
+// no acceptable step ends the solve as infeasible (or restoration_failed at a feasible point). Exact stage Hessians come from the problem. Each Newton step
 // condenses the bound and slack terms into the stage Hessians and solves the stage-structured
 // system with one Riccati recursion (StageRiccati), so an iteration is O(N). All storage is
 // sized in the constructor; with one thread an iteration does not allocate.
