@@ -110,7 +110,8 @@ struct OcpIpmSolver::Impl {
     auto& c = trial ? cost_t : cost;
     auto& nx_out = trial ? next_t : next;
     auto& g_out = trial ? g_t : g;
-    core::parallelFor(N, set.threads, [&](int k) {
+    // Serial: a stage's values cost about a microsecond, less than handing work to a thread.
+    core::parallelFor(N, 1, [&](int k) {
       const Eigen::VectorXd& z = trial ? zb[k].trial : zb[k].v;
       p.evalStage(k, z, c[k], nx_out[k], g_out[k]);
       if (!(std::isfinite(c[k]) && nx_out[k].allFinite() && g_out[k].allFinite())) ok = false;
@@ -200,7 +201,7 @@ struct OcpIpmSolver::Impl {
   /// Condenses the bounds and slacks into the stage Hessians and gradients (without the
   /// regularisation), and the linearised dynamics into the Riccati inputs.
   void buildNewtonSystem(double mu) {
-    core::parallelFor(N, set.threads, [&](int k) {
+    for (int k = 0; k < N; ++k) {
       zb[k].sigma(sig_z[k]);
       zb[k].barrierGradient(mu, gb_z[k]);
       sb[k].sigma(sig_s[k]);
@@ -209,13 +210,13 @@ struct OcpIpmSolver::Impl {
       H = W[k];
       H.diagonal() += sig_z[k];
       JgS[k] = sig_s[k].asDiagonal() * jg[k];
-      H.noalias() += jg[k].transpose() * JgS[k];
+      H.noalias() += jg[k].transpose().lazyProduct(JgS[k]);
       kkt.A[k] = jf[k].leftCols(nx);
       kkt.B[k] = jf[k].rightCols(nu);
       g_soc[k] = g[k] - sb[k].v;
       c_soc[k] = next[k] - nextState(k, false);
       setRightHandSide(k, g_soc[k], c_soc[k]);
-    });
+    }
     if (!periodic) {
       xb.sigma(sig_N);
       HN_base.setZero();

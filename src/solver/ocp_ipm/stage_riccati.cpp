@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+// The stage matrices are small (a few to a few tens of rows): coefficient-wise (lazy) products
+// beat the blocked kernels Eigen picks for dynamic sizes.
+
 namespace codrive::solver {
 
 StageRiccati::StageRiccati(int stages, int nx, int nu, bool periodic)
@@ -119,13 +122,13 @@ bool StageRiccati::factor() {
     const auto Pxx = Pn.topLeftCorner(nx, nx);
     const auto Pxl = Pn.topRightCorner(nx, nl);
     const Eigen::MatrixXd& Hk = H[k];
-    PB_.noalias() = Pxx * B[k];
-    PA_.noalias() = Pxx * A[k];
+    PB_.noalias() = Pxx.lazyProduct(B[k]);
+    PA_.noalias() = Pxx.lazyProduct(A[k]);
     Quu_ = Hk.bottomRightCorner(nu, nu);
-    Quu_.noalias() += B[k].transpose() * PB_;
+    Quu_.noalias() += B[k].transpose().lazyProduct(PB_);
     Qux_ = Hk.bottomLeftCorner(nu, nx);
-    Qux_.noalias() += B[k].transpose() * PA_;
-    Qul_.noalias() = B[k].transpose() * Pxl;
+    Qux_.noalias() += B[k].transpose().lazyProduct(PA_);
+    Qul_.noalias() = B[k].transpose().lazyProduct(Pxl);
     ldlt_[k].compute(Quu_);
     failed_stage_ = k;
     if (ldlt_[k].info() != Eigen::Success) return false;
@@ -146,15 +149,15 @@ bool StageRiccati::factor() {
     Eigen::MatrixXd& P = P_[k];
     auto Pk_xx = P.topLeftCorner(nx, nx);
     Pk_xx = Hk.topLeftCorner(nx, nx);
-    Pk_xx.noalias() += A[k].transpose() * PA_;
-    Pk_xx.noalias() += Qux_.transpose() * Kx_[k];
+    Pk_xx.noalias() += A[k].transpose().lazyProduct(PA_);
+    Pk_xx.noalias() += Qux_.transpose().lazyProduct(Kx_[k]);
     if (nl > 0) {
       auto Pk_xl = P.topRightCorner(nx, nl);
-      Pk_xl.noalias() = A[k].transpose() * Pxl;
-      Pk_xl.noalias() += Qux_.transpose() * Kl_[k];
+      Pk_xl.noalias() = A[k].transpose().lazyProduct(Pxl);
+      Pk_xl.noalias() += Qux_.transpose().lazyProduct(Kl_[k]);
       auto Pk_ll = P.bottomRightCorner(nl, nl);
       Pk_ll = Pn.bottomRightCorner(nl, nl);
-      Pk_ll.noalias() += Qul_.transpose() * Kl_[k];
+      Pk_ll.noalias() += Qul_.transpose().lazyProduct(Kl_[k]);
       P.bottomLeftCorner(nl, nx) = P.topRightCorner(nx, nl).transpose();
     }
     // Keep P exactly symmetric (round-off would otherwise grow along a long horizon).
