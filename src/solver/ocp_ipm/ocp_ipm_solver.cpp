@@ -49,11 +49,12 @@ struct OcpIpmSolver::Impl {
   std::vector<Eigen::VectorXd> pi, y, dpi, dy;
   std::vector<double> cost, cost_t;
   std::vector<Eigen::VectorXd> next, next_t, g, g_t, grad;
-  std::vector<Eigen::MatrixXd> jf, jg, W, Hbase, JgS;
-  std::vector<Eigen::VectorXd> sig_z, sig_s, gb_z, gb_s, res_s, rz;
+  std::vector<Eigen::MatrixXd> jf, jg;  // the Lagrangian's Hessians go straight into kkt.H
+  Eigen::MatrixXd JgS;                  // scratch: diag(Sigma_s) J_g of one stage
+  std::vector<Eigen::VectorXd> sig_z, sig_s, gb_z, gb_s, res_s;
+  Eigen::VectorXd rz;  // scratch: one stage's dual residual
   std::vector<Eigen::VectorXd> dz_save, ds_save, g_soc, c_soc;
   Eigen::VectorXd dxN_save, gb_N, sig_N;
-  Eigen::MatrixXd HN_base;
   StageRiccati kkt;
   Filter filter;
   double delta_w_last = 0.0;
@@ -83,16 +84,14 @@ struct OcpIpmSolver::Impl {
     g_soc = g;
     sig_s = gb_s = res_s = ds_save = g;
     grad.assign(N, Eigen::VectorXd::Zero(nz));
-    sig_z = gb_z = rz = dz_save = grad;
+    sig_z = gb_z = dz_save = grad;
+    rz.setZero(nz);
     jf.assign(N, Eigen::MatrixXd::Zero(nx, nz));
     jg.assign(N, Eigen::MatrixXd::Zero(ng, nz));
-    JgS = jg;
-    W.assign(N, Eigen::MatrixXd::Zero(nz, nz));
-    Hbase = W;
+    JgS.setZero(ng, nz);
     dxN_save.setZero(xb.v.size());
     gb_N.setZero(xb.v.size());
     sig_N.setZero(xb.v.size());
-    HN_base.setZero(nx, nx);
     n_vars = N * (nz + ng) + static_cast<int>(xb.v.size());
     n_cons = N * (nx + ng);
   }
@@ -123,9 +122,10 @@ struct OcpIpmSolver::Impl {
   bool evalDerivatives() {
     std::atomic<bool> ok{true};
     core::parallelFor(N, set.threads, [&](int k) {
-      p.evalStageDerivatives(k, zb[k].v, 1.0, pi[k + 1], y[k], cost[k], next[k], g[k], grad[k], jf[k], jg[k], W[k]);
+      p.evalStageDerivatives(k, zb[k].v, 1.0, pi[k + 1], y[k], cost[k], next[k], g[k], grad[k], jf[k], jg[k],
+                             kkt.H[k]);
       if (!(std::isfinite(cost[k]) && next[k].allFinite() && g[k].allFinite() && grad[k].allFinite() &&
-            jf[k].allFinite() && jg[k].allFinite() && W[k].allFinite()))
+            jf[k].allFinite() && jg[k].allFinite() && kkt.H[k].allFinite()))
         ok = false;
     });
     return ok;
@@ -168,7 +168,7 @@ struct OcpIpmSolver::Impl {
   double dualInfeasibility() {
     double e = 0.0;
     for (int k = 0; k < N; ++k) {
-      Eigen::VectorXd& r = rz[k];
+      Eigen::VectorXd& r = rz;
       r = grad[k];
       r.noalias() += jf[k].transpose() * pi[k + 1];
       r.head(nx) -= pi[k];
@@ -206,11 +206,10 @@ struct OcpIpmSolver::Impl {
       zb[k].barrierGradient(mu, gb_z[k]);
       sb[k].sigma(sig_s[k]);
       sb[k].barrierGradient(mu, gb_s[k]);
-      Eigen::MatrixXd& H = Hbase[k];
-      H = W[k];
+      Eigen::MatrixXd& H = kkt.H[k];  // holds the Lagrangian's Hessian W_k
       H.diagonal() += sig_z[k];
-      JgS[k] = sig_s[k].asDiagonal() * jg[k];
-      H.noalias() += jg[k].transpose().lazyProduct(JgS[k]);
+      JgS = sig_s[k].asDiagonal() * jg[k];
+      H.noalias() += jg[k].transpose().lazyProduct(JgS);
       kkt.A[k] = jf[k].leftCols(nx);
       kkt.B[k] = jf[k].rightCols(nu);
       g_soc[k] = g[k] - sb[k].v;
@@ -219,8 +218,8 @@ struct OcpIpmSolver::Impl {
     }
     if (!periodic) {
       xb.sigma(sig_N);
-      HN_base.setZero();
-      HN_base.diagonal() = sig_N;
+      kkt.H_terminal.setZero();
+      kkt.H_terminal.diagonal() = sig_N;
       xb.barrierGradient(mu, gb_N);
       kkt.h_terminal = gb_N;
     }
@@ -236,15 +235,11 @@ struct OcpIpmSolver::Impl {
   /// Factorises with the smallest regularisation delta_w that gives the right inertia (Ipopt's
   /// inertia correction). Returns false when none does.
   bool factorWithInertiaCorrection(double& delta_w) {
+    double applied = 0.0;  // the regularisation now on the diagonals of kkt.H
     auto load = [&](double d) {
-      for (int k = 0; k < N; ++k) {
-        kkt.H[k] = Hbase[k];
-        kkt.H[k].diagonal().array() += d;
-      }
-      if (!periodic) {
-        kkt.H_terminal = HN_base;
-        kkt.H_terminal.diagonal().array() += d;
-      }
+      for (int k = 0; k < N; ++k) kkt.H[k].diagonal().array() += d - applied;
+      if (!periodic) kkt.H_terminal.diagonal().array() += d - applied;
+      applied = d;
     };
     delta_w = 0.0;
     load(0.0);
