@@ -21,7 +21,7 @@ TEST(TroNlp, StructuredDerivativesMatchTheGenericPass) {
   const SpeedProfile profile = centreLineSpeedProfile(p, path, settings.vmax_mps);
   const TroNlp nlp(p, path, settings, profile);
   using Base = AdStageNlp<TroNlp, model::kNgTro>;
-  const int nx = nlp.nx(), nu = nlp.nu(), ng = nlp.ng(), nz = nlp.nz();
+  const int nx = nlp.nx(), ng = nlp.ng(), nz = nlp.nz();
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> pert(-0.3, 0.3), mult(-2.0, 2.0);
   for (int k = 0; k < path.size(); k += 37) {

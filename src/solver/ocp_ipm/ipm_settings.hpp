@@ -30,8 +30,8 @@ enum class OcpIpmStatus {
   kAcceptable,
   kMaxIterations,
   kTimeLimit,
-  kInfeasible,          ///< the iterates converged to a stationary point of the infeasibility
-  kRestorationFailed,   ///< the line search found no acceptable step away from the infeasible point
+  kInfeasible,          ///< stuck at a point that clearly violates the constraints: no step reduces it
+  kRestorationFailed,   ///< the line search found no acceptable step (there is no restoration phase)
   kNonFinite,           ///< the problem returned NaN or Inf
   kLinearSolverFailed,  ///< no Hessian regularisation gave the stage factorisation the right inertia
 };

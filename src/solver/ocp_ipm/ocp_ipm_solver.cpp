@@ -27,6 +27,7 @@ constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8, kDelta = 1.0, kSTheta = 1
 constexpr double kGammaAlpha = 0.05;
 constexpr int kMaxSoc = 4;
 constexpr int kFilterResetTrigger = 5, kMaxFilterResets = 5;
+constexpr double kInfeasibleViolation = 1e-4;  // a failed line search at a larger violation: infeasible
 constexpr double kKappaSoc = 0.99;
 constexpr double kDeltaW0 = 1e-4, kDeltaWMin = 1e-20, kDeltaWMax = 1e40;
 constexpr double kKappaWMinus = 1.0 / 3.0, kKappaWPlus = 8.0, kKappaWPlusFirst = 100.0;
@@ -310,7 +311,7 @@ struct OcpIpmSolver::Impl {
     }
     dxN_save = xb.dv;
   }
-  void restoreStep(double mu) {
+  void restoreStep() {
     for (int k = 0; k < N; ++k) {
       zb[k].dv = dz_save[k];
       sb[k].dv = ds_save[k];
@@ -550,16 +551,15 @@ struct OcpIpmSolver::Impl {
             if (th_soc > kKappaSoc * theta_soc_old) break;
             theta_soc_old = th_soc;
           }
-          if (!accepted) {
-            restoreStep(mu);
-            // the blocks' dv hold the plain step again; c_soc / g_soc are rebuilt next iteration
-          }
+          if (!accepted) restoreStep();  // back to the plain step for the backtracking
         }
         if (!accepted) alpha *= 0.5;
       }
       if (!accepted) {
-        // No restoration phase: report where the iterates are stuck.
-        return finish(primal > set.constraint_tolerance ? OcpIpmStatus::kInfeasible : OcpIpmStatus::kRestorationFailed,
+        // No restoration phase: a point that violates the constraints clearly and admits no step
+        // that reduces the violation is taken as locally infeasible; elsewhere the line search
+        // has failed.
+        return finish(primal > kInfeasibleViolation ? OcpIpmStatus::kInfeasible : OcpIpmStatus::kRestorationFailed,
                       iter);
       }
       r.line_search_s += since(tic);
