@@ -47,3 +47,26 @@ INSTANTIATE_TEST_SUITE_P(Fsg2019, TroSolversAgree, ::testing::Values("fsg2019_co
 
 }  // namespace
 }  // namespace codrive::planning
+
+namespace codrive::planning {
+namespace {
+
+// The baseline's line: M_tv fixed at zero (a variable whose bounds coincide).
+TEST(TroSolversAgreeWithoutTorqueVectoring, SameLap) {
+  track::TrackOptions opt;
+  opt.safety_margin_m = track::kStackTrackMargin_m;
+  const PathSamples path =
+      samplePath(track::loadTrack(testing::bundledFile("data/tracks/fsg2019_cones.csv"), opt), 0.5);
+  TroSettings own, ref;
+  own.torque_vectoring = ref.torque_vectoring = false;
+  ref.solver = "ipopt";
+  const TroResult a = solveTro(testing::bundledVehicle(), path, own);
+  const TroResult b = solveTro(testing::bundledVehicle(), path, ref);
+  ASSERT_TRUE(a.optimal) << troFailureText(a);
+  ASSERT_TRUE(b.optimal) << troFailureText(b);
+  EXPECT_NEAR(a.lap_time_s, b.lap_time_s, 1e-3 * b.lap_time_s);
+  for (const model::Input& u : a.u) EXPECT_NEAR(u(model::U::kMtv), 0.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace codrive::planning

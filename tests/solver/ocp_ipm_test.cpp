@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "solver/nlp/ipopt_ocp_solver.hpp"
 #include "solver/ocp_ipm/ocp_ipm_solver.hpp"
@@ -59,6 +60,7 @@ struct ScalarOcp : OcpNlp {
 OcpIpmSettings quiet() {
   OcpIpmSettings s;
   s.threads = 1;
+  if (std::getenv("CODRIVE_IPM_PRINT")) s.print_level = 1;
   return s;
 }
 

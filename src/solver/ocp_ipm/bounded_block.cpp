@@ -10,14 +10,21 @@ constexpr double kInfinity = 1e19;
 /// Ipopt's kappa_d: a linear barrier term on variables bounded on one side only, so that the
 /// barrier problem stays bounded along them.
 constexpr double kKappaD = 1e-5;
+constexpr double kFixedStiffness = 1e10;  // quadratic pin of a fixed variable to its value
 }
 
 void BoundedBlock::resize(int n) {
-  for (Eigen::VectorXd* x : {&v, &lo, &hi, &has_lo, &has_hi, &zl, &zu, &dv, &dzl, &dzu, &trial}) x->setZero(n);
+  for (Eigen::VectorXd* x : {&v, &lo, &hi, &has_lo, &has_hi, &fixed, &zl, &zu, &dv, &dzl, &dzu, &trial}) x->setZero(n);
 }
 
-void BoundedBlock::setBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, double relax) {
+void BoundedBlock::setBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, double relax, bool allow_fixed) {
   for (int i = 0; i < v.size(); ++i) {
+    fixed(i) = allow_fixed && lower(i) > -kInfinity && upper(i) < kInfinity && lower(i) == upper(i) ? 1.0 : 0.0;
+    if (fixed(i) > 0) {
+      has_lo(i) = has_hi(i) = 0.0;
+      lo(i) = hi(i) = lower(i);
+      continue;
+    }
     has_lo(i) = lower(i) > -kInfinity ? 1.0 : 0.0;
     has_hi(i) = upper(i) < kInfinity ? 1.0 : 0.0;
     lo(i) = has_lo(i) > 0 ? lower(i) - relax * std::max(1.0, std::abs(lower(i))) : -1e300;
@@ -27,6 +34,7 @@ void BoundedBlock::setBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd
 
 void BoundedBlock::pushInside(double push) {
   for (int i = 0; i < v.size(); ++i) {
+    if (fixed(i) > 0) v(i) = lo(i);
     const bool l = has_lo(i) > 0, h = has_hi(i) > 0;
     if (l && h) {
       const double gap = hi(i) - lo(i);
@@ -51,7 +59,10 @@ double BoundedBlock::barrier(const Eigen::VectorXd& x, double mu) const {
     if (has_lo(i) > 0 && has_hi(i) == 0) b += kKappaD * (x(i) - lo(i));
     if (has_hi(i) > 0 && has_lo(i) == 0) b += kKappaD * (hi(i) - x(i));
   }
-  return mu * b;
+  double pin = 0.0;
+  for (int i = 0; i < x.size(); ++i)
+    if (fixed(i) > 0) pin += 0.5 * kFixedStiffness * (x(i) - lo(i)) * (x(i) - lo(i));
+  return mu * b + pin;
 }
 
 void BoundedBlock::barrierGradient(double mu, Eigen::Ref<Eigen::VectorXd> out) const {
@@ -61,6 +72,7 @@ void BoundedBlock::barrierGradient(double mu, Eigen::Ref<Eigen::VectorXd> out) c
     if (has_hi(i) > 0) g += mu / (hi(i) - v(i));
     if (has_lo(i) > 0 && has_hi(i) == 0) g += kKappaD * mu;
     if (has_hi(i) > 0 && has_lo(i) == 0) g -= kKappaD * mu;
+    if (fixed(i) > 0) g = kFixedStiffness * (v(i) - lo(i));
     out(i) = g;
   }
 }
@@ -70,6 +82,7 @@ void BoundedBlock::sigma(Eigen::Ref<Eigen::VectorXd> out) const {
     double s = 0.0;
     if (has_lo(i) > 0) s += zl(i) / (v(i) - lo(i));
     if (has_hi(i) > 0) s += zu(i) / (hi(i) - v(i));
+    if (fixed(i) > 0) s = kFixedStiffness;
     out(i) = s;
   }
 }

@@ -176,10 +176,11 @@ struct OcpIpmSolver::Impl {
       r.noalias() += jg[k].transpose() * y[k];
       r -= zb[k].zl;
       r += zb[k].zu;
-      e = std::max(e, r.cwiseAbs().maxCoeff());
+      e = std::max(e, (r.array() * (1.0 - zb[k].fixed.array())).abs().maxCoeff());  // a fixed variable has no condition
       for (int i = 0; i < ng; ++i) e = std::max(e, std::abs(-y[k](i) - sb[k].zl(i) + sb[k].zu(i)));
     }
-    for (int i = 0; i < xb.v.size(); ++i) e = std::max(e, std::abs(-pi[N](i) - xb.zl(i) + xb.zu(i)));
+    for (int i = 0; i < xb.v.size(); ++i)
+      if (xb.fixed(i) == 0.0) e = std::max(e, std::abs(-pi[N](i) - xb.zl(i) + xb.zu(i)));
     return e;
   }
   double complementarity(double mu) const {
@@ -365,7 +366,7 @@ struct OcpIpmSolver::Impl {
     Eigen::VectorXd zl(nz), zh(nz), gl(ng), gh(ng);
     for (int k = 0; k < N; ++k) {
       p.stageBounds(k, zl, zh, gl, gh);
-      zb[k].setBounds(zl, zh, set.bound_relax);
+      zb[k].setBounds(zl, zh, set.bound_relax, true);
       sb[k].setBounds(gl, gh, set.bound_relax);
       p.initialGuess(k, zb[k].v);
       zb[k].pushInside(set.bound_push);
@@ -373,7 +374,7 @@ struct OcpIpmSolver::Impl {
     if (!periodic) {
       Eigen::VectorXd xl = Eigen::VectorXd::Constant(nx, -1e20), xh = Eigen::VectorXd::Constant(nx, 1e20);
       p.terminalBounds(xl, xh);
-      xb.setBounds(xl, xh, set.bound_relax);
+      xb.setBounds(xl, xh, set.bound_relax, true);
       p.initialTerminalGuess(xb.v);
       xb.pushInside(set.bound_push);
     }
