@@ -15,7 +15,8 @@ nlohmann::json troSettingsJson(const std::string& track_file, const track::Refer
               {"vmax_mps", report::finiteOrNull(tro.vmax_mps)},
               {"vx_min_mps", tro.vx_min_mps},
               {"torque_vectoring", tro.torque_vectoring},
-              {"planning_grip_1", planning_grip_1}};
+              {"planning_grip_1", planning_grip_1},
+              {"solver", tro.solver}};
   return j;
 }
 

@@ -163,11 +163,24 @@ TEST(Cli, OptimizeWritesTheContractOutputs) {
   EXPECT_GT(accuracy["max_stage_defect"]["n_m"].get<double>(), 0.0);
   EXPECT_LT(accuracy["max_stage_defect"]["n_m"].get<double>(), 0.1);
   EXPECT_GE(accuracy["euler_unstable_stages"].get<int>(), 0);
+  EXPECT_EQ(settings["tro"]["solver"], "codrive");
+  EXPECT_EQ(nlohmann::json::parse(body)["solver"], "codrive");
 }
 
 nlohmann::json readJson(const std::string& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in, nullptr, false);
+}
+
+TEST(Cli, OptimizeWithIpoptRecordsTheSolver) {
+  const std::string dir = ::testing::TempDir() + "/cli_optimize_ipopt";
+  const Result r = run("optimize --track " + bundled("tracks/fsg2019_cones.csv") + " --solver ipopt --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json tro = readJson(dir + "/tro.json");
+  EXPECT_EQ(tro["solver"], "ipopt");
+  EXPECT_EQ(tro["status"], "optimal");
+  EXPECT_EQ(tro["settings"]["tro"]["solver"], "ipopt");
+  EXPECT_EQ(run("optimize --solver snopt" + kOut).status, 2) << "an unknown solver is a usage error";
 }
 
 /// summary.json records the plant in effect and every link's latency.
@@ -355,7 +368,8 @@ TEST(Cli, EveryOptionShowsItsDefaultAndIsInTheReadme) {
   }
   // the defaults with their units, as the code has them
   const Result optimize = run("optimize --help");
-  EXPECT_EQ(helpOptions(optimize.out).size(), 6u) << optimize.out;  // --track --vehicle --vmax --track-margin --ds --out
+  EXPECT_EQ(helpOptions(optimize.out).size(), 7u) << optimize.out;  // --track --vehicle --vmax --track-margin --ds --solver --out
+  EXPECT_NE(helpLine(optimize.out, "--solver").find("=codrive"), std::string::npos) << optimize.out;
   EXPECT_NE(helpLine(optimize.out, "--ds").find("[m]"), std::string::npos) << optimize.out;
   EXPECT_NE(helpLine(optimize.out, "--ds").find("=0.5"), std::string::npos) << optimize.out;
   EXPECT_NE(helpLine(optimize.out, "--track-margin").find("=0.6"), std::string::npos) << optimize.out;

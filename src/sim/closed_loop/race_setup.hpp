@@ -26,6 +26,7 @@ struct RaceInputs {
   /// "full" or "baseline": the baseline's TRO has no M_tv; each plans with its own share of the
   /// model's grip (planning_grip: of the MPC file)
   std::string stack = "full";
+  std::string tro_solver = "codrive";  ///< TRO's NLP solver: codrive or ipopt
 };
 
 struct RaceSetup {
