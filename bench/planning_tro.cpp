@@ -101,8 +101,10 @@ BENCHMARK_CAPTURE(BM_TroSolvers, fsg2023_centerline, std::string("fsg2023_center
 /// The own solver on a long circuit.
 void BM_TroLongCircuit(benchmark::State& state, const std::string& file, double ds_m) {
   const planning::PathSamples path = bundledTrack(file, ds_m);
+  planning::TroSettings s;
+  s.ocp_ipm.max_time_s = 900.0;  // measured to the optimum even on a loaded machine (default: 120 s)
   planning::TroResult r;
-  for (auto _ : state) r = planning::solveTro(vehicle(), path);
+  for (auto _ : state) r = planning::solveTro(vehicle(), path, s);
   state.counters["stages"] = path.size();
   report(state, path, r, "codrive_");
 }
