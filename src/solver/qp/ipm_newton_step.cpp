@@ -22,17 +22,25 @@ bool RiccatiQpSolver::factorize(const OcpQp& qp) {
   for (int k = 0; k <= dims_.N; ++k) {
     StageRows& w = rows_[k];
     const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
+    // The iteration's inverses and weights, reused by both steps and the refinement.
+    const int n = w.n_sides, h = w.n_hard;
+    double* inv_t = w.inv_t.data();
+    double* a = w.a.data();
+    for (int i = 0; i < n; ++i) {
+      inv_t[i] = 1.0 / w.t[i];
+      a[i] = w.lam[i] * inv_t[i];
+    }
+    for (int i = h; i < n; ++i) w.inv_s[i] = 1.0 / w.s[i];
     w.weight.setZero();
-    for (int i = 0; i < w.n_hard; ++i) w.weight[w.row[i]] += w.lam[i] / w.t[i];
-    for (int i = w.n_hard; i < w.n_sides; ++i) {
-      const double a = w.lam[i] / w.t[i];
-      const double rest = w.zq[i] + w.lams[i] / w.s[i];  // curvature of the soft slack besides this side
-      w.invds[i] = 1.0 / (rest + a);
-      w.weight[w.row[i]] += a * rest * w.invds[i];
+    for (int i = 0; i < h; ++i) w.weight[w.row[i]] += a[i];
+    for (int i = h; i < n; ++i) {
+      const double rest = w.zq[i] + w.lams[i] * w.inv_s[i];  // curvature of the soft slack besides this side
+      w.invds[i] = 1.0 / (rest + a[i]);
+      w.weight[w.row[i]] += a[i] * rest * w.invds[i];
     }
     if (w.m > 0) max_row_weight_ = std::max(max_row_weight_, w.weight.maxCoeff());
     // Stage Hessian plus G^T diag(weight) G: the box rows add to the diagonal, the general rows
-    // C, D through the symmetric products (lower triangle, mirrored).
+    // C, D through the weighted products.
     Eigen::MatrixXd& Qt = Qt_[k];
     Eigen::MatrixXd& Rt = Rt_[k];
     Qt = qp.Q[k];
@@ -42,54 +50,50 @@ bool RiccatiQpSolver::factorize(const OcpQp& qp) {
     for (int i = 0; i < nx; ++i) Qt(i, i) += w.weight[nu + i];
     if (ng > 0) {
       const double* wg = w.weight.data() + nu + nx;
-      for (int j = 0; j < nx; ++j)
-        for (int i = 0; i < ng; ++i) w.WC(i, j) = wg[i] * qp.C[k](i, j);
-      if (w.has_d)
-        for (int j = 0; j < nu; ++j)
-          for (int i = 0; i < ng; ++i) w.WD(i, j) = wg[i] * qp.D[k](i, j);
-      kernels::symTN(qp.C[k], w.WC, Qt);
-      if (w.has_d) {
-        kernels::gemmTN(qp.D[k], w.WC, St_[k]);
-        kernels::symTN(qp.D[k], w.WD, Rt);
-      }
+      forStage(k, [&](auto z) {
+        using Z = decltype(z);
+        using kernels::weightedTN;
+        weightedTN<Z::ng, Z::nx, Z::nx>(qp.C[k], wg, qp.C[k], w.WC, Qt, true);
+        if (w.has_d) {
+          weightedTN<Z::ng, Z::nu, Z::nx>(qp.D[k], wg, qp.C[k], w.WC, St_[k], false);
+          weightedTN<Z::ng, Z::nu, Z::nu>(qp.D[k], wg, qp.D[k], w.WD, Rt, true);
+        }
+      });
     }
   }
   return riccati_.factorize(qp.A, qp.B, Qt_, Rt_, St_, settings_.regularization,
                             settings_.max_regularization);
 }
 
-void RiccatiQpSolver::setComplementarityRhs(double sigma_mu, bool corrector) {
-  for (StageRows& w : rows_) {
-    for (int i = 0; i < w.n_sides; ++i)
-      w.rc[i] = sigma_mu - w.lam[i] * w.t[i] - (corrector ? w.dlam[i] * w.dt[i] : 0.0);
-    for (int i = w.n_hard; i < w.n_sides; ++i)
-      w.rcs[i] = sigma_mu - w.lams[i] * w.s[i] - (corrector ? w.dlams[i] * w.ds[i] : 0.0);
-  }
-}
-
-void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine) {
+void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine, double sigma_mu, bool corrector) {
   const int N = dims_.N;
-  // Condensed right-hand side of every stage.
+  // Complementarity right-hand sides (the corrector's with Mehrotra's second-order term from the
+  // predictor's step) and the condensed right-hand side of every stage, in one sweep.
   for (int k = 0; k <= N; ++k) {
     StageRows& w = rows_[k];
     const int nu = dims_.nu[k], nx = dims_.nx[k];
+    const int n = w.n_sides, h = w.n_hard;
+    for (int i = 0; i < n; ++i) w.rc[i] = sigma_mu - w.lam[i] * w.t[i] - (corrector ? w.dlam[i] * w.dt[i] : 0.0);
+    for (int i = h; i < n; ++i) w.rcs[i] = sigma_mu - w.lams[i] * w.s[i] - (corrector ? w.dlams[i] * w.ds[i] : 0.0);
     w.rho.setZero();
-    for (int i = 0; i < w.n_hard; ++i) w.rho[w.row[i]] += w.sign[i] * (w.rc[i] - w.lam[i] * w.rt[i]) / w.t[i];
-    for (int i = w.n_hard; i < w.n_sides; ++i) {
-      const double a = w.lam[i] / w.t[i];
-      const double rho = (w.rc[i] - w.lam[i] * w.rt[i]) / w.t[i];
-      w.rhos[i] = -w.rs[i] + rho + w.rcs[i] / w.s[i];
-      w.rho[w.row[i]] += w.sign[i] * (rho - a * w.rhos[i] * w.invds[i]);
+    for (int i = 0; i < h; ++i) w.rho[w.row[i]] += w.sign[i] * (w.rc[i] - w.lam[i] * w.rt[i]) * w.inv_t[i];
+    for (int i = h; i < n; ++i) {
+      const double rho = (w.rc[i] - w.lam[i] * w.rt[i]) * w.inv_t[i];
+      w.rhos[i] = -w.rs[i] + rho + w.rcs[i] * w.inv_s[i];
+      w.rho[w.row[i]] += w.sign[i] * (rho - w.a[i] * w.rhos[i] * w.invds[i]);
     }
     const double* rho_g = w.rho.data() + nu + nx;
     rt_[k] = rstat_u_[k] - w.rho.head(nu);
-    if (w.has_d) kernels::gemvT(qp.D[k], rho_g, rt_[k].data(), -1.0);
-    if (k == 0 && dims_.fixed_initial_state) {
-      qt_[k].setZero();  // x_0 is not a variable
-    } else {
-      qt_[k] = rstat_x_[k] - w.rho.segment(nu, nx);
-      kernels::gemvT(qp.C[k], rho_g, qt_[k].data(), -1.0);
-    }
+    forStage(k, [&](auto z) {
+      using Z = decltype(z);
+      if (w.has_d) kernels::gemvTN<Z::ng, Z::nu>(qp.D[k], rho_g, rt_[k].data(), -1.0);
+      if (k == 0 && dims_.fixed_initial_state) {
+        qt_[k].setZero();  // x_0 is not a variable
+      } else {
+        qt_[k] = rstat_x_[k] - w.rho.segment(nu, nx);
+        kernels::gemvTN<Z::ng, Z::nx>(qp.C[k], rho_g, qt_[k].data(), -1.0);
+      }
+    });
     if (k < N) bt_[k] = rdyn_[k];  // dx_{k+1} = A dx + B du + (A x + B u + b - x_{k+1})
   }
 
@@ -98,17 +102,18 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine) {
   // Recover the eliminated components.
   for (int k = 0; k <= N; ++k) {
     StageRows& w = rows_[k];
+    const int n = w.n_sides, h = w.n_hard;
     evalRows(qp, k, dx_[k], du_[k], w.dg);
-    for (int i = 0; i < w.n_hard; ++i) {
+    for (int i = 0; i < h; ++i) {
       w.dt[i] = w.sign[i] * w.dg[w.row[i]] + w.rt[i];
-      w.dlam[i] = (w.rc[i] - w.lam[i] * w.dt[i]) / w.t[i];
+      w.dlam[i] = (w.rc[i] - w.lam[i] * w.dt[i]) * w.inv_t[i];
     }
-    for (int i = w.n_hard; i < w.n_sides; ++i) {
+    for (int i = h; i < n; ++i) {
       const double sg = w.sign[i] * w.dg[w.row[i]];
-      w.ds[i] = (w.rhos[i] - (w.lam[i] / w.t[i]) * sg) * w.invds[i];
+      w.ds[i] = (w.rhos[i] - w.a[i] * sg) * w.invds[i];
       w.dt[i] = sg + w.ds[i] + w.rt[i];
-      w.dlam[i] = (w.rc[i] - w.lam[i] * w.dt[i]) / w.t[i];
-      w.dlams[i] = (w.rcs[i] - w.lams[i] * w.ds[i]) / w.s[i];
+      w.dlam[i] = (w.rc[i] - w.lam[i] * w.dt[i]) * w.inv_t[i];
+      w.dlams[i] = (w.rcs[i] - w.lams[i] * w.ds[i]) * w.inv_s[i];
     }
   }
   // Late iterations weigh active rows by lam / t ~ 1e12 and more; the rounding of G dw is then
@@ -124,6 +129,8 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine) {
 }
 
 double RiccatiQpSolver::maxStep() const {
+  // A branch per component that is almost never taken costs fewer instructions than a
+  // branch-free division per component (measured on the MPC's QPs).
   double alpha = std::numeric_limits<double>::infinity();
   const auto limit = [&alpha](const double* v, const double* dv, int begin, int end) {
     for (int i = begin; i < end; ++i)  // divide only where the step would cross zero first
@@ -155,6 +162,7 @@ void RiccatiQpSolver::takeStep(double alpha) {
     if (k < dims_.N) pi_[k] += alpha * dpi_[k];
     StageRows& w = rows_[k];
     const int n = w.n_sides, h = w.n_hard;
+    w.g += alpha * w.dg;  // the rows are linear: exact up to rounding, no product with C, D
     w.t.head(n) += alpha * w.dt.head(n);
     w.lam.head(n) += alpha * w.dlam.head(n);
     w.s.segment(h, n - h) += alpha * w.ds.segment(h, n - h);

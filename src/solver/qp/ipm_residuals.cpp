@@ -20,7 +20,7 @@ bool RiccatiQpSolver::computeResiduals(const OcpQp& qp) {
     StageRows& w = rows_[k];
     const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
     const bool x_fixed = (k == 0 && dims_.fixed_initial_state);
-    evalRows(qp, k, x_[k], u_[k], w.g);
+    // w.g, the rows at the iterate, is set by initialize() and kept up to date by takeStep().
     // Side i: t = sign (g - d) + s >= 0, and for soft sides z + zq s - lam - lam_s = 0.
     w.lam_row.setZero();
     for (int i = 0; i < w.n_sides; ++i) {
@@ -46,38 +46,46 @@ bool RiccatiQpSolver::computeResiduals(const OcpQp& qp) {
     // Multiplier part of the stationarity: E^T pi - G^T lam (alone it is the Farkas ray).
     Eigen::VectorXd& ray_u = ray_u_[k];
     Eigen::VectorXd& ray_x = ray_x_[k];
-    using namespace kernels;
     ray_u = -w.lam_row.head(nu);
     ray_x = -w.lam_row.segment(nu, nx);
-    if (w.has_d) gemvT(qp.D[k], lam_g.data(), ray_u.data(), -1.0);
-    gemvT(qp.C[k], lam_g.data(), ray_x.data(), -1.0);
-    if (k < N) {
-      gemvT(qp.B[k], pi_[k].data(), ray_u.data());
-      gemvT(qp.A[k], pi_[k].data(), ray_x.data());
-    }
-    if (k > 0) ray_x -= pi_[k - 1];
-    rstat_u_[k] = ray_u + qp.r[k];
-    gemv(qp.R[k], u_[k].data(), rstat_u_[k].data());
-    gemv(qp.S[k], x_[k].data(), rstat_u_[k].data());
-    stat = std::max(stat, infNorm(rstat_u_[k]));
-    ray = std::max(ray, infNorm(ray_u));
-    if (!x_fixed) {
-      rstat_x_[k] = ray_x + qp.q[k];
-      gemv(qp.Q[k], x_[k].data(), rstat_x_[k].data());
-      gemvT(qp.S[k], u_[k].data(), rstat_x_[k].data());
-      stat = std::max(stat, infNorm(rstat_x_[k]));
-      ray = std::max(ray, infNorm(ray_x));
-    } else if (ng > 0) {
-      // Constant part of the rows at the given x_0 (dg is scratch until the step is computed).
-      w.dg.tail(ng).noalias() = qp.C[k] * x_[k];
-      gap -= lam_g.dot(w.dg.tail(ng));
-    }
+    forStage(k, [&](auto z) {
+      using Z = decltype(z);
+      using namespace kernels;
+      constexpr int NX = Z::nx, NU = Z::nu, NG = Z::ng;
+      if (w.has_d) gemvTN<NG, NU>(qp.D[k], lam_g.data(), ray_u.data(), -1.0);
+      gemvTN<NG, NX>(qp.C[k], lam_g.data(), ray_x.data(), -1.0);
+      if (k < N) {
+        gemvTN<NX, NU>(qp.B[k], pi_[k].data(), ray_u.data());
+        gemvTN<NX, NX>(qp.A[k], pi_[k].data(), ray_x.data());
+      }
+      if (k > 0) ray_x -= pi_[k - 1];
+      rstat_u_[k] = ray_u + qp.r[k];
+      gemvN<NU, NU>(qp.R[k], u_[k].data(), rstat_u_[k].data());
+      gemvN<NU, NX>(qp.S[k], x_[k].data(), rstat_u_[k].data());
+      stat = std::max(stat, infNorm(rstat_u_[k]));
+      ray = std::max(ray, infNorm(ray_u));
+      if (!x_fixed) {
+        rstat_x_[k] = ray_x + qp.q[k];
+        gemvN<NX, NX>(qp.Q[k], x_[k].data(), rstat_x_[k].data());
+        gemvTN<NU, NX>(qp.S[k], u_[k].data(), rstat_x_[k].data());
+        stat = std::max(stat, infNorm(rstat_x_[k]));
+        ray = std::max(ray, infNorm(ray_x));
+      } else if (ng > 0) {
+        // Constant part of the rows at the given x_0 (dg is scratch until the step is computed).
+        w.dg.tail(ng).setZero();
+        gemvN<NG, NX>(qp.C[k], x_[k].data(), w.dg.data() + nu + nx);
+        gap -= lam_g.dot(w.dg.tail(ng));
+      }
+      if (k < N) {
+        Eigen::VectorXd& rd = rdyn_[k];
+        rd = qp.b[k] - x_[k + 1];
+        gemvN<NX, NX>(qp.A[k], x_[k].data(), rd.data());
+        gemvN<NX, NU>(qp.B[k], u_[k].data(), rd.data());
+      }
+    });
 
     if (k < N) {
-      Eigen::VectorXd& rd = rdyn_[k];
-      rd = qp.b[k] - x_[k + 1];
-      gemv(qp.A[k], x_[k].data(), rd.data());
-      gemv(qp.B[k], u_[k].data(), rd.data());
+      const Eigen::VectorXd& rd = rdyn_[k];
       eq = std::max(eq, infNorm(rd));
       mults = std::max(mults, infNorm(pi_[k]));
       gap += pi_[k].dot(qp.b[k]);

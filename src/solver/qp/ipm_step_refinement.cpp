@@ -67,7 +67,7 @@ void RiccatiQpSolver::refineStep(const OcpQp& qp) {
     const int nu = dims_.nu[k], nx = dims_.nx[k];
     w.rho.setZero();
     for (int i = w.n_hard; i < w.n_sides; ++i)
-      w.rho[w.row[i]] += w.sign[i] * (w.lam[i] / w.t[i]) * w.rsl[i] * w.invds[i];
+      w.rho[w.row[i]] += w.sign[i] * w.a[i] * w.rsl[i] * w.invds[i];
     rt_[k] = lin_res_u_[k] - w.rho.head(nu);
     if (w.has_d) kernels::gemvT(qp.D[k], w.rho.data() + nu + nx, rt_[k].data(), -1.0);
     qt_[k] = lin_res_x_[k] - w.rho.segment(nu, nx);
@@ -80,20 +80,21 @@ void RiccatiQpSolver::refineStep(const OcpQp& qp) {
     du_[k] += cu_[k];
     if (k < N) dpi_[k] += cpi_[k];
     StageRows& w = rows_[k];
-    evalRows(qp, k, cx_[k], cu_[k], w.dg);  // G times the correction
+    evalRows(qp, k, cx_[k], cu_[k], w.dgc);  // G times the correction
+    w.dg += w.dgc;
     for (int i = 0; i < w.n_hard; ++i) {
-      const double ct = w.sign[i] * w.dg[w.row[i]];
+      const double ct = w.sign[i] * w.dgc[w.row[i]];
       w.dt[i] += ct;
-      w.dlam[i] -= w.lam[i] * ct / w.t[i];
+      w.dlam[i] -= w.lam[i] * ct * w.inv_t[i];
     }
     for (int i = w.n_hard; i < w.n_sides; ++i) {
-      const double sg = w.sign[i] * w.dg[w.row[i]];
-      const double cs = (-w.rsl[i] - (w.lam[i] / w.t[i]) * sg) * w.invds[i];
+      const double sg = w.sign[i] * w.dgc[w.row[i]];
+      const double cs = (-w.rsl[i] - w.a[i] * sg) * w.invds[i];
       const double ct = sg + cs;
       w.dt[i] += ct;
-      w.dlam[i] -= w.lam[i] * ct / w.t[i];
+      w.dlam[i] -= w.lam[i] * ct * w.inv_t[i];
       w.ds[i] += cs;
-      w.dlams[i] -= w.lams[i] * cs / w.s[i];
+      w.dlams[i] -= w.lams[i] * cs * w.inv_s[i];
     }
   }
 }

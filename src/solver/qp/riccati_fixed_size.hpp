@@ -35,13 +35,16 @@ void condenseStage(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eig
   const typename Z::template CMap<typename Z::MatXU> b(B.data());
   const typename Z::template CMap<typename Z::MatUU> r(R.data());
   const typename Z::template CMap<typename Z::MatUX> s(S.data());
-  const typename Z::MatXX pa = p1 * a;
-  const typename Z::MatXU pb = p1 * b;
-  typename Z::MatUU re = r + b.transpose() * pb;
-  typename Z::MatXX pk = q + a.transpose() * pa;
-  typename Z::template Map<typename Z::MatUU>(Re.data()) = 0.5 * (re + re.transpose());
-  typename Z::template Map<typename Z::MatXX>(P.data()) = 0.5 * (pk + pk.transpose());
-  typename Z::template Map<typename Z::MatUX>(Lt.data()) = s + b.transpose() * pa;
+  const typename Z::MatXX pa = p1.lazyProduct(a);
+  const typename Z::MatXU pb = p1.lazyProduct(b);
+  // Symmetric results: the lower triangle only, mirrored (half the products of a full one).
+  typename Z::template Map<typename Z::MatUU> re(Re.data());
+  typename Z::template Map<typename Z::MatXX> pk(P.data());
+  for (int j = 0; j < NU; ++j)
+    for (int i = j; i < NU; ++i) re(i, j) = re(j, i) = 0.5 * (r(i, j) + r(j, i)) + b.col(i).dot(pb.col(j));
+  for (int j = 0; j < NX; ++j)
+    for (int i = j; i < NX; ++i) pk(i, j) = pk(j, i) = 0.5 * (q(i, j) + q(j, i)) + a.col(i).dot(pa.col(j));
+  typename Z::template Map<typename Z::MatUX>(Lt.data()).noalias() = s + b.transpose().lazyProduct(pa);
 }
 
 /// Lt = L^{-1} Lt and P -= Lt^T Lt (symmetrised) after the pivot block's Cholesky factor L.
@@ -50,11 +53,16 @@ void finishStage(const Eigen::MatrixXd& L, Eigen::MatrixXd& Lt, Eigen::MatrixXd*
   using Z = Sizes<NX, NU>;
   const typename Z::template CMap<typename Z::MatUU> l(L.data());
   typename Z::template Map<typename Z::MatUX> lt(Lt.data());
-  l.template triangularView<Eigen::Lower>().solveInPlace(lt);
+  for (int j = 0; j < NX; ++j)  // forward substitution, column by column (no blocked solver)
+    for (int i = 0; i < NU; ++i) {
+      double v = lt(i, j);
+      for (int m = 0; m < i; ++m) v -= l(i, m) * lt(m, j);
+      lt(i, j) = v / l(i, i);
+    }
   if (!P) return;
   typename Z::template Map<typename Z::MatXX> p(P->data());
-  const typename Z::MatXX pk = p - lt.transpose() * lt;
-  p = 0.5 * (pk + pk.transpose());
+  for (int j = 0; j < NX; ++j)
+    for (int i = j; i < NX; ++i) p(i, j) = p(j, i) = p(i, j) - lt.col(i).dot(lt.col(j));
 }
 
 /// Backward and forward sweeps of RiccatiRecursion::solve for a fixed initial state.

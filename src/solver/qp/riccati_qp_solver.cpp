@@ -28,9 +28,9 @@ RiccatiQpSolver::RiccatiQpSolver(const OcpQpDims& dims, const QpSettings& settin
     StageRows w;
     w.m = m;
     for (Eigen::VectorXd* v : {&w.sign, &w.d, &w.z, &w.zq, &w.t, &w.lam, &w.s, &w.lams, &w.dt, &w.dlam,
-                               &w.ds, &w.dlams, &w.rt, &w.rs, &w.rc, &w.rcs, &w.invds, &w.rhos, &w.rsl})
+                               &w.ds, &w.dlams, &w.rt, &w.rs, &w.rc, &w.rcs, &w.invds, &w.rhos, &w.rsl, &w.inv_t, &w.a, &w.inv_s})
       v->setZero(2 * m);  // at most both sides of every row
-    for (Eigen::VectorXd* v : {&w.g, &w.dg, &w.weight, &w.rho, &w.lam_row}) v->setZero(m);
+    for (Eigen::VectorXd* v : {&w.g, &w.dg, &w.dgc, &w.weight, &w.rho, &w.lam_row}) v->setZero(m);
     w.row.assign(2 * m, 0);
     w.upper.assign(2 * m, 0);
     w.WC.setZero(ng, nx);
@@ -107,18 +107,16 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
     double alpha = 1.0;
     if (pairs_ > 0) {
       // Predictor (affine) step, then Mehrotra's centring and second-order correction.
-      setComplementarityRhs(0.0, false);
-      computeStep(qp, false);
+      computeStep(qp, false, 0.0, false);
       const double alpha_aff = std::min(1.0, maxStep());
       const double mu_aff = complementarityAfter(alpha_aff);
       const double sigma = std::clamp(std::pow(mu_aff / mu_, 3.0), 0.0, 1.0);
       // Never aim far below the tolerance: products pushed to 1e-15 would make lam / t too
       // large for the factorisation while nothing is gained for termination.
-      setComplementarityRhs(std::max(sigma * mu_, 0.1 * s.tol_complementarity), true);
-      computeStep(qp, true);
+      computeStep(qp, true, std::max(sigma * mu_, 0.1 * s.tol_complementarity), true);
       alpha = std::min(1.0, s.fraction_to_boundary * maxStep());
     } else {
-      computeStep(qp, true);  // equality-constrained: one Newton step is exact
+      computeStep(qp, true, 0.0, false);  // equality-constrained: one Newton step is exact
     }
     stats_.riccati_time_s += secondsSince(linear_algebra);
     takeStep(alpha);
@@ -176,12 +174,14 @@ void RiccatiQpSolver::evalRows(const OcpQp& qp, int k, const Eigen::VectorXd& x,
   const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
   out.head(nu) = u;
   out.segment(nu, nx) = x;
-  if (ng > 0) {
+  if (ng == 0) return;
+  forStage(k, [&](auto z) {
+    using Z = decltype(z);
     double* g = out.data() + nu + nx;
     for (int i = 0; i < ng; ++i) g[i] = 0.0;
-    kernels::gemv(qp.C[k], x.data(), g);
-    if (rows_[k].has_d) kernels::gemv(qp.D[k], u.data(), g);
-  }
+    kernels::gemvN<Z::ng, Z::nx>(qp.C[k], x.data(), g);
+    if (rows_[k].has_d) kernels::gemvN<Z::ng, Z::nu>(qp.D[k], u.data(), g);
+  });
 }
 
 void RiccatiQpSolver::writeSolution(const OcpQp& qp, OcpQpSolution& sol) const {

@@ -11,6 +11,7 @@
 #include "solver/qp/ocp_qp.hpp"
 #include "solver/qp/qp_settings.hpp"
 #include "solver/qp/riccati_recursion.hpp"
+#include "solver/qp/small_dense_kernels.hpp"
 
 namespace codrive::solver {
 
@@ -49,7 +50,12 @@ class RiccatiQpSolver {
     Eigen::VectorXd invds;              ///< 1 / (soft slack Hessian after elimination)
     Eigen::VectorXd rhos;               ///< soft slack right-hand side
     Eigen::VectorXd rsl;                ///< soft stationarity residual of the step
-    Eigen::VectorXd g, dg;              ///< per row: values at the iterate / of the step
+    Eigen::VectorXd inv_t, a, inv_s;    ///< 1 / t, lam / t, 1 / s (soft): set once per iteration by
+                                        ///< factorize(), read by the condensing, the step recovery
+                                        ///< and the refinement
+    Eigen::VectorXd g, dg, dgc;         ///< per row: values at the iterate (kept up to date by
+                                        ///< takeStep: the rows are linear), of the step, of a
+                                        ///< refinement correction
     Eigen::VectorXd weight, rho;        ///< per row: condensed weight and right-hand side
     Eigen::VectorXd lam_row;            ///< per row: sum of sign lam (and of sign dlam in refinement)
     Eigen::MatrixXd WC, WD;             ///< diag(weight_g) C, diag(weight_g) D
@@ -58,6 +64,14 @@ class RiccatiQpSolver {
                                         ///< products are skipped)
   };
 
+  /// Calls f(kernels::StageSizes<...>{}) with compile-time sizes when stage k has the MPC's
+  /// (7 states, 3 inputs, 14 general rows, 7 states next), else with DynamicStage.
+  template <class F>
+  void forStage(int k, F&& f) const {
+    if (dims_.nx[k] == 7 && dims_.nu[k] == 3 && dims_.ng[k] == 14 && (k == dims_.N || dims_.nx[k + 1] == 7))
+      f(kernels::StageSizes<7, 3, 14>{});
+    else f(kernels::DynamicStage{});
+  }
   bool checkData(const OcpQp& qp);
   bool loadRows(const OcpQp& qp);
   void initialize(const OcpQp& qp, const OcpQpSolution& sol);
@@ -67,9 +81,9 @@ class RiccatiQpSolver {
   bool computeResiduals(const OcpQp& qp);
   bool infeasibilityCertified() const;
   bool factorize(const OcpQp& qp);
-  void setComplementarityRhs(double sigma_mu, bool corrector);
   /// Newton step for the current right-hand sides; `refine` allows iterative refinement.
-  void computeStep(const OcpQp& qp, bool refine);
+  /// Complementarity targets sigma_mu (the corrector adds the predictor's second-order term).
+  void computeStep(const OcpQp& qp, bool refine, double sigma_mu, bool corrector);
   /// Residual of the unreduced linearised KKT system at the step; returns its inf-norm.
   double linearizedResidual(const OcpQp& qp);
   /// Adds the correction that solves the linearised system for that residual.

@@ -115,4 +115,62 @@ inline void lowerTransposeSolve(const Eigen::MatrixXd& L, double* x) {
   }
 }
 
+/// Compile-time sizes of one stage (Eigen::Dynamic: known at run time only). The stage loops of
+/// the interior-point solver are written once on these; a stage of the sizes the MPC solves gets
+/// Eigen's unrolled fixed-size products, any other the loops above.
+template <int NX, int NU, int NG>
+struct StageSizes {
+  static constexpr int nx = NX, nu = NU, ng = NG;
+  static constexpr bool fixed = NX != Eigen::Dynamic && NU != Eigen::Dynamic && NG != Eigen::Dynamic;
+};
+using DynamicStage = StageSizes<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>;
+
+/// y += alpha A x with A of R x C (compile-time sizes, or Dynamic).
+template <int R, int C>
+inline void gemvN(const Eigen::MatrixXd& A, const double* x, double* y, double alpha = 1.0) {
+  if constexpr (R == Eigen::Dynamic || C == Eigen::Dynamic) {
+    gemv(A, x, y, alpha);
+  } else {
+    Eigen::Map<Eigen::Matrix<double, R, 1>>(y).noalias() +=
+        alpha * Eigen::Map<const Eigen::Matrix<double, R, C>>(A.data()).lazyProduct(Eigen::Map<const Eigen::Matrix<double, C, 1>>(x));
+  }
+}
+
+/// y += alpha A^T x with A of R x C.
+template <int R, int C>
+inline void gemvTN(const Eigen::MatrixXd& A, const double* x, double* y, double alpha = 1.0) {
+  if constexpr (R == Eigen::Dynamic || C == Eigen::Dynamic) {
+    gemvT(A, x, y, alpha);
+  } else {
+    Eigen::Map<Eigen::Matrix<double, C, 1>>(y).noalias() +=
+        alpha * Eigen::Map<const Eigen::Matrix<double, R, C>>(A.data()).transpose().lazyProduct(
+                    Eigen::Map<const Eigen::Matrix<double, R, 1>>(x));
+  }
+}
+
+/// C += A^T diag(w) B with A of R x CA, B of R x CB; symmetric: A = B, only then the result is
+/// mirrored to be exactly symmetric. WB (R x CB) is scratch for diag(w) B.
+template <int R, int CA, int CB>
+inline void weightedTN(const Eigen::MatrixXd& A, const double* w, const Eigen::MatrixXd& B, Eigen::MatrixXd& WB,
+                       Eigen::MatrixXd& C, bool symmetric) {
+  if constexpr (R == Eigen::Dynamic || CA == Eigen::Dynamic || CB == Eigen::Dynamic) {
+    const Eigen::Index r = B.rows();
+    for (Eigen::Index j = 0; j < B.cols(); ++j)
+      for (Eigen::Index i = 0; i < r; ++i) WB(i, j) = w[i] * B(i, j);
+    if (symmetric) symTN(A, WB, C);
+    else gemmTN(A, WB, C);
+  } else {
+    const Eigen::Map<const Eigen::Matrix<double, R, CA>> a(A.data());
+    const Eigen::Map<const Eigen::Matrix<double, R, CB>> b(B.data());
+    const Eigen::Matrix<double, R, CB> wb = Eigen::Map<const Eigen::Matrix<double, R, 1>>(w).asDiagonal() * b;
+    Eigen::Map<Eigen::Matrix<double, CA, CB>> c(C.data());
+    if (symmetric) {  // A = B: the lower triangle, mirrored
+      for (int j = 0; j < CB; ++j)
+        for (int i = j; i < CA; ++i) c(i, j) = c(j, i) = c(i, j) + a.col(i).dot(wb.col(j));
+    } else {
+      c.noalias() += a.transpose().lazyProduct(wb);
+    }
+  }
+}
+
 }  // namespace codrive::solver::kernels
