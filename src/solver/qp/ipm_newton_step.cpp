@@ -83,18 +83,20 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine, double sigma_mu,
       w.rho[w.row[i]] += w.sign[i] * (rho - w.a[i] * w.rhos[i] * w.invds[i]);
     }
     const double* rho_g = w.rho.data() + nu + nx;
-    rt_[k] = rstat_u_[k] - w.rho.head(nu);
     forStage(k, [&](auto z) {
       using Z = decltype(z);
-      if (w.has_d) kernels::gemvTN<Z::ng, Z::nu>(qp.D[k], rho_g, rt_[k].data(), -1.0);
+      using namespace kernels;
+      segmentN<Z::nu>(rt_[k], 0, nu) = segmentN<Z::nu>(rstat_u_[k], 0, nu) - segmentN<Z::nu>(w.rho, 0, nu);
+      if (w.has_d) gemvTN<Z::ng, Z::nu>(qp.D[k], rho_g, rt_[k].data(), -1.0);
       if (k == 0 && dims_.fixed_initial_state) {
         qt_[k].setZero();  // x_0 is not a variable
       } else {
-        qt_[k] = rstat_x_[k] - w.rho.segment(nu, nx);
-        kernels::gemvTN<Z::ng, Z::nx>(qp.C[k], rho_g, qt_[k].data(), -1.0);
+        segmentN<Z::nx>(qt_[k], 0, nx) = segmentN<Z::nx>(rstat_x_[k], 0, nx) - segmentN<Z::nx>(w.rho, nu, nx);
+        gemvTN<Z::ng, Z::nx>(qp.C[k], rho_g, qt_[k].data(), -1.0);
       }
+      // dx_{k+1} = A dx + B du + (A x + B u + b - x_{k+1})
+      if (k < N) segmentN<Z::nx>(bt_[k], 0, dims_.nx[k + 1]) = segmentN<Z::nx>(rdyn_[k], 0, dims_.nx[k + 1]);
     });
-    if (k < N) bt_[k] = rdyn_[k];  // dx_{k+1} = A dx + B du + (A x + B u + b - x_{k+1})
   }
 
   riccati_.solve(qp.A, qp.B, qt_, rt_, bt_, dx_, du_, dpi_);
@@ -130,17 +132,19 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine, double sigma_mu,
 
 double RiccatiQpSolver::maxStep() const {
   // A branch per component that is almost never taken costs fewer instructions than a
-  // branch-free division per component (measured on the MPC's QPs).
+  // branch-free division per component (measured on the MPC's QPs). Slack and multiplier of a
+  // pair share one sweep.
   double alpha = std::numeric_limits<double>::infinity();
-  const auto limit = [&alpha](const double* v, const double* dv, int begin, int end) {
-    for (int i = begin; i < end; ++i)  // divide only where the step would cross zero first
+  const auto limit = [&alpha](const double* v, const double* dv, const double* l, const double* dl, int begin,
+                              int end) {
+    for (int i = begin; i < end; ++i) {  // divide only where the step would cross zero first
       if (v[i] + alpha * dv[i] < 0.0) alpha = -v[i] / dv[i];
+      if (l[i] + alpha * dl[i] < 0.0) alpha = -l[i] / dl[i];
+    }
   };
   for (const StageRows& w : rows_) {
-    limit(w.t.data(), w.dt.data(), 0, w.n_sides);
-    limit(w.lam.data(), w.dlam.data(), 0, w.n_sides);
-    limit(w.s.data(), w.ds.data(), w.n_hard, w.n_sides);
-    limit(w.lams.data(), w.dlams.data(), w.n_hard, w.n_sides);
+    limit(w.t.data(), w.dt.data(), w.lam.data(), w.dlam.data(), 0, w.n_sides);
+    limit(w.s.data(), w.ds.data(), w.lams.data(), w.dlams.data(), w.n_hard, w.n_sides);
   }
   return alpha;
 }
@@ -157,16 +161,30 @@ double RiccatiQpSolver::complementarityAfter(double alpha) const {
 
 void RiccatiQpSolver::takeStep(double alpha) {
   for (int k = 0; k <= dims_.N; ++k) {
-    if (!(k == 0 && dims_.fixed_initial_state)) x_[k] += alpha * dx_[k];
-    u_[k] += alpha * du_[k];
-    if (k < dims_.N) pi_[k] += alpha * dpi_[k];
     StageRows& w = rows_[k];
+    const int nx = dims_.nx[k], nu = dims_.nu[k], m = w.m;
+    forStage(k, [&](auto z) {
+      using Z = decltype(z);
+      using kernels::segmentN;
+      constexpr int NM = Z::fixed ? Z::nx + Z::nu + Z::ng : Eigen::Dynamic;
+      if (!(k == 0 && dims_.fixed_initial_state)) segmentN<Z::nx>(x_[k], 0, nx) += alpha * segmentN<Z::nx>(dx_[k], 0, nx);
+      segmentN<Z::nu>(u_[k], 0, nu) += alpha * segmentN<Z::nu>(du_[k], 0, nu);
+      if (k < dims_.N) {
+        const int nx1 = dims_.nx[k + 1];
+        segmentN<Z::nx>(pi_[k], 0, nx1) += alpha * segmentN<Z::nx>(dpi_[k], 0, nx1);
+      }
+      // the rows are linear: exact up to rounding, no product with C, D
+      segmentN<NM>(w.g, 0, m) += alpha * segmentN<NM>(w.dg, 0, m);
+    });
     const int n = w.n_sides, h = w.n_hard;
-    w.g += alpha * w.dg;  // the rows are linear: exact up to rounding, no product with C, D
-    w.t.head(n) += alpha * w.dt.head(n);
-    w.lam.head(n) += alpha * w.dlam.head(n);
-    w.s.segment(h, n - h) += alpha * w.ds.segment(h, n - h);
-    w.lams.segment(h, n - h) += alpha * w.dlams.segment(h, n - h);
+    for (int i = 0; i < n; ++i) {
+      w.t[i] += alpha * w.dt[i];
+      w.lam[i] += alpha * w.dlam[i];
+    }
+    for (int i = h; i < n; ++i) {
+      w.s[i] += alpha * w.ds[i];
+      w.lams[i] += alpha * w.dlams[i];
+    }
   }
 }
 

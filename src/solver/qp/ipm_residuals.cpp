@@ -6,11 +6,6 @@
 #include "solver/qp/small_dense_kernels.hpp"
 
 namespace codrive::solver {
-namespace {
-
-double infNorm(const Eigen::VectorXd& v) { return v.lpNorm<Eigen::Infinity>(); }
-
-}  // namespace
 
 bool RiccatiQpSolver::computeResiduals(const OcpQp& qp) {
   const int N = dims_.N;
@@ -41,59 +36,68 @@ bool RiccatiQpSolver::computeResiduals(const OcpQp& qp) {
       mu_sum += lams * sl;
       ray = std::max(ray, w.lam[i] + lams);
     }
-    const auto lam_g = w.lam_row.tail(ng);
-
     // Multiplier part of the stationarity: E^T pi - G^T lam (alone it is the Farkas ray).
-    Eigen::VectorXd& ray_u = ray_u_[k];
-    Eigen::VectorXd& ray_x = ray_x_[k];
-    ray_u = -w.lam_row.head(nu);
-    ray_x = -w.lam_row.segment(nu, nx);
     forStage(k, [&](auto z) {
       using Z = decltype(z);
       using namespace kernels;
       constexpr int NX = Z::nx, NU = Z::nu, NG = Z::ng;
+      const auto lam_g = segmentN<NG>(w.lam_row, nu + nx, ng);
+      auto ray_u = segmentN<NU>(ray_u_[k], 0, nu);
+      auto ray_x = segmentN<NX>(ray_x_[k], 0, nx);
+      auto rstat_u = segmentN<NU>(rstat_u_[k], 0, nu);
+      auto rstat_x = segmentN<NX>(rstat_x_[k], 0, nx);
+      ray_u = -segmentN<NU>(w.lam_row, 0, nu);
+      ray_x = -segmentN<NX>(w.lam_row, nu, nx);
       if (w.has_d) gemvTN<NG, NU>(qp.D[k], lam_g.data(), ray_u.data(), -1.0);
       gemvTN<NG, NX>(qp.C[k], lam_g.data(), ray_x.data(), -1.0);
       if (k < N) {
         gemvTN<NX, NU>(qp.B[k], pi_[k].data(), ray_u.data());
         gemvTN<NX, NX>(qp.A[k], pi_[k].data(), ray_x.data());
       }
-      if (k > 0) ray_x -= pi_[k - 1];
-      rstat_u_[k] = ray_u + qp.r[k];
-      gemvN<NU, NU>(qp.R[k], u_[k].data(), rstat_u_[k].data());
-      gemvN<NU, NX>(qp.S[k], x_[k].data(), rstat_u_[k].data());
-      stat = std::max(stat, infNorm(rstat_u_[k]));
-      ray = std::max(ray, infNorm(ray_u));
+      if (k > 0) ray_x -= segmentN<NX>(pi_[k - 1], 0, nx);
+      rstat_u = ray_u + segmentN<NU>(qp.r[k], 0, nu);
+      gemvN<NU, NU>(qp.R[k], u_[k].data(), rstat_u.data());
+      gemvN<NU, NX>(qp.S[k], x_[k].data(), rstat_u.data());
+      if (nu > 0) {
+        stat = std::max(stat, rstat_u.cwiseAbs().maxCoeff());
+        ray = std::max(ray, ray_u.cwiseAbs().maxCoeff());
+      }
       if (!x_fixed) {
-        rstat_x_[k] = ray_x + qp.q[k];
-        gemvN<NX, NX>(qp.Q[k], x_[k].data(), rstat_x_[k].data());
-        gemvTN<NU, NX>(qp.S[k], u_[k].data(), rstat_x_[k].data());
-        stat = std::max(stat, infNorm(rstat_x_[k]));
-        ray = std::max(ray, infNorm(ray_x));
+        rstat_x = ray_x + segmentN<NX>(qp.q[k], 0, nx);
+        gemvN<NX, NX>(qp.Q[k], x_[k].data(), rstat_x.data());
+        gemvTN<NU, NX>(qp.S[k], u_[k].data(), rstat_x.data());
+        if (nx > 0) {
+          stat = std::max(stat, rstat_x.cwiseAbs().maxCoeff());
+          ray = std::max(ray, ray_x.cwiseAbs().maxCoeff());
+        }
       } else if (ng > 0) {
         // Constant part of the rows at the given x_0 (dg is scratch until the step is computed).
-        w.dg.tail(ng).setZero();
-        gemvN<NG, NX>(qp.C[k], x_[k].data(), w.dg.data() + nu + nx);
-        gap -= lam_g.dot(w.dg.tail(ng));
+        auto cx = segmentN<NG>(w.dg, nu + nx, ng);
+        cx.setZero();
+        gemvN<NG, NX>(qp.C[k], x_[k].data(), cx.data());
+        gap -= lam_g.dot(cx);
       }
-      if (k < N) {
-        Eigen::VectorXd& rd = rdyn_[k];
-        rd = qp.b[k] - x_[k + 1];
+      if (k < N) {  // sizes of the next stage (equal to this one's on a fixed-size stage)
+        const int nx1 = dims_.nx[k + 1];
+        auto rd = segmentN<NX>(rdyn_[k], 0, nx1);
+        const auto pi = segmentN<NX>(pi_[k], 0, nx1);
+        const auto b = segmentN<NX>(qp.b[k], 0, nx1);
+        rd = b - segmentN<NX>(x_[k + 1], 0, nx1);
         gemvN<NX, NX>(qp.A[k], x_[k].data(), rd.data());
         gemvN<NX, NU>(qp.B[k], u_[k].data(), rd.data());
+        if (nx1 > 0) {
+          eq = std::max(eq, rd.cwiseAbs().maxCoeff());
+          mults = std::max(mults, pi.cwiseAbs().maxCoeff());
+        }
+        gap += pi.dot(b);
+        if (x_fixed) {  // constant A_0 x_0 of the first dynamics (bt is scratch here)
+          auto ax = segmentN<NX>(bt_[k], 0, nx1);
+          ax.setZero();
+          gemvN<NX, NX>(qp.A[k], x_[k].data(), ax.data());
+          gap += pi.dot(ax);
+        }
       }
     });
-
-    if (k < N) {
-      const Eigen::VectorXd& rd = rdyn_[k];
-      eq = std::max(eq, infNorm(rd));
-      mults = std::max(mults, infNorm(pi_[k]));
-      gap += pi_[k].dot(qp.b[k]);
-      if (x_fixed) {  // constant A_0 x_0 of the first dynamics (bt is scratch here)
-        bt_[k].noalias() = qp.A[k] * x_[k];
-        gap += pi_[k].dot(bt_[k]);
-      }
-    }
   }
   stats_.residuals = QpResiduals{stat, eq, ineq, comp};
   mu_ = pairs_ > 0 ? mu_sum / pairs_ : 0.0;

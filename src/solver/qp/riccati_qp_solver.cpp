@@ -172,15 +172,16 @@ void RiccatiQpSolver::initialize(const OcpQp& qp, const OcpQpSolution& sol) {
 void RiccatiQpSolver::evalRows(const OcpQp& qp, int k, const Eigen::VectorXd& x,
                                const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
   const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
-  out.head(nu) = u;
-  out.segment(nu, nx) = x;
-  if (ng == 0) return;
   forStage(k, [&](auto z) {
     using Z = decltype(z);
-    double* g = out.data() + nu + nx;
-    for (int i = 0; i < ng; ++i) g[i] = 0.0;
-    kernels::gemvN<Z::ng, Z::nx>(qp.C[k], x.data(), g);
-    if (rows_[k].has_d) kernels::gemvN<Z::ng, Z::nu>(qp.D[k], u.data(), g);
+    using kernels::segmentN;
+    segmentN<Z::nu>(out, 0, nu) = segmentN<Z::nu>(u, 0, nu);
+    segmentN<Z::nx>(out, nu, nx) = segmentN<Z::nx>(x, 0, nx);
+    if (ng == 0) return;
+    auto g = segmentN<Z::ng>(out, nu + nx, ng);
+    g.setZero();
+    kernels::gemvN<Z::ng, Z::nx>(qp.C[k], x.data(), g.data());
+    if (rows_[k].has_d) kernels::gemvN<Z::ng, Z::nu>(qp.D[k], u.data(), g.data());
   });
 }
 

@@ -4,6 +4,8 @@
 // blocking, packing and dispatch; these loops let the compiler vectorise the column sweeps and
 // never allocate. Matrices are Eigen's column-major MatrixXd; vectors are raw pointers so that
 // segments of longer vectors can be passed.
+#include <type_traits>
+
 #include <Eigen/Dense>
 
 namespace codrive::solver::kernels {
@@ -124,6 +126,14 @@ struct StageSizes {
   static constexpr bool fixed = NX != Eigen::Dynamic && NU != Eigen::Dynamic && NG != Eigen::Dynamic;
 };
 using DynamicStage = StageSizes<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>;
+
+/// Segment [offset, offset + n) of a vector, of compile-time size N (or Dynamic); const in, const out.
+template <int N, class V>
+inline auto segmentN(V& v, Eigen::Index offset, Eigen::Index n) {
+  using M = Eigen::Matrix<double, N, 1>;
+  using Mapped = std::conditional_t<std::is_const_v<V>, const M, M>;
+  return Eigen::Map<Mapped>(v.data() + offset, n);
+}
 
 /// y += alpha A x with A of R x C (compile-time sizes, or Dynamic).
 template <int R, int C>
