@@ -37,9 +37,13 @@ solver:
   sqp_iterations_low_speed_1: 3  # below low_speed.dynamic_above_mps: each tick starts from the
                                  # line and the plan changes a lot from tick to tick, which one
                                  # iteration does not follow (a standing start, a recovery)
-  time_limit_s: 0.010       # no new SQP iteration after 10 ms of the 25 ms budget
+  time_limit_s: 0.010       # the solve's budget, 10 ms of the 25 ms tick (thread CPU time): no SQP
+                            # iteration starts after it, and a QP still running then stops there
+                            # (deadline: after a full iteration its point is kept, else the tick
+                            # falls back to the shifted previous plan)
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
-  qp_iterations_1: 50
+  qp_iterations_1: 50        # a safety net: the deadline bounds the time; a QP stopped by either
+                            # is no solution (the tick falls back to the shifted previous plan)
   reinit_after_failures_1: 3
 
 emergency:              # the safety layer: when it takes MPC-Curv's place, and the stop it then

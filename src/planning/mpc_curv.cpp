@@ -181,6 +181,7 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
   const solver::SqpStatus status = sqp_.solve(problem_, z_, xt_);
   const solver::SqpStats& st = sqp_.stats();
   plan_.status = std::string(solver::toString(status)) + "/" + solver::toString(st.qp_status);
+  plan_.outcome = status;
   plan_.solve_time_s = st.solve_time_s;
   plan_.sqp_iterations = st.iterations;
   plan_.qp_iterations = st.qp_iterations;
@@ -191,7 +192,7 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
   bool finite = true;
   for (const auto& zk : z_) finite = finite && zk.allFinite();
   finite = finite && xt_.allFinite();
-  plan_.ok = finite && (status == solver::SqpStatus::Converged || status == solver::SqpStatus::IterationLimit);
+  plan_.ok = finite && solver::succeeded(status);
   plan_.fallback = !plan_.ok;
   if (plan_.ok) {
     plan_.consecutive_failures = 0;

@@ -34,6 +34,7 @@ struct MpcPlan {
   bool fallback = false;           ///< the plan is the shifted previous one
   bool reinitialised = false;      ///< the warm start came from the TRO line
   std::string status;              ///< SQP / QP outcome
+  solver::SqpStatus outcome = solver::SqpStatus::NonFinite;  ///< this tick's SQP outcome
   std::string violation;           ///< worst constraint after the solve, "" if none
   int violation_stage = -1;
   double max_violation = 0.0;

@@ -106,6 +106,13 @@ nlohmann::json summaryJson(const sim::RunSummary& s, const nlohmann::json& setti
   j["tro_lap_time_s"] = s.tro_lap_time_s;
   j["mpc"] = {{"solves", s.mpc.count}, {"median_ms", s.mpc.median_ms}, {"p99_ms", s.mpc.p99_ms},
               {"max_ms", s.mpc.max_ms}, {"mean_ms", s.mpc.mean_ms}, {"failures", s.mpc_failures}};
+  // Steps per SQP outcome (every outcome listed, zeros included): converged, iteration_limit
+  // and deadline steps succeeded; qp_iteration_limit, qp_deadline, infeasible, qp_failure and
+  // non_finite ones fell back to the previous plan.
+  nlohmann::json outcomes = nlohmann::json::object();
+  for (int i = 0; i < solver::kSqpStatusCount; ++i)
+    outcomes[solver::toString(static_cast<solver::SqpStatus>(i))] = s.mpc_outcomes[static_cast<std::size_t>(i)];
+  j["mpc"]["outcomes"] = outcomes;
   j["llc"] = {{"ticks", s.llc.count}, {"median_ms", s.llc.median_ms}, {"max_ms", s.llc.max_ms}};
   j["emergency"] = {{"activations", s.emergency_activations}, {"time_s", s.emergency_time_s},
                     {"cause", s.emergency_cause}};

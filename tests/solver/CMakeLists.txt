@@ -9,4 +9,5 @@ codrive_add_test(solver_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/qp_failure_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/qp_allocation_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/qp_mpc_dump_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sqp_outcome_test.cpp
   LIBS codrive_solver)

@@ -86,13 +86,27 @@ TEST(QpFailure, IterationLimit) {
   EXPECT_TRUE(allFinite(sol.x) && allFinite(sol.u));
 }
 
-TEST(QpFailure, TimeLimit) {
+TEST(QpFailure, DeadlineReturnsTheBestIterate) {
   const OcpQp qp = testProblem();
-  QpSettings settings;
-  settings.time_limit_s = 0.0;
-  RiccatiQpSolver solver(qp.dims, settings);
-  OcpQpSolution sol(qp.dims);
-  EXPECT_EQ(solver.solve(qp, sol), QpStatus::Timeout);
+  for (const SolveClock clock : {SolveClock::ThreadCpu, SolveClock::Steady}) {
+    QpSettings settings;
+    settings.time_limit_s = 0.0;  // passed before the first iteration
+    settings.clock = clock;
+    RiccatiQpSolver solver(qp.dims, settings);
+    OcpQpSolution sol(qp.dims);
+    EXPECT_EQ(solver.solve(qp, sol), QpStatus::Deadline);
+    EXPECT_STREQ(toString(solver.stats().status), "deadline");
+    EXPECT_EQ(solver.stats().iterations, 0);
+    EXPECT_TRUE(allFinite(sol.x) && allFinite(sol.u) && allFinite(sol.pi));
+  }
+  // A deadline that is never reached changes nothing: the same solution as without one.
+  QpSettings generous;
+  generous.time_limit_s = 1e3;
+  RiccatiQpSolver with_deadline(qp.dims, generous), without(qp.dims);
+  OcpQpSolution a(qp.dims), b(qp.dims);
+  ASSERT_EQ(with_deadline.solve(qp, a), QpStatus::Solved);
+  ASSERT_EQ(without.solve(qp, b), QpStatus::Solved);
+  EXPECT_EQ(maxDifference(a.u, b.u), 0.0);
 }
 
 TEST(QpFailure, BadDimensionsThrowAtConstruction) {

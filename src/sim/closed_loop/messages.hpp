@@ -10,6 +10,7 @@
 #include "control/low_level_controller.hpp"
 #include "core/signals.hpp"
 #include "sim/car/car.hpp"
+#include "solver/sqp/sqp_solver.hpp"
 
 namespace codrive::sim {
 
@@ -17,6 +18,7 @@ namespace codrive::sim {
 struct PlanMessage {
   double t_s = 0.0;                  ///< tick time (the plan's first stage)
   bool ok = false;                   ///< this tick's solve succeeded
+  solver::SqpStatus outcome = solver::SqpStatus::NonFinite;  ///< how the solve ended
   int consecutive_failures = 0;
   double solve_time_s = 0.0;         ///< measured wall time of the solve
   double s_m = 0.0, n_m = 0.0, mu_rad = 0.0;  ///< the estimate in the centre-line frame

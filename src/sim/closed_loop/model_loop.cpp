@@ -94,6 +94,7 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
       mpc_times.push_back(plan->solve_time_s);
       sum.mpc_steps.push_back({t, plan->solve_time_s, plan->ok});
       if (!plan->ok) ++sum.mpc_failures;
+      sum.countMpcOutcome(plan->outcome);
       u = plan->u.front();
       if (opt.progress && step % (plant_per_mpc * 40) == 0)
         opt.progress(std::min(1.0, (laps.laps().size() + laps.s() / race.track->length()) / opt.laps));

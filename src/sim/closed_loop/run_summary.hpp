@@ -1,10 +1,12 @@
 #pragma once
 // What a closed-loop run reports (summary.json of the design contract) and logs (log.csv).
+#include <array>
 #include <string>
 #include <vector>
 
 #include "sim/car/car_params.hpp"
 #include "sim/closed_loop/lap_monitor.hpp"
+#include "solver/sqp/sqp_solver.hpp"
 
 namespace codrive::sim {
 
@@ -54,6 +56,9 @@ struct RunSummary {
   double tro_lap_time_s = 0.0;
   TimingStats mpc;
   int mpc_failures = 0;
+  /// MPC steps per SQP outcome, indexed by solver::SqpStatus (summary.json mpc.outcomes)
+  std::array<int, solver::kSqpStatusCount> mpc_outcomes{};
+  void countMpcOutcome(solver::SqpStatus s) { ++mpc_outcomes[static_cast<std::size_t>(s)]; }
   TimingStats llc;
   int emergency_activations = 0;   ///< times the safety layer took over
   double emergency_time_s = 0.0;

@@ -14,7 +14,6 @@ struct IpoptSettings {
   int max_iterations = 1000;
   double max_cpu_time_s = 120.0;
   int print_level = 0;                ///< 0 silent, 5 Ipopt's default log
-  bool warm_start = false;            ///< use the multipliers of the previous solve
   int threads = 2;                    ///< derivative evaluation threads
 };
 

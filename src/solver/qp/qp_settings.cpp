@@ -8,7 +8,7 @@ const char* toString(QpStatus status) {
     case QpStatus::MaxIterations: return "max_iterations";
     case QpStatus::Infeasible: return "infeasible";
     case QpStatus::NumericalFailure: return "numerical_failure";
-    case QpStatus::Timeout: return "timeout";
+    case QpStatus::Deadline: return "deadline";
   }
   return "unknown";
 }

@@ -2,11 +2,16 @@
 // Settings, outcome and per-call statistics of the OCP-QP interior-point solver.
 #include <limits>
 
+#include "solver/qp/solve_clock.hpp"
+
 namespace codrive::solver {
 
 struct QpSettings {
   int max_iterations = 50;        ///< interior-point iterations per solve (30-40 typical worst)
-  double time_limit_s = std::numeric_limits<double>::infinity();  ///< wall time per solve
+  /// Deadline: checked before every iteration; once this much time on `clock` has passed since
+  /// the solve started, it returns with status Deadline and the best iterate so far.
+  double time_limit_s = std::numeric_limits<double>::infinity();
+  SolveClock clock = SolveClock::ThreadCpu;
   // Termination (inf-norms). Each is relative to 1 + the size of the data it measures: gradients
   // for stationarity, b and x0 for equality, finite bounds for inequality.
   double tol_stationarity = 1e-8;
@@ -40,7 +45,10 @@ struct QpSettings {
 /// penalised soft rows: the QPs of MPC-Curv's real-time iteration.
 QpSettings realTimeQpSettings();
 
-enum class QpStatus { Solved, MaxIterations, Infeasible, NumericalFailure, Timeout };
+/// Solved: converged to the tolerances. MaxIterations, Deadline: stopped by a limit before that
+/// (not a solution). Infeasible: the hard constraints cannot be met. NumericalFailure: bad data
+/// or a factorisation that failed.
+enum class QpStatus { Solved, MaxIterations, Infeasible, NumericalFailure, Deadline };
 
 const char* toString(QpStatus status);
 

@@ -19,7 +19,7 @@ double secondsSince(Clock::time_point start) {
 }  // namespace
 
 RiccatiQpSolver::RiccatiQpSolver(const OcpQpDims& dims, const QpSettings& settings)
-    : dims_(dims), settings_(settings), riccati_(dims) {
+    : dims_(dims), settings_(settings), riccati_(dims), best_(dims) {
   const int N = dims_.N;
   for (int k = 0; k <= N; ++k) {
     const int nx = dims_.nx[k], nu = dims_.nu[k], ng = dims_.ng[k];
@@ -51,6 +51,7 @@ RiccatiQpSolver::RiccatiQpSolver(const OcpQpDims& dims, const QpSettings& settin
 
 QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
   const Clock::time_point start = Clock::now();
+  const double start_deadline_clock = clockSeconds(settings_.clock);
   stats_ = QpStats{};
   const auto finish = [&](QpStatus status, const char* message) {
     stats_.status = status;
@@ -92,13 +93,35 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
       writeSolution(qp, sol);
       return finish(QpStatus::Infeasible, "hard constraints cannot be met");
     }
+    // Under a deadline, keep the best iterate (largest scaled residual smallest) to return.
+    const bool deadline_set = std::isfinite(s.time_limit_s);
+    if (deadline_set) {
+      const double merit = std::max({res.stationarity / scale_stat_, res.equality / scale_eq_,
+                                     res.inequality / scale_ineq_, res.complementarity});
+      if (it == 0 || merit < best_merit_) {
+        best_merit_ = merit;
+        best_residuals_ = res;
+        best_mu_ = mu_;
+        writeSolution(qp, best_);
+      }
+    }
     if (it >= s.max_iterations) {
       writeSolution(qp, sol);
       return finish(QpStatus::MaxIterations, "iteration limit");
     }
-    if (secondsSince(start) > s.time_limit_s) {
-      writeSolution(qp, sol);
-      return finish(QpStatus::Timeout, "time limit");
+    if (deadline_set && clockSeconds(s.clock) - start_deadline_clock > s.time_limit_s) {
+      for (int k = 0; k <= dims_.N; ++k) {
+        sol.x[k] = best_.x[k];
+        sol.u[k] = best_.u[k];
+        if (k < dims_.N) sol.pi[k] = best_.pi[k];
+        sol.lam_lower[k] = best_.lam_lower[k];
+        sol.lam_upper[k] = best_.lam_upper[k];
+        sol.slack_lower[k] = best_.slack_lower[k];
+        sol.slack_upper[k] = best_.slack_upper[k];
+      }
+      stats_.residuals = best_residuals_;
+      mu_ = best_mu_;
+      return finish(QpStatus::Deadline, "deadline");
     }
 
     const Clock::time_point linear_algebra = Clock::now();

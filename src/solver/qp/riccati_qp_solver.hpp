@@ -23,7 +23,8 @@ class RiccatiQpSolver {
   /// Solves `qp`. With settings.warm_start, `sol` holds on entry the primal point (x, u) and
   /// dynamics multipliers to start from (e.g. the previous solution, shifted by the caller);
   /// slacks and inequality multipliers are re-centred from it. Never throws. On return `sol`
-  /// holds the last iterate, except after NumericalFailure, when it is left as it was.
+  /// holds the last iterate (after Deadline: the best one), except after NumericalFailure, when
+  /// it is left as it was.
   QpStatus solve(const OcpQp& qp, OcpQpSolution& sol);
 
   const QpStats& stats() const { return stats_; }
@@ -112,6 +113,9 @@ class RiccatiQpSolver {
   double max_row_weight_ = 0.0;                  ///< largest condensed row weight of the factorisation
   double scale_stat_ = 1.0, scale_eq_ = 1.0, scale_ineq_ = 1.0;
   double ray_residual_ = 0.0, ray_gap_ = 0.0, multiplier_norm_ = 0.0;
+  OcpQpSolution best_;                           ///< best iterate under a deadline
+  QpResiduals best_residuals_;
+  double best_merit_ = 0.0, best_mu_ = 0.0;
 };
 
 }  // namespace codrive::solver

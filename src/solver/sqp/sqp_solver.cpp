@@ -2,6 +2,7 @@
 
 #include "solver/qp/ocp_qp_io.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,10 +14,18 @@ const char* toString(SqpStatus s) {
   switch (s) {
     case SqpStatus::Converged: return "converged";
     case SqpStatus::IterationLimit: return "iteration_limit";
+    case SqpStatus::Deadline: return "deadline";
+    case SqpStatus::QpIterationLimit: return "qp_iteration_limit";
+    case SqpStatus::QpDeadline: return "qp_deadline";
+    case SqpStatus::Infeasible: return "infeasible";
     case SqpStatus::QpFailure: return "qp_failure";
     case SqpStatus::NonFinite: return "non_finite";
   }
   return "unknown";
+}
+
+bool succeeded(SqpStatus s) {
+  return s == SqpStatus::Converged || s == SqpStatus::IterationLimit || s == SqpStatus::Deadline;
 }
 
 namespace {
@@ -167,8 +176,13 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
   if (!xt.allFinite()) return finish(SqpStatus::NonFinite);
 
   SqpStatus status = SqpStatus::IterationLimit;
+  const double budget_start = clockSeconds(settings_.qp.clock);
+  const auto remaining = [&] { return settings_.time_limit_s - (clockSeconds(settings_.qp.clock) - budget_start); };
   for (int it = 0; it < settings_.max_iterations; ++it) {
-    if (it > 0 && since(t0) > settings_.time_limit_s) break;
+    if (it > 0 && remaining() <= 0.0) {
+      status = SqpStatus::Deadline;
+      break;
+    }
     const auto tl = Clock::now();
     linearize(p, z, xt);
     stats_.linearization_time_s += since(tl);
@@ -178,7 +192,7 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
       if (k < N_) sol_.u[k].setZero();
     }
     QpSettings qs = settings_.qp;
-    qs.time_limit_s = std::max(1e-3, settings_.time_limit_s - since(t0));
+    qs.time_limit_s = std::min(settings_.qp.time_limit_s, std::max(0.0, remaining()));
     qp_solver_.setSettings(qs);
     if (!dump_dir_.empty() && qp_calls_++ % 100 == 0)  // every 100th QP, for reproduction
       writeOcpQp(qp_, dump_dir_ + "/mpc_qp_" + std::to_string(qp_calls_ / 100) + ".txt");
@@ -187,10 +201,18 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
     stats_.qp_iterations += qp_solver_.stats().iterations;
     stats_.qp_time_s += qp_solver_.stats().solve_time_s;
     ++stats_.iterations;
-    if (qs_status != QpStatus::Solved && qs_status != QpStatus::MaxIterations) {
-      // Out of time after a good iteration: keep that iterate, as any real-time iteration would.
-      if (qs_status == QpStatus::Timeout && it > 0) break;
-      return finish(SqpStatus::QpFailure);
+    if (qs_status != QpStatus::Solved) {
+      // Out of time after a full iteration: keep that iterate, as any real-time iteration would.
+      if (qs_status == QpStatus::Deadline && it > 0) {
+        status = SqpStatus::Deadline;
+        break;
+      }
+      switch (qs_status) {
+        case QpStatus::MaxIterations: return finish(SqpStatus::QpIterationLimit);
+        case QpStatus::Deadline: return finish(SqpStatus::QpDeadline);
+        case QpStatus::Infeasible: return finish(SqpStatus::Infeasible);
+        default: return finish(SqpStatus::QpFailure);
+      }
     }
     for (int k = 0; k < N_; ++k)  // multipliers of the general rows g <= 0 (upper side)
       lam_g_[k] = sol_.lam_upper[k].tail(ng_) - sol_.lam_lower[k].tail(ng_);

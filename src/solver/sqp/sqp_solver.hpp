@@ -23,16 +23,26 @@ namespace codrive::solver {
 
 struct SqpSettings {
   int max_iterations = 1;          ///< 1 = real-time iteration
-  double time_limit_s = 0.010;     ///< no new iteration starts after this
+  /// Budget of one solve on qp.clock: no iteration starts after it, and each QP gets what is
+  /// left of it as its deadline, so a solve returns within the budget (plus one linearisation).
+  double time_limit_s = 0.010;
   double step_tolerance = 1e-6;    ///< stop when the largest scaled step is below this
   bool constraint_curvature = true; ///< add lam^T d2g (else the cost Hessian only)
-  double hessian_floor = 0.1;
-  int threads = 1;                 ///< linearisation threads (1 or 2)      ///< smallest eigenvalue kept in the convexified Hessian (scaled units)
+  double hessian_floor = 0.1;      ///< smallest eigenvalue kept in the convexified Hessian (scaled units)
   QpSettings qp{};
 };
 
-enum class SqpStatus { Converged, IterationLimit, QpFailure, NonFinite };
+/// Converged: the step fell below step_tolerance. IterationLimit: max_iterations ran (the
+/// real-time iteration's normal end). Deadline: the budget ran out after at least one full
+/// iteration, whose point is returned. The others took no step: the first QP stopped at its
+/// iteration limit (QpIterationLimit) or its deadline (QpDeadline), found the linearised hard
+/// constraints infeasible (Infeasible), or failed numerically (QpFailure); NonFinite: the start
+/// or a step was not finite.
+enum class SqpStatus { Converged, IterationLimit, Deadline, QpIterationLimit, QpDeadline, Infeasible, QpFailure, NonFinite };
+constexpr int kSqpStatusCount = 8;
 const char* toString(SqpStatus s);
+/// Converged, IterationLimit and Deadline return a new point; the others leave no usable one.
+bool succeeded(SqpStatus s);
 
 struct SqpStats {
   SqpStatus status = SqpStatus::NonFinite;

@@ -84,6 +84,7 @@ void MpcComponent::step(double t_s) {
   PlanMessage& m = message_;
   m.t_s = t_s;
   m.ok = plan.ok;
+  m.outcome = plan.outcome;
   m.consecutive_failures = plan.consecutive_failures;
   m.solve_time_s = plan.solve_time_s;
   m.s_m = f.s_m;

@@ -19,6 +19,7 @@ bool MetricsObserver::observe(double) {
     mpc_times_s_.push_back(p.solve_time_s);
     mpc_steps_.push_back({p.t_s, p.solve_time_s, p.ok});
     if (!p.ok) ++mpc_failures_;
+    ++mpc_outcomes_[static_cast<std::size_t>(p.outcome)];
   }
   if (links_.targets.sentCount() != targets_) {
     targets_ = links_.targets.sentCount();
@@ -61,6 +62,7 @@ bool MetricsObserver::observe(double) {
 
 void MetricsObserver::writeTo(RunSummary& s) const {
   s.mpc_failures = mpc_failures_;
+  s.mpc_outcomes = mpc_outcomes_;
   s.mpc_steps = mpc_steps_;
   s.emergency_activations = emergency_activations_;
   s.emergency_time_s = emergency_time_s_;

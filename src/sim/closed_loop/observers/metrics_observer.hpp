@@ -26,6 +26,7 @@ class MetricsObserver final : public Observer {
   std::vector<double> mpc_times_s_, llc_times_s_;
   std::vector<MpcStepRecord> mpc_steps_;
   int mpc_failures_ = 0, emergency_activations_ = 0;
+  std::array<int, solver::kSqpStatusCount> mpc_outcomes_{};
   bool in_emergency_ = false;
   double emergency_time_s_ = 0.0;
   TakeOver first_cause_ = TakeOver::kNone;
