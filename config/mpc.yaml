@@ -3,10 +3,13 @@ horizon:
   stages_1: 40          # T = 40 (the paper)
   rate_hz: 40.0         # 40 Hz update
   time_scaling_1: 1.5   # sigma: stage = 1.5 / 40 s, horizon 1.5 s (the paper)
-  rk2_substeps_1: 3     # RK2 steps per stage (the paper: one). One step of 37.5 ms is unstable for
-                        # the lateral modes below about 5 m/s (their time constant m v / 2 C_alpha
+  rk2_substeps_1: 3     # RK2 steps per slow stage (the paper: one). One step of 37.5 ms is unstable
+                        # for the lateral modes below about 5 m/s (their time constant m v / 2 C_alpha
                         # is 11 ms at 3 m/s; RK2 needs it above half the step): the launch then
                         # crawls at 2-4 m/s for 10-30 s. Three (12.5 ms) are stable from 1.7 m/s
+  rk2_substeps_below_mps: 8.0  # a stage is slow when its warm-start speed is below this (margin
+                               # over 5 m/s: the plan's speed changes from tick to tick); others
+                               # take one RK2 step, a third of the model evaluations
   terminal_n_band_m: 0.0  # the horizon ends within this band around the TRO line (soft)
 
 cost:                   # J = -s_dot + q_n n^2 + u^T R u + q_beta (beta_dyn - beta_kin)^2

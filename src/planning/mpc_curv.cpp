@@ -126,6 +126,8 @@ void MpcCurv::setPathData(const MpcEstimate& e) {
     const model::PathPoint pp{track_->curvature(s), track_->widthLeft(s), track_->widthRight(s), n_ref_.at(s)};
     problem_.setPath(k, pp);
     const model::State x = MpcProblem::stateOf(z_[k]);
+    // the warm start's speed: the stage's linearisation point
+    problem_.setSubsteps(k, x(X::kVx) < settings_.rk2_substeps_below_mps ? settings_.rk2_substeps : 1);
     const double sdot = std::clamp(model::progressRate(x, pp.kappa_radpm), 0.0, 100.0);
     s_pred_[k + 1] = s + sdot * dt;
   }

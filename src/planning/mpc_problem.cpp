@@ -22,7 +22,8 @@ MpcProblem::MpcProblem(const model::VehicleParams& vehicle, const MpcSettings& s
       settings_(settings),
       dt_(settings.stageTime_s()),
       bounds_(model::boxBounds(vehicle, -1.0, std::min(settings.vmax_mps, 90.0))),
-      path_(settings.horizon) {
+      path_(settings.horizon),
+      substeps_(settings.horizon, settings.rk2_substeps) {
   // Without torque vectoring M_tv is pinned to a hair's width around zero: an interior-point QP
   // cannot represent a variable whose two bounds coincide (no interior).
   if (!settings_.torque_vectoring) bounds_.u_lo(U::kMtv) = -1e-3, bounds_.u_hi(U::kMtv) = 1e-3;
@@ -51,7 +52,7 @@ Eigen::Matrix<T, kNx + kNg, 1> MpcProblem::stageFunctions(int k, const Eigen::Ma
   const model::PathPoint& pp = path_[k];
   // explicit midpoint rule (RK2), in sub-steps: a stage (37.5 ms) is close to the lateral
   // dynamics' time constant at low speed, beyond one RK2 step's stability region
-  const int m = settings_.rk2_substeps;
+  const int m = substeps_[k];
   const double h = dt_ / m;
   model::StateT<T> xs = x;
   for (int j = 0; j < m; ++j) {

@@ -25,6 +25,10 @@ class MpcProblem : public AdStageNlp<MpcProblem> {
     path_[k] = pp;
     if (k == 0) updateInitialExcess();
   }
+  /// RK2 steps of stage k (default: settings.rk2_substeps on every stage). Fixed while a tick
+  /// is solved, so the dynamics stay one smooth function of z.
+  void setSubsteps(int k, int substeps) { substeps_[k] = substeps; }
+  int substeps(int k) const { return substeps_[k]; }
   void setTerminalSpeed(double v_mps) { v_terminal_ = v_mps; }
   void setTerminalWidths(double left_m, double right_m) { terminal_left_ = left_m, terminal_right_ = right_m; }
   /// The TRO line's offset at the horizon's end: x_N is kept within terminal_n_band_m of it.
@@ -68,6 +72,7 @@ class MpcProblem : public AdStageNlp<MpcProblem> {
   double dt_;
   model::Bounds bounds_;
   std::vector<model::PathPoint> path_;
+  std::vector<int> substeps_;
   model::State x0_ = model::State::Zero();
   model::ConstraintsT<double> initial_excess_ = model::ConstraintsT<double>::Zero();
   double v_terminal_ = 1e9, terminal_left_ = 1e9, terminal_right_ = 1e9, terminal_n_ref_ = 0.0;

@@ -14,6 +14,7 @@ MpcSettings loadMpcSettings(const std::string& path) {
     s.rate_hz = h.number("rate_hz", 1.0, 1000.0);
     s.time_scaling = h.number("time_scaling_1", 0.1, 10.0);
     s.rk2_substeps = static_cast<int>(h.number("rk2_substeps_1", 1, 20));
+    s.rk2_substeps_below_mps = h.number("rk2_substeps_below_mps", 0.0, 1e3);
     s.terminal_n_band_m = h.number("terminal_n_band_m", 0.0, 100.0);
     h.finish();
   }

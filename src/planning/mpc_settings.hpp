@@ -14,7 +14,10 @@ struct MpcSettings {
   int horizon = 40;                 ///< T, stages
   double rate_hz = 40.0;            ///< controller update rate
   double time_scaling = 1.5;        ///< sigma: stage length = sigma / rate_hz
-  int rk2_substeps = 2;             ///< RK2 steps per stage
+  int rk2_substeps = 2;             ///< RK2 steps per stage below rk2_substeps_below_mps
+  /// A stage whose warm-start speed is below this integrates in rk2_substeps RK2 steps, one
+  /// above: a single step of a stage is unstable for the lateral modes only at low speed.
+  double rk2_substeps_below_mps = 8.0;
   /// The horizon ends within this band around the TRO line (soft): with the terminal speed it
   /// hands over to the TRO solution beyond the horizon, e.g. the set-up for a hairpin.
   double terminal_n_band_m = 0.3;
