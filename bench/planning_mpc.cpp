@@ -36,6 +36,8 @@ void BM_MpcClosedLoopLap(benchmark::State& state) {
   state.counters["p99_ms"] = s.mpc.p99_ms;
   state.counters["max_ms"] = s.mpc.max_ms;
   state.counters["failures"] = s.mpc_failures;
+  state.counters["qp_iterations_mean"] = s.mpc_qp_iterations_mean;
+  state.counters["qp_iterations_max"] = s.mpc_qp_iterations_max;
 }
 BENCHMARK(BM_MpcClosedLoopLap)->Unit(benchmark::kSecond)->Iterations(1);
 

@@ -45,6 +45,11 @@ solver:
                             # (deadline: after a full iteration its point is kept, else the tick
                             # falls back to the shifted previous plan)
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
+  qp_warm_start: false      # true: each QP starts from the previous tick's multipliers and slacks,
+                            # shifted with the trajectory. Measured (bench_mpc, 2 laps): 16.0 QP
+                            # iterations per tick warm (15.1 with a barrier of 0.1), 12.7 cold from
+                            # the central path: the previous tick's duals belong to another
+                            # linearisation and start the interior point off-centre
   qp_iterations_1: 50        # a safety net: the deadline bounds the time; a QP stopped by either
                             # is no solution (the tick falls back to the shifted previous plan)
   reinit_after_failures_1: 3

@@ -89,6 +89,7 @@ void MpcCurv::shiftWarmStart(double dt_shift_s, const MpcEstimate& e) {
   // New stage k sits at fractional index k + dt_shift / dt of the previous solution.
   const int n = settings_.horizon;
   const double f = std::max(0.0, dt_shift_s / settings_.stageTime_s());
+  sqp_.shiftDuals(f);  // the multipliers follow the trajectory
   auto prevState = [&](int k) -> Eigen::VectorXd { return k < n ? Eigen::VectorXd(z_prev_[k].head(kNx)) : xt_prev_; };
   for (int k = 0; k <= n; ++k) {
     const double q = k + f;
@@ -168,6 +169,7 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
   plan_.reinitialised = fresh;
   if (fresh) {
     initialiseFromLine(e);
+    sqp_.resetDuals();
     if (failing) plan_.consecutive_failures = 0;  // a slow start keeps counting failures
   } else {
     shiftWarmStart(e.t_s - t_prev_, e);

@@ -113,6 +113,8 @@ nlohmann::json summaryJson(const sim::RunSummary& s, const nlohmann::json& setti
   for (int i = 0; i < solver::kSqpStatusCount; ++i)
     outcomes[solver::toString(static_cast<solver::SqpStatus>(i))] = s.mpc_outcomes[static_cast<std::size_t>(i)];
   j["mpc"]["outcomes"] = outcomes;
+  j["mpc"]["qp_iterations_mean"] = s.mpc_qp_iterations_mean;
+  j["mpc"]["qp_iterations_max"] = s.mpc_qp_iterations_max;
   j["llc"] = {{"ticks", s.llc.count}, {"median_ms", s.llc.median_ms}, {"max_ms", s.llc.max_ms}};
   j["emergency"] = {{"activations", s.emergency_activations}, {"time_s", s.emergency_time_s},
                     {"cause", s.emergency_cause}};

@@ -19,6 +19,7 @@ struct PlanMessage {
   double t_s = 0.0;                  ///< tick time (the plan's first stage)
   bool ok = false;                   ///< this tick's solve succeeded
   solver::SqpStatus outcome = solver::SqpStatus::NonFinite;  ///< how the solve ended
+  int qp_iterations = 0;             ///< interior-point iterations of the tick's QPs
   int consecutive_failures = 0;
   double solve_time_s = 0.0;         ///< measured wall time of the solve
   double s_m = 0.0, n_m = 0.0, mu_rad = 0.0;  ///< the estimate in the centre-line frame

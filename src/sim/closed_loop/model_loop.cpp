@@ -74,6 +74,7 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
   const int plant_per_mpc = static_cast<int>(std::lround(1.0 / (mpc_settings.rate_hz * dt_plant)));
   const double t_max = 60.0 + 4.0 * opt.laps * std::max(race.tro.lap_time_s, 5.0);
   std::vector<double> mpc_times;
+  long qp_iterations = 0;
   model::Input u = model::Input::Zero();
   double s_track = 0.0;
   double t = 0.0;
@@ -95,6 +96,8 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
       sum.mpc_steps.push_back({t, plan->solve_time_s, plan->ok});
       if (!plan->ok) ++sum.mpc_failures;
       sum.countMpcOutcome(plan->outcome);
+      qp_iterations += plan->qp_iterations;
+      sum.mpc_qp_iterations_max = std::max(sum.mpc_qp_iterations_max, plan->qp_iterations);
       u = plan->u.front();
       if (opt.progress && step % (plant_per_mpc * 40) == 0)
         opt.progress(std::min(1.0, (laps.laps().size() + laps.s() / race.track->length()) / opt.laps));
@@ -142,6 +145,7 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
     }
     if (sum.stopAfterStep(laps, opt.laps, opt.abort_excess_m, t, t_max)) break;
   }
+  sum.mpc_qp_iterations_mean = mpc_times.empty() ? 0.0 : static_cast<double>(qp_iterations) / mpc_times.size();
   sum.close(laps, std::move(mpc_times), t, std::chrono::duration<double>(Clock::now() - wall0).count());
   return sum;
 }

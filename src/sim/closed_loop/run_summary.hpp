@@ -59,6 +59,8 @@ struct RunSummary {
   /// MPC steps per SQP outcome, indexed by solver::SqpStatus (summary.json mpc.outcomes)
   std::array<int, solver::kSqpStatusCount> mpc_outcomes{};
   void countMpcOutcome(solver::SqpStatus s) { ++mpc_outcomes[static_cast<std::size_t>(s)]; }
+  double mpc_qp_iterations_mean = 0.0;  ///< QP iterations per MPC step (summary.json mpc)
+  int mpc_qp_iterations_max = 0;
   TimingStats llc;
   int emergency_activations = 0;   ///< times the safety layer took over
   double emergency_time_s = 0.0;

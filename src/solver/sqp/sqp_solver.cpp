@@ -89,7 +89,10 @@ void SqpSolver::linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorX
     w.hess.setZero();
     w.hess.topLeftCorner(nx_, nx_).noalias() =
         w.eig_x.eigenvectors() * w.ev.head(nx_).asDiagonal() * w.eig_x.eigenvectors().transpose();
-    for (int i = 0; i < nu_; ++i) w.hess(nx_ + i, nx_ + i) = std::max(w.sym(nx_ + i, nx_ + i), settings_.hessian_floor);
+    // the input block keeps the cost's own R: the floor is added to it as a proximal term
+    // (a max would replace every input weight below the floor by the floor)
+    for (int i = 0; i < nu_; ++i)
+      w.hess(nx_ + i, nx_ + i) = std::max(w.sym(nx_ + i, nx_ + i), 0.0) + settings_.hessian_floor;
   } else {
     w.eig.compute(w.sym);
     w.ev = w.eig.eigenvalues().cwiseMax(settings_.hessian_floor);
@@ -161,6 +164,31 @@ void SqpSolver::measureViolation(const OcpNlp& p, const std::vector<Eigen::Vecto
     }
   }
   (void)xt;
+}
+
+void SqpSolver::resetDuals() {
+  for (auto& v : sol_.pi) v.setZero();
+  for (auto& v : lam_g_) v.setZero();
+  for (auto* vs : {&sol_.lam_lower, &sol_.lam_upper, &sol_.slack_lower, &sol_.slack_upper})
+    for (auto& v : *vs) v.setZero();
+}
+
+void SqpSolver::shiftDuals(double stages) {
+  const double f = std::max(0.0, stages);
+  if (f == 0.0) return;
+  // in place, forwards: new stage k reads old stages i >= k only
+  const auto shift = [&](std::vector<Eigen::VectorXd>& v, int n) {
+    for (int k = 0; k < n; ++k) {
+      const double q = k + f;
+      const int i = std::min(static_cast<int>(std::floor(q)), n - 1);
+      const double w = i + 1 < n ? q - i : 0.0;
+      if (i + 1 < n) v[k] = (1.0 - w) * v[i] + w * v[i + 1];  // coefficient-wise: i >= k is safe
+      else v[k] = v[n - 1];
+    }
+  };
+  shift(sol_.pi, N_);
+  shift(lam_g_, N_);
+  for (auto* v : {&sol_.lam_lower, &sol_.lam_upper, &sol_.slack_lower, &sol_.slack_upper}) shift(*v, N_);
 }
 
 SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eigen::VectorXd& xt) {

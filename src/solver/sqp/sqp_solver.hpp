@@ -8,7 +8,8 @@
 // Hessian: the exact Hessian of the stage cost plus the path constraints' curvature weighted by
 // the multipliers of the previous QP (the dynamics' curvature is left out: it costs most to
 // differentiate twice and matters least), projected per stage onto the matrices whose
-// eigenvalues are at least `hessian_floor`. Without the constraint curvature the iteration is a
+// eigenvalues are at least `hessian_floor` (inputs entering separably, as MPC-Curv's: the floor
+// is added to their curvature, so the cost's own R is kept). Without the constraint curvature the iteration is a
 // sequential *linear* program along the friction ellipse, and its steps jump between vertices;
 // the floor is a proximal term that keeps each real-time step near the shifted warm start.
 #include <Eigen/Dense>
@@ -67,6 +68,12 @@ class SqpSolver {
   /// fixed by equal bounds (the measured state). Never throws.
   SqpStatus solve(const OcpNlp& problem, std::vector<Eigen::VectorXd>& z, Eigen::VectorXd& x_terminal);
   const SqpStats& stats() const { return stats_; }
+  /// Moves the QP's multipliers and slacks (the warm start of the next QP when settings.qp.warm_start)
+  /// and the constraint-curvature multipliers by `stages` (>= 0, fractional: interpolated), as
+  /// the caller shifted its trajectory; the last stages hold the previous horizon's end.
+  void shiftDuals(double stages);
+  /// Forgets the multipliers (a trajectory that does not continue the previous one).
+  void resetDuals();
   SqpSettings& settings() { return settings_; }
 
  private:

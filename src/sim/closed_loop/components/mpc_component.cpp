@@ -85,6 +85,7 @@ void MpcComponent::step(double t_s) {
   m.t_s = t_s;
   m.ok = plan.ok;
   m.outcome = plan.outcome;
+  m.qp_iterations = plan.qp_iterations;
   m.consecutive_failures = plan.consecutive_failures;
   m.solve_time_s = plan.solve_time_s;
   m.s_m = f.s_m;

@@ -20,6 +20,8 @@ bool MetricsObserver::observe(double) {
     mpc_steps_.push_back({p.t_s, p.solve_time_s, p.ok});
     if (!p.ok) ++mpc_failures_;
     ++mpc_outcomes_[static_cast<std::size_t>(p.outcome)];
+    qp_iterations_ += p.qp_iterations;
+    qp_iterations_max_ = std::max(qp_iterations_max_, p.qp_iterations);
   }
   if (links_.targets.sentCount() != targets_) {
     targets_ = links_.targets.sentCount();
@@ -63,6 +65,8 @@ bool MetricsObserver::observe(double) {
 void MetricsObserver::writeTo(RunSummary& s) const {
   s.mpc_failures = mpc_failures_;
   s.mpc_outcomes = mpc_outcomes_;
+  s.mpc_qp_iterations_mean = mpc_times_s_.empty() ? 0.0 : static_cast<double>(qp_iterations_) / mpc_times_s_.size();
+  s.mpc_qp_iterations_max = qp_iterations_max_;
   s.mpc_steps = mpc_steps_;
   s.emergency_activations = emergency_activations_;
   s.emergency_time_s = emergency_time_s_;

@@ -27,6 +27,8 @@ class MetricsObserver final : public Observer {
   std::vector<MpcStepRecord> mpc_steps_;
   int mpc_failures_ = 0, emergency_activations_ = 0;
   std::array<int, solver::kSqpStatusCount> mpc_outcomes_{};
+  long qp_iterations_ = 0;
+  int qp_iterations_max_ = 0;
   bool in_emergency_ = false;
   double emergency_time_s_ = 0.0;
   TakeOver first_cause_ = TakeOver::kNone;
