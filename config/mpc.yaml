@@ -3,10 +3,13 @@ horizon:
   stages_1: 40          # T = 40 (the paper)
   rate_hz: 40.0         # 40 Hz update
   time_scaling_1: 1.5   # sigma: stage = 1.5 / 40 s, horizon 1.5 s (the paper)
-  rk2_substeps_1: 3     # RK2 steps per stage (the paper: one). One step of 37.5 ms is unstable for
-                        # the lateral modes below about 5 m/s (their time constant m v / 2 C_alpha
+  rk2_substeps_1: 3     # RK2 steps per slow stage (the paper: one). One step of 37.5 ms is unstable
+                        # for the lateral modes below about 5 m/s (their time constant m v / 2 C_alpha
                         # is 11 ms at 3 m/s; RK2 needs it above half the step): the launch then
                         # crawls at 2-4 m/s for 10-30 s. Three (12.5 ms) are stable from 1.7 m/s
+  rk2_substeps_below_mps: 8.0  # a stage is slow when its warm-start speed is below this (margin
+                               # over 5 m/s: the plan's speed changes from tick to tick); others
+                               # take one RK2 step, a third of the model evaluations
   terminal_n_band_m: 0.0  # the horizon ends within this band around the TRO line (soft)
 
 cost:                   # J = -s_dot + q_n n^2 + u^T R u + q_beta (beta_dyn - beta_kin)^2
@@ -37,9 +40,18 @@ solver:
   sqp_iterations_low_speed_1: 3  # below low_speed.dynamic_above_mps: each tick starts from the
                                  # line and the plan changes a lot from tick to tick, which one
                                  # iteration does not follow (a standing start, a recovery)
-  time_limit_s: 0.010       # no new SQP iteration after 10 ms of the 25 ms budget
+  time_limit_s: 0.010       # the solve's budget, 10 ms of the 25 ms tick (thread CPU time): no SQP
+                            # iteration starts after it, and a QP still running then stops there
+                            # (deadline: after a full iteration its point is kept, else the tick
+                            # falls back to the shifted previous plan)
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
-  qp_iterations_1: 50
+  qp_warm_start: false      # true: each QP starts from the previous tick's multipliers and slacks,
+                            # shifted with the trajectory. Measured (bench_mpc, 2 laps): 16.0 QP
+                            # iterations per tick warm (15.1 with a barrier of 0.1), 12.7 cold from
+                            # the central path: the previous tick's duals belong to another
+                            # linearisation and start the interior point off-centre
+  qp_iterations_1: 50        # a safety net: the deadline bounds the time; a QP stopped by either
+                            # is no solution (the tick falls back to the shifted previous plan)
   reinit_after_failures_1: 3
 
 emergency:              # the safety layer: when it takes MPC-Curv's place, and the stop it then

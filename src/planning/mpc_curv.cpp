@@ -92,6 +92,7 @@ void MpcCurv::shiftWarmStart(double dt_shift_s, const MpcEstimate& e) {
   // New stage k sits at fractional index k + dt_shift / dt of the previous solution.
   const int n = settings_.horizon;
   const double f = std::max(0.0, dt_shift_s / settings_.stageTime_s());
+  sqp_.shiftDuals(f);  // the multipliers follow the trajectory
   auto prevState = [&](int k) -> Eigen::VectorXd { return k < n ? Eigen::VectorXd(z_prev_[k].head(kNx)) : xt_prev_; };
   for (int k = 0; k <= n; ++k) {
     const double q = k + f;
@@ -129,6 +130,8 @@ void MpcCurv::setPathData(const MpcEstimate& e) {
     const model::PathPoint pp{track_->curvature(s), track_->widthLeft(s), track_->widthRight(s), n_ref_.at(s)};
     problem_.setPath(k, pp);
     const model::State x = MpcProblem::stateOf(z_[k]);
+    // the warm start's speed: the stage's linearisation point
+    problem_.setSubsteps(k, x(X::kVx) < settings_.rk2_substeps_below_mps ? settings_.rk2_substeps : 1);
     const double sdot = std::clamp(model::progressRate(x, pp.kappa_radpm), 0.0, 100.0);
     s_pred_[k + 1] = s + sdot * dt;
   }
@@ -169,6 +172,7 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
   plan_.reinitialised = fresh;
   if (fresh) {
     initialiseFromLine(e);
+    sqp_.resetDuals();
     if (failing) plan_.consecutive_failures = 0;  // a slow start keeps counting failures
   } else {
     shiftWarmStart(e.t_s - t_prev_, e);
@@ -184,6 +188,7 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
   const solver::SqpStatus status = sqp_.solve(problem_, z_, xt_);
   const solver::SqpStats& st = sqp_.stats();
   plan_.status = std::string(solver::toString(status)) + "/" + solver::toString(st.qp_status);
+  plan_.outcome = status;
   plan_.solve_time_s = st.solve_time_s;
   plan_.sqp_iterations = st.iterations;
   plan_.qp_iterations = st.qp_iterations;
@@ -194,7 +199,7 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
   bool finite = true;
   for (const auto& zk : z_) finite = finite && zk.allFinite();
   finite = finite && xt_.allFinite();
-  plan_.ok = finite && (status == solver::SqpStatus::Converged || status == solver::SqpStatus::IterationLimit);
+  plan_.ok = finite && solver::succeeded(status);
   plan_.fallback = !plan_.ok;
   if (plan_.ok) {
     plan_.consecutive_failures = 0;

@@ -19,7 +19,7 @@ double secondsSince(Clock::time_point start) {
 }  // namespace
 
 RiccatiQpSolver::RiccatiQpSolver(const OcpQpDims& dims, const QpSettings& settings)
-    : dims_(dims), settings_(settings), riccati_(dims) {
+    : dims_(dims), settings_(settings), riccati_(dims), best_(dims) {
   const int N = dims_.N;
   for (int k = 0; k <= N; ++k) {
     const int nx = dims_.nx[k], nu = dims_.nu[k], ng = dims_.ng[k];
@@ -28,9 +28,9 @@ RiccatiQpSolver::RiccatiQpSolver(const OcpQpDims& dims, const QpSettings& settin
     StageRows w;
     w.m = m;
     for (Eigen::VectorXd* v : {&w.sign, &w.d, &w.z, &w.zq, &w.t, &w.lam, &w.s, &w.lams, &w.dt, &w.dlam,
-                               &w.ds, &w.dlams, &w.rt, &w.rs, &w.rc, &w.rcs, &w.invds, &w.rhos, &w.rsl})
+                               &w.ds, &w.dlams, &w.rt, &w.rs, &w.rc, &w.rcs, &w.invds, &w.rhos, &w.rsl, &w.inv_t, &w.a, &w.inv_s})
       v->setZero(2 * m);  // at most both sides of every row
-    for (Eigen::VectorXd* v : {&w.g, &w.dg, &w.weight, &w.rho, &w.lam_row}) v->setZero(m);
+    for (Eigen::VectorXd* v : {&w.g, &w.dg, &w.dgc, &w.weight, &w.rho, &w.lam_row}) v->setZero(m);
     w.row.assign(2 * m, 0);
     w.upper.assign(2 * m, 0);
     w.WC.setZero(ng, nx);
@@ -51,6 +51,7 @@ RiccatiQpSolver::RiccatiQpSolver(const OcpQpDims& dims, const QpSettings& settin
 
 QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
   const Clock::time_point start = Clock::now();
+  const double start_deadline_clock = clockSeconds(settings_.clock);
   stats_ = QpStats{};
   const auto finish = [&](QpStatus status, const char* message) {
     stats_.status = status;
@@ -92,13 +93,35 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
       writeSolution(qp, sol);
       return finish(QpStatus::Infeasible, "hard constraints cannot be met");
     }
+    // Under a deadline, keep the best iterate (largest scaled residual smallest) to return.
+    const bool deadline_set = std::isfinite(s.time_limit_s);
+    if (deadline_set) {
+      const double merit = std::max({res.stationarity / scale_stat_, res.equality / scale_eq_,
+                                     res.inequality / scale_ineq_, res.complementarity});
+      if (it == 0 || merit < best_merit_) {
+        best_merit_ = merit;
+        best_residuals_ = res;
+        best_mu_ = mu_;
+        writeSolution(qp, best_);
+      }
+    }
     if (it >= s.max_iterations) {
       writeSolution(qp, sol);
       return finish(QpStatus::MaxIterations, "iteration limit");
     }
-    if (secondsSince(start) > s.time_limit_s) {
-      writeSolution(qp, sol);
-      return finish(QpStatus::Timeout, "time limit");
+    if (deadline_set && clockSeconds(s.clock) - start_deadline_clock > s.time_limit_s) {
+      for (int k = 0; k <= dims_.N; ++k) {
+        sol.x[k] = best_.x[k];
+        sol.u[k] = best_.u[k];
+        if (k < dims_.N) sol.pi[k] = best_.pi[k];
+        sol.lam_lower[k] = best_.lam_lower[k];
+        sol.lam_upper[k] = best_.lam_upper[k];
+        sol.slack_lower[k] = best_.slack_lower[k];
+        sol.slack_upper[k] = best_.slack_upper[k];
+      }
+      stats_.residuals = best_residuals_;
+      mu_ = best_mu_;
+      return finish(QpStatus::Deadline, "deadline");
     }
 
     const Clock::time_point linear_algebra = Clock::now();
@@ -107,18 +130,16 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
     double alpha = 1.0;
     if (pairs_ > 0) {
       // Predictor (affine) step, then Mehrotra's centring and second-order correction.
-      setComplementarityRhs(0.0, false);
-      computeStep(qp, false);
+      computeStep(qp, false, 0.0, false);
       const double alpha_aff = std::min(1.0, maxStep());
       const double mu_aff = complementarityAfter(alpha_aff);
       const double sigma = std::clamp(std::pow(mu_aff / mu_, 3.0), 0.0, 1.0);
       // Never aim far below the tolerance: products pushed to 1e-15 would make lam / t too
       // large for the factorisation while nothing is gained for termination.
-      setComplementarityRhs(std::max(sigma * mu_, 0.1 * s.tol_complementarity), true);
-      computeStep(qp, true);
+      computeStep(qp, true, std::max(sigma * mu_, 0.1 * s.tol_complementarity), true);
       alpha = std::min(1.0, s.fraction_to_boundary * maxStep());
     } else {
-      computeStep(qp, true);  // equality-constrained: one Newton step is exact
+      computeStep(qp, true, 0.0, false);  // equality-constrained: one Newton step is exact
     }
     stats_.riccati_time_s += secondsSince(linear_algebra);
     takeStep(alpha);
@@ -174,14 +195,17 @@ void RiccatiQpSolver::initialize(const OcpQp& qp, const OcpQpSolution& sol) {
 void RiccatiQpSolver::evalRows(const OcpQp& qp, int k, const Eigen::VectorXd& x,
                                const Eigen::VectorXd& u, Eigen::VectorXd& out) const {
   const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
-  out.head(nu) = u;
-  out.segment(nu, nx) = x;
-  if (ng > 0) {
-    double* g = out.data() + nu + nx;
-    for (int i = 0; i < ng; ++i) g[i] = 0.0;
-    kernels::gemv(qp.C[k], x.data(), g);
-    if (rows_[k].has_d) kernels::gemv(qp.D[k], u.data(), g);
-  }
+  forStage(k, [&](auto z) {
+    using Z = decltype(z);
+    using kernels::segmentN;
+    segmentN<Z::nu>(out, 0, nu) = segmentN<Z::nu>(u, 0, nu);
+    segmentN<Z::nx>(out, nu, nx) = segmentN<Z::nx>(x, 0, nx);
+    if (ng == 0) return;
+    auto g = segmentN<Z::ng>(out, nu + nx, ng);
+    g.setZero();
+    kernels::gemvN<Z::ng, Z::nx>(qp.C[k], x.data(), g.data());
+    if (rows_[k].has_d) kernels::gemvN<Z::ng, Z::nu>(qp.D[k], u.data(), g.data());
+  });
 }
 
 void RiccatiQpSolver::writeSolution(const OcpQp& qp, OcpQpSolution& sol) const {

@@ -2,6 +2,7 @@
 
 #include "solver/qp/ocp_qp_io.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,10 +14,18 @@ const char* toString(SqpStatus s) {
   switch (s) {
     case SqpStatus::Converged: return "converged";
     case SqpStatus::IterationLimit: return "iteration_limit";
+    case SqpStatus::Deadline: return "deadline";
+    case SqpStatus::QpIterationLimit: return "qp_iteration_limit";
+    case SqpStatus::QpDeadline: return "qp_deadline";
+    case SqpStatus::Infeasible: return "infeasible";
     case SqpStatus::QpFailure: return "qp_failure";
     case SqpStatus::NonFinite: return "non_finite";
   }
   return "unknown";
+}
+
+bool succeeded(SqpStatus s) {
+  return s == SqpStatus::Converged || s == SqpStatus::IterationLimit || s == SqpStatus::Deadline;
 }
 
 namespace {
@@ -80,7 +89,10 @@ void SqpSolver::linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorX
     w.hess.setZero();
     w.hess.topLeftCorner(nx_, nx_).noalias() =
         w.eig_x.eigenvectors() * w.ev.head(nx_).asDiagonal() * w.eig_x.eigenvectors().transpose();
-    for (int i = 0; i < nu_; ++i) w.hess(nx_ + i, nx_ + i) = std::max(w.sym(nx_ + i, nx_ + i), settings_.hessian_floor);
+    // the input block keeps the cost's own R: the floor is added to it as a proximal term
+    // (a max would replace every input weight below the floor by the floor)
+    for (int i = 0; i < nu_; ++i)
+      w.hess(nx_ + i, nx_ + i) = std::max(w.sym(nx_ + i, nx_ + i), 0.0) + settings_.hessian_floor;
   } else {
     w.eig.compute(w.sym);
     w.ev = w.eig.eigenvalues().cwiseMax(settings_.hessian_floor);
@@ -154,6 +166,31 @@ void SqpSolver::measureViolation(const OcpNlp& p, const std::vector<Eigen::Vecto
   (void)xt;
 }
 
+void SqpSolver::resetDuals() {
+  for (auto& v : sol_.pi) v.setZero();
+  for (auto& v : lam_g_) v.setZero();
+  for (auto* vs : {&sol_.lam_lower, &sol_.lam_upper, &sol_.slack_lower, &sol_.slack_upper})
+    for (auto& v : *vs) v.setZero();
+}
+
+void SqpSolver::shiftDuals(double stages) {
+  const double f = std::max(0.0, stages);
+  if (f == 0.0) return;
+  // in place, forwards: new stage k reads old stages i >= k only
+  const auto shift = [&](std::vector<Eigen::VectorXd>& v, int n) {
+    for (int k = 0; k < n; ++k) {
+      const double q = k + f;
+      const int i = std::min(static_cast<int>(std::floor(q)), n - 1);
+      const double w = i + 1 < n ? q - i : 0.0;
+      if (i + 1 < n) v[k] = (1.0 - w) * v[i] + w * v[i + 1];  // coefficient-wise: i >= k is safe
+      else v[k] = v[n - 1];
+    }
+  };
+  shift(sol_.pi, N_);
+  shift(lam_g_, N_);
+  for (auto* v : {&sol_.lam_lower, &sol_.lam_upper, &sol_.slack_lower, &sol_.slack_upper}) shift(*v, N_);
+}
+
 SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eigen::VectorXd& xt) {
   const auto t0 = Clock::now();
   stats_ = SqpStats{};
@@ -167,8 +204,13 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
   if (!xt.allFinite()) return finish(SqpStatus::NonFinite);
 
   SqpStatus status = SqpStatus::IterationLimit;
+  const double budget_start = clockSeconds(settings_.qp.clock);
+  const auto remaining = [&] { return settings_.time_limit_s - (clockSeconds(settings_.qp.clock) - budget_start); };
   for (int it = 0; it < settings_.max_iterations; ++it) {
-    if (it > 0 && since(t0) > settings_.time_limit_s) break;
+    if (it > 0 && remaining() <= 0.0) {
+      status = SqpStatus::Deadline;
+      break;
+    }
     const auto tl = Clock::now();
     linearize(p, z, xt);
     stats_.linearization_time_s += since(tl);
@@ -178,7 +220,7 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
       if (k < N_) sol_.u[k].setZero();
     }
     QpSettings qs = settings_.qp;
-    qs.time_limit_s = std::max(1e-3, settings_.time_limit_s - since(t0));
+    qs.time_limit_s = std::min(settings_.qp.time_limit_s, std::max(0.0, remaining()));
     qp_solver_.setSettings(qs);
     if (!dump_dir_.empty() && qp_calls_++ % 100 == 0)  // every 100th QP, for reproduction
       writeOcpQp(qp_, dump_dir_ + "/mpc_qp_" + std::to_string(qp_calls_ / 100) + ".txt");
@@ -187,10 +229,18 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
     stats_.qp_iterations += qp_solver_.stats().iterations;
     stats_.qp_time_s += qp_solver_.stats().solve_time_s;
     ++stats_.iterations;
-    if (qs_status != QpStatus::Solved && qs_status != QpStatus::MaxIterations) {
-      // Out of time after a good iteration: keep that iterate, as any real-time iteration would.
-      if (qs_status == QpStatus::Timeout && it > 0) break;
-      return finish(SqpStatus::QpFailure);
+    if (qs_status != QpStatus::Solved) {
+      // Out of time after a full iteration: keep that iterate, as any real-time iteration would.
+      if (qs_status == QpStatus::Deadline && it > 0) {
+        status = SqpStatus::Deadline;
+        break;
+      }
+      switch (qs_status) {
+        case QpStatus::MaxIterations: return finish(SqpStatus::QpIterationLimit);
+        case QpStatus::Deadline: return finish(SqpStatus::QpDeadline);
+        case QpStatus::Infeasible: return finish(SqpStatus::Infeasible);
+        default: return finish(SqpStatus::QpFailure);
+      }
     }
     for (int k = 0; k < N_; ++k)  // multipliers of the general rows g <= 0 (upper side)
       lam_g_[k] = sol_.lam_upper[k].tail(ng_) - sol_.lam_lower[k].tail(ng_);

@@ -8,7 +8,8 @@
 // Hessian: the exact Hessian of the stage cost plus the path constraints' curvature weighted by
 // the multipliers of the previous QP (the dynamics' curvature is left out: it costs most to
 // differentiate twice and matters least), projected per stage onto the matrices whose
-// eigenvalues are at least `hessian_floor`. Without the constraint curvature the iteration is a
+// eigenvalues are at least `hessian_floor` (inputs entering separably, as MPC-Curv's: the floor
+// is added to their curvature, so the cost's own R is kept). Without the constraint curvature the iteration is a
 // sequential *linear* program along the friction ellipse, and its steps jump between vertices;
 // the floor is a proximal term that keeps each real-time step near the shifted warm start.
 #include <Eigen/Dense>
@@ -23,16 +24,26 @@ namespace codrive::solver {
 
 struct SqpSettings {
   int max_iterations = 1;          ///< 1 = real-time iteration
-  double time_limit_s = 0.010;     ///< no new iteration starts after this
+  /// Budget of one solve on qp.clock: no iteration starts after it, and each QP gets what is
+  /// left of it as its deadline, so a solve returns within the budget (plus one linearisation).
+  double time_limit_s = 0.010;
   double step_tolerance = 1e-6;    ///< stop when the largest scaled step is below this
   bool constraint_curvature = true; ///< add lam^T d2g (else the cost Hessian only)
-  double hessian_floor = 0.1;
-  int threads = 1;                 ///< linearisation threads (1 or 2)      ///< smallest eigenvalue kept in the convexified Hessian (scaled units)
+  double hessian_floor = 0.1;      ///< smallest eigenvalue kept in the convexified Hessian (scaled units)
   QpSettings qp{};
 };
 
-enum class SqpStatus { Converged, IterationLimit, QpFailure, NonFinite };
+/// Converged: the step fell below step_tolerance. IterationLimit: max_iterations ran (the
+/// real-time iteration's normal end). Deadline: the budget ran out after at least one full
+/// iteration, whose point is returned. The others took no step: the first QP stopped at its
+/// iteration limit (QpIterationLimit) or its deadline (QpDeadline), found the linearised hard
+/// constraints infeasible (Infeasible), or failed numerically (QpFailure); NonFinite: the start
+/// or a step was not finite.
+enum class SqpStatus { Converged, IterationLimit, Deadline, QpIterationLimit, QpDeadline, Infeasible, QpFailure, NonFinite };
+constexpr int kSqpStatusCount = 8;
 const char* toString(SqpStatus s);
+/// Converged, IterationLimit and Deadline return a new point; the others leave no usable one.
+bool succeeded(SqpStatus s);
 
 struct SqpStats {
   SqpStatus status = SqpStatus::NonFinite;
@@ -57,6 +68,12 @@ class SqpSolver {
   /// fixed by equal bounds (the measured state). Never throws.
   SqpStatus solve(const OcpNlp& problem, std::vector<Eigen::VectorXd>& z, Eigen::VectorXd& x_terminal);
   const SqpStats& stats() const { return stats_; }
+  /// Moves the QP's multipliers and slacks (the warm start of the next QP when settings.qp.warm_start)
+  /// and the constraint-curvature multipliers by `stages` (>= 0, fractional: interpolated), as
+  /// the caller shifted its trajectory; the last stages hold the previous horizon's end.
+  void shiftDuals(double stages);
+  /// Forgets the multipliers (a trajectory that does not continue the previous one).
+  void resetDuals();
   SqpSettings& settings() { return settings_; }
 
  private:
