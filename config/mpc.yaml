@@ -50,8 +50,10 @@ solver:
                             # iterations per tick warm (15.1 with a barrier of 0.1), 12.7 cold from
                             # the central path: the previous tick's duals belong to another
                             # linearisation and start the interior point off-centre
-  qp_iterations_1: 50        # a safety net: the deadline bounds the time; a QP stopped by either
-                            # is no solution (the tick falls back to the shifted previous plan)
+  qp_iterations_1: 100       # a safety net: the deadline bounds the time; a QP stopped by either
+                            # is no solution (the tick falls back to the shifted previous plan).
+                            # A cold QP takes 12-13 iterations; the rare one whose last
+                            # complementarity pair centres slowly needs up to 94 (FSG 2023)
   reinit_after_failures_1: 3
 
 emergency:              # the safety layer: when it takes MPC-Curv's place, and the stop it then
@@ -79,7 +81,12 @@ emergency:              # the safety layer: when it takes MPC-Curv's place, and 
 
 planning_grip:          # the share of the planning model's usable grip (the vehicle file's
                         # friction_ellipse.lambda_1) each stack's TRO and MPC-Curv plan with: a
-                        # margin for a car that is not its model, chosen by study (codrive study)
+                        # margin for a car that is not its model, chosen by study (codrive study).
+                        # Default circuit, 20 perturbed cars x 3 laps: the full stack completes
+                        # 20/20 at 1.0 (mean best lap 24.13 s) and 0.97 gained nothing before
+                        # the yaw gain's speed schedule (18/20, as at 1.0); the baseline completes
+                        # 13/20 at 1.0 (26.18 s) and 11/20 at 0.95 (26.85 s): its failures are
+                        # grazes of the slow hairpin, not grip
   full_1: 1.0
   baseline_1: 1.0
 
