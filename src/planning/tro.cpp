@@ -66,24 +66,22 @@ TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path,
   checkTroSolverName(settings.solver);
   r.solver = settings.solver;
   std::vector<Eigen::VectorXd> z;
+  // either solver's result, as TRO reports it
+  auto take = [&](auto&& sol, std::string status) {
+    r.status = std::move(status);
+    r.optimal = sol.optimal;
+    r.iterations = sol.iterations;
+    r.solve_time_s = sol.solve_time_s;
+    r.max_constraint_violation = sol.max_constraint_violation;
+    r.worst_violation = describeViolation(sol, path);
+    z = std::move(sol.z);
+  };
   if (settings.solver == "ipopt") {
     solver::IpoptOcpResult sol = solver::solveWithIpopt(nlp, settings.ipopt);
-    r.status = sol.status;
-    r.optimal = sol.optimal;
-    r.iterations = sol.iterations;
-    r.solve_time_s = sol.solve_time_s;
-    r.max_constraint_violation = sol.max_constraint_violation;
-    r.worst_violation = describeViolation(sol, path);
-    z = std::move(sol.z);
+    take(sol, sol.status);
   } else {
     solver::OcpIpmResult sol = solver::solveWithOcpIpm(nlp, settings.ocp_ipm);
-    r.status = solver::statusName(sol.status);
-    r.optimal = sol.optimal;
-    r.iterations = sol.iterations;
-    r.solve_time_s = sol.solve_time_s;
-    r.max_constraint_violation = sol.max_constraint_violation;
-    r.worst_violation = describeViolation(sol, path);
-    z = std::move(sol.z);
+    take(sol, solver::statusName(sol.status));
   }
   const int n = path.size();
   if (static_cast<int>(z.size()) != n) return r;

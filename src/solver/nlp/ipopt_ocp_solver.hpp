@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "solver/nlp/ocp_nlp.hpp"
+#include "solver/nlp/ocp_violation.hpp"
 
 namespace codrive::solver {
 
@@ -25,13 +26,8 @@ struct IpoptOcpResult {
   double objective = 0.0;
   double solve_time_s = 0.0;
   double max_constraint_violation = 0.0;
-  /// Where the largest violation is (stage -1 when there is none).
-  struct Violation {
-    enum class Kind { kNone, kDynamics, kPathConstraint, kStageBound, kTerminalBound };
-    Kind kind = Kind::kNone;
-    int stage = -1;
-    int index = -1;  ///< state row (dynamics), constraint row, or variable of z_k / x_N
-  } worst;
+  using Violation = OcpViolation;
+  Violation worst;  ///< where the largest violation is
   std::vector<Eigen::VectorXd> z;  ///< N stage vectors [x_k; u_k]
   Eigen::VectorXd x_terminal;      ///< x_N (non-periodic problems)
 };

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "solver/nlp/ocp_violation.hpp"
+
 namespace codrive::solver {
 
 struct OcpIpmSettings {
@@ -46,13 +48,8 @@ struct OcpIpmResult {
   double objective = 0.0;
   double solve_time_s = 0.0;
   double max_constraint_violation = 0.0;
-  /// Where the largest violation is (stage -1 when there is none).
-  struct Violation {
-    enum class Kind { kNone, kDynamics, kPathConstraint, kStageBound, kTerminalBound };
-    Kind kind = Kind::kNone;
-    int stage = -1;
-    int index = -1;  ///< state row (dynamics), constraint row, or variable of z_k / x_N
-  } worst;
+  using Violation = OcpViolation;
+  Violation worst;  ///< where the largest violation is
   /// Where the time went: derivatives (Jacobians and Hessians), Newton steps (condensing,
   /// factorisation, solve), line search (trial evaluations).
   double derivatives_s = 0.0, newton_step_s = 0.0, line_search_s = 0.0;
