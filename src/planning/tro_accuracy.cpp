@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <sstream>
 
 #include "model/autodiff.hpp"
@@ -95,8 +96,10 @@ TroAccuracy troAccuracy(const model::VehicleParams& p, const TroResult& r, doubl
 std::string troAccuracyText(const TroAccuracy& a) {
   std::ostringstream os;
   os.precision(4);
-  os << "RK4 re-integration (" << 1e3 * a.fine_step_s << " ms): lap " << a.lap_time_fine_s << " s (Euler "
-     << a.lap_time_euler_s << " s); largest defect per stage: n " << 1e3 * a.max_defect[X::kN] << " mm, mu "
+  char laps[96];
+  std::snprintf(laps, sizeof laps, "lap %.3f s (Euler %.3f s)", a.lap_time_fine_s, a.lap_time_euler_s);
+  os << "RK4 re-integration (" << 1e3 * a.fine_step_s << " ms): " << laps << "; largest defect per stage: n "
+     << 1e3 * a.max_defect[X::kN] << " mm, mu "
      << a.max_defect[X::kMu] << " rad, v_x " << a.max_defect[X::kVx] << " m/s, v_y " << a.max_defect[X::kVy]
      << " m/s, r " << a.max_defect[X::kR] << " rad/s; ";
   if (a.euler_unstable_stages == 0)

@@ -30,8 +30,8 @@ struct TroAccuracy {
 /// Re-integrates every stage of an optimal TRO lap (r.x, r.u on r.path).
 TroAccuracy troAccuracy(const model::VehicleParams& p, const TroResult& r, double fine_step_s = 1e-3);
 
-/// One line for the user, e.g. "RK4 re-integration: lap 23.871 s (Euler 23.865 s), largest
-/// defect per stage n 3.1 mm, v_x 0.02 m/s, ...; Euler unstable on 12 stages (below 8.4 m/s)".
+/// One line for the user, e.g. "RK4 re-integration (1 ms): lap 23.862 s (Euler 23.871 s); largest
+/// defect per stage: n 17.6 mm, ...; Euler unstable for the lateral modes on 3 stages (up to 6.962 m/s)".
 std::string troAccuracyText(const TroAccuracy& a);
 
 }  // namespace codrive::planning
