@@ -82,6 +82,16 @@ TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path,
   } else {
     solver::OcpIpmResult sol = solver::solveWithOcpIpm(nlp, settings.ocp_ipm);
     take(sol, solver::statusName(sol.status));
+    if (!sol.optimal && settings.ipopt_fallback) {
+      // the reference solver takes over, and the status says so: e.g. the own solver stalls at an
+      // acceptable point on the default circuit without torque vectoring
+      const double own_time_s = r.solve_time_s;
+      const std::string own_status = "codrive " + r.status;
+      solver::IpoptOcpResult ref = solver::solveWithIpopt(nlp, settings.ipopt);
+      take(ref, ref.status + " (ipopt, after " + own_status + ")");
+      r.solve_time_s += own_time_s;
+      r.solver = "ipopt";
+    }
   }
   const int n = path.size();
   if (static_cast<int>(z.size()) != n) return r;
@@ -107,7 +117,8 @@ void checkTroSolverName(const std::string& name) {
 std::string troFailureText(const TroResult& r) {
   std::string text = (r.solver.empty() ? std::string() : r.solver + ": ") + r.status;
   if (!r.worst_violation.empty()) text += " (worst: " + r.worst_violation + ")";
-  if (r.status == "time_limit" || r.status == "max_iterations")
+  auto startsWith = [&](const char* s) { return r.status.rfind(s, 0) == 0; };
+  if (startsWith("time_limit") || startsWith("max_iterations"))
     text += "; " + std::to_string(r.path.size()) + " stages after " + std::to_string(r.iterations) +
             " iterations: a coarser grid (--ds) makes a long track's problem smaller";
   return text;

@@ -29,6 +29,9 @@ struct TroSettings {
   bool trim_initial_guess = true;
   /// "codrive": codrive's own interior-point solver (solver/ocp_ipm); "ipopt": the reference.
   std::string solver = "codrive";
+  /// With solver "codrive": Ipopt solves the problem again when the own solver ends anywhere but
+  /// at the optimum (TroResult::solver then says "ipopt" and the status names both outcomes).
+  bool ipopt_fallback = true;
   solver::OcpIpmSettings ocp_ipm{};
   solver::IpoptSettings ipopt{};
 };

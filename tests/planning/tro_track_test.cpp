@@ -128,7 +128,8 @@ TEST(TroSettingsLimits, IterationLimitIsReportedWithTheProblemSize) {
   s.ipopt.max_iterations = 3;
   const TroResult r = solveTro(p, samplePath(track, 0.5), s);
   EXPECT_FALSE(r.optimal);
-  EXPECT_EQ(r.status, "max_iterations");
+  EXPECT_EQ(r.status, "max_iterations (ipopt, after codrive max_iterations)") << "the reference took over, and failed too";
+  EXPECT_EQ(r.solver, "ipopt");
   const std::string text = troFailureText(r);
   EXPECT_NE(text.find("max_iterations"), std::string::npos) << text;
   EXPECT_NE(text.find(std::to_string(r.path.size()) + " stages after 3 iterations"), std::string::npos) << text;
