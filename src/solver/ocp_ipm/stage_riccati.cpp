@@ -26,7 +26,10 @@ StageRiccati::StageRiccati(int stages, int nx, int nu, bool periodic)
   Kx_.assign(N_, Eigen::MatrixXd::Zero(nu, nx));
   Kl_.assign(N_, Eigen::MatrixXd::Zero(nu, nl_));
   kff_.assign(N_, Eigen::VectorXd::Zero(nu));
-  ldlt_.assign(N_, Eigen::LDLT<Eigen::MatrixXd>(nu));
+  // built in place: a copy of an unfactorised LDLT reads its uninitialised status (UBSan)
+  ldlt_.clear();
+  ldlt_.reserve(N_);
+  for (int k = 0; k < N_; ++k) ldlt_.emplace_back(nu);
   PB_.resize(nx, nu);
   PA_.resize(nx, nx);
   Qux_.resize(nu, nx);
