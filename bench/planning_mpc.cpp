@@ -18,6 +18,7 @@ const sim::RaceSetup& race() {
     in.track_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
     in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
     in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
+    in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
     return sim::prepareRace(in);
   }();
   return r;

@@ -18,6 +18,12 @@ const model::VehicleParams& vehicle() {
   return p;
 }
 
+/// The shipped TRO tuning (config/tro.yaml).
+const planning::TroSettings& tro() {
+  static const planning::TroSettings s = planning::loadTroSettings(std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml");
+  return s;
+}
+
 planning::PathSamples scaledCircuit(double length_m) {
   static const track::ReferencePath base =
       track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv");
@@ -40,7 +46,7 @@ void BM_TroDefaultCircuit(benchmark::State& state) {
   const track::ReferencePath t = track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", opt);
   const planning::PathSamples path = planning::samplePath(t, 0.5);
   planning::TroResult r;
-  for (auto _ : state) r = planning::solveTro(vehicle(), path);
+  for (auto _ : state) r = planning::solveTro(vehicle(), path, tro());
   state.counters["stages"] = path.size();
   state.counters["iterations"] = r.iterations;
   state.counters["ms_per_iteration"] = 1e3 * r.solve_time_s / std::max(1, r.iterations);
@@ -52,7 +58,7 @@ BENCHMARK(BM_TroDefaultCircuit)->Unit(benchmark::kMillisecond)->Iterations(3);
 void BM_TroTrackLength(benchmark::State& state) {
   const planning::PathSamples path = scaledCircuit(static_cast<double>(state.range(0)));
   planning::TroResult r;
-  for (auto _ : state) r = planning::solveTro(vehicle(), path);
+  for (auto _ : state) r = planning::solveTro(vehicle(), path, tro());
   state.counters["stages"] = path.size();
   state.counters["iterations"] = r.iterations;
   state.counters["ms_per_iteration"] = 1e3 * r.solve_time_s / std::max(1, r.iterations);
@@ -79,7 +85,7 @@ void report(benchmark::State& state, const planning::PathSamples& path, const pl
 /// Both solvers on one track, in the same run.
 void BM_TroSolvers(benchmark::State& state, const std::string& file) {
   const planning::PathSamples path = bundledTrack(file, 0.5);
-  planning::TroSettings own, ref;
+  planning::TroSettings own = tro(), ref = tro();
   own.solver = "codrive";
   ref.solver = "ipopt";
   planning::TroResult a, b;
@@ -101,7 +107,7 @@ BENCHMARK_CAPTURE(BM_TroSolvers, fsg2023_centerline, std::string("fsg2023_center
 /// The own solver on a long circuit.
 void BM_TroLongCircuit(benchmark::State& state, const std::string& file, double ds_m) {
   const planning::PathSamples path = bundledTrack(file, ds_m);
-  planning::TroSettings s;
+  planning::TroSettings s = tro();
   s.ocp_ipm.max_time_s = 900.0;  // measured to the optimum even on a loaded machine (default: 120 s)
   planning::TroResult r;
   for (auto _ : state) r = planning::solveTro(vehicle(), path, s);
@@ -114,7 +120,7 @@ BENCHMARK_CAPTURE(BM_TroLongCircuit, monza_1m, std::string("monza_centerline.csv
 /// Ipopt from the speed profile with zero lateral states against the quasi-steady trim.
 void BM_TroInitialGuess(benchmark::State& state, const std::string& file) {
   const planning::PathSamples path = bundledTrack(file, 0.5);
-  planning::TroSettings plain, trim;
+  planning::TroSettings plain = tro(), trim = tro();
   plain.solver = trim.solver = "ipopt";
   plain.trim_initial_guess = false;
   planning::TroResult a, b;

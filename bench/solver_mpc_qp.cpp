@@ -1,5 +1,5 @@
 // Interior-point solve of QPs dumped from the MPC-Curv closed loop (N = 40, nx = 7, nu = 3,
-// ng = 14, soft rows), cold start, with the MPC's QP settings (planning::defaultSqp()).
+// ng = 14, soft rows), cold start, with the MPC's QP settings (config/mpc.yaml's solver section).
 // One benchmark per dump: the three regression dumps in tests/solver/data, plus every
 // mpc_qp_*.txt in the folder given by --qp_dir=<folder>. After the runs, a summary line gives the
 // median and maximum solve time and iteration count over all dumps.
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "solver/qp/ocp_qp_io.hpp"
+#include "planning/mpc_settings.hpp"
 #include "solver/qp/riccati_qp_solver.hpp"
 
 namespace {
@@ -28,8 +29,14 @@ struct DumpResult {
 
 std::vector<DumpResult> g_results;
 
+const QpSettings& mpcQpSettings() {
+  static const QpSettings s =
+      codrive::planning::loadMpcSettings(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml").sqp.qp;
+  return s;
+}
+
 void solveDump(benchmark::State& state, const OcpQp& qp, std::size_t slot) {
-  RiccatiQpSolver solver(qp.dims, realTimeQpSettings());
+  RiccatiQpSolver solver(qp.dims, mpcQpSettings());
   OcpQpSolution sol(qp.dims);
   std::vector<double> times_us;
   times_us.reserve(1 << 16);

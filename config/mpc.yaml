@@ -54,6 +54,13 @@ solver:
                             # is no solution (the tick falls back to the shifted previous plan).
                             # A cold QP takes 12-13 iterations; the rare one whose last
                             # complementarity pair centres slowly needs up to 94 (FSG 2023)
+  step_tolerance_1: 1.0e-6  # with more than one SQP iteration: stop once the largest scaled step
+                            # is below this
+  constraint_curvature: true  # the Hessian holds the path constraints' curvature weighted by the
+                              # previous QP's multipliers (false: the cost's only, and each step
+                              # jumps between vertices of the friction ellipse)
+  qp_tolerance_1: 1.0e-6    # the QP's stationarity, equality and inequality residuals (relative)
+  qp_complementarity_tolerance_1: 1.0e-7  # each multiplier x slack product (absolute)
   reinit_after_failures_1: 3
 
 emergency:              # the safety layer: when it takes MPC-Curv's place, and the stop it then

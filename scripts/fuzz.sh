@@ -18,7 +18,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
-all_targets=(centreline_csv cone_csv cone_yaml vehicle_yaml mpc_yaml llc_yaml study_yaml log_csv)
+all_targets=(centreline_csv cone_csv cone_yaml vehicle_yaml mpc_yaml tro_yaml llc_yaml study_yaml log_csv)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
 hang_cpu_s=${HANG_CPU_S:-10}
@@ -47,6 +47,7 @@ bundled_seeds() {
     cone_yaml) ls data/tracks/*_cones.yaml ;;
     vehicle_yaml) echo config/vehicle.yaml ;;
     mpc_yaml) echo config/mpc.yaml ;;
+    tro_yaml) echo config/tro.yaml ;;
     llc_yaml) echo config/llc.yaml ;;
     study_yaml) echo config/study.yaml ;;
     log_csv) ;;

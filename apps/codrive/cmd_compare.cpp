@@ -28,7 +28,8 @@ int runCompare(const CompareOptions& o) {
   report::writeRacelineTum(race.line, o.out + "/tro/raceline_tum.csv");
   report::writeTroJson(race.tro, race.line, o.out + "/tro/tro.json",
                        troSettingsJson(trackPath(o.run.tv), *race.track, race.track_options, vehiclePath(o.run.tv),
-                                       race.vehicle, race.tro_settings, o.run.ds_m, race.planning_grip_1));
+                                       race.vehicle, troConfigPath(o.run.tro), race.tro_settings, o.run.ds_m,
+                                       race.planning_grip_1));
   report::writeTrackFiles(*race.track, race.track_margin_m, trackPath(o.run.tv), o.out + "/tro");
   const sim::RunSummary full = runAndWrite(race, o.run, "full", "car", o.out + "/full");
   // the baseline cannot optimise torque vectoring: its line comes from TRO without M_tv

@@ -11,6 +11,7 @@
 #include "sim/closed_loop/race_setup.hpp"
 #include "report/track_writer.hpp"
 #include "track_options.hpp"
+#include "tro_options.hpp"
 
 namespace codrive::app {
 
@@ -18,7 +19,7 @@ namespace {
 struct OptimizeOptions {
   TrackVehicleOptions tv;
   double ds_m = sim::kTroDs_m;
-  std::string solver = "codrive";
+  TroOptions tro;
   std::string out;
 };
 
@@ -30,9 +31,8 @@ int runOptimize(const OptimizeOptions& o) {
   if (o.ds_m * 8.0 > track.length()) throw InputError("", 0, "--ds is too large for a track of " + std::to_string(track.length()) + " m");
   report::ensureDirectory(o.out);
   std::cerr << "codrive optimize: " << track.name() << ", " << track.length() << " m, ds " << o.ds_m << " m\n";
-  planning::TroSettings settings;
+  planning::TroSettings settings = troSettingsFrom(o.tro);
   settings.vmax_mps = o.tv.vmax_mps;
-  settings.solver = o.solver;
   const planning::TroResult tro = planning::solveTro(vehicle, planning::samplePath(track, o.ds_m), settings);
   std::cerr << "codrive optimize: " << tro.solver << " " << tro.status << " after " << tro.iterations << " iterations, "
             << tro.solve_time_s << " s; lap time " << tro.lap_time_s << " s\n";
@@ -46,7 +46,8 @@ int runOptimize(const OptimizeOptions& o) {
   const planning::TroAccuracy accuracy = planning::troAccuracy(vehicle, tro);
   std::cerr << "codrive optimize: " << planning::troAccuracyText(accuracy) << "\n";
   report::writeTroJson(tro, line, o.out + "/tro.json",
-                       troSettingsJson(trackPath(o.tv), track, track_options, vehiclePath(o.tv), vehicle, settings, o.ds_m),
+                       troSettingsJson(trackPath(o.tv), track, track_options, vehiclePath(o.tv), vehicle,
+                                       troConfigPath(o.tro), settings, o.ds_m),
                        &accuracy);
   report::writeTrackFiles(track, o.tv.track_margin_m, trackPath(o.tv), o.out);
   if (!tro.optimal) {
@@ -62,9 +63,7 @@ void addOptimizeCommand(CLI::App& root, Action& action) {
   auto o = std::make_shared<OptimizeOptions>();
   addTrackVehicleOptions(sub, o->tv);
   sub->add_option("--ds", o->ds_m, "spatial discretisation [m]")->check(CLI::Range(0.05, 10.0))->capture_default_str();
-  sub->add_option("--solver", o->solver, "TRO's NLP solver: codrive's own interior-point method or Ipopt (the reference)")
-      ->check(CLI::IsMember({"codrive", "ipopt"}))
-      ->capture_default_str();
+  addTroOptions(sub, o->tro);
   sub->add_option("--out", o->out, "output directory (created if missing)")->required();
   sub->callback([&action, o] { action = [o] { return runOptimize(*o); }; });
 }

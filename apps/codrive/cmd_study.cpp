@@ -15,6 +15,7 @@
 #include "sim/car/car_params.hpp"
 #include "study/study.hpp"
 #include "track_options.hpp"
+#include "tro_options.hpp"
 
 namespace codrive::app {
 
@@ -30,6 +31,7 @@ struct StudyCliOptions {
   std::string noise = "on";
   bool keep_runs = false;
   std::string config_file, mpc_file, llc_file;
+  TroOptions tro;
   std::string out;
   std::vector<std::string> merge_dirs;
   std::string merge_out;
@@ -108,6 +110,8 @@ int runStudyCommand(const StudyCliOptions& o) {
   s.vehicle_file = vehiclePath(o.tv);
   s.mpc_file = o.mpc_file.empty() ? dataPath("config/mpc.yaml") : o.mpc_file;
   s.llc_file = o.llc_file.empty() ? dataPath("config/llc.yaml") : o.llc_file;
+  s.tro_file = troConfigPath(o.tro);
+  s.tro_solver = o.tro.solver;
   s.config_file = o.config_file.empty() ? dataPath("config/study.yaml") : o.config_file;
   s.track_margin_m = o.tv.track_margin_m;
   s.vmax_mps = o.tv.vmax_mps;
@@ -187,6 +191,7 @@ void addStudyCommand(CLI::App& root, Action& action) {
   sub->add_option("--config", o->config_file, "perturbation ranges (default: config/study.yaml)");
   sub->add_option("--mpc-config", o->mpc_file, "MPC-Curv tuning (default: config/mpc.yaml)");
   sub->add_option("--llc-config", o->llc_file, "LLC tuning (default: config/llc.yaml)");
+  addTroOptions(sub, o->tro);
   sub->add_option("--out", o->out, "output directory (study.json; created if missing; required)");
   auto* merge = sub->add_subcommand("merge", "merge the shards of one study into its unsharded study.json");
   merge->add_option("dirs", o->merge_dirs, "shard directories (each with study.json)")->required();

@@ -22,9 +22,7 @@ void addRunOptions(CLI::App* sub, RunOptions& o) {
   sub->add_option("--ds", o.ds_m, "TRO's spatial discretisation [m]")
       ->check(CLI::Range(0.05, 10.0))
       ->capture_default_str();
-  sub->add_option("--solver", o.solver, "TRO's NLP solver: codrive's own interior-point method or Ipopt (the reference)")
-      ->check(CLI::IsMember({"codrive", "ipopt"}))
-      ->capture_default_str();
+  addTroOptions(sub, o.tro);
   sub->add_option("--seed", o.seed, "seed of the sensor noise")->capture_default_str();
   sub->add_option("--noise", o.noise, "sensor noise on|off")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   sub->add_option("--mpc-delay", o.mpc_delay,
@@ -48,7 +46,8 @@ sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack) {
   in.ds_m = o.ds_m;
   in.vmax_mps = o.tv.vmax_mps;
   in.stack = stack;
-  in.tro_solver = o.solver;
+  in.tro_file = troConfigPath(o.tro);
+  in.tro_solver = o.tro.solver;
   std::cerr << "codrive: trajectory optimisation of " << in.track_file << "\n";
   sim::RaceSetup race = sim::prepareRace(in);
   std::cerr << "codrive: TRO lap " << race.tro.lap_time_s << " s (" << race.tro.iterations << " " << race.tro.solver

@@ -7,6 +7,7 @@
 #include "sim/closed_loop/car_loop.hpp"
 #include "sim/closed_loop/model_loop.hpp"
 #include "track_options.hpp"
+#include "tro_options.hpp"
 
 namespace codrive::app {
 
@@ -17,7 +18,7 @@ struct RunOptions {
   std::uint64_t seed = 1;
   std::string noise = "on";
   std::string mpc_delay = "fixed";
-  std::string solver = "codrive";  ///< TRO's NLP solver
+  TroOptions tro;
   std::string mpc_file, llc_file;
 };
 

@@ -6,12 +6,14 @@ namespace codrive::app {
 
 nlohmann::json troSettingsJson(const std::string& track_file, const track::ReferencePath& track,
                                const track::TrackOptions& track_options, const std::string& vehicle_file,
-                               const model::VehicleParams& vehicle, const planning::TroSettings& tro, double ds_m,
-                               double planning_grip_1) {
+                               const model::VehicleParams& vehicle, const std::string& tro_file,
+                               const planning::TroSettings& tro, double ds_m, double planning_grip_1) {
   nlohmann::json j;
   j["track"] = report::trackSettingsJson(track_file, track, track_options);
   j["vehicle"] = {{"file", vehicle_file}, {"planning", report::vehicleParamsJson(vehicle)}};
-  j["tro"] = {{"ds_m", ds_m},
+  j["tro"] = {{"file", tro_file},
+              {"values", report::yamlFileJson(tro_file)},
+              {"ds_m", ds_m},
               {"vmax_mps", report::finiteOrNull(tro.vmax_mps)},
               {"vx_min_mps", tro.vx_min_mps},
               {"torque_vectoring", tro.torque_vectoring},
@@ -23,7 +25,7 @@ nlohmann::json troSettingsJson(const std::string& track_file, const track::Refer
 nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunOptions& o, const std::string& stack,
                                const std::string& plant) {
   nlohmann::json j = troSettingsJson(trackPath(o.tv), *race.track, race.track_options, vehiclePath(o.tv), race.vehicle,
-                                     race.tro_settings, o.ds_m, race.planning_grip_1);
+                                     troConfigPath(o.tro), race.tro_settings, o.ds_m, race.planning_grip_1);
   const std::string mpc_file = mpcConfigPath(o);
   j["mpc"] = {{"file", mpc_file},
               {"values", report::yamlFileJson(mpc_file)},

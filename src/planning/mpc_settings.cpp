@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/yaml_strict.hpp"
+#include "solver/qp/qp_settings.hpp"
 
 namespace codrive::planning {
 
@@ -49,12 +50,18 @@ MpcSettings loadMpcSettings(const std::string& path) {
   }
   {
     auto c = root.section("solver");
+    s.sqp.qp = solver::realTimeQpSettings();
     s.sqp.max_iterations = static_cast<int>(c.number("sqp_iterations_1", 1, 100));
     s.sqp_iterations_low_speed = static_cast<int>(c.number("sqp_iterations_low_speed_1", 1, 100));
     s.sqp.time_limit_s = c.number("time_limit_s", 1e-4, 1.0);
     s.sqp.hessian_floor = c.number("hessian_floor_1", 0.0, 1e6);
     s.sqp.qp.max_iterations = static_cast<int>(c.number("qp_iterations_1", 1, 1000));
     s.sqp.qp.warm_start = c.flag("qp_warm_start");
+    s.sqp.step_tolerance = c.number("step_tolerance_1", 0.0, 1.0);
+    s.sqp.constraint_curvature = c.flag("constraint_curvature");
+    s.sqp.qp.tol_stationarity = s.sqp.qp.tol_equality = s.sqp.qp.tol_inequality =
+        c.number("qp_tolerance_1", 1e-14, 1e-1);
+    s.sqp.qp.tol_complementarity = c.number("qp_complementarity_tolerance_1", 1e-14, 1e-1);
     s.reinit_after_failures = static_cast<int>(c.number("reinit_after_failures_1", 1, 1000));
     c.finish();
   }

@@ -109,11 +109,6 @@ TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path,
   return r;
 }
 
-void checkTroSolverName(const std::string& name) {
-  if (name != "codrive" && name != "ipopt")
-    throw std::invalid_argument("unknown TRO solver '" + name + "' (expected codrive or ipopt)");
-}
-
 std::string troFailureText(const TroResult& r) {
   std::string text = (r.solver.empty() ? std::string() : r.solver + ": ") + r.status;
   if (!r.worst_violation.empty()) text += " (worst: " + r.worst_violation + ")";

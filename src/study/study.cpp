@@ -178,6 +178,8 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
     in.track_file = o.track_file;
     in.vehicle_file = o.vehicle_file;
     in.mpc_file = o.mpc_file;
+    in.tro_file = o.tro_file;
+    in.tro_solver = o.tro_solver;
     in.track_margin_m = o.track_margin_m;
     in.vmax_mps = o.vmax_mps;
     in.stack = stack;
@@ -243,6 +245,7 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
   settings["seed"] = o.seed;
   settings["stacks"] = o.stacks;
   settings["noise"] = o.noise;
+  settings["tro_solver"] = races.begin()->second.tro_settings.solver;
   settings["ranges"] = rangesJson(config);
   settings["shard"] = {{"index", o.shard_index}, {"count", o.shard_count}};
   json timing = {{"wall_time_s", std::chrono::duration<double>(Clock::now() - wall0).count()},

@@ -19,7 +19,8 @@
 namespace codrive::study {
 
 struct StudyOptions {
-  std::string track_file, vehicle_file, mpc_file, llc_file, config_file;
+  std::string track_file, vehicle_file, mpc_file, llc_file, tro_file, config_file;
+  std::string tro_solver;  ///< TRO's NLP solver ("": the TRO file's)
   double track_margin_m = track::kStackTrackMargin_m;
   double vmax_mps = std::numeric_limits<double>::infinity();
   int runs = 1;

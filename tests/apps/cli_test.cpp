@@ -165,11 +165,39 @@ TEST(Cli, OptimizeWritesTheContractOutputs) {
   EXPECT_GE(accuracy["euler_unstable_stages"].get<int>(), 0);
   EXPECT_EQ(settings["tro"]["solver"], "codrive");
   EXPECT_EQ(nlohmann::json::parse(body)["solver"], "codrive");
+  EXPECT_NE(settings["tro"]["file"].get<std::string>().find("config/tro.yaml"), std::string::npos);
+  EXPECT_DOUBLE_EQ(settings["tro"]["values"]["cost"]["q_beta_prad2"].get<double>(), 1.0);
 }
 
 nlohmann::json readJson(const std::string& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in, nullptr, false);
+}
+
+TEST(Cli, TroConfigChoosesTheSolverAndABadOneNamesItsLine) {
+  std::ifstream in(std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "  name: codrive";
+  const std::size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::string ipopt_file = ::testing::TempDir() + "/cli_tro_ipopt.yaml";
+  std::ofstream(ipopt_file) << text.substr(0, at) + "  name: ipopt" + text.substr(at + key.size());
+  const std::string dir = ::testing::TempDir() + "/cli_tro_config";
+  const std::string circle = " --track circle_r15 --ds 1.0 --out " + dir;
+  Result r = run("optimize --tro-config " + ipopt_file + circle);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(readJson(dir + "/tro.json")["solver"], "ipopt") << "the file's solver.name";
+  r = run("optimize --tro-config " + ipopt_file + " --solver codrive" + circle);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(readJson(dir + "/tro.json")["solver"], "codrive") << "--solver overrides the file";
+  const std::string bad_file = ::testing::TempDir() + "/cli_tro_bad.yaml";
+  std::ofstream(bad_file) << text.substr(0, at) + "  name: snopt" + text.substr(at + key.size());
+  r = run("optimize --tro-config " + bad_file + circle);
+  EXPECT_EQ(r.status, 2);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  EXPECT_NE(r.err.find(bad_file + ":" + std::to_string(line) + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("snopt"), std::string::npos) << r.err;
+  EXPECT_EQ(run("simulate --tro-config /nonexistent/tro.yaml" + kOut).status, 2);
 }
 
 TEST(Cli, OptimizeWithIpoptRecordsTheSolver) {
@@ -368,8 +396,12 @@ TEST(Cli, EveryOptionShowsItsDefaultAndIsInTheReadme) {
   }
   // the defaults with their units, as the code has them
   const Result optimize = run("optimize --help");
-  EXPECT_EQ(helpOptions(optimize.out).size(), 7u) << optimize.out;  // --track --vehicle --vmax --track-margin --ds --solver --out
-  EXPECT_NE(helpLine(optimize.out, "--solver").find("=codrive"), std::string::npos) << optimize.out;
+  // --track --vehicle --vmax --track-margin --ds --tro-config --solver --out
+  EXPECT_EQ(helpOptions(optimize.out).size(), 8u) << optimize.out;
+  EXPECT_NE(helpLine(optimize.out, "--solver").find("solver.name, codrive as shipped"), std::string::npos)
+      << optimize.out;
+  EXPECT_NE(helpLine(optimize.out, "--tro-config").find("(default: config/tro.yaml)"), std::string::npos)
+      << optimize.out;
   EXPECT_NE(helpLine(optimize.out, "--ds").find("[m]"), std::string::npos) << optimize.out;
   EXPECT_NE(helpLine(optimize.out, "--ds").find("=0.5"), std::string::npos) << optimize.out;
   EXPECT_NE(helpLine(optimize.out, "--track-margin").find("=0.6"), std::string::npos) << optimize.out;

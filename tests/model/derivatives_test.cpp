@@ -42,8 +42,7 @@ Eigen::Matrix<T, kOut, 1> allOutputs(const Eigen::Matrix<T, kNz, 1>& z) {
     q.tyre_rear = {13.5, 1.32, 1.68};
     return q;
   }();
-  CostWeights w;
-  w.q_n = 0.3;
+  const CostWeights w{1e-9, 0.05, 1e-8, 1.0, 0.3};  // the shipped R and q_beta, a path cost
   const double kappa = 0.07;
   const PathPoint pp{kappa, 1.4, 1.6};
   const StateT<T> x = z.template head<kNx>();

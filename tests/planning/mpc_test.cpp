@@ -24,6 +24,7 @@ class MpcDefaultTrack : public ::testing::Test {
     in.track_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
     in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
     in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
+    in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
     race_ = new sim::RaceSetup(sim::prepareRace(in));
     // No wall-clock cut-offs in tests: results must not depend on the machine's load (the
     // real-time behaviour is measured by bench_mpc).

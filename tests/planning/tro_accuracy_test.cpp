@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "planning/tro_accuracy.hpp"
+#include "support/bundled_tro.hpp"
 #include "support/bundled_vehicle.hpp"
 
 namespace codrive::planning {
@@ -15,7 +16,7 @@ namespace X = model::X;
 
 TEST(TroAccuracy, ASteadyCircleIsExactAndEulerStableAtSpeed) {
   const model::VehicleParams& p = codrive::testing::bundledVehicle();
-  const TroResult r = solveTro(p, circleSamples(15.0, 2.0, 2.0, 0.5));
+  const TroResult r = solveTro(p, circleSamples(15.0, 2.0, 2.0, 0.5), testing::bundledTro());
   ASSERT_TRUE(r.optimal) << r.status;
   const TroAccuracy a = troAccuracy(p, r);
   EXPECT_NEAR(a.lap_time_fine_s, r.lap_time_s, 1e-4 * r.lap_time_s) << "steady state: dx/ds = 0 on every stage";
@@ -29,7 +30,7 @@ TEST(TroAccuracy, ASteadyCircleIsExactAndEulerStableAtSpeed) {
 TEST(TroAccuracy, EulerIsUnstableForTheLateralModesAtLowSpeed) {
   // m v / (2 C_alpha) shrinks with speed: at 4 m/s a 0.5 m Euler step overshoots the lateral modes
   const model::VehicleParams& p = codrive::testing::bundledVehicle();
-  TroSettings slow;
+  TroSettings slow = testing::bundledTro();
   slow.vmax_mps = 4.0;
   const TroResult r = solveTro(p, circleSamples(15.0, 2.0, 2.0, 0.5), slow);
   ASSERT_TRUE(r.optimal) << r.status;
@@ -41,7 +42,7 @@ TEST(TroAccuracy, EulerIsUnstableForTheLateralModesAtLowSpeed) {
 
 TEST(TroAccuracy, TheFineIntegrationHasConverged) {
   const model::VehicleParams& p = codrive::testing::bundledVehicle();
-  TroResult r = solveTro(p, circleSamples(15.0, 2.0, 2.0, 0.5));
+  TroResult r = solveTro(p, circleSamples(15.0, 2.0, 2.0, 0.5), testing::bundledTro());
   ASSERT_TRUE(r.optimal) << r.status;
   // a lap that is not steady: every stage steers at 0.3 rad/s more than the optimum
   for (model::Input& u : r.u) u(model::U::kDDelta) += 0.3;

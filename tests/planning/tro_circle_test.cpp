@@ -8,6 +8,7 @@
 
 #include "model/constraints.hpp"
 #include "planning/tro.hpp"
+#include "support/bundled_tro.hpp"
 #include "support/bundled_vehicle.hpp"
 
 namespace codrive::planning {
@@ -76,7 +77,7 @@ SteadyState maxSteadyState(const model::VehicleParams& p, double rho) {
 void checkCircle(double radius_m) {
   const model::VehicleParams& p = testing::bundledVehicle();
   const PathSamples path = circleSamples(radius_m, 2.0, 2.0, 0.5);
-  TroSettings settings;
+  TroSettings settings = testing::bundledTro();
   const TroResult r = solveTro(p, path, settings);
   ASSERT_TRUE(r.optimal) << r.status;
   // Periodic optimum on a circle: every stage the same steady state.
@@ -97,7 +98,7 @@ TEST(TroCircle, WideCircleIsSteadyStateCornering) { checkCircle(40.0); }
 
 TEST(TroCircle, SpeedLimitHolds) {
   const model::VehicleParams& p = testing::bundledVehicle();
-  TroSettings settings;
+  TroSettings settings = testing::bundledTro();
   settings.vmax_mps = 10.0;
   const TroResult r = solveTro(p, circleSamples(30.0, 2.0, 2.0, 0.5), settings);
   ASSERT_TRUE(r.optimal) << r.status;

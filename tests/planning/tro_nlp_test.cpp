@@ -6,6 +6,7 @@
 
 #include "planning/raceline.hpp"
 #include "planning/tro_nlp.hpp"
+#include "support/bundled_tro.hpp"
 #include "support/bundled_vehicle.hpp"
 
 namespace codrive::planning {
@@ -17,7 +18,7 @@ TEST(TroNlp, StructuredDerivativesMatchTheGenericPass) {
   const track::ReferencePath track = track::loadTrack(testing::bundledFile("data/tracks/fsg2019_cones.csv"), opt);
   const PathSamples path = samplePath(track, 0.5);
   const model::VehicleParams& p = testing::bundledVehicle();
-  const TroSettings settings;
+  const TroSettings settings = testing::bundledTro();
   const SpeedProfile profile = centreLineSpeedProfile(p, path, settings.vmax_mps);
   const TroNlp nlp(p, path, settings, profile);
   using Base = AdStageNlp<TroNlp, model::kNgTro>;

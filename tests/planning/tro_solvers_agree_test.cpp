@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "planning/raceline.hpp"
+#include "support/bundled_tro.hpp"
 #include "support/bundled_vehicle.hpp"
 
 namespace codrive::planning {
@@ -21,7 +22,7 @@ TEST_P(TroSolversAgree, SameLapAndLine) {
   const track::ReferencePath track =
       track::loadTrack(testing::bundledFile(std::string("data/tracks/") + GetParam()), opt);
   const PathSamples path = samplePath(track, 0.5);
-  TroSettings own, ref;
+  TroSettings own = testing::bundledTro(), ref = testing::bundledTro();
   own.solver = "codrive";
   ref.solver = "ipopt";
   if (std::getenv("CODRIVE_IPM_PRINT")) own.ocp_ipm.print_level = std::atoi(std::getenv("CODRIVE_IPM_PRINT"));
@@ -57,7 +58,7 @@ TEST(TroSolversAgreeWithoutTorqueVectoring, SameLap) {
   opt.safety_margin_m = track::kStackTrackMargin_m;
   const PathSamples path =
       samplePath(track::loadTrack(testing::bundledFile("data/tracks/fsg2019_cones.csv"), opt), 0.5);
-  TroSettings own, ref;
+  TroSettings own = testing::bundledTro(), ref = testing::bundledTro();
   own.torque_vectoring = ref.torque_vectoring = false;
   ref.solver = "ipopt";
   const TroResult a = solveTro(testing::bundledVehicle(), path, own);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "planning/raceline.hpp"
+#include "support/bundled_tro.hpp"
 #include "support/bundled_vehicle.hpp"
 
 namespace codrive::planning {
@@ -18,7 +19,7 @@ class TroDefaultTrack : public ::testing::Test {
     track::TrackOptions opt;
     opt.safety_margin_m = track::kStackTrackMargin_m;
     track_ = new track::ReferencePath(track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv", opt));
-    tro_ = new TroResult(solveTro(*vehicle_, samplePath(*track_, 0.5)));
+    tro_ = new TroResult(solveTro(*vehicle_, samplePath(*track_, 0.5), testing::bundledTro()));
   }
   static void TearDownTestSuite() {
     delete tro_;
@@ -81,7 +82,7 @@ TEST_F(TroDefaultTrack, ReintegratedInputsReproduceTheStates) {
 }
 
 TEST_F(TroDefaultTrack, FasterThanTheCentreLine) {
-  TroSettings centre;
+  TroSettings centre = testing::bundledTro();
   centre.centre_line_only = true;
   const TroResult c = solveTro(*vehicle_, tro_->path, centre);
   ASSERT_TRUE(c.optimal) << c.status;
@@ -112,7 +113,7 @@ TEST_F(TroDefaultTrack, RacelineGeometryIsConsistent) {
 TEST(TroSpeedLimit, VmaxCapsTheLap) {
   const model::VehicleParams& p = testing::bundledVehicle();
   const track::ReferencePath track = track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv");
-  TroSettings s;
+  TroSettings s = testing::bundledTro();
   s.vmax_mps = 18.0;
   const TroResult r = solveTro(p, samplePath(track, 0.5), s);
   ASSERT_TRUE(r.optimal) << r.status;
@@ -123,7 +124,7 @@ TEST(TroSpeedLimit, VmaxCapsTheLap) {
 TEST(TroSettingsLimits, IterationLimitIsReportedWithTheProblemSize) {
   const model::VehicleParams& p = testing::bundledVehicle();
   const track::ReferencePath track = track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv");
-  TroSettings s;
+  TroSettings s = testing::bundledTro();
   s.ocp_ipm.max_iterations = 3;  // the default solver's
   s.ipopt.max_iterations = 3;
   const TroResult r = solveTro(p, samplePath(track, 0.5), s);
@@ -144,7 +145,7 @@ TEST(TroSharedTracks, TightCompetitionTracksSolveAtTheDefaultMargin) {
   opt.safety_margin_m = track::kStackTrackMargin_m;
   for (const char* name : {"fse2023_cones.csv", "fss2019_cones.csv"}) {
     const track::ReferencePath track = track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/" + name, opt);
-    const TroResult r = solveTro(p, samplePath(track, 0.5));
+    const TroResult r = solveTro(p, samplePath(track, 0.5), testing::bundledTro());
     ASSERT_TRUE(r.optimal) << name << ": " << r.status << " (" << r.worst_violation << ")";
     EXPECT_TRUE(r.worst_violation.empty()) << r.worst_violation;
     EXPECT_LT(r.lap_time_s, r.centre_line_lap_time_s) << name;

@@ -16,6 +16,7 @@ RunSummary drive(const std::string& track_file, int laps, const std::string& sta
   in.track_file = track_file;
   in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
   in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
+  in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
   in.stack = stack;
   RaceSetup race = prepareRace(in);
   // no wall-clock cut-offs: the outcome must not depend on the machine's load

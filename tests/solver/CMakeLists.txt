@@ -11,4 +11,4 @@ codrive_add_test(solver_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/qp_mpc_dump_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/ocp_ipm_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sqp_outcome_test.cpp
-  LIBS codrive_solver)
+  LIBS codrive_solver codrive_planning)

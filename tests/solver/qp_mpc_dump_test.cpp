@@ -1,5 +1,5 @@
 // QPs dumped from the MPC-Curv closed loop (N = 40, nx = 7, nu = 3, ng = 14, soft general rows,
-// box bounds, fixed x0), solved with the MPC's settings (planning::defaultSqp()), against the
+// box bounds, fixed x0), solved with the MPC's QP settings (config/mpc.yaml's solver section), against the
 // dense reference (Ipopt on the QP with the soft sides as slack variables, then the exact solve on
 // the active set it found).
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 #include "dense_qp_reference.hpp"
 #include "qp_test_util.hpp"
 #include "solver/qp/ocp_qp_io.hpp"
+#include "planning/mpc_settings.hpp"
 #include "solver/qp/riccati_qp_solver.hpp"
 
 namespace codrive::solver::test {
@@ -47,7 +48,7 @@ TEST_P(MpcQpDump, MatchesDenseReference) {
 
   // The MPC's tolerances stop with ~1e-7 complementarity on each of ~2000 pairs: the objective
   // is then within ~1e-5 and the inputs within ~1e-4 (relative) of the optimum.
-  RiccatiQpSolver mpc(qp.dims, realTimeQpSettings());
+  RiccatiQpSolver mpc(qp.dims, planning::loadMpcSettings(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml").sqp.qp);
   ASSERT_EQ(mpc.solve(qp, sol), QpStatus::Solved) << mpc.stats().message;
   EXPECT_LE(mpc.stats().iterations, 30);
   expectNear(qp, sol, ref, 3e-5, 1e-4, "MPC settings");

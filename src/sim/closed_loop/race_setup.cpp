@@ -21,10 +21,10 @@ RaceSetup prepareRace(const RaceInputs& in) {
   r.track_name = r.track->name();
   r.track_margin_m = in.track_margin_m;
   r.track_options = opt;
-  planning::TroSettings tro;
+  planning::TroSettings tro = planning::loadTroSettings(in.tro_file);
   tro.vmax_mps = in.vmax_mps;
   tro.torque_vectoring = in.stack != "baseline";
-  tro.solver = in.tro_solver;
+  if (!in.tro_solver.empty()) tro.solver = in.tro_solver;
   r.tro_settings = tro;
   r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
   if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + planning::troFailureText(r.tro));

@@ -20,13 +20,14 @@ struct RaceInputs {
   std::string track_file;
   std::string vehicle_file;
   std::string mpc_file;
+  std::string tro_file;  ///< TRO tuning (config/tro.yaml)
   double track_margin_m = track::kStackTrackMargin_m;  ///< room kept free at each edge
   double vmax_mps = 1e9;
   double ds_m = kTroDs_m;
   /// "full" or "baseline": the baseline's TRO has no M_tv; each plans with its own share of the
   /// model's grip (planning_grip: of the MPC file)
   std::string stack = "full";
-  std::string tro_solver = "codrive";  ///< TRO's NLP solver: codrive or ipopt
+  std::string tro_solver;  ///< TRO's NLP solver, codrive or ipopt ("": the TRO file's solver.name)
 };
 
 struct RaceSetup {
