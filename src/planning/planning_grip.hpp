@@ -4,15 +4,17 @@
 // identified from one car; a stack that drives another needs a margin, and how much depends on
 // how well its low-level controller hides the difference: each stack's share is chosen by study
 // (codrive study), not by hand.
+#include <limits>
 #include <string>
 
 #include "model/vehicle_params.hpp"
 
 namespace codrive::planning {
 
+/// No values of its own (NaN until loadPlanningGrip): the shares are the file's.
 struct PlanningGrip {
-  double full_1 = 1.0;      ///< the full stack's share
-  double baseline_1 = 1.0;  ///< the paper's baseline's share
+  double full_1 = std::numeric_limits<double>::quiet_NaN();      ///< the full stack's share
+  double baseline_1 = std::numeric_limits<double>::quiet_NaN();  ///< the paper's baseline's share
   /// The share of `stack` ("full" or "baseline"; std::invalid_argument otherwise).
   double forStack(const std::string& stack) const;
 };

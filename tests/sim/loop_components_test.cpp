@@ -175,7 +175,7 @@ class LlcBehindMpcLink : public ::testing::Test {
 };
 
 TEST_F(LlcBehindMpcLink, FixedDelayTheTargetsChangeOnlyOneComputationTimeAfterTheMpcTick) {
-  LinkDelays delays;
+  LinkDelays delays = loadCarParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml").delays;
   delays.mpc_computation_s = 0.010;
   for (const auto& [t, plan_t] : run(delays, MpcDelayMode::kFixed, 0.0)) {
     // the newest plan whose tick lies at least 10 ms back
@@ -188,7 +188,7 @@ TEST_F(LlcBehindMpcLink, FixedDelayTheTargetsChangeOnlyOneComputationTimeAfterTh
 }
 
 TEST_F(LlcBehindMpcLink, MeasuredDelayUsesEachPlansSolveTime) {
-  LinkDelays delays;
+  LinkDelays delays = loadCarParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml").delays;
   delays.mpc_computation_s = 0.0;  // not used in the measured mode
   for (const auto& [t, plan_t] : run(delays, MpcDelayMode::kMeasured, 0.012)) {
     const double newest = std::floor((t - 0.012 + 1e-9) / 0.025) * 0.025;

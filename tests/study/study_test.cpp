@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "sim/car/car_params.hpp"
 #include "study/perturbation.hpp"
 #include "study/study.hpp"
 #include "study/study_config.hpp"
@@ -156,7 +157,7 @@ TEST(StudyDraw, RunIDependsOnSeedAndIdOnly) {
 
 TEST(StudyDraw, PerturbsThePlantAsConfigured) {
   const StudyConfig c = loadStudyConfig(CODRIVE_STUDY_YAML);
-  const sim::CarParams nominal;
+  const sim::CarParams nominal = sim::loadCarParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
   const RunDraw d = drawRun(c, 5, 2);
   const sim::CarParams p = perturbedPlant(nominal, d, c);
   EXPECT_DOUBLE_EQ(p.chassis.mass_kg, nominal.chassis.mass_kg * (1.0 + d.value("mass_rel_1")));
