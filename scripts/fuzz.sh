@@ -38,7 +38,7 @@ fi
 # -O1 with assertions kept (Eigen's index checks, _GLIBCXX_ASSERTIONS from CODRIVE_BUILD_FUZZ).
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
   -DCODRIVE_BUILD_FUZZ=ON -DCODRIVE_BUILD_TESTS=OFF -DCODRIVE_BUILD_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_all
+cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/%/_fuzz}"  # only what runs
 
 bundled_seeds() {
   case "$1" in

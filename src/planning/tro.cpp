@@ -1,5 +1,8 @@
 #include "planning/tro.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -106,7 +109,19 @@ TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path,
     t += path.ds_m / model::progressRate(r.x[k], path.kappa_radpm[k]);
   }
   r.lap_time_s = t;
+  r.substeps = nlp.substeps();
   return r;
+}
+
+std::vector<int> troStageSubsteps(const std::vector<double>& guess_vx_mps, const TroSettings& settings) {
+  std::vector<int> m(guess_vx_mps.size(), 1);
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    const double v = std::max(guess_vx_mps[k], settings.vx_min_mps);
+    if (v >= settings.substeps_below_mps) continue;
+    const double ratio = settings.substeps_below_mps / v;
+    m[k] = std::clamp(static_cast<int>(std::ceil(ratio * ratio)), 1, std::max(1, settings.max_substeps));
+  }
+  return m;
 }
 
 std::string troFailureText(const TroResult& r) {

@@ -28,9 +28,16 @@ struct TroResult {
   std::vector<model::State> x;  ///< stage states (x_N = x_0)
   std::vector<model::Input> u;
   std::vector<double> t_s;      ///< time along the lap at each stage
+  std::vector<int> substeps;    ///< forward-Euler substeps of each stage (troStageSubsteps)
 };
 
 TroResult solveTro(const model::VehicleParams& vehicle, const PathSamples& path, const TroSettings& settings);
+
+/// The forward-Euler substeps of each stage (TroSettings::substeps_below_mps), from the speed of
+/// the initial guess, at least the lap's lower speed bound: fixed for the whole solve, so the
+/// NLP stays smooth. The centre-line profile is slower than the optimised line in the corners,
+/// so it errs on the side of more substeps.
+std::vector<int> troStageSubsteps(const std::vector<double>& guess_vx_mps, const TroSettings& settings);
 
 /// Why a TRO is not optimal, for the user: the solver and its status, where the worst violation is, and
 /// what to try when the solver ran out of time or iterations (a coarser grid).

@@ -83,8 +83,10 @@ TroAccuracy troAccuracy(const model::VehicleParams& p, const TroResult& r, doubl
         a.max_defect_s_m[i] = r.path.s_m[k];
       }
     }
+    // TRO's step on this stage: ds, or ds / m with m forward-Euler substeps
+    const double h_tro = ds / (r.substeps.empty() ? 1 : r.substeps[k]);
     const auto [l1, l2] = lateralModes(p, xk, uk, kappa);
-    if (std::abs(1.0 + ds * l1) > 1.0 || std::abs(1.0 + ds * l2) > 1.0) {
+    if (std::abs(1.0 + h_tro * l1) > 1.0 || std::abs(1.0 + h_tro * l2) > 1.0) {
       ++a.euler_unstable_stages;
       a.fastest_unstable_vx_mps = std::max(a.fastest_unstable_vx_mps, xk(X::kVx));
     }

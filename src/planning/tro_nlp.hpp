@@ -23,7 +23,10 @@ class TroNlp : public AdStageNlp<TroNlp, model::kNgTro> {
       : p_(p), path_(path), s_(s), guess_(guess), bounds_(model::boxBounds(p, s.vx_min_mps, std::min(s.vmax_mps, 90.0))) {
     if (!s.torque_vectoring) bounds_.u_lo(model::U::kMtv) = bounds_.u_hi(model::U::kMtv) = 0.0;
     if (s.trim_initial_guess) trim_ = troInitialGuess(p, path, guess, s.vx_min_mps);
+    substeps_ = troStageSubsteps(guess.vx_mps, s);
   }
+
+  const std::vector<int>& substeps() const { return substeps_; }
 
   int stages() const override { return path_.size(); }
   bool periodic() const override { return true; }
@@ -45,10 +48,15 @@ class TroNlp : public AdStageNlp<TroNlp, model::kNgTro> {
     model::InputT<T> u;
     unscale(z, x, u);
     const model::PathPoint pp = point(k);
-    const model::StateT<T> dxds = model::spatialDerivative(p_, x, u, pp.kappa_radpm);
     Eigen::Matrix<T, kNx + kNg, 1> out;
-    for (int i = 0; i < kNx; ++i) out(i) = z(i) + path_.ds_m * dxds(i) / stateScale()(i);
     out.template tail<kNg>() = model::pathConstraints(p_, x, pp).template head<kNg>();
+    const int m = substeps_[k];
+    const double h = path_.ds_m / m;
+    for (int step = 0; step < m; ++step) {
+      const model::StateT<T> dxds = model::spatialDerivative(p_, x, u, pp.kappa_radpm);
+      for (int i = 0; i < kNx; ++i) x(i) += h * dxds(i);
+    }
+    for (int i = 0; i < kNx; ++i) out(i) = x(i) / stateScale()(i);
     return out;
   }
   template <class T>
@@ -65,14 +73,15 @@ class TroNlp : public AdStageNlp<TroNlp, model::kNgTro> {
   /// part is a diagonal quadratic. So second-order jets run over the 7 states instead of all 10
   /// variables, and the input terms follow by the chain rule:
   ///   F(z) = z_x + ds S^-1 (f0(x) + G u) / s_dot(x).
-  /// Below the blend speed the generic 10-variable pass is used.
+  /// Below the blend speed, and on stages with substeps (no longer affine in u), the generic
+  /// 10-variable pass is used.
   void evalStageDerivatives(int k, const Eigen::VectorXd& zv, double sigma, const Eigen::VectorXd& lam_next,
                             const Eigen::VectorXd& lam_g, double& cost, Eigen::Ref<Eigen::VectorXd> next,
                             Eigen::Ref<Eigen::VectorXd> g, Eigen::Ref<Eigen::VectorXd> cost_grad,
                             Eigen::Ref<Eigen::MatrixXd> jac_next, Eigen::Ref<Eigen::MatrixXd> jac_g,
                             Eigen::Ref<Eigen::MatrixXd> hess) const override {
     const model::LowSpeedBlend blend;
-    if (zv(model::X::kVx) * stateScale()(model::X::kVx) < blend.v_dynamic_mps) {
+    if (substeps_[k] > 1 || zv(model::X::kVx) * stateScale()(model::X::kVx) < blend.v_dynamic_mps) {
       AdStageNlp::evalStageDerivatives(k, zv, sigma, lam_next, lam_g, cost, next, g, cost_grad, jac_next, jac_g, hess);
       return;
     }
@@ -190,6 +199,7 @@ class TroNlp : public AdStageNlp<TroNlp, model::kNgTro> {
   const SpeedProfile& guess_;
   model::Bounds bounds_;
   TroInitialGuess trim_;
+  std::vector<int> substeps_;  ///< forward-Euler substeps per stage
 };
 
 }  // namespace codrive::planning

@@ -30,6 +30,12 @@ TroSettings loadTroSettings(const std::string& path) {
     c.finish();
   }
   {
+    auto c = root.section("integration");
+    s.substeps_below_mps = c.number("substeps_below_mps", 0.0, 100.0);
+    s.max_substeps = static_cast<int>(c.number("max_substeps_1", 1, 64));
+    c.finish();
+  }
+  {
     auto c = root.section("initial_guess");
     s.trim_initial_guess = c.flag("trim");
     c.finish();

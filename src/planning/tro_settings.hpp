@@ -24,6 +24,11 @@ struct TroSettings {
   // from the file
   double vx_min_mps = std::numeric_limits<double>::quiet_NaN();  ///< TRO stays in the dynamic model's range
   model::CostWeights weights{};  ///< R and q_beta (q_n is MPC-Curv's: 0 here)
+  /// A stage whose guessed speed v is below this takes m = ceil((this / v)^2) forward-Euler
+  /// substeps of ds / m (at most max_substeps), one above: the spatial step of the lateral modes
+  /// shrinks as v^2, so a single step of ds is unstable for them at low speed (tro_accuracy).
+  double substeps_below_mps = std::numeric_limits<double>::quiet_NaN();
+  int max_substeps = 0;
   /// Start every stage in the model's quasi-steady trim (tro_initial_guess.hpp); false: the
   /// speed profile with zero lateral states.
   bool trim_initial_guess = true;

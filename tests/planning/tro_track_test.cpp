@@ -58,11 +58,19 @@ TEST_F(TroDefaultTrack, EveryConstraintHoldsAtEveryStage) {
   }
 }
 
+/// TRO's step of stage k: its forward-Euler substeps of ds / m.
+model::State troStep(const model::VehicleParams& p, const TroResult& r, int k, model::State x) {
+  const int m = r.substeps.at(k);
+  for (int i = 0; i < m; ++i)
+    x += r.path.ds_m / m * model::spatialDerivative<double>(p, x, r.u[k], r.path.kappa_radpm[k]);
+  return x;
+}
+
 TEST_F(TroDefaultTrack, EulerStepsAndPeriodicityHold) {
   const int n = tro_->path.size();
+  ASSERT_EQ(static_cast<int>(tro_->substeps.size()), n);
   for (int k = 0; k < n; ++k) {
-    const model::State next =
-        tro_->x[k] + tro_->path.ds_m * model::spatialDerivative<double>(*vehicle_, tro_->x[k], tro_->u[k], tro_->path.kappa_radpm[k]);
+    const model::State next = troStep(*vehicle_, *tro_, k, tro_->x[k]);
     const model::State& expected = tro_->x[(k + 1) % n];  // k = N-1 closes the lap onto x_0
     for (int i = 0; i < model::kNx; ++i)
       EXPECT_NEAR(next(i), expected(i), 1e-6 * stateScale()(i)) << model::stateName(i) << " after stage " << k;
@@ -75,7 +83,7 @@ TEST_F(TroDefaultTrack, ReintegratedInputsReproduceTheStates) {
   double worst = 0.0;
   for (int k = 0; k < n; ++k) {
     worst = std::max(worst, (x - tro_->x[k]).cwiseQuotient(stateScale()).cwiseAbs().maxCoeff());
-    x += tro_->path.ds_m * model::spatialDerivative<double>(*vehicle_, x, tro_->u[k], tro_->path.kappa_radpm[k]);
+    x = troStep(*vehicle_, *tro_, k, x);
   }
   worst = std::max(worst, (x - tro_->x.front()).cwiseQuotient(stateScale()).cwiseAbs().maxCoeff());
   EXPECT_LT(worst, 5e-3) << "open-loop re-integration drifts from the solved states (scaled units)";
