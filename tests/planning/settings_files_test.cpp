@@ -22,16 +22,33 @@ std::string bundledText(const std::string& relative) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-/// Writes `text` with `key_line` followed by `added` and returns the path and the added line's number.
-std::pair<std::string, int> withLineAfter(std::string text, const std::string& key_line, const std::string& added,
-                                          const std::string& name) {
+/// The shipped TRO file with the line that starts with `key_line` replaced by `replacement` ("" drops
+/// it) must be refused with an InputError that names the file, the line (-1: any) and `word`.
+void expectTroFileRefused(const std::string& key_line, const std::string& replacement, int expected_line,
+                          const std::string& word, const std::string& name) {
+  const std::string text = bundledText("config/tro.yaml");
   const std::size_t at = text.find(key_line);
-  EXPECT_NE(at, std::string::npos) << key_line;
-  text.replace(at, key_line.size(), key_line + "\n" + added);
-  const int line = 2 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  ASSERT_NE(at, std::string::npos) << key_line;
+  const std::string edited = text.substr(0, at) + (replacement.empty() ? "" : replacement + "\n") +
+                             text.substr(text.find('\n', at) + 1);
   const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return {path, line};
+  std::ofstream(path) << edited;
+  try {
+    loadTroSettings(path);
+    ADD_FAILURE() << "accepted: " << (replacement.empty() ? "no " + key_line : replacement);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    if (expected_line > 0) {
+      EXPECT_EQ(e.line(), expected_line) << e.what();
+    }
+    EXPECT_NE(e.message().find(word), std::string::npos) << e.what();
+  }
+}
+
+/// The 1-based line of the shipped TRO file that starts with `key_line`.
+int troLineOf(const std::string& key_line) {
+  const std::string text = bundledText("config/tro.yaml");
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find(key_line), '\n'));
 }
 
 TEST(SettingsFiles, TheStructsHoldNoTuningOfTheirOwn) {
@@ -85,58 +102,19 @@ TEST(SettingsFiles, ShippedTroFileFillsEveryTuning) {
 }
 
 TEST(SettingsFiles, TroFileWithAnUnknownKeyNamesItsLine) {
-  const auto [path, line] =
-      withLineAfter(bundledText("config/tro.yaml"), "  vx_min_mps: 3.0", "  vx_max_mps: 90.0", "tro_bogus.yaml");
-  try {
-    loadTroSettings(path);
-    FAIL() << "accepted an unknown key";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(e.line(), line);
-    EXPECT_NE(e.message().find("vx_max_mps"), std::string::npos) << e.what();
-  }
+  const std::string key = "  vx_min_mps: 3.0";
+  expectTroFileRefused(key, key + "\n  vx_max_mps: 90.0", troLineOf(key) + 1, "vx_max_mps", "tro_bogus.yaml");
 }
 
 TEST(SettingsFiles, TroFileWithAnUnknownSolverNamesItsLine) {
-  std::string text = bundledText("config/tro.yaml");
   const std::string key = "  name: codrive";
-  const std::size_t at = text.find(key);
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, key.size(), "  name: cplex");
-  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
-  const std::string path = ::testing::TempDir() + "/tro_cplex.yaml";
-  std::ofstream(path) << text;
-  try {
-    loadTroSettings(path);
-    FAIL() << "accepted an unknown solver";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), line);
-    EXPECT_NE(e.message().find("cplex"), std::string::npos) << e.what();
-  }
+  expectTroFileRefused(key, "  name: cplex", troLineOf(key), "cplex", "tro_cplex.yaml");
 }
 
 TEST(SettingsFiles, TroFileWithAMissingOrOutOfRangeValueNamesIt) {
-  std::string text = bundledText("config/tro.yaml");
   const std::string key = "  q_beta_prad2: 1.0";
-  const std::size_t at = text.find(key);
-  ASSERT_NE(at, std::string::npos);
-  const std::string path = ::testing::TempDir() + "/tro_negative.yaml";
-  std::ofstream(path) << text.substr(0, at) + "  q_beta_prad2: -1.0" + text.substr(at + key.size());
-  try {
-    loadTroSettings(path);
-    FAIL() << "accepted a negative weight";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n')));
-    EXPECT_NE(e.message().find("q_beta_prad2"), std::string::npos) << e.what();
-  }
-  const std::string missing = ::testing::TempDir() + "/tro_missing.yaml";
-  std::ofstream(missing) << text.substr(0, at) + text.substr(at + key.size() + 1);
-  try {
-    loadTroSettings(missing);
-    FAIL() << "accepted a missing weight";
-  } catch (const InputError& e) {
-    EXPECT_NE(e.message().find("q_beta_prad2"), std::string::npos) << e.what();
-  }
+  expectTroFileRefused(key, "  q_beta_prad2: -1.0", troLineOf(key), "q_beta_prad2", "tro_negative.yaml");
+  expectTroFileRefused(key, "", -1, "q_beta_prad2", "tro_missing.yaml");
 }
 
 }  // namespace
