@@ -10,12 +10,14 @@
 # (EmergencyStop.*: 10 s drives whose outcome rests on the MPC's 1 s wall-clock limit, which the
 # sanitizers' slowdown on a loaded machine can trip), and the dense reference solves of the
 # recorded MPC QPs (Dumps/MpcQpDump.*: over two minutes each even without sanitizers; the
-# Riccati solver itself is covered by the other QP tests). They drive the same code as the
-# tests kept, for minutes instead of seconds (scripts/test.sh runs them without sanitizers).
+# Riccati solver itself is covered by the other QP tests), and the cross-checks against Ipopt
+# (TroSolversAgree*, MpcDefaultTrack.ConvergedSqpEqualsIpopt: most of their time is Ipopt's own
+# solve; codrive's side of them is in the tests kept). They drive the same code as the tests
+# kept, for minutes instead of seconds (scripts/test.sh runs them without sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-long_closed_loop='^(FullStackOnCar|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|ReportBrowser)\.|^MpcDefaultTrack\.FiveLaps|^Cli\.SimulateSummary|MpcQpDump'
+long_closed_loop='^(FullStackOnCar|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|ReportBrowser)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree'
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${SANITIZE_CXXFLAGS:--O1}" \
   -DCODRIVE_SANITIZE=ON -DCODRIVE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"

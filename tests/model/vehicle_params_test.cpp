@@ -34,7 +34,9 @@ void expectError(const std::string& path, const std::string& needle, int line = 
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    if (line > 0) EXPECT_EQ(e.line(), line) << e.what();
+    if (line > 0) {
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
   }
 }
 
