@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <stdexcept>
 
 #include "control/baseline_llc.hpp"
 #include "control/llc.hpp"
@@ -37,8 +36,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   const auto wall0 = Clock::now();
   const model::VehicleParams& p = race.vehicle;
   const bool baseline = opt.stack == "baseline";
-  if (!race.stack.empty() && race.stack != opt.stack)
-    throw std::invalid_argument("a " + race.stack + " stack's race driven by the " + opt.stack + " stack");
+  checkRaceStack(race, opt.stack);
   const MpcDelayMode mpc_mode = parseMpcDelayMode(opt.mpc_delay);
 
   // the plant: the vehicle file's car, or a perturbed one (a study); the stack knows only the file

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <stdexcept>
 
 #include "planning/mpc_curv.hpp"
 
@@ -51,8 +50,7 @@ PlanarState rk4(const model::VehicleParams& p, const model::LowSpeedBlend& blend
 RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
-  if (!race.stack.empty() && race.stack != opt.stack)
-    throw std::invalid_argument("a " + race.stack + " stack's race driven by the " + opt.stack + " stack");
+  checkRaceStack(race, opt.stack);
   const model::VehicleParams& p = race.vehicle;
   planning::MpcSettings mpc_settings = race.mpc;
   mpc_settings.torque_vectoring = opt.stack != "baseline";

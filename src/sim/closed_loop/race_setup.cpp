@@ -6,10 +6,8 @@ namespace codrive::sim {
 
 RaceSetup prepareRace(const RaceInputs& in) {
   RaceSetup r;
-  if (in.stack != "full" && in.stack != "baseline")
-    throw std::invalid_argument("unknown stack '" + in.stack + "' (full or baseline)");
+  r.planning_grip_1 = planning::loadPlanningGrip(in.mpc_file).forStack(in.stack);  // throws on an unknown stack
   r.stack = in.stack;
-  r.planning_grip_1 = planning::loadPlanningGrip(in.mpc_file).forStack(in.stack);
   r.vehicle = planning::withPlanningGrip(model::loadVehicleParams(in.vehicle_file), r.planning_grip_1);
   r.mpc = planning::loadMpcSettings(in.mpc_file);
   r.mpc.vmax_mps = in.vmax_mps;
@@ -30,6 +28,11 @@ RaceSetup prepareRace(const RaceInputs& in) {
   if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + planning::troFailureText(r.tro));
   r.line = planning::makeRaceline(r.tro, *r.track);
   return r;
+}
+
+void checkRaceStack(const RaceSetup& race, const std::string& stack) {
+  if (!race.stack.empty() && race.stack != stack)
+    throw std::invalid_argument("a " + race.stack + " stack's race driven by the " + stack + " stack");
 }
 
 }  // namespace codrive::sim

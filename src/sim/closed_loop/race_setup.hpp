@@ -49,4 +49,8 @@ struct RaceSetup {
 /// Loads and solves TRO. Bad input -> InputError; a failed TRO -> std::runtime_error.
 RaceSetup prepareRace(const RaceInputs& in);
 
+/// A race is prepared for one stack (its line, its planning grip): driving it with the other
+/// stack -> std::invalid_argument.
+void checkRaceStack(const RaceSetup& race, const std::string& stack);
+
 }  // namespace codrive::sim
