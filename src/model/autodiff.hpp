@@ -2,6 +2,8 @@
 // Forward-mode automatic differentiation: first derivatives on Eigen's AutoDiffScalar, exact
 // second derivatives on Jet2 (value, gradient and Hessian in one pass). Used for every Jacobian
 // and Hessian the solvers need, from the same templated model code.
+#include <array>
+
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
@@ -34,6 +36,24 @@ void valueGradientHessian(const F& f, const Eigen::Matrix<double, N, 1>& z, doub
   Eigen::Matrix<Jet2<N>, N, 1> za;
   for (int i = 0; i < N; ++i) za(i) = Jet2<N>::variable(z(i), i);
   unpack(Jet2<N>(f(za)), value, grad, hess);
+}
+
+/// Adds the Hessian of f: R^N -> R in the M variables `vars` of z (the others held at their
+/// values) to the matching block of `hess`. It is f's whole Hessian when f depends on those
+/// variables alone, and costs an M-variable jet: M (M + 1) / 2 Hessian entries per operation
+/// instead of N (N + 1) / 2.
+template <int M, int N, class F>
+void addHessianInVariables(const F& f, const Eigen::Matrix<double, N, 1>& z, const std::array<int, M>& vars,
+                           Eigen::Matrix<double, N, N>& hess) {
+  Eigen::Matrix<Jet2<M>, N, 1> za;
+  for (int i = 0; i < N; ++i) za(i) = Jet2<M>(z(i));
+  for (int a = 0; a < M; ++a) za(vars[a]) = Jet2<M>::variable(z(vars[a]), a);
+  const Jet2<M> y = f(za);
+  for (int a = 0, p = 0; a < M; ++a)
+    for (int b = a; b < M; ++b, ++p) {
+      hess(vars[a], vars[b]) += y.h[p];
+      if (b != a) hess(vars[b], vars[a]) += y.h[p];
+    }
 }
 
 }  // namespace codrive::model

@@ -127,26 +127,50 @@ void MpcProblem::initialTerminalGuess(Eigen::Ref<Eigen::VectorXd> x) const {
 void MpcProblem::evalStageCurvature(int k, const Eigen::VectorXd& zv, const Eigen::VectorXd& lam_g,
                                     Eigen::Ref<Eigen::MatrixXd> hess) const {
   // The path constraints depend on the state only and the cost's input terms are the separable
-  // u^T R u: differentiate twice in the 7 states alone, the input block is 2 R (scaled).
+  // u^T R u: the state block comes from three jets, each in the states its part depends on
+  // (the cost in n, mu, v_x, v_y, delta; the track rows in n, mu; the grip rows, where the tyre
+  // model makes most of the work, in v_x, v_y, r, F_M, delta), and a part whose multipliers are
+  // all zero is skipped. The input block is 2 R (scaled).
+  namespace G = model::G;
   const Eigen::Matrix<double, kNx, 1> zx = zv.head<kNx>();
-  double v;
-  Eigen::Matrix<double, kNx, 1> grad;
-  Eigen::Matrix<double, kNx, kNx> hx;
-  model::valueGradientHessian<kNx>(
+  const auto physical = [this](const auto& zz) {
+    using T = typename std::decay_t<decltype(zz)>::Scalar;
+    model::StateT<T> x;
+    for (int i = 0; i < kNx; ++i) x(i) = zz(i) * stateScale()(i);
+    return x;
+  };
+  const auto weighted = [&lam_g](const auto& g, int begin, int end) {
+    using T = typename std::decay_t<decltype(g)>::Scalar;
+    T sum(0.0);
+    for (int i = begin; i < end; ++i)
+      if (lam_g(i) != 0.0) sum += lam_g(i) * g(i);
+    return sum;
+  };
+  const auto any = [&lam_g](int begin, int end) { return (lam_g.segment(begin, end - begin).array() != 0.0).any(); };
+
+  Eigen::Matrix<double, kNx, kNx> hx = Eigen::Matrix<double, kNx, kNx>::Zero();
+  model::addHessianInVariables<5>(
       [&](const auto& zz) {
         using T = typename std::decay_t<decltype(zz)>::Scalar;
         Eigen::Matrix<T, kNz, 1> z;
         z.template head<kNx>() = zz;
         for (int i = kNx; i < kNz; ++i) z(i) = T(0.0);
-        model::StateT<T> x;
-        for (int i = 0; i < kNx; ++i) x(i) = zz(i) * stateScale()(i);
-        const model::ConstraintsT<T> g = model::pathConstraints(p_, x, path_[k]);
-        T lag = stageCost(k, z);
-        for (int i = 0; i < kNg; ++i)
-          if (lam_g(i) != 0.0) lag += lam_g(i) * g(i);
-        return lag;
+        return stageCost(k, z);
       },
-      zx, v, grad, hx);
+      zx, {X::kN, X::kMu, X::kVx, X::kVy, X::kDelta}, hx);
+  if (any(G::kLeftPlus, G::kRightMinus + 1))
+    model::addHessianInVariables<2>(
+        [&](const auto& zz) {
+          using T = typename std::decay_t<decltype(zz)>::Scalar;
+          Eigen::Matrix<T, 4, 1> g;
+          model::trackConstraints(p_, physical(zz), path_[k], g.data());
+          return weighted(g, 0, 4);
+        },
+        zx, {X::kN, X::kMu}, hx);
+  if (any(G::kEllipseFront, kNg))
+    model::addHessianInVariables<5>(
+        [&](const auto& zz) { return weighted(model::pathConstraints(p_, physical(zz), path_[k]), G::kEllipseFront, kNg); },
+        zx, {X::kVx, X::kVy, X::kR, X::kFm, X::kDelta}, hx);
   hess.setZero();
   hess.topLeftCorner<kNx, kNx>() = hx;
   const model::CostWeights& w = settings_.weights;

@@ -285,6 +285,45 @@ TEST_F(MpcDefaultTrack, SubstepsOnlyOnSlowStagesAndTheirJacobiansMatchFiniteDiff
   }
 }
 
+TEST_F(MpcDefaultTrack, ConstraintCurvatureEqualsTheFullStageHessianAndFiniteDifferences) {
+  // The SQP's curvature (cost + lam_g^T g, differentiated part by part in the states each part
+  // depends on) against the whole stage's second-order pass, and its state block against central
+  // differences of the exact gradient, on a cornering stage with every multiplier non-zero.
+  MpcCurv mpc(race_->vehicle, race_->mpc, race_->line, race_->track);
+  int corner = 0;
+  for (int k = 0; k < race_->line.size(); ++k)
+    if (std::abs(race_->line.x[k](X::kR)) > std::abs(race_->line.x[corner](X::kR))) corner = k;
+  mpc.step(onLine(corner));
+  const MpcProblem& problem = mpc.problem();
+  const int nx = model::kNx, nz = model::kNz, ng = model::kNg;
+  Eigen::VectorXd lam(ng);
+  for (int i = 0; i < ng; ++i) lam(i) = 0.3 + 0.1 * i;
+  for (const int k : {0, 10, 25}) {
+    const Eigen::VectorXd z = mpc.warmStart()[k];
+    Eigen::MatrixXd curvature(nz, nz), full(nz, nz);
+    problem.evalStageCurvature(k, z, lam, curvature);
+    problem.evalStageHessian(k, z, 1.0, Eigen::VectorXd::Zero(nx), lam, full);
+    EXPECT_LT((curvature - full).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + full.cwiseAbs().maxCoeff())) << "stage " << k;
+    // gradient of cost + lam^T g in the states, from the exact Jacobians
+    const auto gradient = [&](const Eigen::VectorXd& zz) {
+      Eigen::VectorXd grad(nz);
+      Eigen::MatrixXd jn(nx, nz), jg(ng, nz);
+      problem.evalStageJacobian(k, zz, grad, jn, jg);
+      return Eigen::VectorXd(grad + jg.transpose() * lam);
+    };
+    double worst = 0.0;
+    for (int j = 0; j < nx; ++j) {
+      const double h = 1e-6;
+      Eigen::VectorXd zp = z, zm = z;
+      zp(j) += h;
+      zm(j) -= h;
+      const Eigen::VectorXd fd = (gradient(zp) - gradient(zm)) / (2.0 * h);
+      worst = std::max(worst, (fd.head(nx) - curvature.col(j).head(nx)).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(worst, 1e-5 * (1.0 + full.cwiseAbs().maxCoeff())) << "stage " << k;
+  }
+}
+
 TEST(MpcSettingsFile, BadKeysNameFileAndLine) {
   std::ifstream in(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
