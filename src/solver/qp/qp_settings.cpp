@@ -20,6 +20,10 @@ QpSettings realTimeQpSettings() {
   s.refinement_steps = 1;
   s.min_infeasibility_multiplier = 1e9;
   s.max_iterations = 50;
+  // A start closer to the bounds with larger multipliers: 15 % fewer iterations on the MPC's QPs
+  // (cold, dumps of FSG 2019, FSG 2023 and the baseline: 11.6 / 12.7 / 13.5 -> 9.7 / 10.6 / 11.7)
+  s.mu0 = 10.0;
+  s.min_initial_slack = 0.03;
   return s;
 }
 

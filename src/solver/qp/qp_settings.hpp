@@ -41,7 +41,7 @@ struct QpSettings {
 };
 
 /// Tolerances suited to a real-time loop (a tick's model error is far above 1e-6), one
-/// refinement step, and an infeasibility test that tolerates the large multipliers of heavily
+/// refinement step, a start with fewer iterations on the MPC's QPs, and an infeasibility test that tolerates the large multipliers of heavily
 /// penalised soft rows: the QPs of MPC-Curv's real-time iteration.
 QpSettings realTimeQpSettings();
 
