@@ -40,10 +40,12 @@ solver:
   sqp_iterations_low_speed_1: 3  # below low_speed.dynamic_above_mps: each tick starts from the
                                  # line and the plan changes a lot from tick to tick, which one
                                  # iteration does not follow (a standing start, a recovery)
-  time_limit_s: 0.010       # the solve's budget, 10 ms of the 25 ms tick (thread CPU time): no SQP
+  time_limit_s: 0.004       # the solve's budget, 4 ms of the 25 ms tick (thread CPU time): no SQP
                             # iteration starts after it, and a QP still running then stops there
                             # (deadline: after a full iteration its point is kept, else the tick
-                            # falls back to the shifted previous plan)
+                            # falls back to the shifted previous plan). A tick takes 1.4 ms (median)
+                            # and a standing start's three iterations about 5 ms; 1 QP in 5000
+                            # stalls on one complementarity pair for 50-100 iterations (5-10 ms)
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
   qp_warm_start: false      # true: each QP starts from the previous tick's multipliers and slacks,
                             # shifted with the trajectory. Measured (bench_mpc, 2 laps): 16.0 QP
