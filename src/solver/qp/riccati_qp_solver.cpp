@@ -102,7 +102,10 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
         best_merit_ = merit;
         best_residuals_ = res;
         best_mu_ = mu_;
-        writeSolution(qp, best_);
+        best_is_current_ = true;  // copied only once a worse iterate follows it
+      } else if (best_is_current_) {
+        writeSolution(qp, best_, last_alpha_);  // the previous iterate: one step back
+        best_is_current_ = false;
       }
     }
     if (it >= s.max_iterations) {
@@ -110,14 +113,18 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
       return finish(QpStatus::MaxIterations, "iteration limit");
     }
     if (deadline_set && clockSeconds(s.clock) - start_deadline_clock > s.time_limit_s) {
-      for (int k = 0; k <= dims_.N; ++k) {
-        sol.x[k] = best_.x[k];
-        sol.u[k] = best_.u[k];
-        if (k < dims_.N) sol.pi[k] = best_.pi[k];
-        sol.lam_lower[k] = best_.lam_lower[k];
-        sol.lam_upper[k] = best_.lam_upper[k];
-        sol.slack_lower[k] = best_.slack_lower[k];
-        sol.slack_upper[k] = best_.slack_upper[k];
+      if (best_is_current_) {
+        writeSolution(qp, sol);
+      } else {
+        for (int k = 0; k <= dims_.N; ++k) {
+          sol.x[k] = best_.x[k];
+          sol.u[k] = best_.u[k];
+          if (k < dims_.N) sol.pi[k] = best_.pi[k];
+          sol.lam_lower[k] = best_.lam_lower[k];
+          sol.lam_upper[k] = best_.lam_upper[k];
+          sol.slack_lower[k] = best_.slack_lower[k];
+          sol.slack_upper[k] = best_.slack_upper[k];
+        }
       }
       stats_.residuals = best_residuals_;
       mu_ = best_mu_;
@@ -142,6 +149,7 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
       computeStep(qp, true, 0.0, false);  // equality-constrained: one Newton step is exact
     }
     stats_.riccati_time_s += secondsSince(linear_algebra);
+    last_alpha_ = alpha;
     takeStep(alpha);
   }
 }
@@ -208,16 +216,18 @@ void RiccatiQpSolver::evalRows(const OcpQp& qp, int k, const Eigen::VectorXd& x,
   });
 }
 
-void RiccatiQpSolver::writeSolution(const OcpQp& qp, OcpQpSolution& sol) const {
+void RiccatiQpSolver::writeSolution(const OcpQp& qp, OcpQpSolution& sol, double back) const {
   for (int k = 0; k <= dims_.N; ++k) {
-    sol.x[k] = x_[k];
-    sol.u[k] = u_[k];
-    if (k < dims_.N) sol.pi[k] = pi_[k];
+    const bool x_fixed = k == 0 && dims_.fixed_initial_state;  // takeStep leaves it
+    if (x_fixed) sol.x[k] = x_[k];
+    else sol.x[k] = x_[k] - back * dx_[k];
+    sol.u[k] = u_[k] - back * du_[k];
+    if (k < dims_.N) sol.pi[k] = pi_[k] - back * dpi_[k];
     const StageRows& w = rows_[k];
     for (auto* v : {&sol.lam_lower[k], &sol.lam_upper[k], &sol.slack_lower[k], &sol.slack_upper[k]}) v->setZero();
     for (int i = 0; i < w.n_sides; ++i) {
-      (w.upper[i] ? sol.lam_upper : sol.lam_lower)[k][w.row[i]] = w.lam[i];
-      (w.upper[i] ? sol.slack_upper : sol.slack_lower)[k][w.row[i]] = w.s[i];
+      (w.upper[i] ? sol.lam_upper : sol.lam_lower)[k][w.row[i]] = w.lam[i] - back * w.dlam[i];
+      if (i >= w.n_hard) (w.upper[i] ? sol.slack_upper : sol.slack_lower)[k][w.row[i]] = w.s[i] - back * w.ds[i];
     }
   }
 }

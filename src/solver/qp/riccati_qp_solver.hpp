@@ -92,7 +92,8 @@ class RiccatiQpSolver {
   double maxStep() const;
   double complementarityAfter(double alpha) const;
   void takeStep(double alpha);
-  void writeSolution(const OcpQp& qp, OcpQpSolution& sol) const;
+  /// The iterate, or with back = alpha the one before the last step alpha (iterate - alpha step).
+  void writeSolution(const OcpQp& qp, OcpQpSolution& sol, double back = 0.0) const;
 
   OcpQpDims dims_;
   QpSettings settings_;
@@ -113,7 +114,9 @@ class RiccatiQpSolver {
   double max_row_weight_ = 0.0;                  ///< largest condensed row weight of the factorisation
   double scale_stat_ = 1.0, scale_eq_ = 1.0, scale_ineq_ = 1.0;
   double ray_residual_ = 0.0, ray_gap_ = 0.0, multiplier_norm_ = 0.0;
-  OcpQpSolution best_;                           ///< best iterate under a deadline
+  OcpQpSolution best_;                           ///< best iterate under a deadline, unless
+  bool best_is_current_ = false;                 ///< it is the current one (not copied)
+  double last_alpha_ = 0.0;                      ///< length of the step that made the iterate
   QpResiduals best_residuals_;
   double best_merit_ = 0.0, best_mu_ = 0.0;
 };
