@@ -108,6 +108,46 @@ bool RiccatiQpSolver::computeResiduals(const OcpQp& qp) {
          std::isfinite(gap);
 }
 
+bool RiccatiQpSolver::updateResiduals(double alpha) {
+  // Stationarity, dynamics and inequality residuals are linear in the iterate, and the Newton
+  // step zeroes their linearisation: a step alpha leaves (1 - alpha) of each, up to the linear
+  // solve's error (regularisation, rounding), which the computed residuals at convergence bound.
+  // Complementarity is not linear: it is taken at the new iterate.
+  // The infeasibility test needs the multipliers' own part of the stationarity (the Farkas ray):
+  // once the multipliers are large enough for it to apply, the residuals are computed.
+  if (multiplier_norm_ >= settings_.min_infeasibility_multiplier) return false;
+  const double f = 1.0 - alpha;
+  double comp = 0.0, mu_sum = 0.0, mults = 0.0;
+  for (int k = 0; k <= dims_.N; ++k) {
+    StageRows& w = rows_[k];
+    for (int i = 0; i < w.n_sides; ++i) {
+      const double lt = w.lam[i] * w.t[i];
+      w.rt[i] *= f;
+      comp = std::max(comp, lt);
+      mu_sum += lt;
+      mults = std::max(mults, w.lam[i]);
+    }
+    for (int i = w.n_hard; i < w.n_sides; ++i) {
+      const double ls = w.lams[i] * w.s[i];
+      w.rs[i] *= f;
+      comp = std::max(comp, ls);
+      mu_sum += ls;
+    }
+    rstat_u_[k] *= f;
+    rstat_x_[k] *= f;
+    if (k < dims_.N) {
+      rdyn_[k] *= f;
+      if (pi_[k].size() > 0) mults = std::max(mults, pi_[k].cwiseAbs().maxCoeff());
+    }
+  }
+  if (!std::isfinite(comp) || !(mults < settings_.min_infeasibility_multiplier)) return false;
+  QpResiduals& r = stats_.residuals;
+  r = QpResiduals{f * r.stationarity, f * r.equality, f * r.inequality, comp};
+  mu_ = pairs_ > 0 ? mu_sum / pairs_ : 0.0;
+  multiplier_norm_ = mults;
+  return true;
+}
+
 bool RiccatiQpSolver::infeasibilityCertified() const {
   // Normalised by the multipliers' size, (pi, lam) must nearly satisfy E^T pi = G^T lam,
   // lam >= 0 with a positive gap g^T lam - e^T pi: then no primal point is feasible.

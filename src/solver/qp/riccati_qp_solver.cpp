@@ -68,14 +68,21 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
   const QpSettings& s = settings_;
   double primal_reference = std::numeric_limits<double>::infinity();
   int stalled = 0;
+  const auto converged = [&](const QpResiduals& r) {
+    return r.stationarity <= s.tol_stationarity * scale_stat_ && r.equality <= s.tol_equality * scale_eq_ &&
+           r.inequality <= s.tol_inequality * scale_ineq_ && r.complementarity <= s.tol_complementarity;
+  };
   for (int it = 0;; ++it) {
     stats_.iterations = it;
-    if (!computeResiduals(qp)) return finish(QpStatus::NumericalFailure, "non-finite iterate");
+    // Updated residuals steer the iteration; convergence is only ever declared on computed ones.
+    bool fresh = !(it > 0 && updateResiduals(last_alpha_));
+    if (fresh && !computeResiduals(qp)) return finish(QpStatus::NumericalFailure, "non-finite iterate");
+    if (!fresh && converged(stats_.residuals)) {
+      if (!computeResiduals(qp)) return finish(QpStatus::NumericalFailure, "non-finite iterate");
+      fresh = true;
+    }
     const QpResiduals& res = stats_.residuals;
-    if (res.stationarity <= s.tol_stationarity * scale_stat_ &&
-        res.equality <= s.tol_equality * scale_eq_ &&
-        res.inequality <= s.tol_inequality * scale_ineq_ &&
-        res.complementarity <= s.tol_complementarity) {
+    if (fresh && converged(res)) {
       writeSolution(qp, sol);
       return finish(QpStatus::Solved, "converged");
     }
@@ -109,6 +116,7 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
       }
     }
     if (it >= s.max_iterations) {
+      if (!fresh) computeResiduals(qp);  // the statistics report the returned point's
       writeSolution(qp, sol);
       return finish(QpStatus::MaxIterations, "iteration limit");
     }

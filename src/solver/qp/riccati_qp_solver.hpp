@@ -80,6 +80,9 @@ class RiccatiQpSolver {
                 Eigen::VectorXd& out) const;
   /// Residuals at the iterate; returns false when a residual is not finite.
   bool computeResiduals(const OcpQp& qp);
+  /// The same after a step alpha, from the last ones and without products with the data;
+  /// returns false when they must be computed instead.
+  bool updateResiduals(double alpha);
   bool infeasibilityCertified() const;
   bool factorize(const OcpQp& qp);
   /// Newton step for the current right-hand sides; `refine` allows iterative refinement.
