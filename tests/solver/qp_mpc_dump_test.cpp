@@ -54,6 +54,31 @@ TEST_P(MpcQpDump, MatchesDenseReference) {
   expectNear(qp, sol, ref, 3e-5, 1e-4, "MPC settings");
 }
 
+// A QP from FSG 2023 in which one track edge at two consecutive stages (nearly dependent rows)
+// trades which of the two is active: every Mehrotra step is cut short by that pair, which
+// alone keeps the complementarity from converging. Gondzio's corrector (the MPC's settings)
+// re-centres it; the solution is the one of a solve without it.
+TEST(MpcQpDegenerate, CentralityCorrectorEndsTheStallOfTwoNearlyDependentRows) {
+  const OcpQp qp = readOcpQp(std::string(CODRIVE_DATA_DIR) + "/tests/solver/data/mpc_qp_track_edge_stall.txt");
+  QpSettings settings = planning::loadMpcSettings(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml").sqp.qp;
+  ASSERT_GE(settings.centrality_correctors, 1);
+  settings.max_iterations = 300;
+  RiccatiQpSolver corrected(qp.dims, settings);
+  OcpQpSolution with(qp.dims);
+  ASSERT_EQ(corrected.solve(qp, with), QpStatus::Solved) << corrected.stats().message;
+  EXPECT_LE(corrected.stats().iterations, 25);
+
+  settings.centrality_correctors = 0;
+  RiccatiQpSolver mehrotra(qp.dims, settings);
+  OcpQpSolution without(qp.dims);
+  ASSERT_EQ(mehrotra.solve(qp, without), QpStatus::Solved) << mehrotra.stats().message;
+  EXPECT_GT(mehrotra.stats().iterations, 40) << "the dump no longer shows the stall";
+  const double scale = std::max({1.0, maxNorm(without.x), maxNorm(without.u)});
+  EXPECT_LT(maxDifference(with.u, without.u), 1e-4 * scale);
+  EXPECT_LT(maxDifference(with.x, without.x), 1e-4 * scale);
+  EXPECT_NEAR(objective(qp, with), objective(qp, without), 3e-5 * std::max(1.0, std::abs(objective(qp, without))));
+}
+
 INSTANTIATE_TEST_SUITE_P(Dumps, MpcQpDump,
                          testing::Values("mpc_qp_corner.txt", "mpc_qp_standing_start.txt",
                                          "mpc_qp_straight.txt"),

@@ -36,24 +36,30 @@ int activeSides(const OcpQpSolution& sol) {
 }
 
 void expectSameOptimum(const OcpQp& qp, int min_active) {
-  RiccatiQpSolver solver(qp.dims);
-  OcpQpSolution sol(qp.dims);
-  const QpStatus status = solver.solve(qp, sol);
-  ASSERT_EQ(status, QpStatus::Solved) << solver.stats().message;
   const DenseSolution ref = referenceSolution(qp);
   ASSERT_TRUE(ref.solved) << "active set of Ipopt's answer does not give a KKT point";
+  // Mehrotra's steps alone, and with Gondzio's centrality correctors tried after every step
+  QpSettings corrected;
+  corrected.centrality_correctors = 2;
+  for (const QpSettings& settings : {QpSettings{}, corrected}) {
+    SCOPED_TRACE(settings.centrality_correctors ? "centrality correctors" : "Mehrotra only");
+    RiccatiQpSolver solver(qp.dims, settings);
+    OcpQpSolution sol(qp.dims);
+    const QpStatus status = solver.solve(qp, sol);
+    ASSERT_EQ(status, QpStatus::Solved) << solver.stats().message;
 
-  const double f = objective(qp, sol);
-  EXPECT_NEAR(f, ref.objective, 1e-6 * std::max(1.0, std::abs(ref.objective)));
-  const double scale = std::max({1.0, maxNorm(ref.x), maxNorm(ref.u)});
-  EXPECT_LT(maxDifference(sol.x, ref.x), 1e-6 * scale);
-  EXPECT_LT(maxDifference(sol.u, ref.u), 1e-6 * scale);
-  EXPECT_GE(activeSides(sol), min_active);
-  EXPECT_LT(solver.stats().iterations, 40);
-  // Feasibility of the returned point in the original data.
-  for (int k = 0; k < qp.dims.N; ++k) {
-    const Eigen::VectorXd next = qp.A[k] * sol.x[k] + qp.B[k] * sol.u[k] + qp.b[k];
-    EXPECT_LT((next - sol.x[k + 1]).lpNorm<Eigen::Infinity>(), 1e-7 * scale);
+    const double f = objective(qp, sol);
+    EXPECT_NEAR(f, ref.objective, 1e-6 * std::max(1.0, std::abs(ref.objective)));
+    const double scale = std::max({1.0, maxNorm(ref.x), maxNorm(ref.u)});
+    EXPECT_LT(maxDifference(sol.x, ref.x), 1e-6 * scale);
+    EXPECT_LT(maxDifference(sol.u, ref.u), 1e-6 * scale);
+    EXPECT_GE(activeSides(sol), min_active);
+    EXPECT_LT(solver.stats().iterations, 40);
+    // Feasibility of the returned point in the original data.
+    for (int k = 0; k < qp.dims.N; ++k) {
+      const Eigen::VectorXd next = qp.A[k] * sol.x[k] + qp.B[k] * sol.u[k] + qp.b[k];
+      EXPECT_LT((next - sol.x[k + 1]).lpNorm<Eigen::Infinity>(), 1e-7 * scale);
+    }
   }
 }
 

@@ -65,7 +65,7 @@ bool RiccatiQpSolver::factorize(const OcpQp& qp) {
                             settings_.max_regularization);
 }
 
-void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine, double sigma_mu, bool corrector) {
+void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine, double sigma_mu, Complementarity rhs) {
   const int N = dims_.N;
   // Complementarity right-hand sides (the corrector's with Mehrotra's second-order term from the
   // predictor's step) and the condensed right-hand side of every stage, in one sweep.
@@ -73,8 +73,11 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine, double sigma_mu,
     StageRows& w = rows_[k];
     const int nu = dims_.nu[k], nx = dims_.nx[k];
     const int n = w.n_sides, h = w.n_hard;
-    for (int i = 0; i < n; ++i) w.rc[i] = sigma_mu - w.lam[i] * w.t[i] - (corrector ? w.dlam[i] * w.dt[i] : 0.0);
-    for (int i = h; i < n; ++i) w.rcs[i] = sigma_mu - w.lams[i] * w.s[i] - (corrector ? w.dlams[i] * w.ds[i] : 0.0);
+    if (rhs != Complementarity::kKept) {
+      const bool corrector = rhs == Complementarity::kMehrotra;
+      for (int i = 0; i < n; ++i) w.rc[i] = sigma_mu - w.lam[i] * w.t[i] - (corrector ? w.dlam[i] * w.dt[i] : 0.0);
+      for (int i = h; i < n; ++i) w.rcs[i] = sigma_mu - w.lams[i] * w.s[i] - (corrector ? w.dlams[i] * w.ds[i] : 0.0);
+    }
     w.rho.setZero();
     for (int i = 0; i < h; ++i) w.rho[w.row[i]] += w.sign[i] * (w.rc[i] - w.lam[i] * w.rt[i]) * w.inv_t[i];
     for (int i = h; i < n; ++i) {
@@ -127,6 +130,36 @@ void RiccatiQpSolver::computeStep(const OcpQp& qp, bool refine, double sigma_mu,
   for (int i = 0; refine && i < settings_.refinement_steps; ++i) {
     if (linearizedResidual(qp) <= settings_.refinement_tolerance * scale_stat_) break;
     refineStep(qp);
+  }
+}
+
+void RiccatiQpSolver::addCentralityCorrection(double alpha, double target) {
+  const double lo = 0.1 * target, hi = 10.0 * target;
+  // lam t = rc is the linearised complementarity row: the step gains (v_target - v) there.
+  const auto correction = [lo, hi](double v) { return v < lo ? lo - v : (v > hi ? std::max(hi - v, -hi) : 0.0); };
+  for (StageRows& w : rows_) {
+    for (int i = 0; i < w.n_sides; ++i)
+      w.rc[i] += correction((w.lam[i] + alpha * w.dlam[i]) * (w.t[i] + alpha * w.dt[i]));
+    for (int i = w.n_hard; i < w.n_sides; ++i)
+      w.rcs[i] += correction((w.lams[i] + alpha * w.dlams[i]) * (w.s[i] + alpha * w.ds[i]));
+  }
+}
+
+void RiccatiQpSolver::keepStep(bool save) {
+  const auto copy = [save](Eigen::VectorXd& live, Eigen::VectorXd& kept) {
+    if (save) kept = live;
+    else live = kept;
+  };
+  for (int k = 0; k <= dims_.N; ++k) {
+    copy(dx_[k], kept_dx_[k]);
+    copy(du_[k], kept_du_[k]);
+    if (k < dims_.N) copy(dpi_[k], kept_dpi_[k]);
+    StageRows& w = rows_[k];
+    copy(w.dt, w.kept_dt);
+    copy(w.dlam, w.kept_dlam);
+    copy(w.ds, w.kept_ds);
+    copy(w.dlams, w.kept_dlams);
+    copy(w.dg, w.kept_dg);
   }
 }
 

@@ -24,6 +24,13 @@ QpSettings realTimeQpSettings() {
   // (cold, dumps of FSG 2019, FSG 2023 and the baseline: 11.6 / 12.7 / 13.5 -> 9.7 / 10.6 / 11.7)
   s.mu0 = 10.0;
   s.min_initial_slack = 0.03;
+  // A corrector after a short step: the rare QP (1 in 3000 ticks) in which two nearly dependent
+  // rows (one track edge at consecutive stages) trade which one is active stalled for 50-200
+  // iterations, every step cut by that pair; corrected it takes about 20. Tried only after a
+  // step below 0.7 it costs no more than it saves (dumps: mean time -5 / -3 / 0 %, worst
+  // 19 / 17 / 17 -> 15 / 15 / 16 iterations); after every short step (< 1) it costs 13 % more.
+  s.centrality_correctors = 1;
+  s.centrality_below_step = 0.7;
   return s;
 }
 

@@ -22,6 +22,9 @@ struct QpSettings {
   double mu0 = 1.0;               ///< initial barrier parameter: initial multiplier = mu0 / slack
   double min_initial_slack = 1e-1;///< slacks are at least this far from their bound at the start
   double fraction_to_boundary = 0.995;  ///< step stays this fraction inside the positive orthant
+  int centrality_correctors = 0;  ///< Gondzio's correctors per iteration after Mehrotra's (each
+                                  ///< one more solve with the same factorisation), tried only
+  double centrality_below_step = 1.0;  ///< after a Mehrotra step shorter than this
   double regularization = 1e-12;  ///< always added to every pivot block of the Riccati recursion
   double max_regularization = 1e-4;///< raised (x100) up to this when a pivot block is not PD
   int refinement_steps = 3;       ///< iterative refinement of a step whose linearised KKT

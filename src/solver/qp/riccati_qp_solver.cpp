@@ -28,20 +28,21 @@ RiccatiQpSolver::RiccatiQpSolver(const OcpQpDims& dims, const QpSettings& settin
     StageRows w;
     w.m = m;
     for (Eigen::VectorXd* v : {&w.sign, &w.d, &w.z, &w.zq, &w.t, &w.lam, &w.s, &w.lams, &w.dt, &w.dlam,
-                               &w.ds, &w.dlams, &w.rt, &w.rs, &w.rc, &w.rcs, &w.invds, &w.rhos, &w.rsl, &w.inv_t, &w.a, &w.inv_s})
+                               &w.ds, &w.dlams, &w.rt, &w.rs, &w.rc, &w.rcs, &w.invds, &w.rhos, &w.rsl,
+                               &w.kept_dt, &w.kept_dlam, &w.kept_ds, &w.kept_dlams, &w.inv_t, &w.a, &w.inv_s})
       v->setZero(2 * m);  // at most both sides of every row
-    for (Eigen::VectorXd* v : {&w.g, &w.dg, &w.dgc, &w.weight, &w.rho, &w.lam_row}) v->setZero(m);
+    for (Eigen::VectorXd* v : {&w.g, &w.dg, &w.dgc, &w.kept_dg, &w.weight, &w.rho, &w.lam_row}) v->setZero(m);
     w.row.assign(2 * m, 0);
     w.upper.assign(2 * m, 0);
     w.WC.setZero(ng, nx);
     w.WD.setZero(ng, nu);
     rows_.push_back(std::move(w));
-    for (auto* v : {&x_, &dx_, &qt_, &rstat_x_, &ray_x_}) v->push_back(Eigen::VectorXd::Zero(nx));
-    for (auto* v : {&u_, &du_, &rt_, &rstat_u_, &ray_u_}) v->push_back(Eigen::VectorXd::Zero(nu));
+    for (auto* v : {&x_, &dx_, &kept_dx_, &qt_, &rstat_x_, &ray_x_}) v->push_back(Eigen::VectorXd::Zero(nx));
+    for (auto* v : {&u_, &du_, &kept_du_, &rt_, &rstat_u_, &ray_u_}) v->push_back(Eigen::VectorXd::Zero(nu));
     for (auto* v : {&lin_res_x_, &cx_}) v->push_back(Eigen::VectorXd::Zero(nx));
     for (auto* v : {&lin_res_u_, &cu_}) v->push_back(Eigen::VectorXd::Zero(nu));
     if (k < N)
-      for (auto* v : {&pi_, &dpi_, &bt_, &rdyn_, &lin_res_d_, &cpi_})
+      for (auto* v : {&pi_, &dpi_, &kept_dpi_, &bt_, &rdyn_, &lin_res_d_, &cpi_})
         v->push_back(Eigen::VectorXd::Zero(nx1));
     Qt_.push_back(Eigen::MatrixXd::Zero(nx, nx));
     Rt_.push_back(Eigen::MatrixXd::Zero(nu, nu));
@@ -145,16 +146,30 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
     double alpha = 1.0;
     if (pairs_ > 0) {
       // Predictor (affine) step, then Mehrotra's centring and second-order correction.
-      computeStep(qp, false, 0.0, false);
+      computeStep(qp, false, 0.0, Complementarity::kCentred);
       const double alpha_aff = std::min(1.0, maxStep());
       const double mu_aff = complementarityAfter(alpha_aff);
       const double sigma = std::clamp(std::pow(mu_aff / mu_, 3.0), 0.0, 1.0);
       // Never aim far below the tolerance: products pushed to 1e-15 would make lam / t too
       // large for the factorisation while nothing is gained for termination.
-      computeStep(qp, true, std::max(sigma * mu_, 0.1 * s.tol_complementarity), true);
-      alpha = std::min(1.0, s.fraction_to_boundary * maxStep());
+      const double target = std::max(sigma * mu_, 0.1 * s.tol_complementarity);
+      computeStep(qp, true, target, Complementarity::kMehrotra);
+      double step = maxStep();
+      // A corrected direction is kept only when it goes clearly further.
+      for (int c = 0; c < s.centrality_correctors && step < s.centrality_below_step; ++c) {
+        keepStep(true);
+        addCentralityCorrection(std::min(1.0, 1.5 * step + 0.1), target);
+        computeStep(qp, true, target, Complementarity::kKept);
+        const double corrected = maxStep();
+        if (!(corrected >= 1.01 * step)) {
+          keepStep(false);
+          break;
+        }
+        step = corrected;
+      }
+      alpha = std::min(1.0, s.fraction_to_boundary * step);
     } else {
-      computeStep(qp, true, 0.0, false);  // equality-constrained: one Newton step is exact
+      computeStep(qp, true, 0.0, Complementarity::kCentred);  // equality-constrained: one Newton step is exact
     }
     stats_.riccati_time_s += secondsSince(linear_algebra);
     last_alpha_ = alpha;

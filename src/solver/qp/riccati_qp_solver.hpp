@@ -46,6 +46,7 @@ class RiccatiQpSolver {
     Eigen::VectorXd d, z, zq;           ///< bound; soft penalties
     Eigen::VectorXd t, lam, s, lams;    ///< inequality slack and multiplier; soft slack and multiplier
     Eigen::VectorXd dt, dlam, ds, dlams;
+    Eigen::VectorXd kept_dt, kept_dlam, kept_ds, kept_dlams, kept_dg;  ///< keepStep's copy
     Eigen::VectorXd rt, rs;             ///< inequality / soft stationarity residuals
     Eigen::VectorXd rc, rcs;            ///< complementarity right-hand sides
     Eigen::VectorXd invds;              ///< 1 / (soft slack Hessian after elimination)
@@ -85,9 +86,17 @@ class RiccatiQpSolver {
   bool updateResiduals(double alpha);
   bool infeasibilityCertified() const;
   bool factorize(const OcpQp& qp);
+  /// Right-hand sides of the complementarity rows: lam t -> sigma_mu (affine: sigma_mu = 0),
+  /// plus Mehrotra's second-order term from the predictor's step, or kept as they are.
+  enum class Complementarity { kCentred, kMehrotra, kKept };
   /// Newton step for the current right-hand sides; `refine` allows iterative refinement.
-  /// Complementarity targets sigma_mu (the corrector adds the predictor's second-order term).
-  void computeStep(const OcpQp& qp, bool refine, double sigma_mu, bool corrector);
+  void computeStep(const OcpQp& qp, bool refine, double sigma_mu, Complementarity rhs);
+  /// Gondzio's centrality correction: moves the complementarity right-hand sides so that after a
+  /// step `alpha` every product lies within [0.1, 10] x target (pairs far off the central path
+  /// otherwise block the step length while they alone converge).
+  void addCentralityCorrection(double alpha, double target);
+  /// Keeps the step aside (save) or takes the kept one back.
+  void keepStep(bool save);
   /// Residual of the unreduced linearised KKT system at the step; returns its inf-norm.
   double linearizedResidual(const OcpQp& qp);
   /// Adds the correction that solves the linearised system for that residual.
@@ -106,6 +115,7 @@ class RiccatiQpSolver {
   std::vector<StageRows> rows_;
   std::vector<Eigen::VectorXd> x_, u_, pi_;      ///< primal iterate, dynamics multipliers
   std::vector<Eigen::VectorXd> dx_, du_, dpi_;   ///< Newton step
+  std::vector<Eigen::VectorXd> kept_dx_, kept_du_, kept_dpi_;
   std::vector<Eigen::MatrixXd> Qt_, Rt_, St_;    ///< condensed stage Hessians
   std::vector<Eigen::VectorXd> qt_, rt_, bt_;    ///< condensed gradients, dynamics offsets
   std::vector<Eigen::VectorXd> rstat_x_, rstat_u_, rdyn_;
