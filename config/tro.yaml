@@ -10,12 +10,10 @@ limits:
   vx_min_mps: 3.0           # the line stays in the dynamic model's range (low_speed blend below)
 
 integration:                # forward Euler in s, step ds (--ds)
-  substeps_below_mps: 0.0   # a stage whose guessed speed v is below this takes m = (this / v)^2
+  substeps_below_mps: 10.0  # a stage whose guessed speed v is below this takes m = (this / v)^2
                             # substeps of ds / m: one step of 0.5 m is unstable for the lateral
-                            # modes below about 8.6 m/s (their spatial rate grows as 1 / v^2).
-                            # 10 makes every stage of the bundled tracks stable, but off (0) until
-                            # MPC-Curv holds on its line: on the planning model it once slowed to
-                            # 3.6 m/s in a corner whose line was unchanged (README, TRO's accuracy)
+                            # modes below about 8.6 m/s (their spatial rate grows as 1 / v^2);
+                            # 10 makes every stage of the bundled tracks stable (0: off)
   max_substeps_1: 16
 
 initial_guess:
