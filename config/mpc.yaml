@@ -43,19 +43,18 @@ solver:
   time_limit_s: 0.004       # the solve's budget, 4 ms of the 25 ms tick (thread CPU time): no SQP
                             # iteration starts after it, and a QP still running then stops there
                             # (deadline: after a full iteration its point is kept, else the tick
-                            # falls back to the shifted previous plan). A tick takes 1.4 ms (median)
-                            # and a standing start's three iterations about 5 ms; 1 QP in 5000
-                            # stalls on one complementarity pair for 50-100 iterations (5-10 ms)
+                            # falls back to the shifted previous plan). A tick takes 1.3 ms (median)
+                            # and a standing start's three iterations about 5 ms
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
   qp_warm_start: false      # true: each QP starts from the previous tick's multipliers and slacks,
-                            # shifted with the trajectory. Measured (bench_mpc, 2 laps): 16.0 QP
-                            # iterations per tick warm (15.1 with a barrier of 0.1), 12.7 cold from
-                            # the central path: the previous tick's duals belong to another
-                            # linearisation and start the interior point off-centre
+                            # shifted with the trajectory. Measured (FSG 2019, 5 laps): 15.5 QP
+                            # iterations per tick warm, 9.8 cold from the central path: the
+                            # previous tick's duals belong to another linearisation and start
+                            # the interior point off-centre
   qp_iterations_1: 100       # a safety net: the deadline bounds the time; a QP stopped by either
                             # is no solution (the tick falls back to the shifted previous plan).
-                            # A cold QP takes 12-13 iterations; the rare one whose last
-                            # complementarity pair centres slowly needs up to 94 (FSG 2023)
+                            # A cold QP takes 9-11 iterations, at most about 35 (10 laps of
+                            # FSG 2019 and FSG 2023, both stacks)
   step_tolerance_1: 1.0e-6  # with more than one SQP iteration: stop once the largest scaled step
                             # is below this
   constraint_curvature: true  # the Hessian holds the path constraints' curvature weighted by the
