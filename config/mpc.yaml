@@ -37,14 +37,16 @@ low_speed:              # kinematic blend of the v_y and r equations for a stand
 
 solver:
   sqp_iterations_1: 1       # real-time iterations per tick (1 = SQP-RTI)
-  sqp_iterations_low_speed_1: 3  # below low_speed.dynamic_above_mps: each tick starts from the
+  sqp_iterations_low_speed_1: 2  # below low_speed.dynamic_above_mps: each tick starts from the
                                  # line and the plan changes a lot from tick to tick, which one
-                                 # iteration does not follow (a standing start, a recovery)
-  time_limit_s: 0.004       # the solve's budget, 4 ms of the 25 ms tick (thread CPU time): no SQP
+                                 # iteration does not follow (a standing start, a recovery);
+                                 # a third changed the launch little and took the tick to 5.5 ms
+  time_limit_s: 0.006       # the solve's budget, 6 ms of the 25 ms tick (thread CPU time): no SQP
                             # iteration starts after it, and a QP still running then stops there
                             # (deadline: after a full iteration its point is kept, else the tick
                             # falls back to the shifted previous plan). A tick takes 1.3 ms (median)
-                            # and a standing start's three iterations about 5 ms
+                            # and at most about 4.5 ms on a quiet machine (a standing start's two
+                            # iterations, the longest QP): the margin is for a slower computer
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
   qp_warm_start: false      # true: each QP starts from the previous tick's multipliers and slacks,
                             # shifted with the trajectory. Measured (FSG 2019, 5 laps): 15.5 QP

@@ -74,7 +74,7 @@ std::string chromiumCommand(const std::string& profile) {
 /// how loaded the machine is (a step cut short at launch can end a run in a safe stop).
 std::string deterministicMpc(const std::string& tag) {
   std::string text = readText(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml");
-  const std::string from = "time_limit_s: 0.004";
+  const std::string from = "time_limit_s: 0.006";
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "config/mpc.yaml has no '" << from << "'";
   if (at != std::string::npos) text.replace(at, from.size(), "time_limit_s: 1.0");

@@ -58,7 +58,7 @@ std::string deterministicMpc() {
   std::stringstream s;
   s << in.rdbuf();
   std::string text = s.str();
-  const std::string from = "time_limit_s: 0.004";
+  const std::string from = "time_limit_s: 0.006";
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "config/mpc.yaml has no '" << from << "'";
   if (at != std::string::npos) text.replace(at, from.size(), "time_limit_s: 1.0");
