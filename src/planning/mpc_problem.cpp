@@ -15,7 +15,22 @@ namespace U = model::U;
 
 namespace {
 constexpr double kCostScale = 0.1;  // per-stage cost of order one, as in TRO
+
+/// The physical state and input of scaled stage variables z = [x / sx; u / su] (the state from
+/// z's first kNx entries, so a scaled state alone will do), on z's scalar.
+template <class V>
+model::StateT<typename V::Scalar> physicalState(const V& z) {
+  model::StateT<typename V::Scalar> x;
+  for (int i = 0; i < kNx; ++i) x(i) = z(i) * stateScale()(i);
+  return x;
 }
+template <class V>
+model::InputT<typename V::Scalar> physicalInput(const V& z) {
+  model::InputT<typename V::Scalar> u;
+  for (int i = 0; i < kNu; ++i) u(i) = z(kNx + i) * inputScale()(i);
+  return u;
+}
+}  // namespace
 
 MpcProblem::MpcProblem(const model::VehicleParams& vehicle, const MpcSettings& settings)
     : p_(vehicle),
@@ -45,10 +60,8 @@ model::Input MpcProblem::inputOf(const Eigen::VectorXd& z) { return z.segment<kN
 
 template <class T>
 Eigen::Matrix<T, kNx + kNg, 1> MpcProblem::stageFunctions(int k, const Eigen::Matrix<T, kNz, 1>& z) const {
-  model::StateT<T> x;
-  model::InputT<T> u;
-  for (int i = 0; i < kNx; ++i) x(i) = z(i) * stateScale()(i);
-  for (int i = 0; i < kNu; ++i) u(i) = z(kNx + i) * inputScale()(i);
+  const model::StateT<T> x = physicalState(z);
+  const model::InputT<T> u = physicalInput(z);
   const model::PathPoint& pp = path_[k];
   // explicit midpoint rule (RK2), in sub-steps: a stage (37.5 ms) is close to the lateral
   // dynamics' time constant at low speed, beyond one RK2 step's stability region
@@ -70,10 +83,8 @@ Eigen::Matrix<T, kNx + kNg, 1> MpcProblem::stageFunctions(int k, const Eigen::Ma
 
 template <class T>
 T MpcProblem::stageCost(int k, const Eigen::Matrix<T, kNz, 1>& z) const {
-  model::StateT<T> x;
-  model::InputT<T> u;
-  for (int i = 0; i < kNx; ++i) x(i) = z(i) * stateScale()(i);
-  for (int i = 0; i < kNu; ++i) u(i) = z(kNx + i) * inputScale()(i);
+  const model::StateT<T> x = physicalState(z);
+  const model::InputT<T> u = physicalInput(z);
   return kCostScale * model::stageCost(p_, settings_.weights, x, u, path_[k].kappa_radpm, path_[k].n_ref_m);
 }
 
@@ -133,12 +144,6 @@ void MpcProblem::evalStageCurvature(int k, const Eigen::VectorXd& zv, const Eige
   // all zero is skipped. The input block is 2 R (scaled).
   namespace G = model::G;
   const Eigen::Matrix<double, kNx, 1> zx = zv.head<kNx>();
-  const auto physical = [this](const auto& zz) {
-    using T = typename std::decay_t<decltype(zz)>::Scalar;
-    model::StateT<T> x;
-    for (int i = 0; i < kNx; ++i) x(i) = zz(i) * stateScale()(i);
-    return x;
-  };
   const auto weighted = [&lam_g](const auto& g, int begin, int end) {
     using T = typename std::decay_t<decltype(g)>::Scalar;
     T sum(0.0);
@@ -163,13 +168,13 @@ void MpcProblem::evalStageCurvature(int k, const Eigen::VectorXd& zv, const Eige
         [&](const auto& zz) {
           using T = typename std::decay_t<decltype(zz)>::Scalar;
           Eigen::Matrix<T, 4, 1> g;
-          model::trackConstraints(p_, physical(zz), path_[k], g.data());
+          model::trackConstraints(p_, physicalState(zz), path_[k], g.data());
           return weighted(g, 0, 4);
         },
         zx, {X::kN, X::kMu}, hx);
   if (any(G::kEllipseFront, kNg))
     model::addHessianInVariables<5>(
-        [&](const auto& zz) { return weighted(model::pathConstraints(p_, physical(zz), path_[k]), G::kEllipseFront, kNg); },
+        [&](const auto& zz) { return weighted(model::pathConstraints(p_, physicalState(zz), path_[k]), G::kEllipseFront, kNg); },
         zx, {X::kVx, X::kVy, X::kR, X::kFm, X::kDelta}, hx);
   hess.setZero();
   hess.topLeftCorner<kNx, kNx>() = hx;
