@@ -46,12 +46,13 @@ TEST_P(MpcQpDump, MatchesDenseReference) {
   ASSERT_EQ(tight.solve(qp, sol), QpStatus::Solved) << tight.stats().message;
   expectNear(qp, sol, ref, 1e-6, 1e-5, "default settings");
 
-  // The MPC's tolerances stop with ~1e-7 complementarity on each of ~2000 pairs: the objective
-  // is then within ~1e-5 and the inputs within ~1e-4 (relative) of the optimum.
+  // The MPC's tolerances stop with ~1e-5 complementarity on each of ~2000 pairs: the objective
+  // is then within the duality gap (~6e-4: the pairs' products, ~3e-7 on average) and the
+  // trajectories within ~2e-3 (relative) of the optimum.
   RiccatiQpSolver mpc(qp.dims, planning::loadMpcSettings(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml").sqp.qp);
   ASSERT_EQ(mpc.solve(qp, sol), QpStatus::Solved) << mpc.stats().message;
   EXPECT_LE(mpc.stats().iterations, 30);
-  expectNear(qp, sol, ref, 3e-5, 1e-4, "MPC settings");
+  expectNear(qp, sol, ref, 2e-3, 5e-3, "MPC settings");
 }
 
 // A QP from FSG 2023 in which one track edge at two consecutive stages (nearly dependent rows)
@@ -74,9 +75,9 @@ TEST(MpcQpDegenerate, CentralityCorrectorEndsTheStallOfTwoNearlyDependentRows) {
   ASSERT_EQ(mehrotra.solve(qp, without), QpStatus::Solved) << mehrotra.stats().message;
   EXPECT_GT(mehrotra.stats().iterations, 40) << "the dump no longer shows the stall";
   const double scale = std::max({1.0, maxNorm(without.x), maxNorm(without.u)});
-  EXPECT_LT(maxDifference(with.u, without.u), 1e-4 * scale);
-  EXPECT_LT(maxDifference(with.x, without.x), 1e-4 * scale);
-  EXPECT_NEAR(objective(qp, with), objective(qp, without), 3e-5 * std::max(1.0, std::abs(objective(qp, without))));
+  EXPECT_LT(maxDifference(with.u, without.u), 1e-3 * scale);  // both within ~5e-4 of the optimum
+  EXPECT_LT(maxDifference(with.x, without.x), 1e-3 * scale);
+  EXPECT_NEAR(objective(qp, with), objective(qp, without), 2e-3 * std::max(1.0, std::abs(objective(qp, without))));
 }
 
 INSTANTIATE_TEST_SUITE_P(Dumps, MpcQpDump,
