@@ -63,7 +63,12 @@ solver:
                               # previous QP's multipliers (false: the cost's only, and each step
                               # jumps between vertices of the friction ellipse)
   qp_tolerance_1: 1.0e-6    # the QP's stationarity, equality and inequality residuals (relative)
-  qp_complementarity_tolerance_1: 1.0e-7  # each multiplier x slack product (absolute)
+  qp_complementarity_tolerance_1: 1.0e-5  # each multiplier x slack product (absolute). The one that
+                                          # binds: the residuals meet 1e-6 earlier. On 263 closed-loop
+                                          # QPs 1e-5 takes 8.5 iterations (1e-7: 10.1) and moves the
+                                          # applied input by at most 0.006 (scaled) from the exact
+                                          # solution, an RTI step's own error being larger; the laps
+                                          # of four 10-lap runs stay within 0.03 s
   reinit_after_failures_1: 3
 
 emergency:              # the safety layer: when it takes MPC-Curv's place, and the stop it then
