@@ -64,12 +64,9 @@ TEST_F(MpcDefaultTrack, FiveLapsOnThePlanningModelStayOnTrackNearTheTroLap) {
   for (int i = 0; i < solver::kSqpStatusCount; ++i)
     outcomes += std::string(" ") + solver::toString(static_cast<solver::SqpStatus>(i)) + " " +
                 std::to_string(s.mpc_outcomes[static_cast<std::size_t>(i)]);
-  // A QP stopped at its iteration limit counts as a failed tick (the shifted previous plan
-  // drives on). A few of the ~4900 ticks meet such a QP: stationary and feasible to 1e-9, but one
-  // complementarity product stays near 5e-4 after 50 iterations. Rare, and nothing else fails.
-  const int qp_limited = s.mpc_outcomes[static_cast<std::size_t>(solver::SqpStatus::QpIterationLimit)];
-  EXPECT_LE(qp_limited, s.mpc.count / 1000) << "MPC outcomes:" << outcomes;
-  EXPECT_EQ(s.mpc_failures, qp_limited) << "MPC outcomes:" << outcomes;
+  // Every tick's QP converges (a QP stopped at its iteration limit or deadline is a failed tick:
+  // the shifted previous plan drives on).
+  EXPECT_EQ(s.mpc_failures, 0) << "MPC outcomes:" << outcomes;
   const double tro = race_->tro.lap_time_s;
   for (const sim::LapRecord& l : s.laps) {
     if (l.lap < 2) continue;
