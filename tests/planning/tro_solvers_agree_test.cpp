@@ -52,22 +52,33 @@ INSTANTIATE_TEST_SUITE_P(Fsg2019, TroSolversAgree, ::testing::Values("fsg2019_co
 namespace codrive::planning {
 namespace {
 
-// The baseline's line: M_tv fixed at zero (a variable whose bounds coincide).
-TEST(TroSolversAgreeWithoutTorqueVectoring, SameLap) {
+// The baseline's line: M_tv fixed at zero (an input whose bounds coincide, which leaves the
+// Newton step exactly). Both solvers optimal, the own one without falling back to Ipopt, the same
+// lap within 0.1 %; on the default circuit the own solver once crawled to "acceptable" there.
+class TroSolversAgreeWithoutTorqueVectoring : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(TroSolversAgreeWithoutTorqueVectoring, SameLap) {
   track::TrackOptions opt;
   opt.safety_margin_m = track::kStackTrackMargin_m;
   const PathSamples path =
-      samplePath(track::loadTrack(testing::bundledFile("data/tracks/fsg2019_cones.csv"), opt), 0.5);
+      samplePath(track::loadTrack(testing::bundledFile(std::string("data/tracks/") + GetParam()), opt), 0.5);
   TroSettings own = testing::bundledTro(), ref = testing::bundledTro();
   own.torque_vectoring = ref.torque_vectoring = false;
+  own.solver = "codrive";
   ref.solver = "ipopt";
   const TroResult a = solveTro(testing::bundledVehicle(), path, own);
   const TroResult b = solveTro(testing::bundledVehicle(), path, ref);
   ASSERT_TRUE(a.optimal) << troFailureText(a);
   ASSERT_TRUE(b.optimal) << troFailureText(b);
+  EXPECT_EQ(a.solver, "codrive") << a.status;
+  EXPECT_LE(a.iterations, 100);
   EXPECT_NEAR(a.lap_time_s, b.lap_time_s, 1e-3 * b.lap_time_s);
-  for (const model::Input& u : a.u) EXPECT_NEAR(u(model::U::kMtv), 0.0, 1e-3);
+  for (const model::Input& u : a.u) EXPECT_EQ(u(model::U::kMtv), 0.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Tracks, TroSolversAgreeWithoutTorqueVectoring,
+                         ::testing::Values("fsg2019_cones.csv", "default_circuit.csv"),
+                         [](const auto& info) { return info.index == 0 ? std::string("Fsg2019Cones") : std::string("DefaultCircuit"); });
 
 }  // namespace
 }  // namespace codrive::planning

@@ -1,6 +1,7 @@
 // codrive's interior-point NLP solver on small OCPs whose optimum is known: a bounded LQR against
 // Ipopt and against its unconstrained closed form, a periodic problem that rides its state bound,
-// a nonlinear periodic problem, an infeasible problem and an iteration limit.
+// a nonlinear periodic problem, an input fixed by its bounds, an infeasible problem and an
+// iteration limit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,6 +23,8 @@ struct ScalarOcp : OcpNlp {
   double x_lo = -1e20, x_hi = 1e20, u_lo = -1e20, u_hi = 1e20, g_lo = -1e20, g_hi = 1e20;
   double x0 = 1.0;
   bool fix_x0 = false;
+  int fix_u_stage = -1;  ///< this stage's input has coinciding bounds at fix_u_value
+  double fix_u_value = 0.0;
 
   int stages() const override { return N; }
   int nx() const override { return 1; }
@@ -33,6 +36,7 @@ struct ScalarOcp : OcpNlp {
     zl << x_lo, u_lo;
     zh << x_hi, u_hi;
     if (k == 0 && fix_x0) zl(0) = zh(0) = x0;
+    if (k == fix_u_stage) zl(1) = zh(1) = fix_u_value;
     gl << g_lo;
     gh << g_hi;
   }
@@ -105,6 +109,28 @@ TEST(OcpIpm, BoundedLqrMatchesIpopt) {
   }
   EXPECT_GT(active, 0) << "the bounds should bind";
   EXPECT_LE(r.max_constraint_violation, 1e-7);
+}
+
+TEST(OcpIpm, FixedInputStaysAtItsValueAndTheRestMatchesIpopt) {
+  // An input whose bounds coincide leaves the Newton step: it keeps its value exactly, and the
+  // other stages answer it as Ipopt's make_parameter does. The problem is an LQR, so a Newton
+  // step that is exact converges in a few iterations.
+  ScalarOcp p;
+  p.fix_x0 = true;
+  p.x0 = 2.0;
+  p.fix_u_stage = 3;
+  p.fix_u_value = 0.5;  // pushes the state away from x_ref = 0, which the other inputs make good
+  const OcpIpmResult r = solveWithOcpIpm(p, quiet());
+  const IpoptOcpResult ref = solveWithIpopt(p);
+  ASSERT_EQ(r.status, OcpIpmStatus::kOptimal) << statusName(r.status);
+  ASSERT_TRUE(ref.optimal) << ref.status;
+  EXPECT_EQ(r.z[3](1), 0.5);
+  EXPECT_LE(r.iterations, 15);
+  EXPECT_NEAR(r.objective, ref.objective, 1e-8 * std::abs(ref.objective));
+  for (int k = 0; k < p.N; ++k) {
+    EXPECT_NEAR(r.z[k](0), ref.z[k](0), 1e-6) << k;
+    EXPECT_NEAR(r.z[k](1), ref.z[k](1), 1e-6) << k;
+  }
 }
 
 TEST(OcpIpm, PeriodicProblemRidesItsStateBound) {

@@ -214,6 +214,7 @@ struct OcpIpmSolver::Impl {
       H.noalias() += jg[k].transpose().lazyProduct(JgS);
       kkt.A[k] = jf[k].leftCols(nx);
       kkt.B[k] = jf[k].rightCols(nu);
+      removeFixedInputs(k);
       g_soc[k] = g[k] - sb[k].v;
       c_soc[k] = next[k] - nextState(k, false);
       setRightHandSide(k, g_soc[k], c_soc[k]);
@@ -226,11 +227,30 @@ struct OcpIpmSolver::Impl {
       kkt.h_terminal = gb_N;
     }
   }
+  /// A fixed input leaves the Newton step exactly: its row and column of the stage Hessian become
+  /// the identity's, its column of B and its gradient (setRightHandSide) zero, so its step is 0
+  /// and no other component sees it. (A pin alone, with its stiffness of 1e10 against O(1)
+  /// curvatures, left Newton steps too inaccurate to converge: the default circuit without torque
+  /// vectoring, M_tv fixed at 0, crawled for 600 iterations to "acceptable".) Fixed states keep
+  /// the pin: the dynamics set their steps.
+  void removeFixedInputs(int k) {
+    const BoundedBlock& b = zb[k];
+    Eigen::MatrixXd& H = kkt.H[k];
+    for (int i = nx; i < nz; ++i) {
+      if (b.fixed(i) == 0.0) continue;
+      H.row(i).setZero();
+      H.col(i).setZero();
+      H(i, i) = 1.0;
+      kkt.B[k].col(i - nx).setZero();
+    }
+  }
   /// h_k and c_k for the residuals (g - s) and (F - x_next) given.
   void setRightHandSide(int k, const Eigen::VectorXd& g_res, const Eigen::VectorXd& c_res) {
     res_s[k] = sig_s[k].cwiseProduct(g_res) + gb_s[k];
     kkt.h[k] = grad[k] + gb_z[k];
     kkt.h[k].noalias() += jg[k].transpose() * res_s[k];
+    for (int i = nx; i < nz; ++i)
+      if (zb[k].fixed(i) > 0.0) kkt.h[k](i) = 0.0;  // see removeFixedInputs
     kkt.c[k] = c_res;
   }
 
