@@ -44,8 +44,8 @@ solver:
   time_limit_s: 0.006       # the solve's budget, 6 ms of the 25 ms tick (thread CPU time): no SQP
                             # iteration starts after it, and a QP still running then stops there
                             # (deadline: after a full iteration its point is kept, else the tick
-                            # falls back to the shifted previous plan). A tick takes 1.3 ms (median)
-                            # and at most about 4.5 ms on a quiet machine (a standing start's two
+                            # falls back to the shifted previous plan). A tick takes 1.2 ms (median)
+                            # and at most about 4 ms on a quiet machine (a standing start's two
                             # iterations, the longest QP): the margin is for a slower computer
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
   qp_warm_start: false      # true: each QP starts from the previous tick's multipliers and slacks,
@@ -55,7 +55,7 @@ solver:
                             # the interior point off-centre
   qp_iterations_1: 100       # a safety net: the deadline bounds the time; a QP stopped by either
                             # is no solution (the tick falls back to the shifted previous plan).
-                            # A cold QP takes 9-11 iterations, at most about 35 (10 laps of
+                            # A cold QP takes 8-9 iterations, at most about 32 (10 laps of
                             # FSG 2019 and FSG 2023, both stacks)
   step_tolerance_1: 1.0e-6  # with more than one SQP iteration: stop once the largest scaled step
                             # is below this
