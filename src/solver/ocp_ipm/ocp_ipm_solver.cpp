@@ -229,10 +229,11 @@ struct OcpIpmSolver::Impl {
   }
   /// A fixed input leaves the Newton step exactly: its row and column of the stage Hessian become
   /// the identity's, its column of B and its gradient (setRightHandSide) zero, so its step is 0
-  /// and no other component sees it. (A pin alone, with its stiffness of 1e10 against O(1)
-  /// curvatures, left Newton steps too inaccurate to converge: the default circuit without torque
-  /// vectoring, M_tv fixed at 0, crawled for 600 iterations to "acceptable".) Fixed states keep
-  /// the pin: the dynamics set their steps.
+  /// and no other component sees it. (The pin alone put 1e10 on the diagonal, which raised the
+  /// Riccati's singularity threshold, 1e-12 of the largest diagonal, to 1e-2: every iteration took
+  /// the inertia correction, and the default circuit without torque vectoring, M_tv fixed at 0,
+  /// crawled 600 iterations to "acceptable".) Fixed states keep the pin: the dynamics set their
+  /// steps.
   void removeFixedInputs(int k) {
     const BoundedBlock& b = zb[k];
     Eigen::MatrixXd& H = kkt.H[k];
