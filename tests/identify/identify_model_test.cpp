@@ -3,8 +3,6 @@
 // and every value away from the starting point the fit is given).
 #include <gtest/gtest.h>
 
-#include <chrono>
-
 #include "identify/identify.hpp"
 #include "identify/maneuvers.hpp"
 #include "identify/model_plant.hpp"
@@ -36,9 +34,7 @@ double valueOf(const ModelFit& fit, const std::string& name) {
 TEST(IdentifyOnPlanningModel, RecoversEveryParameterWithin2Percent) {
   const model::VehicleParams p = truth();
   ModelPlant plant(p);
-  const auto t0 = std::chrono::steady_clock::now();
   const Identification id = identifyFromManeuvers(plant, bundled(), p);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::pair<const char*, double> expected[] = {
       {"tyre.front.pacejka_b_1", 11.0}, {"tyre.front.pacejka_c_1", 1.45}, {"tyre.front.pacejka_d_1", 1.50},
       {"tyre.rear.pacejka_b_1", 13.5},  {"tyre.rear.pacejka_c_1", 1.30},  {"tyre.rear.pacejka_d_1", 1.70},

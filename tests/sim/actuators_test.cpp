@@ -33,7 +33,9 @@ TEST(SteeringActuator, RateLimitAndSettlingWithoutDeadTime) {
   for (int k = 0; k < 2000; ++k) {
     steer.step(0.3, dt);
     // the dead time is the link's (closed loop), not the actuator's: it moves at once
-    if (k == 0) EXPECT_GT(steer.reference_rad(), 0.0);
+    if (k == 0) {
+      EXPECT_GT(steer.reference_rad(), 0.0);
+    }
     max_rate = std::max(max_rate, std::abs(steer.rate_radps()));
   }
   EXPECT_LE(max_rate, p.rate_max_radps * 1.05);
