@@ -52,9 +52,9 @@ INSTANTIATE_TEST_SUITE_P(Fsg2019, TroSolversAgree, ::testing::Values("fsg2019_co
 namespace codrive::planning {
 namespace {
 
-// The baseline's line: M_tv fixed at zero (an input whose bounds coincide, which leaves the
-// Newton step exactly). Both solvers optimal, the own one without falling back to Ipopt, the same
-// lap within 0.1 %; on the default circuit the own solver once crawled to "acceptable" there.
+// The baseline's line: M_tv fixed at zero (an input whose bounds coincide: a stiff pin). Both
+// solvers optimal, the own one without falling back to Ipopt, the same lap within 0.1 %; on the
+// default circuit a pin too stiff for the Riccati's singularity test made it crawl to "acceptable".
 class TroSolversAgreeWithoutTorqueVectoring : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(TroSolversAgreeWithoutTorqueVectoring, SameLap) {
@@ -73,7 +73,7 @@ TEST_P(TroSolversAgreeWithoutTorqueVectoring, SameLap) {
   EXPECT_EQ(a.solver, "codrive") << a.status;
   EXPECT_LE(a.iterations, 100);
   EXPECT_NEAR(a.lap_time_s, b.lap_time_s, 1e-3 * b.lap_time_s);
-  for (const model::Input& u : a.u) EXPECT_EQ(u(model::U::kMtv), 0.0);
+  for (const model::Input& u : a.u) EXPECT_NEAR(u(model::U::kMtv), 0.0, 1e-3);
 }
 
 INSTANTIATE_TEST_SUITE_P(Tracks, TroSolversAgreeWithoutTorqueVectoring,

@@ -10,11 +10,11 @@ constexpr double kInfinity = 1e19;
 /// Ipopt's kappa_d: a linear barrier term on variables bounded on one side only, so that the
 /// barrier problem stays bounded along them.
 constexpr double kKappaD = 1e-5;
-constexpr double kFixedStiffness = 1e10;  // quadratic pin of a fixed variable to its value
 }
 
 void BoundedBlock::resize(int n) {
   for (Eigen::VectorXd* x : {&v, &lo, &hi, &has_lo, &has_hi, &fixed, &zl, &zu, &dv, &dzl, &dzu, &trial}) x->setZero(n);
+  pin_stiffness.setConstant(n, kDefaultPinStiffness);
 }
 
 void BoundedBlock::setBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, double relax, bool allow_fixed) {
@@ -61,7 +61,7 @@ double BoundedBlock::barrier(const Eigen::VectorXd& x, double mu) const {
   }
   double pin = 0.0;
   for (int i = 0; i < x.size(); ++i)
-    if (fixed(i) > 0) pin += 0.5 * kFixedStiffness * (x(i) - lo(i)) * (x(i) - lo(i));
+    if (fixed(i) > 0) pin += 0.5 * pin_stiffness(i) * (x(i) - lo(i)) * (x(i) - lo(i));
   return mu * b + pin;
 }
 
@@ -72,7 +72,7 @@ void BoundedBlock::barrierGradient(double mu, Eigen::Ref<Eigen::VectorXd> out) c
     if (has_hi(i) > 0) g += mu / (hi(i) - v(i));
     if (has_lo(i) > 0 && has_hi(i) == 0) g += kKappaD * mu;
     if (has_hi(i) > 0 && has_lo(i) == 0) g -= kKappaD * mu;
-    if (fixed(i) > 0) g = kFixedStiffness * (v(i) - lo(i));
+    if (fixed(i) > 0) g = pin_stiffness(i) * (v(i) - lo(i));
     out(i) = g;
   }
 }
@@ -82,7 +82,7 @@ void BoundedBlock::sigma(Eigen::Ref<Eigen::VectorXd> out) const {
     double s = 0.0;
     if (has_lo(i) > 0) s += zl(i) / (v(i) - lo(i));
     if (has_hi(i) > 0) s += zu(i) / (hi(i) - v(i));
-    if (fixed(i) > 0) s = kFixedStiffness;
+    if (fixed(i) > 0) s = pin_stiffness(i);
     out(i) = s;
   }
 }

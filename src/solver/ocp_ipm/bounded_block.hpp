@@ -9,11 +9,12 @@ namespace codrive::solver {
 struct BoundedBlock {
   Eigen::VectorXd v, lo, hi;           ///< value, bounds (relaxed)
   Eigen::VectorXd has_lo, has_hi;      ///< 1 for a finite side, 0 else
-  /// 1 for a variable whose bounds coincide (with fixing allowed): no barrier (a relaxed pair of
-  /// bounds would make it singular), but a stiff quadratic pin to its value. The OCP solver takes
-  /// fixed inputs out of the Newton step exactly (Ipopt's make_parameter); the pin holds fixed
-  /// states, whose steps the dynamics set.
+  /// 1 for a variable whose bounds coincide (with fixing allowed): no barrier, but a stiff
+  /// quadratic pin to its value, so it stays there up to its gradient / pin_stiffness (in the
+  /// spirit of Ipopt's make_parameter; a relaxed pair of bounds would make the barrier singular).
   Eigen::VectorXd fixed;
+  static constexpr double kDefaultPinStiffness = 1e10;
+  Eigen::VectorXd pin_stiffness;       ///< per variable, kDefaultPinStiffness unless set
   Eigen::VectorXd zl, zu;              ///< bound multipliers (0 on infinite sides)
   Eigen::VectorXd dv, dzl, dzu;        ///< Newton step
   Eigen::VectorXd trial;               ///< v + alpha dv

@@ -31,6 +31,15 @@ constexpr double kInfeasibleViolation = 1e-4;  // a failed line search at a larg
 constexpr double kKappaSoc = 0.99;
 constexpr double kDeltaW0 = 1e-4, kDeltaWMin = 1e-20, kDeltaWMax = 1e40;
 constexpr double kKappaWMinus = 1.0 / 3.0, kKappaWPlus = 8.0, kKappaWPlusFirst = 100.0;
+/// Pin of a fixed input (BoundedBlock::pin_stiffness; fixed states keep the default 1e10): stiff
+/// against the problem's curvatures, but not so stiff that it sets the scale of the Riccati's
+/// singularity test, 1e-12 of the largest diagonal of a stage's input block. At 1e10 that test
+/// flagged every input pivot below 1e-2 as singular, every iteration took the inertia correction,
+/// and the default circuit without torque vectoring (M_tv fixed at 0) crawled 602 iterations to
+/// "acceptable". Taking the input out of the Newton step exactly (Ipopt's make_parameter) solves
+/// that circuit too, but sent Norisring's baseline line down another path, to a failed line
+/// search after 320 iterations; at 1e6 both are optimal (41 and 172 iterations).
+constexpr double kInputPinStiffness = 1e6;
 constexpr double kScaleMax = 100.0;
 constexpr int kMaxRefinements = 3;
 /// a <= b up to the round-off of numbers of the size of `base` (Ipopt's Compare_le).
@@ -214,7 +223,6 @@ struct OcpIpmSolver::Impl {
       H.noalias() += jg[k].transpose().lazyProduct(JgS);
       kkt.A[k] = jf[k].leftCols(nx);
       kkt.B[k] = jf[k].rightCols(nu);
-      removeFixedInputs(k);
       g_soc[k] = g[k] - sb[k].v;
       c_soc[k] = next[k] - nextState(k, false);
       setRightHandSide(k, g_soc[k], c_soc[k]);
@@ -227,31 +235,11 @@ struct OcpIpmSolver::Impl {
       kkt.h_terminal = gb_N;
     }
   }
-  /// A fixed input leaves the Newton step exactly: its row and column of the stage Hessian become
-  /// the identity's, its column of B and its gradient (setRightHandSide) zero, so its step is 0
-  /// and no other component sees it. (The pin alone put 1e10 on the diagonal, which raised the
-  /// Riccati's singularity threshold, 1e-12 of the largest diagonal, to 1e-2: every iteration took
-  /// the inertia correction, and the default circuit without torque vectoring, M_tv fixed at 0,
-  /// crawled 600 iterations to "acceptable".) Fixed states keep the pin: the dynamics set their
-  /// steps.
-  void removeFixedInputs(int k) {
-    const BoundedBlock& b = zb[k];
-    Eigen::MatrixXd& H = kkt.H[k];
-    for (int i = nx; i < nz; ++i) {
-      if (b.fixed(i) == 0.0) continue;
-      H.row(i).setZero();
-      H.col(i).setZero();
-      H(i, i) = 1.0;
-      kkt.B[k].col(i - nx).setZero();
-    }
-  }
   /// h_k and c_k for the residuals (g - s) and (F - x_next) given.
   void setRightHandSide(int k, const Eigen::VectorXd& g_res, const Eigen::VectorXd& c_res) {
     res_s[k] = sig_s[k].cwiseProduct(g_res) + gb_s[k];
     kkt.h[k] = grad[k] + gb_z[k];
     kkt.h[k].noalias() += jg[k].transpose() * res_s[k];
-    for (int i = nx; i < nz; ++i)
-      if (zb[k].fixed(i) > 0.0) kkt.h[k](i) = 0.0;  // see removeFixedInputs
     kkt.c[k] = c_res;
   }
 
@@ -388,6 +376,7 @@ struct OcpIpmSolver::Impl {
     for (int k = 0; k < N; ++k) {
       p.stageBounds(k, zl, zh, gl, gh);
       zb[k].setBounds(zl, zh, set.bound_relax, true);
+      zb[k].pin_stiffness.tail(nu).setConstant(kInputPinStiffness);
       sb[k].setBounds(gl, gh, set.bound_relax);
       p.initialGuess(k, zb[k].v);
       zb[k].pushInside(set.bound_push);
