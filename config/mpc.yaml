@@ -67,8 +67,8 @@ solver:
                                           # binds: the residuals meet 1e-6 earlier. On 263 closed-loop
                                           # QPs 1e-5 takes 8.5 iterations (1e-7: 10.1) and moves the
                                           # applied input by at most 0.006 (scaled) from the exact
-                                          # solution, an RTI step's own error being larger; the laps
-                                          # of four 10-lap runs stay within 0.03 s
+                                          # solution; the mean laps of 10-lap runs (three tracks,
+                                          # both stacks) moved by at most 0.03 s
   reinit_after_failures_1: 3
 
 emergency:              # the safety layer: when it takes MPC-Curv's place, and the stop it then
