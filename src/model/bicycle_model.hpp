@@ -4,17 +4,34 @@
 // templated on the scalar, so doubles and automatic-differentiation types share one source.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "model/state_layout.hpp"
 #include "model/vehicle_params.hpp"
+
+namespace Eigen {
+template <typename DerType>
+class AutoDiffScalar;
+}
 
 namespace codrive::model {
 
 namespace detail {
 template <class T>
 T atanT(const T& x) {
-  using std::atan2;
-  return atan2(x, T(1.0));
+  using std::atan;
+  return atan(x);  // Jet2's own for the second-order jets
+}
+/// Eigen's AutoDiffScalar has no atan, and its atan2 returns dynamic-size derivatives (a heap
+/// allocation per call, and the constant's zero derivatives carried through): the derivative
+/// 1 / (1 + x^2) directly.
+/// (Its value may itself be an AutoDiffScalar: nested second derivatives.)
+template <class Der>
+Eigen::AutoDiffScalar<Der> atanT(const Eigen::AutoDiffScalar<Der>& x) {
+  using Value = std::decay_t<decltype(x.value())>;
+  const Value& v = x.value();
+  const Value slope = Value(1.0) / (Value(1.0) + v * v);
+  return Eigen::AutoDiffScalar<Der>(atanT(v), x.derivatives() * slope);
 }
 /// C1 smooth step from 0 (x <= a) to 1 (x >= b).
 template <class T>
