@@ -35,7 +35,8 @@ struct MpcPlan {
   bool reinitialised = false;      ///< the warm start came from the TRO line
   std::string status;              ///< SQP / QP outcome
   solver::SqpStatus outcome = solver::SqpStatus::NonFinite;  ///< this tick's SQP outcome
-  std::string violation;           ///< worst constraint after the solve, "" if none
+  std::string violation;           ///< worst constraint after the solve (to first order: the QP's
+                                   ///< largest soft slack, solver::SqpStats), "" if none
   int violation_stage = -1;
   double max_violation = 0.0;
   double solve_time_s = 0.0;

@@ -48,12 +48,6 @@ SqpSolver::SqpSolver(const OcpNlp& shape, const SqpSettings& settings)
       sol_(dimsOf(shape)),
       qp_solver_(dimsOf(shape), settings.qp),
       ws_(nx_, nu_, ng_),
-      zlo_(shape.nz()),
-      zhi_(shape.nz()),
-      glo_(ng_),
-      ghi_(ng_),
-      next_(nx_),
-      g_(ng_),
       lam_g_(shape.stages(), Eigen::VectorXd::Zero(shape.ng())) {
   if (const char* dir = std::getenv("CODRIVE_DUMP_QP")) dump_dir_ = dir;
   for (int k = 0; k < N_; ++k) {
@@ -147,23 +141,19 @@ void SqpSolver::linearize(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z
   qp_.soft_x[N_].quad_upper = quad;
 }
 
-void SqpSolver::measureViolation(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt) {
+void SqpSolver::recordViolation() {
+  // The QP's rows are [u, x, g]; the stats name a bound by its index i in z = [x; u] as -2 - i.
   stats_.max_violation = 0.0;
   stats_.violated_stage = stats_.violated_row = -1;
-  for (int k = 0; k < N_; ++k) {
-    double cost;
-    p.evalStage(k, z[k], cost, next_, g_);
-    p.stageBounds(k, zlo_, zhi_, glo_, ghi_);
-    for (int i = 0; i < ng_; ++i) {
-      const double v = std::max(glo_(i) - g_(i), g_(i) - ghi_(i));
-      if (v > stats_.max_violation) stats_.max_violation = v, stats_.violated_stage = k, stats_.violated_row = i;
+  const double none = settings_.qp.tol_inequality;
+  for (int k = 0; k < N_; ++k)
+    for (int r = 0; r < nu_ + nx_ + ng_; ++r) {
+      const double v = std::max(sol_.slack_lower[k](r), sol_.slack_upper[k](r));
+      if (v <= std::max(none, stats_.max_violation)) continue;
+      stats_.max_violation = v;
+      stats_.violated_stage = k;
+      stats_.violated_row = r >= nu_ + nx_ ? r - nu_ - nx_ : (r < nu_ ? -2 - (nx_ + r) : -2 - (r - nu_));
     }
-    for (int i = 0; i < nx_ + nu_; ++i) {
-      const double v = std::max(zlo_(i) - z[k](i), z[k](i) - zhi_(i));
-      if (v > stats_.max_violation) stats_.max_violation = v, stats_.violated_stage = k, stats_.violated_row = -2 - i;
-    }
-  }
-  (void)xt;
 }
 
 void SqpSolver::resetDuals() {
@@ -256,12 +246,12 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
     xt += sol_.x[N_];
     step = std::max(step, sol_.x[N_].cwiseAbs().maxCoeff());
     stats_.step_norm = step;
+    recordViolation();
     if (step < settings_.step_tolerance) {
       status = SqpStatus::Converged;
       break;
     }
   }
-  measureViolation(p, z, xt);
   return finish(status);
 }
 

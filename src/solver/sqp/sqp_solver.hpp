@@ -51,7 +51,10 @@ struct SqpStats {
   int iterations = 0;
   int qp_iterations = 0;
   double step_norm = 0.0;           ///< largest scaled step of the last iteration
-  double max_violation = 0.0;       ///< largest path-constraint or bound violation after the step
+  /// Largest path-constraint or bound violation the step leaves, to first order: the last QP's
+  /// largest soft slack (its hard sides hold in the linearisation); slacks within the QP's
+  /// inequality tolerance count as none
+  double max_violation = 0.0;
   int violated_stage = -1;          ///< where it is (-1 none)
   int violated_row = -1;            ///< path-constraint row, or -2 - i for bound i of z
   double solve_time_s = 0.0;
@@ -78,7 +81,8 @@ class SqpSolver {
 
  private:
   void linearize(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt);
-  void measureViolation(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt);
+  /// Sets the stats' violation from the QP solution whose step was just taken.
+  void recordViolation();
 
   int N_, nx_, nu_, ng_;
   SqpSettings settings_;
@@ -99,8 +103,6 @@ class SqpSolver {
   void linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt, int k,
                       StageWorkspace& w);
   StageWorkspace ws_;
-  // measureViolation's scratch
-  Eigen::VectorXd zlo_, zhi_, glo_, ghi_, next_, g_;
   std::vector<Eigen::VectorXd> lam_g_;  ///< path-constraint multipliers of the last QP
   std::string dump_dir_;                ///< CODRIVE_DUMP_QP: write QPs there (diagnostics)
   long qp_calls_ = 0;
