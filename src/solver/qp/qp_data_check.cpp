@@ -7,16 +7,46 @@
 namespace codrive::solver {
 namespace {
 
-template <class M>
-bool finiteOfSize(const M& m, Eigen::Index rows, Eigen::Index cols) {
-  return m.rows() == rows && m.cols() == cols && m.allFinite();
+// The checks run on every QP, over some 20,000 numbers of the MPC's: each is one sum that is 0
+// exactly when every entry passes (and NaN or nonzero otherwise), in four chains that the
+// compiler vectorises (a single floating-point chain it would not reorder). Eigen's allFinite()
+// costs several times more on these small blocks.
+template <class F>
+bool sumIsZero(const double* x, Eigen::Index n, F f) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  Eigen::Index i = 0;
+  for (; i + 3 < n; i += 4) {
+    s0 += f(x[i]);
+    s1 += f(x[i + 1]);
+    s2 += f(x[i + 2]);
+    s3 += f(x[i + 3]);
+  }
+  for (; i < n; ++i) s0 += f(x[i]);
+  return (s0 + s1) + (s2 + s3) == 0.0;
+}
+/// 0 x is 0 for a finite x, NaN for an infinite or NaN one.
+bool allFinite(const double* x, Eigen::Index n) { return sumIsZero(x, n, [](double v) { return 0.0 * v; }); }
+/// x - |x| is 0 for a finite x >= 0, negative below 0, NaN for +inf or NaN.
+bool allFiniteNonNegative(const double* x, Eigen::Index n) {
+  return sumIsZero(x, n, [](double v) { return v - std::abs(v); });
 }
 
-bool boundOfSize(const Eigen::VectorXd& v, Eigen::Index n) { return v.size() == n && !v.hasNaN(); }
+template <class M>
+bool finiteOfSize(const M& m, Eigen::Index rows, Eigen::Index cols) {
+  return m.rows() == rows && m.cols() == cols && allFinite(m.data(), m.size());
+}
+
+/// Bounds may be infinite, not NaN.
+bool boundOfSize(const Eigen::VectorXd& v, Eigen::Index n) {
+  if (v.size() != n) return false;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (v[i] != v[i]) return false;
+  return true;
+}
 
 bool penaltyOfSize(const SoftPenalty& p, Eigen::Index n) {
   for (const Eigen::VectorXd* v : {&p.lin_lower, &p.lin_upper, &p.quad_lower, &p.quad_upper})
-    if (!finiteOfSize(*v, n, 1) || (v->array() < 0.0).any()) return false;
+    if (v->size() != n || !allFiniteNonNegative(v->data(), n)) return false;
   return true;
 }
 
