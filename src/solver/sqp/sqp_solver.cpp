@@ -35,6 +35,18 @@ OcpQpDims dimsOf(const OcpNlp& p) {
   return d;
 }
 using Clock = std::chrono::steady_clock;
+
+/// out = V max(Lambda, floor) V^T for the symmetric N x N block a = V Lambda V^T. With the size
+/// known at compile time the decomposition and the product take no heap and no general product
+/// kernel: for MPC-Curv's 7 states about a fifth less than the dynamic-size path.
+template <int N>
+void clipEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& a, double floor, Eigen::Ref<Eigen::MatrixXd> out) {
+  using Mat = Eigen::Matrix<double, N, N>;
+  const Eigen::SelfAdjointEigenSolver<Mat> eig{Mat(a)};
+  const Eigen::Matrix<double, N, 1> ev = eig.eigenvalues().cwiseMax(floor);
+  const Mat& v = eig.eigenvectors();
+  out = v.lazyProduct(ev.asDiagonal() * v.transpose());
+}
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
@@ -78,11 +90,15 @@ void SqpSolver::linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorX
   const bool separable = w.sym.bottomLeftCorner(nu_, nx_).isZero(0.0) &&
                          w.sym.bottomRightCorner(nu_, nu_).isDiagonal(0.0);
   if (separable) {
-    w.eig_x.compute(w.sym.topLeftCorner(nx_, nx_));
-    w.ev.head(nx_) = w.eig_x.eigenvalues().cwiseMax(settings_.hessian_floor);
     w.hess.setZero();
-    w.hess.topLeftCorner(nx_, nx_).noalias() =
-        w.eig_x.eigenvectors() * w.ev.head(nx_).asDiagonal() * w.eig_x.eigenvectors().transpose();
+    if (nx_ == 7) {
+      clipEigenvalues<7>(w.sym.topLeftCorner(nx_, nx_), settings_.hessian_floor, w.hess.topLeftCorner(nx_, nx_));
+    } else {
+      w.eig_x.compute(w.sym.topLeftCorner(nx_, nx_));
+      w.ev.head(nx_) = w.eig_x.eigenvalues().cwiseMax(settings_.hessian_floor);
+      w.hess.topLeftCorner(nx_, nx_).noalias() =
+          w.eig_x.eigenvectors() * w.ev.head(nx_).asDiagonal() * w.eig_x.eigenvectors().transpose();
+    }
     // the input block keeps the cost's own R: the floor is added to it as a proximal term
     // (a max would replace every input weight below the floor by the floor)
     for (int i = 0; i < nu_; ++i)
