@@ -42,7 +42,7 @@ namespace jet_detail {
 
 /// f(a) with f' = d1, f'' = d2 at a.v.
 template <int N>
-Jet2<N> chain(const Jet2<N>& a, double value, double d1, double d2) {
+[[gnu::always_inline]] inline Jet2<N> chain(const Jet2<N>& a, double value, double d1, double d2) {
   Jet2<N> out(value);
   for (int i = 0; i < N; ++i) out.g[i] = d1 * a.g[i];
   for (int i = 0, k = 0; i < N; ++i) {
@@ -54,7 +54,7 @@ Jet2<N> chain(const Jet2<N>& a, double value, double d1, double d2) {
 
 /// f(a, b) with first partials fa, fb and second partials faa, fab, fbb at (a.v, b.v).
 template <int N>
-Jet2<N> chain(const Jet2<N>& a, const Jet2<N>& b, double value, double fa, double fb, double faa, double fab,
+[[gnu::always_inline]] inline Jet2<N> chain(const Jet2<N>& a, const Jet2<N>& b, double value, double fa, double fb, double faa, double fab,
               double fbb) {
   Jet2<N> out(value);
   for (int i = 0; i < N; ++i) out.g[i] = fa * a.g[i] + fb * b.g[i];
@@ -93,8 +93,11 @@ template <int N>
 Jet2<N> operator+(const Jet2<N>& a) {
   return a;
 }
+// The jet-jet products, quotients and chain rules are forced inline: GCC kept them out of line,
+// each call passing its 21-double (N = 5) result through memory; inline, MPC-Curv's tick takes
+// 1.2 % fewer instructions.
 template <int N>
-Jet2<N> operator*(const Jet2<N>& a, const Jet2<N>& b) {
+[[gnu::always_inline]] inline Jet2<N> operator*(const Jet2<N>& a, const Jet2<N>& b) {
   Jet2<N> out(a.v * b.v);
   for (int i = 0; i < N; ++i) out.g[i] = a.v * b.g[i] + b.v * a.g[i];
   for (int i = 0, k = 0; i < N; ++i) {
@@ -103,10 +106,18 @@ Jet2<N> operator*(const Jet2<N>& a, const Jet2<N>& b) {
   }
   return out;
 }
+/// q = a / b from a = q b in one pass: q' = (a' - q b') / b, q'' = (a'' - q b'' - q' b'^T - b' q'^T) / b
+/// (a product with the reciprocal's jet would take two).
 template <int N>
-Jet2<N> operator/(const Jet2<N>& a, const Jet2<N>& b) {
-  const double inv = 1.0 / b.v;
-  return a * jet_detail::chain(b, inv, -inv * inv, 2.0 * inv * inv * inv);
+[[gnu::always_inline]] inline Jet2<N> operator/(const Jet2<N>& a, const Jet2<N>& b) {
+  const double inv = 1.0 / b.v, q = a.v * inv;
+  Jet2<N> out(q);
+  for (int i = 0; i < N; ++i) out.g[i] = (a.g[i] - q * b.g[i]) * inv;
+  for (int i = 0, k = 0; i < N; ++i) {
+    const double qi = out.g[i], bi = b.g[i];
+    for (int j = i; j < N; ++j, ++k) out.h[k] = (a.h[k] - q * b.h[k] - qi * b.g[j] - bi * out.g[j]) * inv;
+  }
+  return out;
 }
 
 // Mixed with constants: no products of derivative arrays.
