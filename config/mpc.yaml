@@ -44,7 +44,7 @@ solver:
   time_limit_s: 0.006       # the solve's budget, 6 ms of the 25 ms tick (thread CPU time): no SQP
                             # iteration starts after it, and a QP still running then stops there
                             # (deadline: after a full iteration its point is kept, else the tick
-                            # falls back to the shifted previous plan). A tick takes 1.2 ms (median)
+                            # falls back to the shifted previous plan). A tick takes 1.1 ms (median)
                             # and at most about 4 ms on a quiet machine (a standing start's two
                             # iterations, the longest QP): the margin is for a slower computer
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
