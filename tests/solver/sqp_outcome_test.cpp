@@ -57,13 +57,23 @@ class DoubleIntegrator : public OcpNlp {
   double v_max_mps_;
 };
 
+/// The same with the speed limit soft: violating it by e costs 10 e + 50 e^2.
+class SoftSpeedLimit : public DoubleIntegrator {
+ public:
+  using DoubleIntegrator::DoubleIntegrator;
+  void softPenalty(int, Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const override {
+    lin.setConstant(10.0);
+    quad.setConstant(100.0);
+  }
+};
+
 struct SqpRun {
   SqpStatus status;
   std::vector<Eigen::VectorXd> z;
   SqpStats stats;
 };
 
-SqpRun solve(const DoubleIntegrator& problem, SqpSettings settings) {
+SqpRun solve(const OcpNlp& problem, SqpSettings settings) {
   settings.hessian_floor = 1e-6;
   SqpSolver sqp(problem, settings);
   SqpRun run{SqpStatus::NonFinite, std::vector<Eigen::VectorXd>(problem.stages(), Eigen::VectorXd::Zero(3)), {}};
@@ -88,6 +98,24 @@ TEST(SqpOutcome, ConvergesOnALinearQuadraticProblem) {
   // the speed limit holds and the car has moved towards p = 1
   for (int k = 1; k < 20; ++k) EXPECT_LE(run.z[k](1), 0.5 + 1e-6) << "stage " << k;
   EXPECT_GT(run.z[19](0), 0.3);
+}
+
+TEST(SqpOutcome, ViolationIsTheQpsLargestSoftSlackAndNoneWhereTheRowsHold) {
+  const SqpRun hard = solve(DoubleIntegrator(0.5), converging());
+  EXPECT_EQ(hard.stats.max_violation, 0.0);
+  EXPECT_EQ(hard.stats.violated_stage, -1);
+  // v <= -5 m/s cannot be met (above): soft, the limit is exceeded by at least 4.9 m/s from
+  // stage 1, most where the speed is largest, and the row is named
+  const SqpRun soft = solve(SoftSpeedLimit(-5.0), converging());
+  ASSERT_TRUE(succeeded(soft.status)) << toString(soft.status);
+  double worst = 0.0;
+  int worst_stage = -1;
+  for (int k = 1; k < 20; ++k)
+    if (soft.z[k](1) + 5.0 > worst) worst = soft.z[k](1) + 5.0, worst_stage = k;
+  EXPECT_GT(worst, 4.9);
+  EXPECT_NEAR(soft.stats.max_violation, worst, 1e-6) << "the problem is linear: first order is exact";
+  EXPECT_EQ(soft.stats.violated_stage, worst_stage);
+  EXPECT_EQ(soft.stats.violated_row, 0);
 }
 
 TEST(SqpOutcome, QpIterationLimitIsNoSuccess) {
