@@ -54,8 +54,8 @@ template <int N>
 
 /// f(a, b) with first partials fa, fb and second partials faa, fab, fbb at (a.v, b.v).
 template <int N>
-[[gnu::always_inline]] inline Jet2<N> chain(const Jet2<N>& a, const Jet2<N>& b, double value, double fa, double fb, double faa, double fab,
-              double fbb) {
+[[gnu::always_inline]] inline Jet2<N> chain(const Jet2<N>& a, const Jet2<N>& b, double value, double fa, double fb,
+                                             double faa, double fab, double fbb) {
   Jet2<N> out(value);
   for (int i = 0; i < N; ++i) out.g[i] = fa * a.g[i] + fb * b.g[i];
   for (int i = 0, k = 0; i < N; ++i) {

@@ -92,7 +92,8 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
     // A primal point within the tolerances is feasible: it does not stall, however large the
     // multipliers (heavily penalised soft rows make them so).
     const double primal = std::max(res.equality / scale_eq_, res.inequality / scale_ineq_);
-    const bool primal_feasible = res.equality <= s.tol_equality * scale_eq_ && res.inequality <= s.tol_inequality * scale_ineq_;
+    const bool primal_feasible =
+        res.equality <= s.tol_equality * scale_eq_ && res.inequality <= s.tol_inequality * scale_ineq_;
     if (primal < 0.5 * primal_reference || primal_feasible) {
       primal_reference = primal;
       stalled = 0;

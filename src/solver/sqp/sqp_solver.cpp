@@ -35,10 +35,11 @@ OcpQpDims dimsOf(const OcpNlp& p) {
   return d;
 }
 using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// out = V max(Lambda, floor) V^T for the symmetric N x N block a = V Lambda V^T. With the size
 /// known at compile time the decomposition and the product take no heap and no general product
-/// kernel: for MPC-Curv's 7 states about a fifth less than the dynamic-size path.
+/// kernel: for MPC-Curv's 7 states about a quarter fewer instructions than the dynamic-size path.
 template <int N>
 void clipEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& a, double floor, Eigen::Ref<Eigen::MatrixXd> out) {
   using Mat = Eigen::Matrix<double, N, N>;
@@ -47,7 +48,7 @@ void clipEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& a, double floor, E
   const Mat& v = eig.eigenvectors();
   out = v.lazyProduct(ev.asDiagonal() * v.transpose());
 }
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
 }  // namespace
 
 SqpSolver::SqpSolver(const OcpNlp& shape, const SqpSettings& settings)
