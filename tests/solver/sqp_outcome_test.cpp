@@ -1,6 +1,7 @@
 // The SQP's typed outcomes on a double integrator (position, speed; acceleration input): a
 // converged solve, and one each stopped by the QP's iteration limit, by the deadline, and by
-// hard constraints no input can meet. Only the first counts as a success.
+// hard constraints no input can meet. Only the first counts as a success. Also the violation
+// it reports when the speed limit is soft and cannot be met.
 #include <gtest/gtest.h>
 
 #include <vector>
