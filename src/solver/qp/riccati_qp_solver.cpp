@@ -69,9 +69,12 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
   const QpSettings& s = settings_;
   double primal_reference = std::numeric_limits<double>::infinity();
   int stalled = 0;
+  const auto primal_feasible = [&](const QpResiduals& r) {
+    return r.equality <= s.tol_equality * scale_eq_ && r.inequality <= s.tol_inequality * scale_ineq_;
+  };
   const auto converged = [&](const QpResiduals& r) {
-    return r.stationarity <= s.tol_stationarity * scale_stat_ && r.equality <= s.tol_equality * scale_eq_ &&
-           r.inequality <= s.tol_inequality * scale_ineq_ && r.complementarity <= s.tol_complementarity;
+    return primal_feasible(r) && r.stationarity <= s.tol_stationarity * scale_stat_ &&
+           r.complementarity <= s.tol_complementarity;
   };
   for (int it = 0;; ++it) {
     stats_.iterations = it;
@@ -92,9 +95,7 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
     // A primal point within the tolerances is feasible: it does not stall, however large the
     // multipliers (heavily penalised soft rows make them so).
     const double primal = std::max(res.equality / scale_eq_, res.inequality / scale_ineq_);
-    const bool primal_feasible =
-        res.equality <= s.tol_equality * scale_eq_ && res.inequality <= s.tol_inequality * scale_ineq_;
-    if (primal < 0.5 * primal_reference || primal_feasible) {
+    if (primal < 0.5 * primal_reference || primal_feasible(res)) {
       primal_reference = primal;
       stalled = 0;
     } else {

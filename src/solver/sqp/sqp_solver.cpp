@@ -37,16 +37,16 @@ OcpQpDims dimsOf(const OcpNlp& p) {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-/// out = V max(Lambda, floor) V^T for the symmetric N x N block a = V Lambda V^T. With the size
-/// known at compile time the decomposition and the product take no heap and no general product
-/// kernel: for MPC-Curv's 7 states about a quarter fewer instructions than the dynamic-size path.
-template <int N>
-void clipEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& a, double floor, Eigen::Ref<Eigen::MatrixXd> out) {
-  using Mat = Eigen::Matrix<double, N, N>;
-  const Eigen::SelfAdjointEigenSolver<Mat> eig{Mat(a)};
-  const Eigen::Matrix<double, N, 1> ev = eig.eigenvalues().cwiseMax(floor);
-  const Mat& v = eig.eigenvectors();
-  out = v.lazyProduct(ev.asDiagonal() * v.transpose());
+/// out = V max(Lambda, floor) V^T for the symmetric block a = V Lambda V^T, with `eig` as the
+/// decomposition's workspace. The product is coefficient-wise (no temporary, no general product
+/// kernel at these sizes). A fixed-size solver (MPC-Curv's 7 states) also takes no heap: about a
+/// quarter fewer instructions than the dynamic-size path.
+template <class Solver>
+void clipEigenvalues(Solver& eig, const Eigen::Ref<const Eigen::MatrixXd>& a, double floor,
+                     Eigen::Ref<Eigen::MatrixXd> out) {
+  eig.compute(a);
+  const auto& v = eig.eigenvectors();
+  out = v.lazyProduct(eig.eigenvalues().cwiseMax(floor).asDiagonal() * v.transpose());
 }
 
 }  // namespace
@@ -93,21 +93,17 @@ void SqpSolver::linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorX
   if (separable) {
     w.hess.setZero();
     if (nx_ == 7) {
-      clipEigenvalues<7>(w.sym.topLeftCorner(nx_, nx_), settings_.hessian_floor, w.hess.topLeftCorner(nx_, nx_));
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 7, 7>> eig;
+      clipEigenvalues(eig, w.sym.topLeftCorner(nx_, nx_), settings_.hessian_floor, w.hess.topLeftCorner(nx_, nx_));
     } else {
-      w.eig_x.compute(w.sym.topLeftCorner(nx_, nx_));
-      w.ev.head(nx_) = w.eig_x.eigenvalues().cwiseMax(settings_.hessian_floor);
-      w.hess.topLeftCorner(nx_, nx_).noalias() =
-          w.eig_x.eigenvectors() * w.ev.head(nx_).asDiagonal() * w.eig_x.eigenvectors().transpose();
+      clipEigenvalues(w.eig_x, w.sym.topLeftCorner(nx_, nx_), settings_.hessian_floor, w.hess.topLeftCorner(nx_, nx_));
     }
     // the input block keeps the cost's own R: the floor is added to it as a proximal term
     // (a max would replace every input weight below the floor by the floor)
     for (int i = 0; i < nu_; ++i)
       w.hess(nx_ + i, nx_ + i) = std::max(w.sym(nx_ + i, nx_ + i), 0.0) + settings_.hessian_floor;
   } else {
-    w.eig.compute(w.sym);
-    w.ev = w.eig.eigenvalues().cwiseMax(settings_.hessian_floor);
-    w.hess.noalias() = w.eig.eigenvectors() * w.ev.asDiagonal() * w.eig.eigenvectors().transpose();
+    clipEigenvalues(w.eig, w.sym, settings_.hessian_floor, w.hess);
   }
 
   qp_.Q[k] = w.hess.topLeftCorner(nx_, nx_);

@@ -94,9 +94,9 @@ class SqpSolver {
   struct StageWorkspace {
     StageWorkspace(int nx, int nu, int ng)
         : zlo(nx + nu), zhi(nx + nu), glo(ng), ghi(ng), next(nx), g(ng), grad(nx + nu), lin(ng), quad(ng),
-          ev(nx + nu), jn(nx, nx + nu), jg(ng, nx + nu), hess(nx + nu, nx + nu), sym(nx + nu, nx + nu), eig(nx + nu),
+          jn(nx, nx + nu), jg(ng, nx + nu), hess(nx + nu, nx + nu), sym(nx + nu, nx + nu), eig(nx + nu),
           eig_x(nx) {}
-    Eigen::VectorXd zlo, zhi, glo, ghi, next, g, grad, lin, quad, ev;
+    Eigen::VectorXd zlo, zhi, glo, ghi, next, g, grad, lin, quad;
     Eigen::MatrixXd jn, jg, hess, sym;
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig, eig_x;
   };
