@@ -62,6 +62,9 @@ solver:
   constraint_curvature: true  # the Hessian holds the path constraints' curvature weighted by the
                               # previous QP's multipliers (false: the cost's only, and each step
                               # jumps between vertices of the friction ellipse)
+  linearization_threads_1: 2  # threads sharing the stages' linearisation (the caller counts): a
+                              # helper woken per tick, items claimed one at a time, so a helper
+                              # that has no core yet never delays the tick
   qp_tolerance_1: 1.0e-6    # the QP's stationarity, equality and inequality residuals (relative)
   qp_complementarity_tolerance_1: 1.0e-5  # each multiplier x slack product (absolute). The one that
                                           # binds: the residuals meet 1e-6 earlier. On 263 closed-loop

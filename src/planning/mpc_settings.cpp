@@ -59,6 +59,7 @@ MpcSettings loadMpcSettings(const std::string& path) {
     s.sqp.qp.warm_start = c.flag("qp_warm_start");
     s.sqp.step_tolerance = c.number("step_tolerance_1", 0.0, 1.0);
     s.sqp.constraint_curvature = c.flag("constraint_curvature");
+    s.sqp.linearization_threads = static_cast<int>(c.number("linearization_threads_1", 1, 16));
     s.sqp.qp.tol_stationarity = s.sqp.qp.tol_equality = s.sqp.qp.tol_inequality =
         c.number("qp_tolerance_1", 1e-14, 1e-1);
     s.sqp.qp.tol_complementarity = c.number("qp_complementarity_tolerance_1", 1e-14, 1e-1);

@@ -128,6 +128,27 @@ TEST_F(MpcDefaultTrack, RecoversFromAZeroWarmStart) {
   EXPECT_TRUE(mpc.plan().ok) << mpc.plan().status;
 }
 
+TEST_F(MpcDefaultTrack, TheLinearisationThreadsGiveTheSamePlanBitForBit) {
+  // The shipped configuration shares the stages between two threads; one thread is the
+  // reference. Each stage's QP data must not depend on which thread computed them.
+  ASSERT_GE(race_->mpc.sqp.linearization_threads, 2) << "the shipped configuration is single-threaded";
+  MpcSettings one = race_->mpc;
+  one.sqp.linearization_threads = 1;
+  MpcCurv shared(race_->vehicle, race_->mpc, race_->line, race_->track);
+  MpcCurv alone(race_->vehicle, one, race_->line, race_->track);
+  MpcEstimate e = onLine(40, 0.3, 0.05);
+  for (int tick = 0; tick < 40; ++tick, e.t_s += 0.025) {
+    const MpcPlan& a = shared.step(e);
+    const MpcPlan& b = alone.step(e);
+    ASSERT_EQ(a.qp_iterations, b.qp_iterations) << "tick " << tick;
+    for (std::size_t k = 0; k < a.u.size(); ++k) ASSERT_EQ(a.u[k], b.u[k]) << "tick " << tick << ", stage " << k;
+    for (std::size_t k = 0; k < a.x.size(); ++k) ASSERT_EQ(a.x[k], b.x[k]) << "tick " << tick << ", stage " << k;
+    // the next estimate follows the plan, as the car would
+    e.s_m = a.s_m[1];
+    e.x = a.x[1];
+  }
+}
+
 TEST_F(MpcDefaultTrack, StartsOffTheLineByAMetreAndThreeTenthsOfARadian) {
   MpcCurv mpc(race_->vehicle, race_->mpc, race_->line, race_->track);
   MpcEstimate e = onLine(150, 1.0, 0.3);

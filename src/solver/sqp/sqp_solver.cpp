@@ -60,7 +60,8 @@ SqpSolver::SqpSolver(const OcpNlp& shape, const SqpSettings& settings)
       qp_(dimsOf(shape)),
       sol_(dimsOf(shape)),
       qp_solver_(dimsOf(shape), settings.qp),
-      ws_(nx_, nu_, ng_),
+      ws_(std::max(1, settings.linearization_threads), StageWorkspace(nx_, nu_, ng_)),
+      pool_(std::make_unique<core::WorkerPool>(std::max(1, settings.linearization_threads))),
       lam_g_(shape.stages(), Eigen::VectorXd::Zero(shape.ng())) {
   if (const char* dir = std::getenv("CODRIVE_DUMP_QP")) dump_dir_ = dir;
   for (int k = 0; k < N_; ++k) {
@@ -137,7 +138,7 @@ void SqpSolver::linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorX
 }
 
 void SqpSolver::linearize(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt) {
-  for (int k = 0; k < N_; ++k) linearizeStage(p, z, xt, k, ws_);
+  pool_->forEach(N_, [&](int k, int thread) { linearizeStage(p, z, xt, k, ws_[thread]); });
   // terminal stage: bounds on x_N, a small curvature keeps its Riccati block positive
   Eigen::VectorXd xlo = Eigen::VectorXd::Constant(nx_, -1e20), xhi = Eigen::VectorXd::Constant(nx_, 1e20);
   p.terminalBounds(xlo, xhi);

@@ -13,9 +13,11 @@
 // sequential *linear* program along the friction ellipse, and its steps jump between vertices;
 // the floor is a proximal term that keeps each real-time step near the shifted warm start.
 #include <Eigen/Dense>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "core/worker_pool.hpp"
 #include "solver/nlp/ocp_nlp.hpp"
 #include "solver/qp/ocp_qp.hpp"
 #include "solver/qp/riccati_qp_solver.hpp"
@@ -30,6 +32,9 @@ struct SqpSettings {
   double step_tolerance = 1e-6;    ///< stop when the largest scaled step is below this
   bool constraint_curvature = true; ///< add lam^T d2g (else the cost Hessian only)
   double hessian_floor = 0.1;      ///< smallest eigenvalue kept in the convexified Hessian (scaled units)
+  /// Threads that share the linearisation's stages (the caller counts; fixed at construction).
+  /// Each stage's QP data are the same whichever thread computes them.
+  int linearization_threads = 1;
   QpSettings qp{};
 };
 
@@ -102,7 +107,8 @@ class SqpSolver {
   };
   void linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt, int k,
                       StageWorkspace& w);
-  StageWorkspace ws_;
+  std::vector<StageWorkspace> ws_;      ///< one per linearisation thread
+  std::unique_ptr<core::WorkerPool> pool_;
   std::vector<Eigen::VectorXd> lam_g_;  ///< path-constraint multipliers of the last QP
   std::string dump_dir_;                ///< CODRIVE_DUMP_QP: write QPs there (diagnostics)
   long qp_calls_ = 0;

@@ -1,0 +1,61 @@
+// The stage-parallel pool: every item runs exactly once, on a valid thread, loop after loop,
+// and a loop with a busy or absent helper still completes.
+#include "core/worker_pool.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <vector>
+
+namespace codrive::core {
+namespace {
+
+TEST(WorkerPool, EveryItemRunsOnceOnAValidThreadInEveryLoop) {
+  WorkerPool pool(2);
+  ASSERT_EQ(pool.threads(), 2);
+  for (int loop = 0; loop < 2000; ++loop) {
+    const int n = 1 + loop % 57;
+    std::vector<int> runs(n, 0), thread_of(n, -1);
+    pool.forEach(n, [&](int i, int thread) {
+      ++runs[i];  // item i is claimed once: no two threads write the same entry
+      thread_of[i] = thread;
+    });
+    for (int i = 0; i < n; ++i) {
+      ASSERT_EQ(runs[i], 1) << "loop " << loop << ", item " << i;
+      ASSERT_GE(thread_of[i], 0);
+      ASSERT_LT(thread_of[i], 2);
+    }
+  }
+}
+
+TEST(WorkerPool, TheHelperTakesItemsOfALongLoop) {
+  WorkerPool pool(2);
+  std::atomic<int> by_helper{0};
+  pool.forEach(64, [&](int, int thread) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));  // time for the helper to wake
+    if (thread == 1) ++by_helper;
+  });
+  EXPECT_GT(by_helper.load(), 0);
+}
+
+TEST(WorkerPool, ASingleThreadRunsInOrderOnTheCaller) {
+  WorkerPool pool(1);
+  std::vector<int> order;
+  pool.forEach(5, [&](int i, int thread) {
+    EXPECT_EQ(thread, 0);
+    order.push_back(i);
+  });
+  EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 3, 4}));
+  pool.forEach(0, [&](int, int) { ADD_FAILURE() << "no item to run"; });
+}
+
+TEST(WorkerPool, DestroysCleanlyWithIdleHelpers) {
+  for (int i = 0; i < 50; ++i) {
+    WorkerPool pool(3);
+    if (i % 2) pool.forEach(10, [](int, int) {});
+  }
+}
+
+}  // namespace
+}  // namespace codrive::core
