@@ -232,6 +232,11 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
     }
   };
   const int threads = std::max(1, std::min<int>(o.jobs, static_cast<int>(tasks.size())));
+  // The jobs already share the cores: each run's linearisation gets what is left of them (one
+  // thread when jobs >= cores), so its helper does not compete with the other runs' solvers.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (auto& [stack, race] : races)
+    race.mpc.sqp.linearization_threads = std::clamp(cores / threads, 1, race.mpc.sqp.linearization_threads);
   std::vector<std::thread> pool;
   for (int j = 1; j < threads; ++j) pool.emplace_back(worker);
   worker();
