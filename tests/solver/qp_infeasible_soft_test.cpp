@@ -149,5 +149,35 @@ TEST(QpSoft, InfeasibleStateBoundsBecomeLeastViolation) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(sol.u[k][0], -1.0, 1e-7);
 }
 
+TEST(QpSoft, HeavilyPenalisedBoundsFarFromTheStartAreNoInfeasibility) {
+  // From x_0 = 10 or 20 the soft bound |x| <= 1 is violated by x_0 - 1 - k at stage k until
+  // the state reaches it at full input (u = -1): the multipliers grow to the penalty's gradient,
+  // 1e4 and more, on a QP whose hard constraints (|u| <= 1) always hold. The default settings
+  // once called these infeasible: large multipliers and slow primal progress, with no ray.
+  for (const double x0 : {10.0, 20.0})
+    for (const double penalty : {1e2, 1e4}) {
+      const int N = 40;
+      OcpQp qp = integrator(N, x0);
+      for (int k = 1; k <= N; ++k) {
+        qp.lbx[k].setConstant(-1.0);
+        qp.ubx[k].setConstant(1.0);
+        qp.soft_x[k].lin_lower.setConstant(penalty);
+        qp.soft_x[k].lin_upper.setConstant(penalty);
+        qp.soft_x[k].quad_lower.setConstant(10.0 * penalty);
+        qp.soft_x[k].quad_upper.setConstant(10.0 * penalty);
+      }
+      RiccatiQpSolver solver(qp.dims);
+      OcpQpSolution sol(qp.dims);
+      ASSERT_EQ(solver.solve(qp, sol), QpStatus::Solved)
+          << "x0 " << x0 << ", penalty " << penalty << ": " << solver.stats().message;
+      const int reach = static_cast<int>(x0) - 1;  // the stage at which x = 1
+      for (int k = 1; k <= N; ++k) {
+        const int x_row = qp.dims.nu[k];
+        EXPECT_NEAR(sol.slack_upper[k][x_row], std::max(0, reach - k), 1e-6) << "x0 " << x0 << ", stage " << k;
+      }
+      for (int k = 0; k < reach; ++k) EXPECT_NEAR(sol.u[k][0], -1.0, 1e-6) << "x0 " << x0 << ", stage " << k;
+    }
+}
+
 }  // namespace
 }  // namespace codrive::solver::test

@@ -35,10 +35,12 @@ struct QpSettings {
   // Infeasibility: the multipliers grow along a ray certifying that no point meets the hard
   // constraints (Farkas). Declared when, relative to the multiplier size, the ray's residual is
   // below tol_infeasibility and its bound gap above sqrt(tol_infeasibility), or when primal
-  // feasibility stalls for stall_iterations while the multipliers keep growing.
+  // feasibility stalls for stall_iterations while the multipliers keep growing and, scaled to
+  // unit size, are a ray to within stall_ray_tolerance.
   double tol_infeasibility = 1e-8;
   double min_infeasibility_multiplier = 1e3;
   int stall_iterations = 10;
+  double stall_ray_tolerance = 1e-2;
   bool warm_start = false;        ///< start from the primal point held in the solution object
   double warm_start_mu0 = 1e-2;   ///< barrier parameter of a warm start (slack floor = its root)
 };

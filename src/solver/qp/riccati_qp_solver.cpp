@@ -101,7 +101,11 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
     } else {
       ++stalled;
     }
-    const bool diverging = multiplier_norm_ >= s.min_infeasibility_multiplier && ray_gap_ > 0.0;
+    // Large multipliers alone are no sign: heavily penalised soft rows make them so on feasible
+    // QPs. They must also nearly be a ray: their own part of the stationarity (on a soft side
+    // lam + lam_s, which vanishes along a ray) small against their size.
+    const bool diverging = multiplier_norm_ >= s.min_infeasibility_multiplier && ray_gap_ > 0.0 &&
+                           ray_residual_ <= s.stall_ray_tolerance * multiplier_norm_;
     if (infeasibilityCertified() || (diverging && stalled >= s.stall_iterations)) {
       writeSolution(qp, sol);
       return finish(QpStatus::Infeasible, "hard constraints cannot be met");
