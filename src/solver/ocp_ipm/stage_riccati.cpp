@@ -108,30 +108,32 @@ double StageRiccati::solveRefined(int max_refinements) {
   return rel;
 }
 
-bool StageRiccati::factor() {
-  const int nx = nx_, nu = nu_, nl = nl_;
-  int negative = 0;
-  Eigen::MatrixXd& PN = P_[N_];
-  PN.setZero();
-  if (periodic_) {
-    // V_N = lambda^T dx_N: the closing condition's multiplier term.
-    PN.topRightCorner(nx, nl).setIdentity();
-    PN.bottomLeftCorner(nl, nx).setIdentity();
-  } else {
-    PN = H_terminal;
-  }
+template <int NX, int NU, int NL>
+bool StageRiccati::backwardSweep(int& negative) {
+  // Views with the sizes known at compile time where they are (TRO's 7 states, 3 inputs and 7
+  // closing multipliers: fixed-size products, about twice as fast), over the same storage.
+  constexpr int NY = (NX == Eigen::Dynamic || NL == Eigen::Dynamic) ? Eigen::Dynamic : NX + NL;
+  constexpr int NZ = (NX == Eigen::Dynamic || NU == Eigen::Dynamic) ? Eigen::Dynamic : NX + NU;
+  const int nx = nx_, nu = nu_, nl = nl_, ny = ny_, nz = nx_ + nu_;
+  Eigen::Map<Eigen::Matrix<double, NX, NU>> PB(PB_.data(), nx, nu);
+  Eigen::Map<Eigen::Matrix<double, NX, NX>> PA(PA_.data(), nx, nx);
+  Eigen::Map<Eigen::Matrix<double, NU, NU>> Quu(Quu_.data(), nu, nu);
+  Eigen::Map<Eigen::Matrix<double, NU, NX>> Qux(Qux_.data(), nu, nx);
+  Eigen::Map<Eigen::Matrix<double, NU, NL>> Qul(Qul_.data(), nu, nl);
   for (int k = N_ - 1; k >= 0; --k) {
-    const Eigen::MatrixXd& Pn = P_[k + 1];
-    const auto Pxx = Pn.topLeftCorner(nx, nx);
-    const auto Pxl = Pn.topRightCorner(nx, nl);
-    const Eigen::MatrixXd& Hk = H[k];
-    PB_.noalias() = Pxx.lazyProduct(B[k]);
-    PA_.noalias() = Pxx.lazyProduct(A[k]);
-    Quu_ = Hk.bottomRightCorner(nu, nu);
-    Quu_.noalias() += B[k].transpose().lazyProduct(PB_);
-    Qux_ = Hk.bottomLeftCorner(nu, nx);
-    Qux_.noalias() += B[k].transpose().lazyProduct(PA_);
-    Qul_.noalias() = B[k].transpose().lazyProduct(Pxl);
+    const Eigen::Map<const Eigen::Matrix<double, NY, NY>> Pn(P_[k + 1].data(), ny, ny);
+    const auto Pxx = Pn.template topLeftCorner<NX, NX>(nx, nx);
+    const auto Pxl = Pn.template topRightCorner<NX, NL>(nx, nl);
+    const Eigen::Map<const Eigen::Matrix<double, NZ, NZ>> Hk(H[k].data(), nz, nz);
+    const Eigen::Map<const Eigen::Matrix<double, NX, NX>> Ak(A[k].data(), nx, nx);
+    const Eigen::Map<const Eigen::Matrix<double, NX, NU>> Bk(B[k].data(), nx, nu);
+    PB.noalias() = Pxx.lazyProduct(Bk);
+    PA.noalias() = Pxx.lazyProduct(Ak);
+    Quu = Hk.template bottomRightCorner<NU, NU>(nu, nu);
+    Quu.noalias() += Bk.transpose().lazyProduct(PB);
+    Qux = Hk.template bottomLeftCorner<NU, NX>(nu, nx);
+    Qux.noalias() += Bk.transpose().lazyProduct(PA);
+    Qul.noalias() = Bk.transpose().lazyProduct(Pxl);
     ldlt_[k].compute(Quu_);
     failed_stage_ = k;
     if (ldlt_[k].info() != Eigen::Success) return false;
@@ -149,24 +151,45 @@ bool StageRiccati::factor() {
       ldlt_[k].solveInPlace(Kl_[k]);
       Kl_[k] *= -1.0;
     }
-    Eigen::MatrixXd& P = P_[k];
-    auto Pk_xx = P.topLeftCorner(nx, nx);
-    Pk_xx = Hk.topLeftCorner(nx, nx);
-    Pk_xx.noalias() += A[k].transpose().lazyProduct(PA_);
-    Pk_xx.noalias() += Qux_.transpose().lazyProduct(Kx_[k]);
+    const Eigen::Map<const Eigen::Matrix<double, NU, NX>> Kx(Kx_[k].data(), nu, nx);
+    const Eigen::Map<const Eigen::Matrix<double, NU, NL>> Kl(Kl_[k].data(), nu, nl);
+    Eigen::Map<Eigen::Matrix<double, NY, NY>> P(P_[k].data(), ny, ny);
+    auto Pk_xx = P.template topLeftCorner<NX, NX>(nx, nx);
+    Pk_xx = Hk.template topLeftCorner<NX, NX>(nx, nx);
+    Pk_xx.noalias() += Ak.transpose().lazyProduct(PA);
+    Pk_xx.noalias() += Qux.transpose().lazyProduct(Kx);
     if (nl > 0) {
-      auto Pk_xl = P.topRightCorner(nx, nl);
-      Pk_xl.noalias() = A[k].transpose().lazyProduct(Pxl);
-      Pk_xl.noalias() += Qux_.transpose().lazyProduct(Kl_[k]);
-      auto Pk_ll = P.bottomRightCorner(nl, nl);
-      Pk_ll = Pn.bottomRightCorner(nl, nl);
-      Pk_ll.noalias() += Qul_.transpose().lazyProduct(Kl_[k]);
-      P.bottomLeftCorner(nl, nx) = P.topRightCorner(nx, nl).transpose();
+      auto Pk_xl = P.template topRightCorner<NX, NL>(nx, nl);
+      Pk_xl.noalias() = Ak.transpose().lazyProduct(Pxl);
+      Pk_xl.noalias() += Qux.transpose().lazyProduct(Kl);
+      auto Pk_ll = P.template bottomRightCorner<NL, NL>(nl, nl);
+      Pk_ll = Pn.template bottomRightCorner<NL, NL>(nl, nl);
+      Pk_ll.noalias() += Qul.transpose().lazyProduct(Kl);
+      P.template bottomLeftCorner<NL, NX>(nl, nx) = P.template topRightCorner<NX, NL>(nx, nl).transpose();
     }
     // Keep P exactly symmetric (round-off would otherwise grow along a long horizon).
-    for (int i = 0; i < ny_; ++i)
+    for (int i = 0; i < ny; ++i)
       for (int j = 0; j < i; ++j) P(i, j) = P(j, i) = 0.5 * (P(i, j) + P(j, i));
   }
+  return true;
+}
+
+bool StageRiccati::factor() {
+  const int nx = nx_;
+  int negative = 0;
+  Eigen::MatrixXd& PN = P_[N_];
+  PN.setZero();
+  if (periodic_) {
+    // V_N = lambda^T dx_N: the closing condition's multiplier term.
+    PN.topRightCorner(nx, nl_).setIdentity();
+    PN.bottomLeftCorner(nl_, nx).setIdentity();
+  } else {
+    PN = H_terminal;
+  }
+  constexpr int X = Eigen::Dynamic;
+  const bool swept = (periodic_ && nx_ == 7 && nu_ == 3) ? backwardSweep<7, 3, 7>(negative)
+                                                          : backwardSweep<X, X, X>(negative);
+  if (!swept) return false;
   failed_stage_ = N_;
   if (periodic_) {
     closing_ = P_[0];
@@ -192,34 +215,42 @@ bool StageRiccati::factor() {
   return true;
 }
 
-void StageRiccati::solve() {
-  const int nx = nx_, nu = nu_, nl = nl_;
+template <int NX, int NU, int NL>
+void StageRiccati::solveFixed() {
+  constexpr int NY = (NX == Eigen::Dynamic || NL == Eigen::Dynamic) ? Eigen::Dynamic : NX + NL;
+  const int nx = nx_, nu = nu_, nl = nl_, ny = ny_;
+  Eigen::Map<Eigen::Matrix<double, NX, 1>> gx(gx_.data(), nx), next(next_.data(), nx);
+  Eigen::Map<Eigen::Matrix<double, NL, 1>> gl(gl_.data(), nl);
+  Eigen::Map<Eigen::Matrix<double, NU, 1>> qu(qu_.data(), nu);
   Eigen::VectorXd& sN = s_[N_];
   sN.setZero();
   if (!periodic_) sN = h_terminal;
   for (int k = N_ - 1; k >= 0; --k) {
-    const Eigen::MatrixXd& Pn = P_[k + 1];
-    const Eigen::VectorXd& sn = s_[k + 1];
-    gx_ = sn.head(nx);
-    gx_.noalias() += Pn.topLeftCorner(nx, nx) * c[k];
+    const Eigen::Map<const Eigen::Matrix<double, NY, NY>> Pn(P_[k + 1].data(), ny, ny);
+    const Eigen::Map<const Eigen::Matrix<double, NY, 1>> sn(s_[k + 1].data(), ny);
+    const Eigen::Map<const Eigen::Matrix<double, NX, 1>> ck(c[k].data(), nx);
+    const Eigen::Map<const Eigen::Matrix<double, NX, NX>> Ak(A[k].data(), nx, nx);
+    const Eigen::Map<const Eigen::Matrix<double, NX, NU>> Bk(B[k].data(), nx, nu);
+    gx = sn.template segment<NX>(0, nx);
+    gx.noalias() += Pn.template topLeftCorner<NX, NX>(nx, nx) * ck;
     if (nl > 0) {
-      gl_ = sn.tail(nl);
-      gl_.noalias() += Pn.bottomLeftCorner(nl, nx) * c[k];
+      gl = sn.template segment<NL>(nx, nl);
+      gl.noalias() += Pn.template bottomLeftCorner<NL, NX>(nl, nx) * ck;
     }
-    qu_ = h[k].tail(nu);
-    qu_.noalias() += B[k].transpose() * gx_;
+    qu = h[k].tail(nu);
+    qu.noalias() += Bk.transpose() * gx;
     kff_[k] = qu_;
     ldlt_[k].solveInPlace(kff_[k]);
     kff_[k] *= -1.0;
-    Eigen::VectorXd& s = s_[k];
-    auto sx = s.head(nx);
+    Eigen::Map<Eigen::Matrix<double, NY, 1>> sk(s_[k].data(), ny);
+    auto sx = sk.template segment<NX>(0, nx);
     sx = h[k].head(nx);
-    sx.noalias() += A[k].transpose() * gx_;
-    sx.noalias() += Kx_[k].transpose() * qu_;
+    sx.noalias() += Ak.transpose() * gx;
+    sx.noalias() += Eigen::Map<const Eigen::Matrix<double, NU, NX>>(Kx_[k].data(), nu, nx).transpose() * qu;
     if (nl > 0) {
-      auto sl = s.tail(nl);
-      sl = gl_;
-      sl.noalias() += Kl_[k].transpose() * qu_;
+      auto sl = sk.template segment<NL>(nx, nl);
+      sl = gl;
+      sl.noalias() += Eigen::Map<const Eigen::Matrix<double, NU, NL>>(Kl_[k].data(), nu, nl).transpose() * qu;
     }
   }
   if (periodic_) {
@@ -231,26 +262,33 @@ void StageRiccati::solve() {
     y0_ = -s_[0];
     first_llt_.solveInPlace(y0_);
   }
-  const auto lambda = y0_.tail(nl);
+  const Eigen::Map<const Eigen::Matrix<double, NL, 1>> lambda(y0_.data() + nx, nl);
   pi[0].setZero();
   if (periodic_) pi[0] = lambda;
-  next_ = y0_.head(nx);
+  next = y0_.head(nx);
   for (int k = 0; k < N_; ++k) {
-    Eigen::VectorXd& d = dz[k];
-    d.head(nx) = next_;
-    auto du = d.tail(nu);
-    du = kff_[k];
-    du.noalias() += Kx_[k] * next_;
-    if (nl > 0) du.noalias() += Kl_[k] * lambda;
-    next_ = c[k];
-    next_.noalias() += A[k] * d.head(nx);
-    next_.noalias() += B[k] * du;
-    const Eigen::MatrixXd& Pn = P_[k + 1];
-    pi[k + 1] = s_[k + 1].head(nx);
-    pi[k + 1].noalias() += Pn.topLeftCorner(nx, nx) * next_;
-    if (nl > 0) pi[k + 1].noalias() += Pn.topRightCorner(nx, nl) * lambda;
+    Eigen::Map<Eigen::Matrix<double, NX, 1>> dx(dz[k].data(), nx);
+    Eigen::Map<Eigen::Matrix<double, NU, 1>> du(dz[k].data() + nx, nu);
+    dx = next;
+    du = Eigen::Map<const Eigen::Matrix<double, NU, 1>>(kff_[k].data(), nu);
+    du.noalias() += Eigen::Map<const Eigen::Matrix<double, NU, NX>>(Kx_[k].data(), nu, nx) * next;
+    if (nl > 0) du.noalias() += Eigen::Map<const Eigen::Matrix<double, NU, NL>>(Kl_[k].data(), nu, nl) * lambda;
+    next = Eigen::Map<const Eigen::Matrix<double, NX, 1>>(c[k].data(), nx);
+    next.noalias() += Eigen::Map<const Eigen::Matrix<double, NX, NX>>(A[k].data(), nx, nx) * dx;
+    next.noalias() += Eigen::Map<const Eigen::Matrix<double, NX, NU>>(B[k].data(), nx, nu) * du;
+    const Eigen::Map<const Eigen::Matrix<double, NY, NY>> Pn(P_[k + 1].data(), ny, ny);
+    Eigen::Map<Eigen::Matrix<double, NX, 1>> pk(pi[k + 1].data(), nx);
+    pk = Eigen::Map<const Eigen::Matrix<double, NX, 1>>(s_[k + 1].data(), nx);
+    pk.noalias() += Pn.template topLeftCorner<NX, NX>(nx, nx) * next;
+    if (nl > 0) pk.noalias() += Pn.template topRightCorner<NX, NL>(nx, nl) * lambda;
   }
   if (!periodic_) dx_terminal = next_;
+}
+
+void StageRiccati::solve() {
+  constexpr int X = Eigen::Dynamic;
+  if (periodic_ && nx_ == 7 && nu_ == 3) solveFixed<7, 3, 7>();
+  else solveFixed<X, X, X>();
 }
 
 }  // namespace codrive::solver

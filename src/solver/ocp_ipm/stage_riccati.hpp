@@ -61,6 +61,12 @@ class StageRiccati {
   Eigen::VectorXd gx_, gl_, qu_, y0_, tmp_ny_, next_;
   std::vector<Eigen::VectorXd> h_save_, c_save_, dz_save_, pi_save_;
   Eigen::VectorXd hN_save_, dxN_save_;
+  /// The stages' part of factor(), from P_N down to P_0; counts the reduced Hessians' negative
+  /// eigenvalues into `negative`.
+  template <int NX, int NU, int NL>
+  bool backwardSweep(int& negative);
+  template <int NX, int NU, int NL>
+  void solveFixed();
   double residual(const std::vector<Eigen::VectorXd>& hh, const std::vector<Eigen::VectorXd>& cc, const Eigen::VectorXd& hN);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> closing_eig_;
   Eigen::LLT<Eigen::MatrixXd> first_llt_;
