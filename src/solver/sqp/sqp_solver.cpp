@@ -60,9 +60,11 @@ SqpSolver::SqpSolver(const OcpNlp& shape, const SqpSettings& settings)
       qp_(dimsOf(shape)),
       sol_(dimsOf(shape)),
       qp_solver_(dimsOf(shape), settings.qp),
-      ws_(std::max(1, settings.linearization_threads), StageWorkspace(nx_, nu_, ng_)),
       pool_(std::make_unique<core::WorkerPool>(std::max(1, settings.linearization_threads))),
       lam_g_(shape.stages(), Eigen::VectorXd::Zero(shape.ng())) {
+  // built in place: a copy of an unused eigen-solver reads its uninitialised status (UBSan)
+  ws_.reserve(pool_->threads());
+  for (int t = 0; t < pool_->threads(); ++t) ws_.emplace_back(nx_, nu_, ng_);
   if (const char* dir = std::getenv("CODRIVE_DUMP_QP")) dump_dir_ = dir;
   for (int k = 0; k < N_; ++k) {
     qp_.soft_g[k].lin_lower.setZero(ng_);
