@@ -44,8 +44,8 @@ solver:
   time_limit_s: 0.006       # the solve's budget, 6 ms of the 25 ms tick (thread CPU time): no SQP
                             # iteration starts after it, and a QP still running then stops there
                             # (deadline: after a full iteration its point is kept, else the tick
-                            # falls back to the shifted previous plan). A tick takes 1.1 ms (median)
-                            # and at most about 4 ms on a quiet machine (a standing start's two
+                            # falls back to the shifted previous plan). A tick takes 0.5 ms (median)
+                            # and at most about 3 ms on a quiet machine (a standing start's two
                             # iterations, the longest QP): the margin is for a slower computer
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
   qp_warm_start: false      # true: each QP starts from the previous tick's multipliers and slacks,
@@ -63,8 +63,9 @@ solver:
                               # previous QP's multipliers (false: the cost's only, and each step
                               # jumps between vertices of the friction ellipse)
   linearization_threads_1: 2  # threads sharing the stages' linearisation (the caller counts): a
-                              # helper woken per tick, items claimed one at a time, so a helper
-                              # that has no core yet never delays the tick
+                              # helper woken per tick, stages claimed one at a time, so a helper
+                              # that has no core yet never delays the tick. Plans are the same
+                              # for any number; the budget above counts the caller's CPU time
   qp_tolerance_1: 1.0e-6    # the QP's stationarity, equality and inequality residuals (relative)
   qp_complementarity_tolerance_1: 1.0e-5  # each multiplier x slack product (absolute). The one that
                                           # binds: the residuals meet 1e-6 earlier. On 263 closed-loop
