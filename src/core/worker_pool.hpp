@@ -6,8 +6,8 @@
 // The caller works too, and the items are claimed one at a time from a shared counter, so the
 // loop never waits for a helper that has not woken yet (a busy core): at worst the caller runs
 // every item itself, and it only ever waits for the items a helper has already started. body(i,
-// thread) runs once for each i; `thread` (0 = the caller, 1.. the helpers) selects the caller's
-// per-thread scratch. Results are deterministic when body(i, .) writes only item i's outputs.
+// thread) runs once for each i; `thread` (0 = the caller, 1.. the helpers) selects per-thread
+// scratch. Results are deterministic when body(i, .) writes only item i's outputs.
 #include <atomic>
 #include <condition_variable>
 #include <mutex>

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <thread>
 #include <vector>
 
 namespace codrive::core {
@@ -32,8 +33,9 @@ TEST(WorkerPool, EveryItemRunsOnceOnAValidThreadInEveryLoop) {
 TEST(WorkerPool, TheHelperTakesItemsOfALongLoop) {
   WorkerPool pool(2);
   std::atomic<int> by_helper{0};
-  pool.forEach(64, [&](int, int thread) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));  // time for the helper to wake
+  // half a second of items: time for the helper to wake even on a loaded machine
+  pool.forEach(500, [&](int, int thread) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
     if (thread == 1) ++by_helper;
   });
   EXPECT_GT(by_helper.load(), 0);

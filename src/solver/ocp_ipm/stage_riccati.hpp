@@ -65,8 +65,9 @@ class StageRiccati {
   /// eigenvalues into `negative`.
   template <int NX, int NU, int NL>
   bool backwardSweep(int& negative);
+  /// solve()'s backward and forward sweeps, with compile-time sizes as backwardSweep.
   template <int NX, int NU, int NL>
-  void solveFixed();
+  void solveSweeps();
   double residual(const std::vector<Eigen::VectorXd>& hh, const std::vector<Eigen::VectorXd>& cc, const Eigen::VectorXd& hN);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> closing_eig_;
   Eigen::LLT<Eigen::MatrixXd> first_llt_;
