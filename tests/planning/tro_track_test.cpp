@@ -3,6 +3,11 @@
 // the same car held on the centre line.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
 #include "planning/raceline.hpp"
 #include "support/bundled_tro.hpp"
 #include "support/bundled_vehicle.hpp"
@@ -157,6 +162,56 @@ TEST(TroSharedTracks, TightCompetitionTracksSolveAtTheDefaultMargin) {
     ASSERT_TRUE(r.optimal) << name << ": " << r.status << " (" << r.worst_violation << ")";
     EXPECT_TRUE(r.worst_violation.empty()) << r.worst_violation;
     EXPECT_LT(r.lap_time_s, r.centre_line_lap_time_s) << name;
+  }
+}
+
+/// The centre line of `file` driven the other way: its points reversed, left and right widths
+/// swapped (x_m, y_m, w_tr_right_m, w_tr_left_m), written to a temporary file.
+std::string reversedCentreLine(const std::string& file) {
+  std::ifstream in(file);
+  std::string line, header;
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      header = line;
+      continue;
+    }
+    std::stringstream fields(line);
+    std::string x, y, right, left;
+    std::getline(fields, x, ',');
+    std::getline(fields, y, ',');
+    std::getline(fields, right, ',');
+    std::getline(fields, left, ',');
+    rows.push_back(x + "," + y + "," + left + "," + right);
+  }
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("codrive_reversed_" + std::filesystem::path(file).filename().string())).string();
+  std::ofstream out(path);
+  out << header << "\n";
+  for (auto it = rows.rbegin(); it != rows.rend(); ++it) out << *it << "\n";
+  return path;
+}
+
+// A real track the stack has not seen: each Formula Student centre line driven the other way.
+// codrive's own solver must reach the optimum (no fall-back to Ipopt), and the lap must be
+// close to the forward one (the same corners, in the other order).
+TEST(TroSharedTracks, CentreLinesDrivenTheOtherWayAreOptimalWithTheOwnSolver) {
+  const model::VehicleParams p = model::loadVehicleParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
+  track::TrackOptions opt;
+  opt.safety_margin_m = track::kStackTrackMargin_m;
+  for (const char* name : {"fsg2019_centerline.csv", "fsg2023_centerline.csv", "fse2023_centerline.csv",
+                           "fss2019_centerline.csv", "fsi_fssim_centerline.csv"}) {
+    const std::string forward_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/" + name;
+    const TroResult forward = solveTro(p, samplePath(track::loadTrack(forward_file, opt), 0.5), testing::bundledTro());
+    const std::string reversed_file = reversedCentreLine(forward_file);
+    const TroResult r = solveTro(p, samplePath(track::loadTrack(reversed_file, opt), 0.5), testing::bundledTro());
+    std::filesystem::remove(reversed_file);
+    ASSERT_TRUE(r.optimal) << name << " reversed: " << r.status << " (" << r.worst_violation << ")";
+    EXPECT_EQ(r.solver, "codrive") << name << " reversed: " << r.status;
+    EXPECT_TRUE(r.worst_violation.empty()) << name << " reversed: " << r.worst_violation;
+    EXPECT_LT(r.lap_time_s, r.centre_line_lap_time_s) << name << " reversed";
+    EXPECT_NEAR(r.lap_time_s, forward.lap_time_s, 0.05 * forward.lap_time_s) << name << " reversed";
   }
 }
 
