@@ -27,7 +27,7 @@ class WorkerPool {
   int threads() const { return static_cast<int>(helpers_.size()) + 1; }
 
   /// body(i, thread) for i in [0, n); returns when all have run. Not reentrant: one loop at a
-  /// time, from one calling thread.
+  /// time, from one calling thread. body must not throw (on a helper that ends the program).
   template <class Body>
   void forEach(int n, const Body& body) {
     if (helpers_.empty() || n <= 1) {
