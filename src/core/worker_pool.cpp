@@ -20,16 +20,18 @@ WorkerPool::~WorkerPool() {
 }
 
 void WorkerPool::work(int thread) {
-  for (int i = next_.fetch_add(1, std::memory_order_relaxed); i < n_; i = next_.fetch_add(1, std::memory_order_relaxed)) {
-    call_(body_, i, thread);
-    done_.fetch_add(1, std::memory_order_release);  // publishes item i's outputs
+  for (int i0 = next_.fetch_add(chunk_, std::memory_order_relaxed); i0 < n_;
+       i0 = next_.fetch_add(chunk_, std::memory_order_relaxed)) {
+    const int end = std::min(n_, i0 + chunk_);
+    for (int i = i0; i < end; ++i) call_(body_, i, thread);
+    done_.fetch_add(end - i0, std::memory_order_release);  // publishes the chunk's outputs
   }
 }
 
-void WorkerPool::run(int n, Call call, const void* body) {
+void WorkerPool::run(int n, int chunk, Call call, const void* body) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    call_ = call, body_ = body, n_ = n;
+    call_ = call, body_ = body, n_ = n, chunk_ = chunk;
     next_.store(0, std::memory_order_relaxed);
     done_.store(0, std::memory_order_relaxed);
     ++loop_;
@@ -37,7 +39,7 @@ void WorkerPool::run(int n, Call call, const void* body) {
   }
   wake_.notify_all();
   work(0);
-  // Only items a helper has claimed remain: each is running, so this wait is one item long.
+  // Only chunks a helper has claimed remain: each is running, so this wait is one chunk long.
   while (done_.load(std::memory_order_acquire) < n) std::this_thread::yield();
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -3,11 +3,13 @@
 // linearisation: 40 stages of a few microseconds each). Starting threads per loop would cost
 // about as much as the loop; these helpers sleep between loops and are woken for each.
 //
-// The caller works too, and the items are claimed one at a time from a shared counter, so the
-// loop never waits for a helper that has not woken yet (a busy core): at worst the caller runs
-// every item itself, and it only ever waits for the items a helper has already started. body(i,
+// The caller works too, and the items are claimed from a shared counter (one at a time, or in
+// chunks for loops of many short items), so the loop never waits for a helper that has not woken
+// yet (a busy core): at worst the caller runs every item itself, and it only ever waits for the
+// items a helper has already claimed. body(i,
 // thread) runs once for each i; `thread` (0 = the caller, 1.. the helpers) selects per-thread
 // scratch. Results are deterministic when body(i, .) writes only item i's outputs.
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
@@ -26,22 +28,24 @@ class WorkerPool {
 
   int threads() const { return static_cast<int>(helpers_.size()) + 1; }
 
-  /// body(i, thread) for i in [0, n); returns when all have run. Not reentrant: one loop at a
-  /// time, from one calling thread. body must not throw (on a helper that ends the program).
+  /// body(i, thread) for i in [0, n), claimed `chunk` items at a time; returns when all have
+  /// run. Not reentrant: one loop at a time, from one calling thread. body must not throw (on a
+  /// helper that ends the program).
   template <class Body>
-  void forEach(int n, const Body& body) {
-    if (helpers_.empty() || n <= 1) {
+  void forEach(int n, const Body& body, int chunk = 1) {
+    chunk = std::max(1, chunk);
+    if (helpers_.empty() || n <= chunk) {
       for (int i = 0; i < n; ++i) body(i, 0);
       return;
     }
-    run(n, [](const void* b, int i, int thread) { (*static_cast<const Body*>(b))(i, thread); }, &body);
+    run(n, chunk, [](const void* b, int i, int thread) { (*static_cast<const Body*>(b))(i, thread); }, &body);
   }
 
  private:
   using Call = void (*)(const void* body, int i, int thread);
-  void run(int n, Call call, const void* body);
+  void run(int n, int chunk, Call call, const void* body);
   void helperLoop(int thread);
-  /// Claims and runs items of the open loop until none is left.
+  /// Claims and runs chunks of the open loop until none is left.
   void work(int thread);
 
   std::vector<std::thread> helpers_;
@@ -50,7 +54,7 @@ class WorkerPool {
   // The open loop, written by the caller under mutex_ while no helper is inside a loop.
   Call call_ = nullptr;
   const void* body_ = nullptr;
-  int n_ = 0;
+  int n_ = 0, chunk_ = 1;
   long loop_ = 0;      // the open loop's number (0: none yet)
   bool open_ = false;  // helpers may join the loop
   bool stop_ = false;

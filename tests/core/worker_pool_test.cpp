@@ -30,6 +30,16 @@ TEST(WorkerPool, EveryItemRunsOnceOnAValidThreadInEveryLoop) {
   }
 }
 
+TEST(WorkerPool, EveryItemRunsOnceWhenClaimedInChunks) {
+  WorkerPool pool(2);
+  for (int loop = 0; loop < 2000; ++loop) {
+    const int n = 1 + loop % 57, chunk = 1 + loop % 7;  // chunks that do and do not divide n
+    std::vector<int> runs(n, 0);
+    pool.forEach(n, [&](int i, int) { ++runs[i]; }, chunk);
+    for (int i = 0; i < n; ++i) ASSERT_EQ(runs[i], 1) << "loop " << loop << ", chunk " << chunk << ", item " << i;
+  }
+}
+
 TEST(WorkerPool, TheHelperTakesItemsOfALongLoop) {
   WorkerPool pool(2);
   std::atomic<int> by_helper{0};

@@ -60,7 +60,7 @@ SqpSolver::SqpSolver(const OcpNlp& shape, const SqpSettings& settings)
       qp_(dimsOf(shape)),
       sol_(dimsOf(shape)),
       qp_solver_(dimsOf(shape), settings.qp),
-      pool_(std::make_unique<core::WorkerPool>(std::max(1, settings.linearization_threads))),
+      pool_(std::make_unique<core::WorkerPool>(settings.linearization_threads)),
       lam_g_(shape.stages(), Eigen::VectorXd::Zero(shape.ng())) {
   // built in place: a copy of an unused eigen-solver reads its uninitialised status (UBSan)
   ws_.reserve(pool_->threads());
