@@ -6,6 +6,10 @@
 // beat the blocked kernels Eigen picks for dynamic sizes.
 
 namespace codrive::solver {
+namespace {
+/// The size of a block of two parts, dynamic when either part is.
+constexpr int sumOfSizes(int a, int b) { return a == Eigen::Dynamic || b == Eigen::Dynamic ? Eigen::Dynamic : a + b; }
+}  // namespace
 
 StageRiccati::StageRiccati(int stages, int nx, int nu, bool periodic)
     : N_(stages), nx_(nx), nu_(nu), nl_(periodic ? nx : 0), ny_(nx + (periodic ? nx : 0)), periodic_(periodic),
@@ -113,8 +117,7 @@ bool StageRiccati::backwardSweep(int& negative) {
   // Views with the sizes known at compile time where they are (TRO's 7 states, 3 inputs and 7
   // closing multipliers: fixed-size products, 44 % fewer instructions than dynamic ones), over
   // the same storage.
-  constexpr int NY = (NX == Eigen::Dynamic || NL == Eigen::Dynamic) ? Eigen::Dynamic : NX + NL;
-  constexpr int NZ = (NX == Eigen::Dynamic || NU == Eigen::Dynamic) ? Eigen::Dynamic : NX + NU;
+  constexpr int NY = sumOfSizes(NX, NL), NZ = sumOfSizes(NX, NU);
   const int nx = nx_, nu = nu_, nl = nl_, ny = ny_, nz = nx_ + nu_;
   Eigen::Map<Eigen::Matrix<double, NX, NU>> PB(PB_.data(), nx, nu);
   Eigen::Map<Eigen::Matrix<double, NX, NX>> PA(PA_.data(), nx, nx);
@@ -188,8 +191,7 @@ bool StageRiccati::factor() {
     PN = H_terminal;
   }
   constexpr int X = Eigen::Dynamic;
-  const bool swept = (periodic_ && nx_ == 7 && nu_ == 3) ? backwardSweep<7, 3, 7>(negative)
-                                                          : backwardSweep<X, X, X>(negative);
+  const bool swept = troSizes() ? backwardSweep<7, 3, 7>(negative) : backwardSweep<X, X, X>(negative);
   if (!swept) return false;
   failed_stage_ = N_;
   if (periodic_) {
@@ -218,7 +220,7 @@ bool StageRiccati::factor() {
 
 template <int NX, int NU, int NL>
 void StageRiccati::solveSweeps() {
-  constexpr int NY = (NX == Eigen::Dynamic || NL == Eigen::Dynamic) ? Eigen::Dynamic : NX + NL;
+  constexpr int NY = sumOfSizes(NX, NL);
   const int nx = nx_, nu = nu_, nl = nl_, ny = ny_;
   Eigen::Map<Eigen::Matrix<double, NX, 1>> gx(gx_.data(), nx), next(next_.data(), nx);
   Eigen::Map<Eigen::Matrix<double, NL, 1>> gl(gl_.data(), nl);
@@ -288,7 +290,7 @@ void StageRiccati::solveSweeps() {
 
 void StageRiccati::solve() {
   constexpr int X = Eigen::Dynamic;
-  if (periodic_ && nx_ == 7 && nu_ == 3) solveSweeps<7, 3, 7>();
+  if (troSizes()) solveSweeps<7, 3, 7>();
   else solveSweeps<X, X, X>();
 }
 

@@ -61,6 +61,9 @@ class StageRiccati {
   Eigen::VectorXd gx_, gl_, qu_, y0_, tmp_ny_, next_;
   std::vector<Eigen::VectorXd> h_save_, c_save_, dz_save_, pi_save_;
   Eigen::VectorXd hN_save_, dxN_save_;
+  /// TRO's sizes (periodic, 7 states, 3 inputs, so 7 closing multipliers), which the sweeps
+  /// take with compile-time sizes; others take the dynamic ones.
+  bool troSizes() const { return periodic_ && nx_ == 7 && nu_ == 3; }
   /// The stages' part of factor(), from P_N down to P_0; counts the reduced Hessians' negative
   /// eigenvalues into `negative`.
   template <int NX, int NU, int NL>
