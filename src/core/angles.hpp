@@ -6,6 +6,7 @@ namespace codrive::core {
 
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kTwoPi = 2.0 * kPi;
+inline constexpr double kRadToDeg = 180.0 / kPi;
 
 /// Wraps an angle into (-pi, pi].
 inline double wrapAngle(double angle_rad) {

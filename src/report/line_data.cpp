@@ -4,14 +4,16 @@
 #include <filesystem>
 #include <map>
 
+#include "core/angles.hpp"
 #include "report/csv_table.hpp"
 #include "report/downsample.hpp"
 
 namespace codrive::report {
 
+using core::kRadToDeg;
+
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr double kLineStep_m = 1.0;
+constexpr double kTroLineStep_m = 1.0;
 
 nlohmann::json xy(const CsvTable& t, const std::string& x, const std::string& y, const std::vector<std::size_t>& rows) {
   return {{"x", pick(t.column(x), rows, 2)}, {"y", pick(t.column(y), rows, 2)}};
@@ -22,7 +24,7 @@ nlohmann::json troData(const std::string& raceline_csv, const std::string& label
                        double wheel_radius_m) {
   const CsvTable t =
       readCsvTable(raceline_csv, {"s_m", "x_m", "y_m", "vx_mps", "delta_rad", "mtv_nm", "fm_n", "t_s"});
-  const std::vector<std::size_t> rows = everyDistance(t.column("s_m"), 0, t.rows(), kLineStep_m);
+  const std::vector<std::size_t> rows = everyDistance(t.column("s_m"), 0, t.rows(), kTroLineStep_m);
   nlohmann::json j{{"label", label},
                    {"lap_time_s", lap_time_s},
                    {"s_m", pick(t.column("s_m"), rows, 2)},

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/angles.hpp"
 #include "core/error.hpp"
 #include "report/csv_table.hpp"
 #include "report/downsample.hpp"
@@ -11,15 +12,16 @@
 
 namespace codrive::report {
 
+using core::kRadToDeg;
+
 namespace {
 
 using Kind = nlohmann::json::value_t;
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kGravity_mps2 = 9.81;
 
 // what the page draws: enough for the eye, light enough for a 10-lap run
 constexpr double kTraceStep_m = 1.0;         // each lap over s
-constexpr double kLineStep_m = 0.5;          // the best lap's line on the map
+constexpr double kBestLapLineStep_m = 0.5;   // the best lap's line on the map
 constexpr std::size_t kCloudStride = 10;     // g-g cloud at 20 Hz ...
 constexpr std::size_t kCloudMax = 5000;      // ... and at most this many points
 constexpr double kCloudMinSpeed_mps = 3.0;   // below, the launch's wheel spin is not cornering
@@ -204,7 +206,7 @@ nlohmann::json runData(const std::string& dir) {
                            {"mtv_nm", pickMean(log.column("yaw_moment_nm"), rows, l.end, 0)},
                            {"torque_nm", pickMean(torque, rows, l.end, 0)}});
   }
-  const std::vector<std::size_t> line = everyDistance(s, line_lap->begin, line_lap->end, kLineStep_m);
+  const std::vector<std::size_t> line = everyDistance(s, line_lap->begin, line_lap->end, kBestLapLineStep_m);
   j["line"] = {{"lap", line_lap->lap},
                {"x_m", pick(log.column("x_m"), line, 2)},
                {"y_m", pick(log.column("y_m"), line, 2)},

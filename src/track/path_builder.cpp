@@ -14,7 +14,7 @@
 namespace codrive::track {
 namespace {
 
-constexpr double kDuplicate_m = 1e-3;           // consecutive samples closer than this repeat
+constexpr double kRepeatedSample_m = 1e-3;           // consecutive samples closer than this repeat
 constexpr double kArcLengthTolerance = 1e-7;    // |segment length / knot gap - 1| at the end
 constexpr int kMaxArcLengthIterations = 30;
 constexpr double kOutlierGapFactor = 50.0;      // gap / median gap that marks an outlier ...
@@ -77,11 +77,11 @@ Samples checkedSamples(const RawTrack& raw, const TrackOptions& options, const L
   }
   std::size_t n = n_raw;
   // A repeated closing point is tolerated.
-  while (n > 1 && (raw.centre[n - 1] - raw.centre[0]).norm() < kDuplicate_m) --n;
+  while (n > 1 && (raw.centre[n - 1] - raw.centre[0]).norm() < kRepeatedSample_m) --n;
   if (n < 4)
     at.fail("fewer than 4 distinct centre-line points (" + std::to_string(n) + ")");
   for (std::size_t i = 1; i < n; ++i)
-    if ((raw.centre[i] - raw.centre[i - 1]).norm() < kDuplicate_m)
+    if ((raw.centre[i] - raw.centre[i - 1]).norm() < kRepeatedSample_m)
       at.fail(i, at.point(i) + " duplicates the previous point");
 
   Samples s;

@@ -62,8 +62,12 @@ void expectBadInput(const std::string& args, const std::string& file, int line =
   const Result r = run(args);
   EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
   EXPECT_EQ(r.err.rfind("codrive: error: ", 0), 0u) << r.err;
-  if (!file.empty()) EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
-  if (line > 0) EXPECT_NE(r.err.find(file + ":" + std::to_string(line) + ":"), std::string::npos) << r.err;
+  if (!file.empty()) {
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+  }
+  if (line > 0) {
+    EXPECT_NE(r.err.find(file + ":" + std::to_string(line) + ":"), std::string::npos) << r.err;
+  }
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 

@@ -32,17 +32,17 @@ TargetTrajectory constantTargets(double t0, double ax, double v0, double r, doub
 /// The bundled tuning and car, as the closed loop runs them.
 const LlcGains& fullGains() { return testing::bundledLlcConfig().full; }
 const BaselineLlcGains& baselineGains() { return testing::bundledLlcConfig().baseline; }
-const LlcVehicle kCar = testing::bundledLlcVehicle();
+const LlcVehicle kBundledCar = testing::bundledLlcVehicle();
 
 /// Chassis that only moves forward and yaws: longitudinal forces from the wheel torques, yaw
 /// from their moment, 25 kg heavier than the controller believes and with twice the drag.
 struct SimplePlant {
-  LlcVehicle truth = kCar;
+  LlcVehicle truth = kBundledCar;
   double yaw_inertia_kgm2 = 110.0;
   VehicleState state;
   SimplePlant() {
-    truth.mass_kg = kCar.mass_kg + 25.0;
-    truth.drag_coeff_ns2pm2 = 2.0 * kCar.drag_coeff_ns2pm2;
+    truth.mass_kg = kBundledCar.mass_kg + 25.0;
+    truth.drag_coeff_ns2pm2 = 2.0 * kBundledCar.drag_coeff_ns2pm2;
   }
   void apply(const ActuatorCommand& cmd, double dt) {
     const WheelArray& t = cmd.torque_nm;
@@ -61,7 +61,7 @@ struct SimplePlant {
 };
 
 TEST(Llc, TracksAccelerationAndYawRateDespiteMismatch) {
-  Llc llc(fullGains(), kCar);
+  Llc llc(fullGains(), kBundledCar);
   SimplePlant plant;
   plant.state.vx_mps = 8.0;
   const double dt = 0.005;
@@ -76,9 +76,9 @@ TEST(Llc, TracksAccelerationAndYawRateDespiteMismatch) {
   }
   // The unknown extra drag grows with speed, a ramp disturbance for the PI: its steady lag is
   // (d drag / dt) R / K_I = dC_d 2 v a R / K_I (0.034 m/s^2 at v = 12 m/s with the bundled car).
-  const double extra_drag = plant.truth.drag_coeff_ns2pm2 - kCar.drag_coeff_ns2pm2;
+  const double extra_drag = plant.truth.drag_coeff_ns2pm2 - kBundledCar.drag_coeff_ns2pm2;
   const double ramp_lag =
-      extra_drag * 2.0 * plant.state.vx_mps * 2.0 * kCar.wheel_radius_m / fullGains().acceleration.ki_nm_per_mps;
+      extra_drag * 2.0 * plant.state.vx_mps * 2.0 * kBundledCar.wheel_radius_m / fullGains().acceleration.ki_nm_per_mps;
   EXPECT_NEAR(plant.state.ax_mps2, 2.0 - ramp_lag, 0.01);
   EXPECT_NEAR(plant.state.r_radps, 0.3, 0.005);
   const LlcDiagnostics& d = llc.diagnostics();
@@ -88,7 +88,7 @@ TEST(Llc, TracksAccelerationAndYawRateDespiteMismatch) {
 }
 
 TEST(Llc, StopsInAControlledWayWhenTrajectoriesStop) {
-  Llc llc(fullGains(), kCar);
+  Llc llc(fullGains(), kBundledCar);
   SimplePlant plant;
   plant.state.vx_mps = 15.0;
   const double dt = 0.005;
@@ -112,7 +112,7 @@ TEST(Llc, StopsInAControlledWayWhenTrajectoriesStop) {
 }
 
 TEST(Llc, SteeringCommandIsTheCompensatedTarget) {
-  Llc llc(fullGains(), kCar);
+  Llc llc(fullGains(), kBundledCar);
   ASSERT_TRUE(llc.setTrajectory(constantTargets(0.0, 0.0, 10.0, 0.0, 0.2)));
   VehicleState s;
   s.vx_mps = 10.0;
@@ -124,7 +124,7 @@ TEST(Llc, SteeringCommandIsTheCompensatedTarget) {
 }
 
 TEST(Llc, SurvivesGarbageState) {
-  Llc llc(fullGains(), kCar);
+  Llc llc(fullGains(), kBundledCar);
   VehicleState s;
   s.vx_mps = NAN;
   s.ax_mps2 = INFINITY;
@@ -137,13 +137,13 @@ TEST(Llc, SurvivesGarbageState) {
 TEST(BaselineLlc, YawTargetFromTheUndersteerFormula) {
   BaselineLlcGains gains = baselineGains();
   gains.understeer_gradient_rads2pm = 0.002;
-  BaselineLlc llc(gains, kCar, 0.025);
+  BaselineLlc llc(gains, kBundledCar, 0.025);
   ASSERT_TRUE(llc.setTrajectory(constantTargets(0.0, 0.0, 12.0, 0.9, 0.1, 200.0)));
   VehicleState s;
   s.vx_mps = 12.0;
   s.r_radps = 0.5;
   const ActuatorCommand cmd = llc.step(0.0, s);
-  const double L = kCar.wheelbase_m();
+  const double L = kBundledCar.wheelbase_m();
   const double r_target = 12.0 * 0.1 / (L + 0.002 * 144.0);
   const LlcDiagnostics& d = llc.diagnostics();
   EXPECT_NEAR(d.targets.r_radps, r_target, 1e-12);  // not the planner's 0.9 rad/s
@@ -154,18 +154,18 @@ TEST(BaselineLlc, YawTargetFromTheUndersteerFormula) {
 }
 
 TEST(BaselineLlc, TotalTorqueIsTwiceTheDriveForceTimesRadius) {
-  BaselineLlc llc(baselineGains(), kCar, 0.025);
+  BaselineLlc llc(baselineGains(), kBundledCar, 0.025);
   ASSERT_TRUE(llc.setTrajectory(constantTargets(0.0, 3.0, 10.0, 0.0, 0.0, 900.0)));
   VehicleState s;
   s.vx_mps = 10.0;
   s.ax_mps2 = -1.0;  // measured acceleration is ignored: no tracking
   const ActuatorCommand cmd = llc.step(0.0, s);
   const WheelArray& t = cmd.torque_nm;
-  EXPECT_NEAR(t[0] + t[1] + t[2] + t[3], 2.0 * 900.0 * kCar.wheel_radius_m, 1e-9);
+  EXPECT_NEAR(t[0] + t[1] + t[2] + t[3], 2.0 * 900.0 * kBundledCar.wheel_radius_m, 1e-9);
   s.ax_mps2 = 5.0;
   const ActuatorCommand again = llc.step(0.005, s);
   EXPECT_NEAR(again.torque_nm[0] + again.torque_nm[1] + again.torque_nm[2] + again.torque_nm[3],
-              2.0 * 900.0 * kCar.wheel_radius_m, 1e-9);
+              2.0 * 900.0 * kBundledCar.wheel_radius_m, 1e-9);
 }
 
 TEST(BaselineLlc, HoldsTheFirstInputUntilTheNextTrajectory) {
@@ -176,7 +176,7 @@ TEST(BaselineLlc, HoldsTheFirstInputUntilTheNextTrajectory) {
     tr.delta_rad[k] = 0.1 + 1.0 * (tr.t_s[k] - 1.0);
     tr.fm_n[k] = 400.0 + 4000.0 * (tr.t_s[k] - 1.0);
   }
-  BaselineLlc llc(baselineGains(), kCar, 0.025);
+  BaselineLlc llc(baselineGains(), kBundledCar, 0.025);
   ASSERT_TRUE(llc.setTrajectory(tr));
   VehicleState s;
   s.vx_mps = 10.0;
@@ -192,13 +192,13 @@ TEST(BaselineLlc, HoldsTheFirstInputUntilTheNextTrajectory) {
 }
 
 TEST(BaselineLlc, SlowsDownWithoutTrajectory) {
-  BaselineLlc llc(baselineGains(), kCar, 0.025);
+  BaselineLlc llc(baselineGains(), kBundledCar, 0.025);
   VehicleState s;
   s.vx_mps = 10.0;
   const ActuatorCommand cmd = llc.step(0.0, s);
   EXPECT_TRUE(llc.diagnostics().fallback);
   const double total = cmd.torque_nm[0] + cmd.torque_nm[1] + cmd.torque_nm[2] + cmd.torque_nm[3];
-  EXPECT_NEAR(total, kCar.equivalentMass_kg() * -baselineGains().sampler.fallback_decel_mps2 * kCar.wheel_radius_m, 1e-9);
+  EXPECT_NEAR(total, kBundledCar.equivalentMass_kg() * -baselineGains().sampler.fallback_decel_mps2 * kBundledCar.wheel_radius_m, 1e-9);
 }
 
 }  // namespace

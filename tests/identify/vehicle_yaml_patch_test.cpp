@@ -14,7 +14,7 @@
 namespace codrive::identify {
 namespace {
 
-const std::string kVehicle = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
+const std::string kVehicleYaml = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
 
 std::string readAll(const std::string& p) {
   std::ifstream in(p);
@@ -34,16 +34,16 @@ TEST(VehicleYamlPatch, ReplacesOnlyThePlanningValues) {
 
 TEST(VehicleYamlPatch, BundledFileStillLoadsWithNewValues) {
   const std::string out =
-      patchVehicleYaml(readAll(kVehicle),
+      patchVehicleYaml(readAll(kVehicleYaml),
                        {{"tyre.front.pacejka_b_1", 11.25}, {"tyre.rear.pacejka_d_1", 1.4321},
                         {"aero.drag_coeff_ns2pm2", 0.61234}, {"chassis.yaw_inertia_kgm2", 117.5}},
-                       "identified", kVehicle);
+                       "identified", kVehicleYaml);
   const std::string path = (std::filesystem::temp_directory_path() / "codrive_patched_vehicle.yaml").string();
   std::ofstream(path) << out;
   const model::VehicleParams p = model::loadVehicleParams(path);
   EXPECT_DOUBLE_EQ(p.tyre_front.b_1, 11.25);
   EXPECT_DOUBLE_EQ(p.tyre_rear.d_1, 1.4321);
-  EXPECT_DOUBLE_EQ(p.tyre_front.d_1, model::loadVehicleParams(kVehicle).tyre_front.d_1) << "untouched values stay";
+  EXPECT_DOUBLE_EQ(p.tyre_front.d_1, model::loadVehicleParams(kVehicleYaml).tyre_front.d_1) << "untouched values stay";
   EXPECT_DOUBLE_EQ(p.drag_coeff_ns2pm2, 0.61234);
   EXPECT_DOUBLE_EQ(p.yaw_inertia_kgm2, 117.5);
   const sim::CarParams car = sim::loadCarParams(path);
