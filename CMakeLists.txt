@@ -14,6 +14,17 @@ option(CODRIVE_BUILD_TESTS "Build the unit tests" ON)
 option(CODRIVE_BUILD_BENCH "Build the benchmarks" ON)
 option(CODRIVE_BUILD_FUZZ "Build the libFuzzer targets of the file readers (clang; scripts/fuzz.sh)" OFF)
 option(CODRIVE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test_sanitizers.sh)" OFF)
+# Each target's sources compile in batches of eight, so the headers and the templates they share
+# (Eigen, the model's jets, GoogleTest, CLI11) are parsed and generated once per batch, not once
+# per file: a clean build takes about a third less time. An edit recompiles its whole batch;
+# switch it off for a long edit-compile session. Names at file scope (anonymous namespaces,
+# statics) must be unique within a target: two constants of one name fail to compile, but two
+# helper functions of one name with different parameters would silently overload each other.
+option(CODRIVE_UNITY_BUILD "Compile each target's sources in batches (faster clean builds)" ON)
+if(CODRIVE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

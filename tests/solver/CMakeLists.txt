@@ -12,3 +12,7 @@ codrive_add_test(solver_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/ocp_ipm_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sqp_outcome_test.cpp
   LIBS codrive_solver codrive_planning)
+# It replaces the global operator new to count allocations: compiled alone, so that the other
+# tests' code is not inlined against the replacement.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/qp_allocation_test.cpp PROPERTIES
+  SKIP_UNITY_BUILD_INCLUSION ON)
