@@ -6,9 +6,9 @@
 // The caller works too, and the items are claimed from a shared counter (one at a time, or in
 // chunks for loops of many short items), so the loop never waits for a helper that has not woken
 // yet (a busy core): at worst the caller runs every item itself, and it only ever waits for the
-// items a helper has already claimed. body(i,
-// thread) runs once for each i; `thread` (0 = the caller, 1.. the helpers) selects per-thread
-// scratch. Results are deterministic when body(i, .) writes only item i's outputs.
+// items a helper has already claimed. body(i, thread) runs once for each i; `thread` (0 = the
+// caller, 1.. the helpers) selects per-thread scratch. Results are deterministic when
+// body(i, .) writes only item i's outputs.
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
