@@ -9,6 +9,24 @@ namespace codrive::solver {
 namespace {
 /// The size of a block of two parts, dynamic when either part is.
 constexpr int sumOfSizes(int a, int b) { return a == Eigen::Dynamic || b == Eigen::Dynamic ? Eigen::Dynamic : a + b; }
+
+/// m (or v) seen with R x C (or R) rows known at compile time, Eigen::Dynamic where they are not.
+template <int R, int C>
+Eigen::Map<Eigen::Matrix<double, R, C>> view(Eigen::MatrixXd& m) {
+  return Eigen::Map<Eigen::Matrix<double, R, C>>(m.data(), m.rows(), m.cols());
+}
+template <int R, int C>
+Eigen::Map<const Eigen::Matrix<double, R, C>> view(const Eigen::MatrixXd& m) {
+  return Eigen::Map<const Eigen::Matrix<double, R, C>>(m.data(), m.rows(), m.cols());
+}
+template <int R>
+Eigen::Map<Eigen::Matrix<double, R, 1>> view(Eigen::VectorXd& v) {
+  return Eigen::Map<Eigen::Matrix<double, R, 1>>(v.data(), v.size());
+}
+template <int R>
+Eigen::Map<const Eigen::Matrix<double, R, 1>> view(const Eigen::VectorXd& v) {
+  return Eigen::Map<const Eigen::Matrix<double, R, 1>>(v.data(), v.size());
+}
 }  // namespace
 
 StageRiccati::StageRiccati(int stages, int nx, int nu, bool periodic)
@@ -118,19 +136,19 @@ bool StageRiccati::backwardSweep(int& negative) {
   // closing multipliers: fixed-size products, 44 % fewer instructions than dynamic ones), over
   // the same storage.
   constexpr int NY = sumOfSizes(NX, NL), NZ = sumOfSizes(NX, NU);
-  const int nx = nx_, nu = nu_, nl = nl_, ny = ny_, nz = nx_ + nu_;
-  Eigen::Map<Eigen::Matrix<double, NX, NU>> PB(PB_.data(), nx, nu);
-  Eigen::Map<Eigen::Matrix<double, NX, NX>> PA(PA_.data(), nx, nx);
-  Eigen::Map<Eigen::Matrix<double, NU, NU>> Quu(Quu_.data(), nu, nu);
-  Eigen::Map<Eigen::Matrix<double, NU, NX>> Qux(Qux_.data(), nu, nx);
-  Eigen::Map<Eigen::Matrix<double, NU, NL>> Qul(Qul_.data(), nu, nl);
+  const int nx = nx_, nu = nu_, nl = nl_, ny = ny_;
+  auto PB = view<NX, NU>(PB_);
+  auto PA = view<NX, NX>(PA_);
+  auto Quu = view<NU, NU>(Quu_);
+  auto Qux = view<NU, NX>(Qux_);
+  auto Qul = view<NU, NL>(Qul_);
   for (int k = N_ - 1; k >= 0; --k) {
-    const Eigen::Map<const Eigen::Matrix<double, NY, NY>> Pn(P_[k + 1].data(), ny, ny);
+    const auto Pn = view<NY, NY>(P_[k + 1]);
     const auto Pxx = Pn.template topLeftCorner<NX, NX>(nx, nx);
     const auto Pxl = Pn.template topRightCorner<NX, NL>(nx, nl);
-    const Eigen::Map<const Eigen::Matrix<double, NZ, NZ>> Hk(H[k].data(), nz, nz);
-    const Eigen::Map<const Eigen::Matrix<double, NX, NX>> Ak(A[k].data(), nx, nx);
-    const Eigen::Map<const Eigen::Matrix<double, NX, NU>> Bk(B[k].data(), nx, nu);
+    const auto Hk = view<NZ, NZ>(H[k]);
+    const auto Ak = view<NX, NX>(A[k]);
+    const auto Bk = view<NX, NU>(B[k]);
     PB.noalias() = Pxx.lazyProduct(Bk);
     PA.noalias() = Pxx.lazyProduct(Ak);
     Quu = Hk.template bottomRightCorner<NU, NU>(nu, nu);
@@ -155,9 +173,9 @@ bool StageRiccati::backwardSweep(int& negative) {
       ldlt_[k].solveInPlace(Kl_[k]);
       Kl_[k] *= -1.0;
     }
-    const Eigen::Map<const Eigen::Matrix<double, NU, NX>> Kx(Kx_[k].data(), nu, nx);
-    const Eigen::Map<const Eigen::Matrix<double, NU, NL>> Kl(Kl_[k].data(), nu, nl);
-    Eigen::Map<Eigen::Matrix<double, NY, NY>> P(P_[k].data(), ny, ny);
+    const auto Kx = view<NU, NX>(Kx_[k]);
+    const auto Kl = view<NU, NL>(Kl_[k]);
+    auto P = view<NY, NY>(P_[k]);
     auto Pk_xx = P.template topLeftCorner<NX, NX>(nx, nx);
     Pk_xx = Hk.template topLeftCorner<NX, NX>(nx, nx);
     Pk_xx.noalias() += Ak.transpose().lazyProduct(PA);
@@ -221,19 +239,19 @@ bool StageRiccati::factor() {
 template <int NX, int NU, int NL>
 void StageRiccati::solveSweeps() {
   constexpr int NY = sumOfSizes(NX, NL);
-  const int nx = nx_, nu = nu_, nl = nl_, ny = ny_;
-  Eigen::Map<Eigen::Matrix<double, NX, 1>> gx(gx_.data(), nx), next(next_.data(), nx);
-  Eigen::Map<Eigen::Matrix<double, NL, 1>> gl(gl_.data(), nl);
-  Eigen::Map<Eigen::Matrix<double, NU, 1>> qu(qu_.data(), nu);
+  const int nx = nx_, nu = nu_, nl = nl_;
+  auto gx = view<NX>(gx_), next = view<NX>(next_);
+  auto gl = view<NL>(gl_);
+  auto qu = view<NU>(qu_);
   Eigen::VectorXd& sN = s_[N_];
   sN.setZero();
   if (!periodic_) sN = h_terminal;
   for (int k = N_ - 1; k >= 0; --k) {
-    const Eigen::Map<const Eigen::Matrix<double, NY, NY>> Pn(P_[k + 1].data(), ny, ny);
-    const Eigen::Map<const Eigen::Matrix<double, NY, 1>> sn(s_[k + 1].data(), ny);
-    const Eigen::Map<const Eigen::Matrix<double, NX, 1>> ck(c[k].data(), nx);
-    const Eigen::Map<const Eigen::Matrix<double, NX, NX>> Ak(A[k].data(), nx, nx);
-    const Eigen::Map<const Eigen::Matrix<double, NX, NU>> Bk(B[k].data(), nx, nu);
+    const auto Pn = view<NY, NY>(P_[k + 1]);
+    const auto sn = view<NY>(s_[k + 1]);
+    const auto ck = view<NX>(c[k]);
+    const auto Ak = view<NX, NX>(A[k]);
+    const auto Bk = view<NX, NU>(B[k]);
     gx = sn.template segment<NX>(0, nx);
     gx.noalias() += Pn.template topLeftCorner<NX, NX>(nx, nx) * ck;
     if (nl > 0) {
@@ -245,15 +263,15 @@ void StageRiccati::solveSweeps() {
     kff_[k] = qu_;
     ldlt_[k].solveInPlace(kff_[k]);
     kff_[k] *= -1.0;
-    Eigen::Map<Eigen::Matrix<double, NY, 1>> sk(s_[k].data(), ny);
+    auto sk = view<NY>(s_[k]);
     auto sx = sk.template segment<NX>(0, nx);
     sx = h[k].head(nx);
     sx.noalias() += Ak.transpose() * gx;
-    sx.noalias() += Eigen::Map<const Eigen::Matrix<double, NU, NX>>(Kx_[k].data(), nu, nx).transpose() * qu;
+    sx.noalias() += view<NU, NX>(Kx_[k]).transpose() * qu;
     if (nl > 0) {
       auto sl = sk.template segment<NL>(nx, nl);
       sl = gl;
-      sl.noalias() += Eigen::Map<const Eigen::Matrix<double, NU, NL>>(Kl_[k].data(), nu, nl).transpose() * qu;
+      sl.noalias() += view<NU, NL>(Kl_[k]).transpose() * qu;
     }
   }
   if (periodic_) {
@@ -273,15 +291,15 @@ void StageRiccati::solveSweeps() {
     Eigen::Map<Eigen::Matrix<double, NX, 1>> dx(dz[k].data(), nx);
     Eigen::Map<Eigen::Matrix<double, NU, 1>> du(dz[k].data() + nx, nu);
     dx = next;
-    du = Eigen::Map<const Eigen::Matrix<double, NU, 1>>(kff_[k].data(), nu);
-    du.noalias() += Eigen::Map<const Eigen::Matrix<double, NU, NX>>(Kx_[k].data(), nu, nx) * next;
-    if (nl > 0) du.noalias() += Eigen::Map<const Eigen::Matrix<double, NU, NL>>(Kl_[k].data(), nu, nl) * lambda;
-    next = Eigen::Map<const Eigen::Matrix<double, NX, 1>>(c[k].data(), nx);
-    next.noalias() += Eigen::Map<const Eigen::Matrix<double, NX, NX>>(A[k].data(), nx, nx) * dx;
-    next.noalias() += Eigen::Map<const Eigen::Matrix<double, NX, NU>>(B[k].data(), nx, nu) * du;
-    const Eigen::Map<const Eigen::Matrix<double, NY, NY>> Pn(P_[k + 1].data(), ny, ny);
-    Eigen::Map<Eigen::Matrix<double, NX, 1>> pk(pi[k + 1].data(), nx);
-    pk = Eigen::Map<const Eigen::Matrix<double, NX, 1>>(s_[k + 1].data(), nx);
+    du = view<NU>(kff_[k]);
+    du.noalias() += view<NU, NX>(Kx_[k]) * next;
+    if (nl > 0) du.noalias() += view<NU, NL>(Kl_[k]) * lambda;
+    next = view<NX>(c[k]);
+    next.noalias() += view<NX, NX>(A[k]) * dx;
+    next.noalias() += view<NX, NU>(B[k]) * du;
+    const auto Pn = view<NY, NY>(P_[k + 1]);
+    auto pk = view<NX>(pi[k + 1]);
+    pk = view<NY>(s_[k + 1]).template segment<NX>(0, nx);
     pk.noalias() += Pn.template topLeftCorner<NX, NX>(nx, nx) * next;
     if (nl > 0) pk.noalias() += Pn.template topRightCorner<NX, NL>(nx, nl) * lambda;
   }
