@@ -3,14 +3,14 @@
 // the same car held on the centre line.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <vector>
+#include <algorithm>
+#include <utility>
 
 #include "planning/raceline.hpp"
 #include "support/bundled_tro.hpp"
 #include "support/bundled_vehicle.hpp"
+#include "track/centreline_csv.hpp"
+#include "track/reference_path.hpp"
 
 namespace codrive::planning {
 namespace {
@@ -165,32 +165,15 @@ TEST(TroSharedTracks, TightCompetitionTracksSolveAtTheDefaultMargin) {
   }
 }
 
-/// The centre line of `file` driven the other way: its points reversed, left and right widths
-/// swapped (x_m, y_m, w_tr_right_m, w_tr_left_m), written to a temporary file.
-std::string reversedCentreLine(const std::string& file) {
-  std::ifstream in(file);
-  std::string line, header;
-  std::vector<std::string> rows;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      header = line;
-      continue;
-    }
-    std::stringstream fields(line);
-    std::string x, y, right, left;
-    std::getline(fields, x, ',');
-    std::getline(fields, y, ',');
-    std::getline(fields, right, ',');
-    std::getline(fields, left, ',');
-    rows.push_back(x + "," + y + "," + left + "," + right);
-  }
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("codrive_reversed_" + std::filesystem::path(file).filename().string())).string();
-  std::ofstream out(path);
-  out << header << "\n";
-  for (auto it = rows.rbegin(); it != rows.rend(); ++it) out << *it << "\n";
-  return path;
+/// The centre line of `file` driven the other way: its samples in reverse order, left and right
+/// widths swapped.
+track::ReferencePath reversedCentreLine(const std::string& file, const track::TrackOptions& options) {
+  track::RawTrack raw = track::readCentreLineCsv(track::readTextFile(file));
+  std::reverse(raw.centre.begin(), raw.centre.end());
+  std::reverse(raw.width_left_m.begin(), raw.width_left_m.end());
+  std::reverse(raw.width_right_m.begin(), raw.width_right_m.end());
+  return track::makeReferencePath(std::move(raw.centre), std::move(raw.width_right_m),
+                                  std::move(raw.width_left_m), raw.name + "_reversed", options);
 }
 
 // A real track the stack has not seen: each Formula Student centre line driven the other way.
@@ -204,9 +187,7 @@ TEST(TroSharedTracks, CentreLinesDrivenTheOtherWayAreOptimalWithTheOwnSolver) {
                            "fss2019_centerline.csv", "fsi_fssim_centerline.csv"}) {
     const std::string forward_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/" + name;
     const TroResult forward = solveTro(p, samplePath(track::loadTrack(forward_file, opt), 0.5), testing::bundledTro());
-    const std::string reversed_file = reversedCentreLine(forward_file);
-    const TroResult r = solveTro(p, samplePath(track::loadTrack(reversed_file, opt), 0.5), testing::bundledTro());
-    std::filesystem::remove(reversed_file);
+    const TroResult r = solveTro(p, samplePath(reversedCentreLine(forward_file, opt), 0.5), testing::bundledTro());
     ASSERT_TRUE(r.optimal) << name << " reversed: " << r.status << " (" << r.worst_violation << ")";
     EXPECT_EQ(r.solver, "codrive") << name << " reversed: " << r.status;
     EXPECT_TRUE(r.worst_violation.empty()) << name << " reversed: " << r.worst_violation;
