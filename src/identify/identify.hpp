@@ -1,7 +1,8 @@
 #pragma once
-// Identification of the planning model: fit on some drives, validate on a held-back one
-// against the "nominal" planning model (the plant's own nominal figures copied in). Free of
-// I/O; the command line reads logs and writes the results.
+// Identification of the planning model: fit on some drives, validate on a held-back one against
+// the model the team had before, the vehicle file's own planning sections ("nominal"). Reads
+// only what the car logged; never the plant's truth or its sim: section. Free of I/O; the
+// command line reads logs and writes the results.
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,7 +10,6 @@
 #include "identify/model_fit.hpp"
 #include "identify/open_loop.hpp"
 #include "identify/plant.hpp"
-#include "sim/car/car_params.hpp"
 
 namespace codrive::identify {
 
@@ -19,6 +19,8 @@ struct Validation {
   std::string source;            ///< the held-back manoeuvre or log
   PredictionError identified;
   PredictionError nominal;
+  /// The identified model predicts the held-back drive worse than the nominal one: refused.
+  bool worseThanNominal() const { return available && identified.score() > nominal.score(); }
 };
 
 struct Identification {
@@ -27,16 +29,19 @@ struct Identification {
   std::vector<std::string> fit_sources;
 };
 
-/// Fits on `fit_logs` from `base` (measured chassis, starting values), validates on `held_back`.
+/// Fits on `fit_logs` from `base` (measured chassis, starting values, the nominal model),
+/// validates on `held_back`.
 Identification identifyPlanningModel(const std::vector<DriveLog>& fit_logs, const std::optional<DriveLog>& held_back,
-                                     const model::VehicleParams& base, const model::VehicleParams& nominal);
+                                     const model::VehicleParams& base, const FitSettings& settings = {});
 
-/// `base` with the plant's nominal figures: mass, yaw inertia, the lateral Magic Formula's
-/// B, C, D on both axles, lift, drag and rolling resistance.
-model::VehicleParams nominalPlanningModel(const model::VehicleParams& base, const sim::CarParams& car);
+/// The fit manoeuvres and the validation manoeuvre as driven on a plant.
+struct ManeuverLogs {
+  std::vector<DriveLog> fit;
+  DriveLog validation;
+};
+ManeuverLogs driveIdentificationManeuvers(Plant& plant);
 
-/// Drives the fit manoeuvres and the validation manoeuvre on `plant` and identifies.
-Identification identifyFromManeuvers(Plant& plant, const model::VehicleParams& base,
-                                     const model::VehicleParams& nominal);
+/// Drives the manoeuvres on `plant` and identifies.
+Identification identifyFromManeuvers(Plant& plant, const model::VehicleParams& base, const FitSettings& settings = {});
 
 }  // namespace codrive::identify

@@ -40,6 +40,8 @@ Eigen::VectorXd project(Eigen::VectorXd t, const Eigen::VectorXd& lo, const Eige
   return t.cwiseMax(lo).cwiseMin(hi);
 }
 
+}  // namespace
+
 /// (J^T J)^-1 through its eigen-decomposition; directions without information get no variance
 /// of their own but make the estimate's neighbours uncertain only as far as the data says.
 Eigen::MatrixXd pseudoInverse(const Eigen::MatrixXd& a) {
@@ -50,8 +52,6 @@ Eigen::MatrixXd pseudoInverse(const Eigen::MatrixXd& a) {
   for (int i = 0; i < ev.size(); ++i) inv(i) = ev(i) > floor ? 1.0 / ev(i) : 0.0;
   return es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
 }
-
-}  // namespace
 
 LmResult solveLevenbergMarquardt(const ResidualFunction& f, const Eigen::VectorXd& theta0,
                                  const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,

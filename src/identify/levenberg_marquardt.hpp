@@ -42,6 +42,10 @@ LmResult solveLevenbergMarquardt(const ResidualFunction& f, const Eigen::VectorX
                                  const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                                  const LmSettings& settings = {});
 
+/// The inverse of a symmetric positive semi-definite matrix through its eigen-decomposition;
+/// directions without information (eigenvalues below 1e-14 of the largest) get none.
+Eigen::MatrixXd pseudoInverse(const Eigen::MatrixXd& a);
+
 /// Central finite-difference Jacobian of f at theta (relative step 1e-6), for residuals
 /// without an analytic derivative and for testing analytic ones.
 Eigen::MatrixXd finiteDifferenceJacobian(const ResidualFunction& f, const Eigen::VectorXd& theta);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "track/text_input.hpp"
@@ -10,83 +12,166 @@
 namespace codrive::identify {
 namespace {
 
-constexpr double kMaxAbs = 1e9;  // no signal of a car's log is this large
 constexpr double kSteeringExcitation_rad = 0.02;
 constexpr double kSpeedExcitation_mps = 3.0;
 constexpr double kDynamicSpeed_mps = 3.5;
+constexpr double kMaxTime_s = 1e10;  // absolute UNIX times in seconds fit
+
+/// The largest magnitude each signal can have on a car, in codrive's units, and its unit.
+struct Range {
+  double max_abs;
+  const char* unit;
+};
+const std::map<std::string, Range>& physicalRanges() {
+  static const std::map<std::string, Range> ranges = {
+      {"vx_mps", {150.0, "m/s"}},      {"vy_mps", {50.0, "m/s"}},        {"r_radps", {10.0, "rad/s"}},
+      {"ax_mps2", {100.0, "m/s^2"}},   {"ay_mps2", {100.0, "m/s^2"}},    {"delta_rad", {1.2, "rad"}},
+      {"torque_fl_nm", {1e4, "N m"}},  {"torque_fr_nm", {1e4, "N m"}},   {"torque_rl_nm", {1e4, "N m"}},
+      {"torque_rr_nm", {1e4, "N m"}},  {"fm_n", {1e6, "N"}},             {"mtv_nm", {1e6, "N m"}},
+  };
+  return ranges;
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+/// Where each mapped signal stands in the header.
+class HeaderColumns {
+ public:
+  HeaderColumns(const std::vector<std::string>& names, const ColumnMap& map) : map_(map) {
+    for (std::size_t i = 0; i < names.size(); ++i) index_.emplace(track::trim(names[i]), static_cast<int>(i));
+  }
+  bool has(const std::string& signal) const { return index_.count(map_.source(signal).column) > 0; }
+  int index(const std::string& signal) const { return index_.at(map_.source(signal).column); }
+  std::string column(const std::string& signal) const {
+    const std::string c = map_.source(signal).column;
+    return c == signal ? "'" + c + "'" : "'" + c + "' (" + signal + ")";
+  }
+  double scale(const std::string& signal) const { return map_.source(signal).scale; }
+
+ private:
+  const ColumnMap& map_;
+  std::map<std::string, int> index_;
+};
 
 }  // namespace
 
-DriveLog readDriveLogCsv(const std::string& path, const TorqueConversion& conversion) {
+std::vector<DriveLog> readDriveLogCsv(const std::string& path, const TorqueConversion& conversion,
+                                      const ColumnMap& columns) {
   const track::TextFile file = track::readTextFile(path);
   std::size_t header_index = 0;
   while (header_index < file.lines.size() && track::isBlank(file.lines[header_index])) ++header_index;
   const int header_line = static_cast<int>(header_index) + 1;
   std::string header = track::trim(file.lines[header_index]);
   if (!header.empty() && header[0] == '#') header = track::trim(header.substr(1));
-  std::map<std::string, int> column;
-  const std::vector<std::string> names = track::splitCells(header);
-  for (std::size_t i = 0; i < names.size(); ++i) column.emplace(track::trim(names[i]), static_cast<int>(i));
+  const HeaderColumns cols(track::splitCells(header), columns);
+  const std::string map_note = columns.file.empty() ? "" : " (column map " + columns.file + ")";
 
-  const char* required[] = {"t_s", "vx_mps", "vy_mps", "r_radps", "ax_mps2", "ay_mps2", "delta_rad"};
-  for (const char* c : required)
-    if (!column.count(c))
-      throw InputError(path, header_line, std::string("missing column '") + c +
-                                              "' (a log needs t_s, vx_mps, vy_mps, r_radps, ax_mps2, ay_mps2, "
-                                              "delta_rad and the torque_*_nm columns or fm_n)");
+  for (const char* c : {"t_s", "vx_mps", "r_radps", "delta_rad"})
+    if (!cols.has(c))
+      throw InputError(path, header_line, "missing column " + cols.column(c) + map_note +
+                                              ": a log needs t_s, vx_mps, r_radps, delta_rad, vy_mps or ay_mps2, and "
+                                              "the torque_*_nm columns or fm_n");
   const char* torque_names[] = {"torque_fl_nm", "torque_fr_nm", "torque_rl_nm", "torque_rr_nm"};
-  const bool has_torques = std::all_of(std::begin(torque_names), std::end(torque_names),
-                                       [&](const char* c) { return column.count(c) > 0; });
-  if (!has_torques && !column.count("fm_n")) {
+  const bool has_torques =
+      std::all_of(std::begin(torque_names), std::end(torque_names), [&](const char* c) { return cols.has(c); });
+  if (!has_torques && !cols.has("fm_n")) {
     std::string missing;
     for (const char* c : torque_names)
-      if (!column.count(c)) missing = c;
-    throw InputError(path, header_line, "missing column '" + missing +
-                                            "': needs torque_fl_nm, torque_fr_nm, torque_rl_nm, torque_rr_nm or fm_n");
+      if (!cols.has(c)) missing = cols.column(c);
+    throw InputError(path, header_line, "missing column " + missing + map_note +
+                                            ": needs the commanded torque_fl_nm, torque_fr_nm, torque_rl_nm, "
+                                            "torque_rr_nm, or fm_n");
   }
-  const bool has_mtv = column.count("mtv_nm") > 0;
+  LogChannels channels;
+  channels.vy = cols.has("vy_mps");
+  channels.ay = cols.has("ay_mps2");
+  channels.ax = cols.has("ax_mps2");
+  if (!channels.vy && !channels.ay)
+    throw InputError(path, header_line, "missing columns " + cols.column("vy_mps") + " and " + cols.column("ay_mps2") +
+                                            map_note + ": the lateral dynamics need at least one of them");
+  const bool has_stamp = cols.has("t_est_s");
+  const bool has_mtv = cols.has("mtv_nm");
 
-  DriveLog log;
-  log.name = path;
+  std::vector<DriveLog> logs(1);
+  logs[0].name = path;
+  logs[0].channels = channels;
   int last_line = header_line;
   for (std::size_t k = header_index + 1; k < file.lines.size(); ++k) {
     if (track::isBlank(file.lines[k])) continue;
     const int line = static_cast<int>(k) + 1;
     last_line = line;
     const std::vector<std::string> cells = track::splitCells(file.lines[k]);
-    auto number = [&](const std::string& name) {
-      const int i = column.at(name);
+    const auto value = [&](const std::string& signal) {
+      const int i = cols.index(signal);
       if (i >= static_cast<int>(cells.size()))
-        throw InputError(path, line, "row has " + std::to_string(cells.size()) + " cells, column '" + name +
-                                         "' is number " + std::to_string(i + 1));
-      return track::parseNumber(cells[i], path, line, name, kMaxAbs);
+        throw InputError(path, line, "row has " + std::to_string(cells.size()) + " cells, column " +
+                                         cols.column(signal) + " is number " + std::to_string(i + 1));
+      const double v = cols.scale(signal) * track::parseNumber(cells[i], path, line, cols.column(signal), 1e300);
+      const auto range = physicalRanges().find(signal);
+      const double max_abs = range == physicalRanges().end() ? kMaxTime_s : range->second.max_abs;
+      if (std::abs(v) > max_abs) {
+        const char* unit = range == physicalRanges().end() ? "s" : range->second.unit;
+        throw InputError(path, line, "column " + cols.column(signal) + ": " + number(v) + " " + unit +
+                                         " is beyond what a car can have (|value| <= " + number(max_abs) + " " + unit +
+                                         "); logged in other units? map them with --columns");
+      }
+      return v;
     };
     LogSample s;
     s.line = line;
-    s.t_s = number("t_s");
-    s.vx_mps = number("vx_mps");
-    s.vy_mps = number("vy_mps");
-    s.r_radps = number("r_radps");
-    s.ax_mps2 = number("ax_mps2");
-    s.ay_mps2 = number("ay_mps2");
-    s.delta_rad = number("delta_rad");
+    s.clock_s = value("t_s");
+    s.t_s = has_stamp ? value("t_est_s") : s.clock_s;
+    s.vx_mps = value("vx_mps");
+    s.vy_mps = channels.vy ? value("vy_mps") : 0.0;
+    s.r_radps = value("r_radps");
+    s.ax_mps2 = channels.ax ? value("ax_mps2") : 0.0;
+    s.ay_mps2 = channels.ay ? value("ay_mps2") : 0.0;
+    s.delta_rad = value("delta_rad");
     if (has_torques) {
-      const WheelArray t{number("torque_fl_nm"), number("torque_fr_nm"), number("torque_rl_nm"),
-                         number("torque_rr_nm")};
+      const WheelArray t{value("torque_fl_nm"), value("torque_fr_nm"), value("torque_rl_nm"), value("torque_rr_nm")};
       s.fm_n = conversion.motorForce_n(t);
       s.mtv_nm = conversion.yawMoment_nm(t);
     } else {
-      s.fm_n = number("fm_n");
-      s.mtv_nm = has_mtv ? number("mtv_nm") : 0.0;
+      s.fm_n = value("fm_n");
+      s.mtv_nm = has_mtv ? value("mtv_nm") : 0.0;
     }
-    if (!log.rows.empty() && !(s.t_s > log.rows.back().t_s))
-      throw InputError(path, line, "t_s must increase from row to row");
-    log.rows.push_back(s);
+    DriveLog& log = logs.back();
+    if (!log.rows.empty()) {
+      const LogSample& prev = log.rows.back();
+      if (s.clock_s == prev.clock_s)
+        throw InputError(path, line, "column " + cols.column("t_s") + ": time " + number(s.clock_s) +
+                                         " s repeats the previous row's (duplicated stamp)");
+      if (s.clock_s < prev.clock_s) {
+        if (!columns.split_time_restarts)
+          throw InputError(path, line, "column " + cols.column("t_s") + ": time goes back from " +
+                                           number(prev.clock_s) + " to " + number(s.clock_s) +
+                                           " s; a recording restart? give each recording its own --log, or set "
+                                           "time_restarts: split in a column map (--columns)");
+        DriveLog next;
+        next.name = path + "#" + std::to_string(logs.size() + 1);
+        next.channels = channels;
+        logs.push_back(next);
+      } else if (has_stamp && s.t_s < prev.t_s) {
+        throw InputError(path, line, "column " + cols.column("t_est_s") + ": the estimate's stamp goes back from " +
+                                         number(prev.t_s) + " to " + number(s.t_s) + " s");
+      } else if (has_stamp && s.t_s == prev.t_s) {
+        continue;  // the same estimate logged again: no new measurement
+      }
+    }
+    logs.back().rows.push_back(s);
   }
-  if (static_cast<int>(log.rows.size()) < kMinLogRows)
-    throw InputError(path, last_line, "log too short: " + std::to_string(log.rows.size()) + " data rows, needs at least " +
-                                          std::to_string(kMinLogRows));
-  return log;
+  for (const DriveLog& log : logs)
+    if (static_cast<int>(log.rows.size()) < kMinLogRows)
+      throw InputError(path, log.rows.empty() ? last_line : log.rows.back().line,
+                       "log too short: " + std::to_string(log.rows.size()) + " data rows" +
+                           (logs.size() > 1 ? " in recording " + log.name : std::string()) + ", needs at least " +
+                           std::to_string(kMinLogRows));
+  return logs;
 }
 
 void checkExcitation(const std::vector<DriveLog>& logs) {

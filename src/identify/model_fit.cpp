@@ -2,49 +2,28 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "identify/block_least_squares.hpp"
+#include "identify/fit_segments.hpp"
 #include "model/bicycle_model.hpp"
 
 namespace codrive::identify {
 namespace {
 
 namespace X = model::X;
-constexpr double kFitSpeedMin_mps = 3.5;  // above LowSpeedBlend::v_dynamic_mps
-constexpr double kStraight_rad = 0.02;
-constexpr double kIzMaxRelativeCi = 0.2;
-constexpr double kCombinedSlipShare = 0.75;  // of the lighter axle's static load: half its grip at mu 1.5
-constexpr double kMaxRelativeCi = 0.5;   // beyond: the data hardly inform the parameter
 enum Theta : int { kBf = 0, kCf, kDf, kBr, kCr, kDr, kCl, kIz, kNtheta };
-
-/// One fit row in the model's terms.
-struct Row {
-  double vx, vy, r, r_dot, ax, ay, delta, fm, mtv;
-  int log;
-};
-
-/// The planning model's lateral tyre has no combined slip: rows where the motor force takes a
-/// large share of an axle's grip (launches, hard braking) would bias the tyre, so the lateral
-/// and yaw balances leave them out. The threshold uses only measured figures (mass, axle
-/// distances), so the selected rows do not depend on the starting values.
-bool combinedSlip(const model::VehicleParams& base, const Row& w) {
-  const double static_load_n =
-      base.mass_kg * model::VehicleParams::kGravity_mps2 * std::min(base.lf_m, base.lr_m) / base.wheelbase_m();
-  return std::abs(w.fm) > kCombinedSlipShare * static_load_n;
-}
-
-std::vector<Row> collectRows(const std::vector<DriveLog>& logs) {
-  std::vector<Row> rows;
-  for (std::size_t k = 0; k < logs.size(); ++k)
-    for (std::size_t i = 0; i < logs[k].rows.size(); ++i) {
-      if (!usableRow(logs[k], i)) continue;
-      const LogSample& s = logs[k].rows[i];
-      rows.push_back({s.vx_mps, s.vy_mps, s.r_radps, yawAcceleration(logs[k], i), s.ax_mps2, s.ay_mps2,
-                      s.delta_rad, s.fm_n, s.mtv_nm, static_cast<int>(k)});
-    }
-  return rows;
-}
+const char* const kNames[kNtheta] = {"tyre.front.pacejka_b_1", "tyre.front.pacejka_c_1", "tyre.front.pacejka_d_1",
+                                     "tyre.rear.pacejka_b_1",  "tyre.rear.pacejka_c_1",  "tyre.rear.pacejka_d_1",
+                                     "aero.lift_coeff_ns2pm2", "chassis.yaw_inertia_kgm2"};
+const char* const kUnits[kNtheta] = {"1/rad", "1", "1", "1/rad", "1", "1", "N s^2/m^2", "kg m^2"};
+/// Parameters identified together: an axle's curve, the lift, the yaw inertia.
+const std::vector<std::vector<int>> kGroups = {{kBf, kCf, kDf}, {kBr, kCr, kDr}, {kCl}, {kIz}};
+constexpr double kStraight_rad = 0.02;
+constexpr double kRobustSpread = 1.4826;  // MAD -> standard deviation of a normal distribution
+constexpr double kLongitudinalCluster_s = 0.5;
 
 model::VehicleParams withTheta(model::VehicleParams p, const Eigen::VectorXd& t) {
   p.tyre_front = {t(kBf), t(kCf), t(kDf)};
@@ -54,200 +33,391 @@ model::VehicleParams withTheta(model::VehicleParams p, const Eigen::VectorXd& t)
   return p;
 }
 
-model::TyreForcesT<double> forcesAt(const model::VehicleParams& p, const Row& w) {
-  model::State x = model::State::Zero();
-  x(X::kVx) = w.vx;
-  x(X::kVy) = w.vy;
-  x(X::kR) = w.r;
-  x(X::kDelta) = w.delta;
-  return model::tyreForces(p, x);
+Eigen::VectorXd thetaOf(const model::VehicleParams& p) {
+  Eigen::VectorXd t(kNtheta);
+  t << p.tyre_front.b_1, p.tyre_front.c_1, p.tyre_front.d_1, p.tyre_rear.b_1, p.tyre_rear.c_1, p.tyre_rear.d_1,
+      p.lift_coeff_ns2pm2, p.yaw_inertia_kgm2;
+  return t;
 }
 
-/// Residuals of the lateral and the yaw balance at one row, both in N.
-void balanceResiduals(const model::VehicleParams& p, const Row& w, double& lateral_n, double& yaw_nm) {
-  const model::TyreForcesT<double> f = forcesAt(p, w);
-  const double sd = std::sin(w.delta), cd = std::cos(w.delta);
-  const double front_n = w.fm * sd + f.fy_front_n * cd;
-  lateral_n = p.mass_kg * w.ay - (f.fy_rear_n + front_n);
-  yaw_nm = p.yaw_inertia_kgm2 * w.r_dot - (front_n * p.lf_m - f.fy_rear_n * p.lr_m + w.mtv);
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
 }
 
-double longitudinalResidual(const model::VehicleParams& p, const Row& w) {
-  const model::TyreForcesT<double> f = forcesAt(p, w);
-  return p.mass_kg * w.ax - (w.fm * (1.0 + std::cos(w.delta)) - f.fy_front_n * std::sin(w.delta) -
-                             p.rolling_resistance_n - p.drag_coeff_ns2pm2 * w.vx * w.vx);
+double huberRootWeight(double error, double scale, double k) {
+  const double u = std::abs(error) / scale;
+  return u <= k ? 1.0 : std::sqrt(k / u);
+}
+
+/// The lateral output-error problem: one block per window; its locals v_y0, r0 and (with a v_y
+/// signal) the v_y offset. Residuals per row: r, then a_y and v_y where logged.
+class LateralProblem final : public BlockResiduals {
+ public:
+  enum Channel : int { kR = 0, kAy, kVy };
+
+  LateralProblem(const model::VehicleParams& base, const std::vector<Segment>& segments, std::vector<Window> windows)
+      : base_(base), segments_(segments), windows_(std::move(windows)), root_weights_(windows_.size()) {
+    for (std::size_t w = 0; w < windows_.size(); ++w)
+      root_weights_[w] = Eigen::VectorXd::Ones(rowsOf(static_cast<int>(w)) * channelCount(static_cast<int>(w)));
+  }
+  int globals() const override { return kNtheta; }
+  int blocks() const override { return static_cast<int>(windows_.size()); }
+  int locals(int w) const override { return channelsOf(w).vy ? 3 : 2; }
+  int residuals(int w) const override { return rowsOf(w) * channelCount(w); }
+  bool evaluate(int w, const Eigen::VectorXd& theta, const Eigen::VectorXd& local, Eigen::VectorXd& r) const override {
+    thread_local WindowPrediction prediction;
+    const Segment& s = segments_[windows_[w].segment];
+    predictWindow(withTheta(base_, theta), s, windows_[w], local(0), local(1), prediction);
+    if (!prediction.finite) return false;
+    r.resize(residuals(w));
+    const int nc = channelCount(w);
+    const Eigen::VectorXd& root_w = root_weights_[w];
+    for (int k = 0; k < rowsOf(w); ++k) {
+      std::array<double, 3> e{};
+      errors(w, k, prediction, local, e);
+      for (int c = 0; c < nc; ++c) r(k * nc + c) = root_w(k * nc + c) * e[c] / scale_[channelAt(w, c)];
+    }
+    return r.allFinite();
+  }
+
+  /// Re-estimates each signal's robust spread and the Huber weights at (theta, locals).
+  void reweight(const Eigen::VectorXd& theta, const std::vector<Eigen::VectorXd>& locals, double k) {
+    std::array<std::vector<double>, 3> abs_errors;
+    std::vector<std::vector<std::array<double, 3>>> all(windows_.size());
+    WindowPrediction prediction;
+    const model::VehicleParams p = withTheta(base_, theta);
+    for (int w = 0; w < blocks(); ++w) {
+      predictWindow(p, segments_[windows_[w].segment], windows_[w], locals[w](0), locals[w](1), prediction);
+      if (!prediction.finite) continue;
+      for (int k2 = 0; k2 < rowsOf(w); ++k2) {
+        std::array<double, 3> e{};
+        errors(w, k2, prediction, locals[w], e);
+        all[w].push_back(e);
+        for (int c = 0; c < channelCount(w); ++c) abs_errors[channelAt(w, c)].push_back(std::abs(e[c]));
+      }
+    }
+    for (int c = 0; c < 3; ++c)
+      if (!abs_errors[c].empty()) scale_[c] = std::max(kRobustSpread * median(abs_errors[c]), kScaleFloor[c]);
+    for (int w = 0; w < blocks(); ++w) {
+      if (all[w].empty()) continue;
+      const int nc = channelCount(w);
+      for (int k2 = 0; k2 < rowsOf(w); ++k2)
+        for (int c = 0; c < nc; ++c)
+          root_weights_[w](k2 * nc + c) = huberRootWeight(all[w][k2][c], scale_[channelAt(w, c)], k);
+    }
+  }
+
+  /// Raw prediction errors of window w at (theta, locals), per channel: sums of squares, count.
+  void errorSums(int w, const Eigen::VectorXd& theta, const Eigen::VectorXd& local, std::array<double, 3>& sum2,
+                 int& rows) const {
+    WindowPrediction prediction;
+    predictWindow(withTheta(base_, theta), segments_[windows_[w].segment], windows_[w], local(0), local(1), prediction);
+    if (!prediction.finite) return;
+    for (int k = 0; k < rowsOf(w); ++k) {
+      std::array<double, 3> e{};
+      errors(w, k, prediction, local, e);
+      for (int c = 0; c < channelCount(w); ++c) sum2[channelAt(w, c)] += e[c] * e[c];
+    }
+    rows += rowsOf(w);
+  }
+
+  std::vector<Eigen::VectorXd> initialLocals() const {
+    std::vector<Eigen::VectorXd> l;
+    for (int w = 0; w < blocks(); ++w) {
+      const Segment& s = segments_[windows_[w].segment];
+      const int i = windows_[w].begin;
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(locals(w));
+      x(0) = s.channels.vy ? s.vy_mps[i] : 0.0;
+      x(1) = s.r_radps[i];
+      l.push_back(x);
+    }
+    return l;
+  }
+  const Window& window(int w) const { return windows_[w]; }
+  double scale(int c) const { return scale_[c]; }
+
+ private:
+  static constexpr std::array<double, 3> kScaleFloor = {1e-6, 1e-5, 1e-6};
+  const LogChannels& channelsOf(int w) const { return segments_[windows_[w].segment].channels; }
+  int rowsOf(int w) const { return windows_[w].end - windows_[w].begin; }
+  int channelCount(int w) const { return 1 + (channelsOf(w).ay ? 1 : 0) + (channelsOf(w).vy ? 1 : 0); }
+  /// Which channel the c-th residual of a row of window w is.
+  int channelAt(int w, int c) const {
+    if (c == 0) return kR;
+    if (c == 1 && channelsOf(w).ay) return kAy;
+    return kVy;
+  }
+  void errors(int w, int k, const WindowPrediction& p, const Eigen::VectorXd& local, std::array<double, 3>& e) const {
+    const Segment& s = segments_[windows_[w].segment];
+    const int i = windows_[w].begin + k;
+    int c = 0;
+    e[c++] = p.r_radps[k] - s.r_radps[i];
+    if (s.channels.ay) e[c++] = p.ay_mps2[k] - s.ay_mps2[i];
+    if (s.channels.vy) e[c++] = p.vy_mps[k] + local(2) - s.vy_mps[i];
+  }
+
+  const model::VehicleParams& base_;
+  const std::vector<Segment>& segments_;
+  std::vector<Window> windows_;
+  std::vector<Eigen::VectorXd> root_weights_;
+  std::array<double, 3> scale_ = {0.02, 0.3, 0.1};  // first pass only; then re-estimated
+};
+
+struct LateralResult {
+  BlockLmResult lm;
+  std::array<bool, kNtheta> held{};
+  Eigen::VectorXd ci95_half = Eigen::VectorXd::Zero(kNtheta);
+};
+
+LateralResult fitLateral(LateralProblem& problem, const model::VehicleParams& base, const FitSettings& settings) {
+  const Eigen::VectorXd theta_base = thetaOf(base);
+  Eigen::VectorXd lo(kNtheta), hi(kNtheta);
+  lo << 0.5, 0.3, 0.1, 0.5, 0.3, 0.1, 0.0, 1.0;
+  hi << 100.0, 1.99, 5.0, 100.0, 1.99, 5.0, 50.0, 1e5;
+  BlockLmSettings lm_settings;
+  lm_settings.threads = settings.threads;
+  LateralResult out;
+  Eigen::VectorXd theta = theta_base;
+  std::vector<Eigen::VectorXd> locals = problem.initialLocals();
+  for (std::size_t round = 0; round <= kGroups.size(); ++round) {  // each round holds one more group at most
+    Eigen::VectorXd lo_round = lo, hi_round = hi;
+    for (int i = 0; i < kNtheta; ++i)
+      if (out.held[i]) lo_round(i) = hi_round(i) = theta(i) = theta_base(i);
+    for (int pass = 0; pass < settings.reweighting_passes; ++pass) {
+      out.lm = solveBlockLeastSquares(problem, theta, locals, lo_round, hi_round, lm_settings);
+      if (!out.lm.ok()) return out;
+      theta = out.lm.theta;
+      locals = out.lm.locals;
+      if (pass + 1 < settings.reweighting_passes) problem.reweight(theta, locals, settings.huber_k);
+    }
+    const double t = studentT975(problem.blocks() - 1);
+    for (int i = 0; i < kNtheta; ++i) out.ci95_half(i) = t * std::sqrt(std::max(out.lm.covariance_blocks(i, i), 0.0));
+    bool changed = false;
+    for (const std::vector<int>& group : kGroups) {
+      bool uninformed = false;
+      for (int i : group)
+        uninformed = uninformed || (!out.held[i] && !(out.ci95_half(i) < settings.max_relative_ci95 * std::abs(theta(i))));
+      if (!uninformed) continue;
+      for (int i : group) out.held[i] = true;
+      changed = true;
+    }
+    if (!changed) break;
+  }
+  return out;
 }
 
 struct LinearFit {
   bool ok = false;
-  Eigen::Vector2d value, ci95_half;
+  Eigen::Vector2d value = Eigen::Vector2d::Zero(), ci95_half = Eigen::Vector2d::Zero();
+  std::vector<int> rows_by_log;        ///< rows used, per log
+  std::vector<double> sum2_by_log;     ///< their squared residuals [N^2]
 };
 
-/// -(C_r0 + C_d v^2) = m a_x - F_M (1 + cos delta) + F_yF sin delta on the selected rows.
-LinearFit fitResistances(const model::VehicleParams& p, const std::vector<Row>& rows, bool idle_only) {
-  std::vector<const Row*> use;
+/// -(C_r0 + C_d v^2) = m a_x - F_M (1 + cos delta) + F_yF sin delta on the straight rows (idle
+/// only, or all), Huber-weighted; ci95 per 1 s cluster of rows.
+LinearFit fitResistances(const model::VehicleParams& p, const std::vector<Segment>& segments, int logs,
+                         bool idle_only, double huber_k, double vx_shift_mps = 0.0, double vx_lead_s = 0.0) {
+  struct Row {
+    double x1, y;
+    int cluster, log;
+  };
+  std::vector<Row> rows;
   double v_lo = 1e9, v_hi = -1e9;
   const double idle_n = 0.01 * p.fm_max_n;
-  for (const Row& w : rows) {
-    if (std::abs(w.delta) > kStraight_rad) continue;
-    if (idle_only && std::abs(w.fm) > idle_n) continue;
-    use.push_back(&w);
-    v_lo = std::min(v_lo, w.vx);
-    v_hi = std::max(v_hi, w.vx);
+  int cluster = -1;
+  for (const Segment& s : segments) {
+    if (!s.channels.ax) continue;
+    double cluster_start = -1e300;
+    for (int i = 0; i < s.size(); ++i) {
+      if (s.vx_mps[i] < kFitSpeedMin_mps || std::abs(s.delta_rad[i]) > kStraight_rad) continue;
+      if (idle_only && std::abs(s.fm_n[i]) > idle_n) continue;
+      if (s.t_s[i] - cluster_start > kLongitudinalCluster_s) {
+        cluster_start = s.t_s[i];
+        ++cluster;
+      }
+      const double vx = s.vx_mps[i] + vx_shift_mps + vx_lead_s * s.ax_mps2[i];
+      model::State x = model::State::Zero();
+      x(X::kVx) = vx;
+      x(X::kVy) = s.channels.vy ? s.vy_mps[i] : 0.0;
+      x(X::kR) = s.r_radps[i];
+      x(X::kDelta) = s.delta_rad[i];
+      const model::TyreForcesT<double> f = model::tyreForces(p, x);
+      rows.push_back({vx * vx,
+                      p.mass_kg * s.ax_mps2[i] - s.fm_n[i] * (1.0 + std::cos(s.delta_rad[i])) +
+                          f.fy_front_n * std::sin(s.delta_rad[i]),
+                      cluster, s.log});
+      v_lo = std::min(v_lo, s.vx_mps[i]);
+      v_hi = std::max(v_hi, s.vx_mps[i]);
+    }
   }
   LinearFit out;
-  if (use.size() < 20 || v_hi - v_lo < 3.0) return out;
-  Eigen::MatrixXd A(use.size(), 2);
-  Eigen::VectorXd b(use.size());
-  for (std::size_t i = 0; i < use.size(); ++i) {
-    const Row& w = *use[i];
-    const model::TyreForcesT<double> f = forcesAt(p, w);
-    A(i, 0) = -1.0;
-    A(i, 1) = -w.vx * w.vx;
-    b(i) = p.mass_kg * w.ax - w.fm * (1.0 + std::cos(w.delta)) + f.fy_front_n * std::sin(w.delta);
+  out.rows_by_log.assign(logs, 0);
+  out.sum2_by_log.assign(logs, 0.0);
+  if (rows.size() < 20 || v_hi - v_lo < 3.0 || cluster < 2) return out;
+  std::vector<double> w(rows.size(), 1.0);
+  Eigen::Vector2d beta = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d ata_inv;
+  for (int pass = 0; pass < 3; ++pass) {
+    Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d atb = Eigen::Vector2d::Zero();
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const Eigen::Vector2d a(-1.0, -rows[i].x1);
+      ata += w[i] * a * a.transpose();
+      atb += w[i] * a * rows[i].y;
+    }
+    ata_inv = ata.inverse();
+    beta = ata_inv * atb;
+    std::vector<double> abs_e;
+    for (const Row& r : rows) abs_e.push_back(std::abs(r.y + beta(0) + beta(1) * r.x1));
+    const double scale = std::max(kRobustSpread * median(abs_e), 1e-9);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const double rw = huberRootWeight(abs_e[i], scale, huber_k);
+      w[i] = rw * rw;
+    }
   }
-  const Eigen::Matrix2d AtA = A.transpose() * A;
-  const Eigen::Vector2d x = AtA.ldlt().solve(A.transpose() * b);
-  const double sigma2 = (A * x - b).squaredNorm() / static_cast<double>(use.size() - 2);
-  const Eigen::Matrix2d cov = sigma2 * AtA.inverse();
-  if (!x.allFinite() || !cov.allFinite()) return out;
+  std::vector<Eigen::Vector2d> score(cluster + 1, Eigen::Vector2d::Zero());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Eigen::Vector2d a(-1.0, -rows[i].x1);
+    const double e = rows[i].y - a.dot(beta);
+    score[rows[i].cluster] += w[i] * a * e;
+    ++out.rows_by_log[rows[i].log];
+    out.sum2_by_log[rows[i].log] += e * e;
+  }
+  Eigen::Matrix2d meat = Eigen::Matrix2d::Zero();
+  for (const Eigen::Vector2d& g : score) meat += g * g.transpose();
+  const double g_count = cluster + 1;
+  const Eigen::Matrix2d cov = ata_inv * meat * ata_inv * (g_count / (g_count - 1.0));
+  if (!beta.allFinite() || !cov.allFinite()) return out;
+  const double t = studentT975(cluster);
   out.ok = true;
-  out.value = x;
-  out.ci95_half << 1.96 * std::sqrt(std::max(cov(0, 0), 0.0)), 1.96 * std::sqrt(std::max(cov(1, 1), 0.0));
+  out.value = beta;
+  out.ci95_half << t * std::sqrt(std::max(cov(0, 0), 0.0)), t * std::sqrt(std::max(cov(1, 1), 0.0));
   return out;
 }
 
 }  // namespace
 
-bool usableRow(const DriveLog& log, std::size_t i) {
-  const auto& rows = log.rows;
-  if (rows.size() < 3 || rows[i].vx_mps < kFitSpeedMin_mps) return false;
-  if (i == 0 || i + 1 >= rows.size()) return false;
-  return rows[i + 1].t_s > rows[i - 1].t_s;
+double studentT975(int dof) {
+  if (dof < 1) return INFINITY;
+  // Cornish-Fisher expansion about the normal quantile: within 0.2 % from 3 degrees of freedom
+  const double z = 1.959963984540054, n = dof;
+  const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z;
+  return z + (z3 + z) / (4.0 * n) + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * n * n) +
+         (3.0 * z7 + 19.0 * z5 + 17.0 * z3 - 15.0 * z) / (384.0 * n * n * n);
 }
 
-double yawAcceleration(const DriveLog& log, std::size_t i) {
-  const auto& rows = log.rows;
-  // Fourth-order central difference where the samples are evenly spaced: at 200 Hz the
-  // second-order one's error (h^2 r''' / 6) biases the yaw inertia by about 1 % on a 2.5 Hz
-  // sine steer.
-  if (i >= 2 && i + 2 < rows.size()) {
-    const double h = rows[i + 1].t_s - rows[i].t_s;
-    const auto even = [&](std::size_t a) { return std::abs(rows[a + 1].t_s - rows[a].t_s - h) <= 1e-6 * h; };
-    if (h > 0.0 && even(i - 2) && even(i - 1) && even(i + 1))
-      return (rows[i - 2].r_radps - 8.0 * rows[i - 1].r_radps + 8.0 * rows[i + 1].r_radps - rows[i + 2].r_radps) /
-             (12.0 * h);
-  }
-  const std::size_t a = i == 0 ? 0 : i - 1;
-  const std::size_t b = std::min(i + 1, rows.size() - 1);
-  const double dt = rows[b].t_s - rows[a].t_s;
-  return dt > 0.0 ? (rows[b].r_radps - rows[a].r_radps) / dt : 0.0;
-}
-
-ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::VehicleParams& base) {
+ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::VehicleParams& base,
+                          const FitSettings& settings) {
   ModelFit fit;
   fit.params = base;
-  const std::vector<Row> rows = collectRows(logs);
-  std::vector<Row> lateral_rows;
-  for (const Row& w : rows)
-    if (!combinedSlip(base, w)) lateral_rows.push_back(w);
-  const double yaw_scale = 2.0 / base.wheelbase_m();  // N m -> N
+  const std::vector<Segment> segments = fitSegments(logs);
+  LateralProblem problem(base, segments, lateralWindows(segments, base, settings.window_s));
+  fit.windows = problem.blocks();
 
   // 1. Tyres, lift and yaw inertia.
-  Eigen::VectorXd theta0(kNtheta), lo(kNtheta), hi(kNtheta);
-  theta0 << base.tyre_front.b_1, base.tyre_front.c_1, base.tyre_front.d_1, base.tyre_rear.b_1, base.tyre_rear.c_1,
-      base.tyre_rear.d_1, base.lift_coeff_ns2pm2, base.yaw_inertia_kgm2;
+  LateralResult lateral;
+  if (problem.blocks() >= 2) lateral = fitLateral(problem, base, settings);
+  fit.lm_status = problem.blocks() >= 2 ? lateral.lm.status : LmStatus::kTooFewResiduals;
+  fit.lm_iterations = lateral.lm.iterations;
+  const bool lateral_ok = lateral.lm.ok();
+  const Eigen::VectorXd theta = lateral_ok ? lateral.lm.theta : thetaOf(base);
+  fit.params = withTheta(base, theta);
+  fit.r_scale_radps = problem.scale(LateralProblem::kR);
+  fit.ay_scale_mps2 = problem.scale(LateralProblem::kAy);
+  fit.vy_scale_mps = problem.scale(LateralProblem::kVy);
+  Eigen::VectorXd lo(kNtheta), hi(kNtheta);
   lo << 0.5, 0.3, 0.1, 0.5, 0.3, 0.1, 0.0, 1.0;
   hi << 100.0, 1.99, 5.0, 100.0, 1.99, 5.0, 50.0, 1e5;
-  const int n_data = static_cast<int>(2 * lateral_rows.size());
-  const ResidualFunction balance = [&](const Eigen::VectorXd& t, Eigen::VectorXd& r, Eigen::MatrixXd*) {
-    const model::VehicleParams p = withTheta(base, t);
-    r.resize(n_data);
-    for (std::size_t i = 0; i < lateral_rows.size(); ++i) {
-      double lat = 0.0, yaw = 0.0;
-      balanceResiduals(p, lateral_rows[i], lat, yaw);
-      r(2 * i) = lat;
-      r(2 * i + 1) = yaw * yaw_scale;
-    }
-  };
-  // Central differences: eight parameters, cheap residuals; exact enough for LM and the covariance.
-  const ResidualFunction residuals = [&](const Eigen::VectorXd& t, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
-    balance(t, r, nullptr);
-    if (J) *J = finiteDifferenceJacobian(balance, t);
-  };
-  // Parameters the data hardly inform are held at their starting values and the rest refitted;
-  // an axle's B, C and D go together (a curve of mixed origin would describe no tyre).
-  std::array<bool, kNtheta> kept{};
-  LmResult lm;
-  for (int pass = 0; pass < 5; ++pass) {  // each pass holds one more group at most: 4 groups
-    Eigen::VectorXd lo_pass = lo, hi_pass = hi;
-    for (int i = 0; i < kNtheta; ++i)
-      if (kept[i]) lo_pass(i) = hi_pass(i) = theta0(i);
-    lm = lateral_rows.empty() ? LmResult{} : solveLevenbergMarquardt(residuals, theta0, lo_pass, hi_pass);
-    if (!lm.ok() || lm.ci95_half.size() != kNtheta) break;
-    const auto uninformed = [&](int i, double max_relative_ci) {
-      return !kept[i] && !(lm.ci95_half(i) < max_relative_ci * std::abs(lm.theta(i)));
-    };
-    bool changed = false;
-    for (int axle : {kBf, kBr})
-      if (uninformed(axle, kMaxRelativeCi) || uninformed(axle + 1, kMaxRelativeCi) || uninformed(axle + 2, kMaxRelativeCi)) {
-        kept[axle] = kept[axle + 1] = kept[axle + 2] = changed = true;
-      }
-    if (uninformed(kCl, kMaxRelativeCi)) kept[kCl] = changed = true;
-    if (uninformed(kIz, kIzMaxRelativeCi)) kept[kIz] = changed = true;  // no yaw transients in the data
-    if (!changed) break;
-  }
-  fit.lm_status = lm.status;
-  fit.lm_iterations = lm.iterations;
-  const bool lm_ok = lm.ok() && lm.ci95_half.size() == kNtheta;
-  const Eigen::VectorXd theta = lm_ok ? lm.theta : theta0;
-  fit.params = withTheta(base, theta);
-  const char* names[kNtheta] = {"tyre.front.pacejka_b_1", "tyre.front.pacejka_c_1", "tyre.front.pacejka_d_1",
-                                "tyre.rear.pacejka_b_1",  "tyre.rear.pacejka_c_1",  "tyre.rear.pacejka_d_1",
-                                "aero.lift_coeff_ns2pm2", "chassis.yaw_inertia_kgm2"};
-  const char* units[kNtheta] = {"1/rad", "1", "1", "1/rad", "1", "1", "N s^2/m^2", "kg m^2"};
   for (int i = 0; i < kNtheta; ++i) {
-    ParameterEstimate e{names[i], units[i], theta(i), 0.0, lm_ok && !kept[i]};
-    if (e.identified) e.ci95_half = lm.ci95_half(i);
-    e.at_bound = e.identified && (theta(i) <= lo(i) || theta(i) >= hi(i));
+    ParameterEstimate e{kNames[i], kUnits[i], theta(i), 0.0, lateral_ok && !lateral.held[i]};
+    if (e.identified) {
+      e.ci95_half = lateral.ci95_half(i);
+      e.at_bound = theta(i) <= lo(i) || theta(i) >= hi(i);
+    } else if (problem.blocks() < 2) {
+      e.reason = "no laterally excited stretch above 3.5 m/s in the logs";
+    } else if (!lateral_ok) {
+      e.reason = std::string("the lateral fit failed (") + toString(lateral.lm.status) + ")";
+    } else {
+      e.reason = "the logs do not inform it: ci95 wider than " +
+                 std::to_string(static_cast<int>(std::lround(100.0 * settings.max_relative_ci95))) +
+                 " % of the value";
+    }
     fit.parameters.push_back(e);
   }
 
   // 2. Resistances.
-  LinearFit res = fitResistances(fit.params, rows, true);
-  if (!res.ok) res = fitResistances(fit.params, rows, false);
+  bool have_ax = false;
+  for (const DriveLog& l : logs) have_ax = have_ax || l.channels.ax;
+  const int n_logs = static_cast<int>(logs.size());
+  bool idle_only = true;
+  LinearFit res = fitResistances(fit.params, segments, n_logs, idle_only, settings.huber_k);
+  if (!res.ok) res = fitResistances(fit.params, segments, n_logs, idle_only = false, settings.huber_k);
   const bool res_ok = res.ok && res.value(0) >= 0.0 && res.value(1) >= 0.0;
   if (res_ok) {
-    fit.params.rolling_resistance_n = res.value(0);
-    fit.params.drag_coeff_ns2pm2 = res.value(1);
+    // the v_x estimate's systematic errors (an offset, and a lag that shifts it by lag * a_x
+    // through a coast-down) move both resistances alike on every row, so no spread of the
+    // residuals shows them: each enters the interval as the fit's sensitivity to an error of
+    // the stated size
+    const double dv = settings.vx_systematic_mps, lag = settings.vx_lag_systematic_s;
+    const std::array<LinearFit, 4> shifted = {
+        fitResistances(fit.params, segments, n_logs, idle_only, settings.huber_k, dv, 0.0),
+        fitResistances(fit.params, segments, n_logs, idle_only, settings.huber_k, -dv, 0.0),
+        fitResistances(fit.params, segments, n_logs, idle_only, settings.huber_k, 0.0, lag),
+        fitResistances(fit.params, segments, n_logs, idle_only, settings.huber_k, 0.0, -lag)};
+    for (int i = 0; i < 2; ++i) {
+      double half = res.ci95_half(i);
+      for (int k = 0; k < 4; k += 2)
+        if (shifted[k].ok && shifted[k + 1].ok)
+          half = std::hypot(half, 1.959963984540054 * 0.5 * std::abs(shifted[k].value(i) - shifted[k + 1].value(i)));
+      res.ci95_half(i) = half;
+    }
   }
-  fit.parameters.push_back({"aero.drag_coeff_ns2pm2", "N s^2/m^2", fit.params.drag_coeff_ns2pm2,
-                            res_ok ? res.ci95_half(1) : 0.0, res_ok});
-  fit.parameters.push_back({"aero.rolling_resistance_n", "N", fit.params.rolling_resistance_n,
-                            res_ok ? res.ci95_half(0) : 0.0, res_ok});
+  std::array<ParameterEstimate, 2> resist = {
+      ParameterEstimate{"aero.drag_coeff_ns2pm2", "N s^2/m^2", base.drag_coeff_ns2pm2, 0.0, false},
+      ParameterEstimate{"aero.rolling_resistance_n", "N", base.rolling_resistance_n, 0.0, false}};
+  for (int k = 0; k < 2; ++k) {
+    const int i = k == 0 ? 1 : 0;  // value(0) = C_r0, value(1) = C_d
+    ParameterEstimate& e = resist[k];
+    if (!have_ax) {
+      e.reason = "the logs have no a_x signal";
+    } else if (!res_ok) {
+      e.reason = "too few straight rows, or less than 3 m/s of speed range, to tell drag from rolling resistance";
+    } else if (!(res.ci95_half(i) < settings.max_relative_ci95 * std::abs(res.value(i)))) {
+      e.reason = "the logs do not inform it: ci95 wider than " +
+                 std::to_string(static_cast<int>(std::lround(100.0 * settings.max_relative_ci95))) +
+                 " % of the value";
+    } else {
+      e.identified = true;
+      e.value = res.value(i);
+      e.ci95_half = res.ci95_half(i);
+    }
+  }
+  fit.params.drag_coeff_ns2pm2 = resist[0].value;
+  fit.params.rolling_resistance_n = resist[1].value;
+  fit.parameters.push_back(resist[0]);
+  fit.parameters.push_back(resist[1]);
 
-  // Residuals of the fitted equations per log.
-  std::vector<double> lat2(logs.size(), 0.0), yaw2(logs.size(), 0.0), lon2(logs.size(), 0.0);
-  std::vector<int> n(logs.size(), 0), n_lat(logs.size(), 0);
-  for (const Row& w : rows) {
-    const double lon = longitudinalResidual(fit.params, w);
-    lon2[w.log] += lon * lon;
-    ++n[w.log];
-    if (combinedSlip(base, w)) continue;
-    double lat = 0.0, yaw = 0.0;
-    balanceResiduals(fit.params, w, lat, yaw);
-    lat2[w.log] += lat * lat;
-    yaw2[w.log] += yaw * yaw;
-    ++n_lat[w.log];
+  // Prediction errors of the fitted model per log, in its windows.
+  std::vector<std::array<double, 3>> sum2(logs.size(), {0.0, 0.0, 0.0});
+  std::vector<int> rows(logs.size(), 0);
+  for (int w = 0; lateral_ok && w < problem.blocks(); ++w) {
+    const int log = segments[problem.window(w).segment].log;
+    problem.errorSums(w, theta, lateral.lm.locals[w], sum2[log], rows[log]);
   }
   for (std::size_t k = 0; k < logs.size(); ++k) {
     FitResidual r;
     r.source = logs[k].name;
-    r.rows = n[k];
-    if (n[k] > 0) r.longitudinal_rms_n = std::sqrt(lon2[k] / n[k]);
-    if (n_lat[k] > 0) {
-      r.lateral_rms_n = std::sqrt(lat2[k] / n_lat[k]);
-      r.yaw_rms_nm = std::sqrt(yaw2[k] / n_lat[k]);
+    r.lateral_rows = rows[k];
+    if (rows[k] > 0) {
+      r.r_rms_radps = std::sqrt(sum2[k][LateralProblem::kR] / rows[k]);
+      r.ay_rms_mps2 = std::sqrt(sum2[k][LateralProblem::kAy] / rows[k]);
+      r.vy_rms_mps = std::sqrt(sum2[k][LateralProblem::kVy] / rows[k]);
+    }
+    if (res.ok && res.rows_by_log[k] > 0) {
+      r.longitudinal_rows = res.rows_by_log[k];
+      r.longitudinal_rms_n = std::sqrt(res.sum2_by_log[k] / res.rows_by_log[k]);
     }
     fit.residuals.push_back(r);
   }

@@ -1,33 +1,28 @@
 #pragma once
-// Equation-error fit of the planning model (the paper's model (1) with the per-axle simplified
-// Pacejka tyre (2)) to logged signals. Mass, l_F, l_R, wheel radius and track width are
-// measured, not fitted: they come from `base`.
+// Output-error fit of the planning model (the paper's model (1) with the per-axle simplified
+// Pacejka tyre (2)) to what a car logs: its state estimate, IMU and the torques it commanded.
+// Mass, l_F, l_R, wheel radius and track width are measured (weighed), not fitted: they come
+// from `base`. Nothing noisy is differentiated.
 //
-// Method (each step on every fit row with v_x above the model's dynamic speed, so the
-// kinematic low-speed blend never enters; step 1 also leaves out rows whose motor force exceeds
-// 75 % of the lighter axle's static load, about half its grip, as the model's lateral tyre has
-// no combined slip):
-//  1. Lateral and yaw force balances of (1), with the IMU's a_y = v_y' + v_x r and r' from
-//     central differences of the logged r (fourth order where the samples are even):
-//       m a_y          = F_yR + F_M sin(delta) + F_yF cos(delta)
-//       I_z r'          = (F_M sin(delta) + F_yF cos(delta)) l_F - F_yR l_R + M_tv
-//     with F_yF = -F_NF D_F sin(C_F atan(B_F alpha_F)) (rear alike), the slip angles from
-//     v_x, v_y, r, delta as the model computes them, F_NF = (m g + C_l v_x^2) l_R / l. The
-//     residuals (the yaw one divided by l / 2, so both are forces) are minimised over
-//     theta = (B_F, C_F, D_F, B_R, C_R, D_R, C_l, I_z) by Levenberg-Marquardt, started from
-//     `base`'s values (the optimum does not depend on them where the data identify it).
-//     ci95 = 1.96 sigma_i of sigma^2 (J^T J)^-1 (the usual asymptotic
-//     covariance; it takes the equation errors as independent, so with model mismatch it is
-//     optimistic). A parameter whose ci95 half-width exceeds 50 % of its value (20 % for I_z,
-//     e.g. without yaw transients) is not identified: it is held at `base`'s value, an axle's
-//     B, C, D together (a curve of mixed origin describes no tyre), and the rest is refitted.
-//  2. Longitudinal balance m a_x = F_M (1 + cos delta) - F_yF sin delta - C_r0 - C_d v_x^2,
-//     linear in (C_r0, C_d): ordinary least squares with the fitted F_yF, on the rows where
-//     the motors are idle and the car rolls straight (a coast-down: then the resistances are
-//     the only force and the unmodelled wheel spin inertia does not bias them); when such rows
-//     cover too small a speed range, on all straight rows.
-//  C_d and C_r0 keep `base`'s values, reported not identified, when the longitudinal rows do
-//  not separate them (too few straight rows or less than 3 m/s of speed range).
+//  1. Tyres, lift and yaw inertia, theta = (B_F, C_F, D_F, B_R, C_R, D_R, C_l, I_z): multiple
+//     shooting over windows of about 0.5 s (fit_segments.hpp). Each window's planning-model
+//     prediction of r, a_y and v_y (driven by the logged v_x, delta, F_M, M_tv) is compared with
+//     the logged r, a_y and v_y; each window has its own free initial v_y, r and a constant v_y
+//     offset (an estimator's v_y bias wanders over seconds, slower than a window). Residuals are
+//     scaled per signal by their robust spread (1.4826 median absolute deviation) and weighted
+//     by Huber's function (k = 1.345), re-estimated twice (iteratively reweighted), so an
+//     outlier or a glitch counts little. Solved by block Levenberg-Marquardt
+//     (block_least_squares.hpp).
+//  2. Longitudinal balance m a_x = F_M (1 + cos delta) - F_yF sin delta - C_r0 - C_d v_x^2 on
+//     the rows where the motors are idle and the car rolls straight (a coast-down), linear in
+//     (C_r0, C_d): Huber-weighted least squares; their ci95 also holds the effect of the v_x
+//     estimate's systematic error (FitSettings::vx_systematic_mps, vx_lag_systematic_s).
+//  ci95: from the per-window (per 0.5 s for the resistances) cluster-robust covariance, with Student's t for the number of
+//  windows: honest when noise, bias or mismatch make the residuals within a window correlated.
+//  A parameter whose ci95 half-width exceeds FitSettings::max_relative_ci95 of its value is
+//  not identified: it keeps `base`'s value (an axle's B, C, D together: a curve of mixed
+//  origin describes no tyre) and the rest is refitted. A log without the signals a parameter
+//  needs leaves it not identified with the reason.
 #include <string>
 #include <vector>
 
@@ -37,6 +32,20 @@
 
 namespace codrive::identify {
 
+struct FitSettings {
+  double window_s = 0.5;            ///< multiple-shooting window length
+  double max_relative_ci95 = 0.10;  ///< a wider interval than this share of the value: not identified
+  double huber_k = 1.345;           ///< in robust standard deviations
+  int reweighting_passes = 3;       ///< fits with re-estimated scales and weights
+  /// The v_x estimate's systematic errors as the team states them for its estimator (1 sigma):
+  /// they widen the intervals of drag and rolling resistance, which they shift alike on every
+  /// row of a coast-down. An offset (wheel-radius and optical-sensor scale, slowly drifting
+  /// biases: 0.1 m/s), and a lag.
+  double vx_systematic_mps = 0.1;
+  double vx_lag_systematic_s = 0.05;  ///< and its lag (1 sigma): fused estimates lag by 0 to 100 ms
+  int threads = 1;
+};
+
 struct ParameterEstimate {
   std::string name;     ///< the vehicle file's key path, e.g. "tyre.front.pacejka_b_1"
   std::string unit;
@@ -44,13 +53,16 @@ struct ParameterEstimate {
   double ci95_half = 0.0;
   bool identified = true;  ///< false: not identifiable from the data, `base`'s value kept
   bool at_bound = false;   ///< the fit pressed it against its physical bound (e.g. C < 2)
+  std::string reason;      ///< why not identified
 };
 
 struct FitResidual {
-  std::string source;     ///< manoeuvre or log
-  int rows = 0;           ///< rows used (the lateral and yaw RMS: those without combined slip)
-  double lateral_rms_n = 0.0;
-  double yaw_rms_nm = 0.0;
+  std::string source;       ///< manoeuvre or log
+  int lateral_rows = 0;     ///< rows in the lateral fit's windows
+  int longitudinal_rows = 0;
+  double r_rms_radps = 0.0;     ///< prediction errors in the windows
+  double ay_rms_mps2 = 0.0;
+  double vy_rms_mps = 0.0;      ///< after each window's v_y offset
   double longitudinal_rms_n = 0.0;
 };
 
@@ -60,17 +72,16 @@ struct ModelFit {
   std::vector<FitResidual> residuals;
   LmStatus lm_status = LmStatus::kNonFinite;
   int lm_iterations = 0;
+  int windows = 0;
+  double r_scale_radps = 0.0, ay_scale_mps2 = 0.0, vy_scale_mps = 0.0;  ///< robust residual spreads
+  bool ok() const { return lm_status == LmStatus::kConverged || lm_status == LmStatus::kMaxIterations; }
 };
 
-/// Fits the planning model to the logs. Rows below the dynamic speed are skipped; a log
-/// without any usable row is listed with rows = 0.
-ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::VehicleParams& base);
+/// Fits the planning model to the logs.
+ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::VehicleParams& base,
+                          const FitSettings& settings = {});
 
-/// Rows of a log the fit can use: v_x above the dynamic-model speed, neighbours for r'.
-bool usableRow(const DriveLog& log, std::size_t i);
-
-/// r' at row i by central differences (fourth order on even samples, else second order;
-/// one-sided at the ends).
-double yawAcceleration(const DriveLog& log, std::size_t i);
+/// Student's t quantile of 0.975 for `dof` degrees of freedom (1.96 for many).
+double studentT975(int dof);
 
 }  // namespace codrive::identify

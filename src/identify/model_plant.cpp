@@ -49,7 +49,7 @@ void ModelPlant::step(const ActuatorCommand& cmd, double dt_s) {
   t_s_ += dt_s;
 }
 
-LogSample ModelPlant::sample() const {
+LogSample ModelPlant::truth() const {
   model::Input u = model::Input::Zero();
   u(U::kMtv) = mtv_nm_;
   const model::State d = model::timeDerivative<double>(p_, x_, u, 0.0);

@@ -15,10 +15,13 @@ class ModelPlant final : public Plant {
   explicit ModelPlant(const model::VehicleParams& params);
   void reset(double vx_mps) override;
   void step(const ActuatorCommand& cmd, double dt_s) override;
-  LogSample sample() const override;
+  LogSample measured() const override { return truth(); }  ///< no estimator: the model's own state
+  LogSample truth() const override;
+  double time_s() const override { return t_s_; }
   double torqueMax_nm() const override { return 0.5 * p_.fm_max_n * p_.wheel_radius_m; }
   double steeringMax_rad() const override { return p_.delta_max_rad; }
   double wheelRadius_m() const override { return p_.wheel_radius_m; }
+  const TorqueConversion& conversion() const override { return conversion_; }
   double mass_kg() const override { return p_.mass_kg; }
 
  private:

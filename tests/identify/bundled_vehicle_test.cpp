@@ -1,6 +1,7 @@
-// The bundled vehicle's planning sections are what `codrive identify` finds on its plant.
+// The bundled vehicle's planning sections are what `codrive identify` finds on its plant with
+// the estimator in the loop (seed 1), as scripts/identify_bundled.sh regenerates them.
 // NOTE: this holds once scripts/identify_bundled.sh has been run on config/vehicle.yaml (it is
-// run whenever the plant section changes); until then this test fails by design.
+// run whenever the plant section or the identification changes); until then it fails by design.
 #include <gtest/gtest.h>
 
 #include "identify/car_plant.hpp"
@@ -15,8 +16,12 @@ TEST(BundledVehicle, PlanningSectionsAreTheIdentifiedOnes) {
   const std::string path = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
   const model::VehicleParams bundled = model::loadVehicleParams(path);
   const sim::CarParams car = sim::loadCarParams(path);
-  CarPlant plant(car, {bundled.wheel_radius_m, bundled.track_width_m});
-  const Identification id = identifyFromManeuvers(plant, bundled, nominalPlanningModel(bundled, car));
+  EstimatorSetup estimator;  // as codrive identify drives it by default
+  estimator.sensors_s = car.delays.sensors_s;
+  CarPlant plant(car, {bundled.wheel_radius_m, bundled.track_width_m}, estimator);
+  FitSettings settings;
+  settings.threads = 2;
+  const Identification id = identifyFromManeuvers(plant, bundled, settings);
   const model::VehicleParams& p = id.fit.params;
   const std::pair<double, double> pairs[] = {
       {p.tyre_front.b_1, bundled.tyre_front.b_1}, {p.tyre_front.c_1, bundled.tyre_front.c_1},
@@ -27,6 +32,7 @@ TEST(BundledVehicle, PlanningSectionsAreTheIdentifiedOnes) {
   for (std::size_t i = 0; i < std::size(pairs); ++i)
     EXPECT_NEAR(pairs[i].first, pairs[i].second, 1e-3 * std::abs(pairs[i].second))
         << id.fit.parameters[i].name << " (run scripts/identify_bundled.sh after changing the plant)";
+  for (const ParameterEstimate& e : id.fit.parameters) EXPECT_TRUE(e.identified) << e.name << ": " << e.reason;
 }
 
 }  // namespace
