@@ -276,6 +276,7 @@ TEST(Cli, SimulateSummaryHasThePlantAndTheDelays) {
 TEST(Cli, IdentifyWritesVehicleAndReport) {
   EXPECT_EQ(run("identify --help").status, 0);
   EXPECT_EQ(run("identify" + kOut).status, 2) << "--vehicle is required";
+  EXPECT_EQ(run("identify --noise loud" + kOut).status, 2);
   const std::string dir = ::testing::TempDir() + "/cli_identify";
   const std::string vehicle = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
   const Result r = run("identify --vehicle " + vehicle + " --out " + dir);
@@ -291,11 +292,41 @@ TEST(Cli, IdentifyWritesVehicleAndReport) {
     const double v = j["parameters"][name]["value"];
     EXPECT_LE(j["parameters"][name]["ci95"][0].get<double>(), v);
     EXPECT_GE(j["parameters"][name]["ci95"][1].get<double>(), v);
+    EXPECT_FALSE(j["parameters"][name]["at_bound"].get<bool>()) << name;
   }
   EXPECT_NEAR(p.tyre_front.d_1, j["parameters"]["tyre.front.pacejka_d_1"]["value"].get<double>(), 1e-5);
   EXPECT_TRUE(j["fit"].contains("coast_down"));
+  EXPECT_EQ(j["maneuvers"]["noise"], "on");
   EXPECT_TRUE(j["validation"]["available"].get<bool>());
-  EXPECT_LT(j["validation"]["identified"]["r_rms_radps"].get<double>(), j["validation"]["nominal"]["r_rms_radps"].get<double>());
+  EXPECT_TRUE(j["validation"]["accepted"].get<bool>());
+  EXPECT_LE(j["validation"]["identified"]["score"].get<double>(), j["validation"]["nominal"]["score"].get<double>());
+  // the logs hold what the car recorded, the truth apart
+  const std::string header = readText(dir + "/logs/slalom_15mps.csv").substr(0, 200);
+  EXPECT_EQ(header.rfind("t_s,t_est_s,vx_mps", 0), 0u) << header;
+  EXPECT_NE(header.find("true_vx_mps"), std::string::npos) << header;
+}
+
+/// Fitted on a wet car's logs and validated on the dry car's slalom, the identified model
+/// predicts worse than the dry model it started from: refused, with both errors named.
+TEST(Cli, IdentifyRefusesAFitThatValidatesWorse) {
+  const std::string vehicle = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
+  std::string wet = readText(vehicle);
+  for (std::size_t at; (at = wet.find("d_1: 1.6\n")) != std::string::npos;) wet.replace(at, 9, "d_1: 1.1\n");
+  const std::string wet_dir = ::testing::TempDir() + "/cli_identify_wet", dry_dir = ::testing::TempDir() + "/cli_identify_dry";
+  run("identify --vehicle " + temp("wet.yaml", wet) + " --out " + wet_dir);
+  ASSERT_EQ(run("identify --vehicle " + vehicle + " --out " + dry_dir).status, 0);
+  std::string logs;
+  for (const char* name : {"ramp_steer_10mps", "ramp_steer_14mps", "ramp_steer_18mps", "ramp_steer_22mps",
+                           "yaw_moment_ramp_steer_14mps", "sine_steer_14mps", "coast_down"})
+    logs += " --log " + wet_dir + "/logs/" + name + ".csv";
+  const std::string out = ::testing::TempDir() + "/cli_identify_refused";
+  const Result r = run("identify --vehicle " + vehicle + logs + " --log " + dry_dir + "/logs/slalom_15mps.csv --out " + out);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("refused"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("r RMS"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("v_y RMS"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/identify.json")) << "written for inspection";
+  EXPECT_TRUE(std::filesystem::exists(out + "/vehicle.yaml"));
 }
 
 TEST(Cli, IdentifyFromLogsAndBadLogs) {
