@@ -30,11 +30,17 @@ const ParameterEstimate& estimateOf(const ModelFit& fit, const std::string& name
   throw std::runtime_error("no parameter " + name);
 }
 
+/// The fit logs at `log_rate_hz`, or (0) at 100 Hz and 1 kHz in turn: logs of different rates
+/// and lengths fitted together.
 void expectRecovered(double log_rate_hz) {
   const model::VehicleParams p = truth();
   ModelPlant plant(p);
-  const std::vector<DriveLog> fit_logs = driveFitManeuvers(plant, log_rate_hz);
-  const DriveLog held_back = driveValidationManeuver(plant, log_rate_hz);
+  std::vector<DriveLog> fit_logs = driveFitManeuvers(plant, log_rate_hz > 0.0 ? log_rate_hz : 100.0);
+  if (log_rate_hz == 0.0) {
+    const std::vector<DriveLog> fast = driveFitManeuvers(plant, 1000.0);
+    for (std::size_t i = 1; i < fit_logs.size(); i += 2) fit_logs[i] = fast[i];
+  }
+  const DriveLog held_back = driveValidationManeuver(plant, log_rate_hz > 0.0 ? log_rate_hz : 1000.0);
   const Identification id = identifyPlanningModel(fit_logs, held_back, bundled());
   const std::pair<const char*, double> expected[] = {
       {"tyre.front.pacejka_b_1", 11.0}, {"tyre.front.pacejka_c_1", 1.45}, {"tyre.front.pacejka_d_1", 1.50},
@@ -57,6 +63,7 @@ void expectRecovered(double log_rate_hz) {
 TEST(IdentifyOnPlanningModel, RecoversEveryParameterWithin1PercentAt200Hz) { expectRecovered(200.0); }
 TEST(IdentifyOnPlanningModel, RecoversEveryParameterWithin1PercentAt100Hz) { expectRecovered(100.0); }
 TEST(IdentifyOnPlanningModel, RecoversEveryParameterWithin1PercentAt1kHz) { expectRecovered(1000.0); }
+TEST(IdentifyOnPlanningModel, RecoversEveryParameterWithin1PercentFromMixedRates) { expectRecovered(0.0); }
 
 /// Small steering never reaches the tyres' peak: with sensor noise B, C and D cannot be told
 /// apart, so each axle keeps its starting values (all three together) instead of wandering.
