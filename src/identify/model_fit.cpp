@@ -67,60 +67,37 @@ class LateralProblem final : public BlockResiduals {
   int locals(int w) const override { return channelsOf(w).vy ? 3 : 2; }
   int residuals(int w) const override { return rowsOf(w) * channelCount(w); }
   bool evaluate(int w, const Eigen::VectorXd& theta, const Eigen::VectorXd& local, Eigen::VectorXd& r) const override {
-    thread_local WindowPrediction prediction;
-    const Segment& s = segments_[windows_[w].segment];
-    predictWindow(withTheta(base_, theta), s, windows_[w], local(0), local(1), prediction);
-    if (!prediction.finite) return false;
     r.resize(residuals(w));
-    const int nc = channelCount(w);
     const Eigen::VectorXd& root_w = root_weights_[w];
-    for (int k = 0; k < rowsOf(w); ++k) {
-      std::array<double, 3> e{};
-      errors(w, k, prediction, local, e);
-      for (int c = 0; c < nc; ++c) r(k * nc + c) = root_w(k * nc + c) * e[c] / scale_[channelAt(w, c)];
-    }
-    return r.allFinite();
+    const bool finite = forEachError(w, theta, local, [&](int i, int channel, double e) {
+      r(i) = root_w(i) * e / scale_[channel];
+    });
+    return finite && r.allFinite();
   }
 
   /// Re-estimates each signal's robust spread and the Huber weights at (theta, locals).
   void reweight(const Eigen::VectorXd& theta, const std::vector<Eigen::VectorXd>& locals, double k) {
     std::array<std::vector<double>, 3> abs_errors;
-    std::vector<std::vector<std::array<double, 3>>> all(windows_.size());
-    WindowPrediction prediction;
-    const model::VehicleParams p = withTheta(base_, theta);
+    std::vector<Eigen::VectorXd> errors(windows_.size());
     for (int w = 0; w < blocks(); ++w) {
-      predictWindow(p, segments_[windows_[w].segment], windows_[w], locals[w](0), locals[w](1), prediction);
-      if (!prediction.finite) continue;
-      for (int k2 = 0; k2 < rowsOf(w); ++k2) {
-        std::array<double, 3> e{};
-        errors(w, k2, prediction, locals[w], e);
-        all[w].push_back(e);
-        for (int c = 0; c < channelCount(w); ++c) abs_errors[channelAt(w, c)].push_back(std::abs(e[c]));
-      }
+      errors[w].resize(residuals(w));
+      const bool finite = forEachError(w, theta, locals[w], [&](int i, int channel, double e) {
+        errors[w](i) = e;
+        abs_errors[channel].push_back(std::abs(e));
+      });
+      if (!finite) errors[w].resize(0);
     }
     for (int c = 0; c < 3; ++c)
       if (!abs_errors[c].empty()) scale_[c] = std::max(kRobustSpread * median(abs_errors[c]), kScaleFloor[c]);
-    for (int w = 0; w < blocks(); ++w) {
-      if (all[w].empty()) continue;
-      const int nc = channelCount(w);
-      for (int k2 = 0; k2 < rowsOf(w); ++k2)
-        for (int c = 0; c < nc; ++c)
-          root_weights_[w](k2 * nc + c) = huberRootWeight(all[w][k2][c], scale_[channelAt(w, c)], k);
-    }
+    for (int w = 0; w < blocks(); ++w)
+      for (int i = 0; i < errors[w].size(); ++i)
+        root_weights_[w](i) = huberRootWeight(errors[w](i), scale_[channelOf(w, i)], k);
   }
 
-  /// Raw prediction errors of window w at (theta, locals), per channel: sums of squares, count.
+  /// Raw prediction errors of window w at (theta, locals): sums of squares per channel, rows.
   void errorSums(int w, const Eigen::VectorXd& theta, const Eigen::VectorXd& local, std::array<double, 3>& sum2,
                  int& rows) const {
-    WindowPrediction prediction;
-    predictWindow(withTheta(base_, theta), segments_[windows_[w].segment], windows_[w], local(0), local(1), prediction);
-    if (!prediction.finite) return;
-    for (int k = 0; k < rowsOf(w); ++k) {
-      std::array<double, 3> e{};
-      errors(w, k, prediction, local, e);
-      for (int c = 0; c < channelCount(w); ++c) sum2[channelAt(w, c)] += e[c] * e[c];
-    }
-    rows += rowsOf(w);
+    if (forEachError(w, theta, local, [&](int, int channel, double e) { sum2[channel] += e * e; })) rows += rowsOf(w);
   }
 
   std::vector<Eigen::VectorXd> initialLocals() const {
@@ -143,19 +120,28 @@ class LateralProblem final : public BlockResiduals {
   const LogChannels& channelsOf(int w) const { return segments_[windows_[w].segment].channels; }
   int rowsOf(int w) const { return windows_[w].end - windows_[w].begin; }
   int channelCount(int w) const { return 1 + (channelsOf(w).ay ? 1 : 0) + (channelsOf(w).vy ? 1 : 0); }
-  /// Which channel the c-th residual of a row of window w is.
-  int channelAt(int w, int c) const {
+  /// The channel of residual i of window w (per row: r, then a_y and v_y where logged).
+  int channelOf(int w, int i) const {
+    const int c = i % channelCount(w);
     if (c == 0) return kR;
-    if (c == 1 && channelsOf(w).ay) return kAy;
-    return kVy;
+    return c == 1 && channelsOf(w).ay ? kAy : kVy;
   }
-  void errors(int w, int k, const WindowPrediction& p, const Eigen::VectorXd& local, std::array<double, 3>& e) const {
+  /// Predicts window w and calls f(i, channel, predicted - logged) for each residual i; false
+  /// when the prediction diverges.
+  template <class F>
+  bool forEachError(int w, const Eigen::VectorXd& theta, const Eigen::VectorXd& local, const F& f) const {
+    thread_local WindowPrediction p;
     const Segment& s = segments_[windows_[w].segment];
-    const int i = windows_[w].begin + k;
-    int c = 0;
-    e[c++] = p.r_radps[k] - s.r_radps[i];
-    if (s.channels.ay) e[c++] = p.ay_mps2[k] - s.ay_mps2[i];
-    if (s.channels.vy) e[c++] = p.vy_mps[k] + local(2) - s.vy_mps[i];
+    predictWindow(withTheta(base_, theta), s, windows_[w], local(0), local(1), p);
+    if (!p.finite) return false;
+    int i = 0;
+    for (int k = 0; k < rowsOf(w); ++k) {
+      const int row = windows_[w].begin + k;
+      f(i++, kR, p.r_radps[k] - s.r_radps[row]);
+      if (s.channels.ay) f(i++, kAy, p.ay_mps2[k] - s.ay_mps2[row]);
+      if (s.channels.vy) f(i++, kVy, p.vy_mps[k] + local(2) - s.vy_mps[row]);
+    }
+    return true;
   }
 
   const model::VehicleParams& base_;
