@@ -169,6 +169,12 @@ sim:
     noise_enabled: true
   delays:                       # every latency of the closed loop, one per link [s]
     sensors_s: 0.01             # plant -> estimate: sensor sampling, transport and fusion
+    sensors_unstamped_s: 0.005  # the part of sensors_s the estimate's time stamp does not show
+                                # (0 to sensors_s): the estimator stamps with the time of its
+                                # newest measurement as it knows it, but the sensors' own
+                                # sampling and filtering and the fusion happen before that
+                                # (an IMU's and an optical speed sensor's internal filters, a
+                                # GNSS fix's age): about half of the 10 ms on an FS car
     steering_s: 0.02            # LLC -> steering actuator: bus and the actuator's controller
     torque_bus_s: 0.003         # motor controller -> inverters: a 1 Mbit/s CAN frame every
                                 # 1 ms plus the inverter's input cycle, 2-5 ms on FS cars

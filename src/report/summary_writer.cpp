@@ -74,6 +74,7 @@ nlohmann::json carParamsJson(const sim::CarParams& p) {
                   {"bias_correlation_time_s", s.bias_correlation_time_s},
                   {"noise_enabled", s.noise_enabled}};
   j["delays"] = {{"sensors_s", p.delays.sensors_s},
+                 {"sensors_unstamped_s", p.delays.sensors_unstamped_s},
                  {"steering_s", p.delays.steering_s},
                  {"torque_bus_s", p.delays.torque_bus_s},
                  {"mpc_computation_s", p.delays.mpc_computation_s}};
@@ -92,6 +93,7 @@ nlohmann::json summaryJson(const sim::RunSummary& s, const nlohmann::json& setti
   j["delays_s"] = {{"steering", s.delays.steering_s},
                    {"torque_bus", s.delays.torque_bus_s},
                    {"sensors", s.delays.sensors_s},
+                   {"sensors_unstamped", s.delays.sensors_unstamped_s},
                    {"mpc_computation", s.delays.mpc_computation_s}};
   j["mpc_delay_mode"] = s.delays.mpc_mode;  // fixed, measured (mpc_computation: median) or none
   j["laps"] = nlohmann::json::array();

@@ -226,13 +226,15 @@ void expectPlantAndDelays(const nlohmann::json& j, const std::string& mpc_mode) 
   EXPECT_DOUBLE_EQ(plant["chassis"].value("mass_kg", 0.0), 190.0);
   ASSERT_TRUE(j.contains("delays_s") && j["delays_s"].is_object()) << j.dump(2);
   const nlohmann::json& d = j["delays_s"];
-  EXPECT_EQ(d.size(), 4u) << d.dump();
-  for (const char* key : {"steering", "torque_bus", "sensors", "mpc_computation"})
+  EXPECT_EQ(d.size(), 5u) << d.dump();
+  for (const char* key : {"steering", "torque_bus", "sensors", "sensors_unstamped", "mpc_computation"})
     EXPECT_TRUE(d.contains(key) && d[key].is_number()) << key;
   // the same values as the plant's delays section: one place
   EXPECT_DOUBLE_EQ(d.value("steering", -1.0), plant["delays"].value("steering_s", -2.0));
   EXPECT_DOUBLE_EQ(d.value("torque_bus", -1.0), plant["delays"].value("torque_bus_s", -2.0));
   EXPECT_DOUBLE_EQ(d.value("sensors", -1.0), plant["delays"].value("sensors_s", -2.0));
+  EXPECT_DOUBLE_EQ(d.value("sensors_unstamped", -1.0), plant["delays"].value("sensors_unstamped_s", -2.0));
+  EXPECT_DOUBLE_EQ(d.value("sensors_unstamped", -1.0), 0.005);
   EXPECT_EQ(j.value("mpc_delay_mode", ""), mpc_mode);
   if (mpc_mode == "fixed")
     EXPECT_DOUBLE_EQ(d.value("mpc_computation", -1.0), plant["delays"].value("mpc_computation_s", -2.0));

@@ -68,6 +68,7 @@ TEST(CarParams, DefaultFileLoads) {
   EXPECT_DOUBLE_EQ(p.tyre.lateral.e_1, -0.58);
   EXPECT_TRUE(p.sensors.noise_enabled);
   EXPECT_DOUBLE_EQ(p.delays.sensors_s, 0.01);
+  EXPECT_DOUBLE_EQ(p.delays.sensors_unstamped_s, 0.005);
   EXPECT_DOUBLE_EQ(p.delays.steering_s, 0.02);
   EXPECT_DOUBLE_EQ(p.delays.torque_bus_s, 0.003);
   EXPECT_DOUBLE_EQ(p.delays.mpc_computation_s, 0.005);
@@ -175,6 +176,23 @@ TEST(CarParams, OldScatteredDelayKeysAreRejected) {
     EXPECT_EQ(f.line, lineOf(text, key + ": 0.01")) << key;
     EXPECT_NE(f.message.find(key), std::string::npos) << f.message;
   }
+}
+
+TEST(CarParams, UnstampedLatencyIsPartOfTheSensorLatency) {
+  // at most sensors_s: the stamp cannot hide more latency than there is
+  const std::string text = replaceInSim(readDefault(), "    sensors_unstamped_s: 0.005", "    sensors_unstamped_s: 0.011");
+  const Failure f = loadText(text);
+  EXPECT_EQ(f.line, lineOf(text, "sensors_unstamped_s: 0.011"));
+  EXPECT_NE(f.message.find("sim.delays.sensors_unstamped_s"), std::string::npos) << f.message;
+  EXPECT_NE(f.message.find("sim.delays.sensors_s"), std::string::npos) << f.message;
+  // and not negative
+  const std::string negative = replaceInSim(readDefault(), "    sensors_unstamped_s: 0.005", "    sensors_unstamped_s: -0.001");
+  const Failure g = loadText(negative);
+  EXPECT_EQ(g.line, lineOf(negative, "sensors_unstamped_s: -0.001"));
+  EXPECT_NE(g.message.find("sim.delays.sensors_unstamped_s"), std::string::npos) << g.message;
+  // all of it, or none, is fine
+  for (const char* edge : {"    sensors_unstamped_s: 0.01", "    sensors_unstamped_s: 0.0"})
+    EXPECT_EQ(loadText(replaceInSim(readDefault(), "    sensors_unstamped_s: 0.005", edge)).line, -2) << edge;
 }
 
 TEST(CarParams, DuplicateDelayKeyNamesKeyAndLine) {

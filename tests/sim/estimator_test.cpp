@@ -1,5 +1,6 @@
 // The estimator: white noise of the configured spread, a lagging velocity estimate, slowly
-// drifting bounded velocity biases, reproducible for a seed; the truth itself with noise off.
+// drifting bounded velocity biases, reproducible for a seed; the truth itself with noise off;
+// its stamp late by the latency it cannot see.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,9 +25,9 @@ struct Recording {
   std::vector<VehicleState> estimate;
 };
 
-Recording drive(const SensorParams& sensors, std::uint64_t seed, int steps) {
+Recording drive(const SensorParams& sensors, std::uint64_t seed, int steps, double unstamped_s = 0.0) {
   Car car(test::defaultCar());
-  Estimator est(sensors, seed);
+  Estimator est(sensors, seed, unstamped_s);
   car.reset(0.0, 0.0, 0.0, 8.0);
   Recording run;
   for (int k = 0; k < steps; ++k) {
@@ -64,6 +65,21 @@ TEST(Estimator, SameSeedGivesIdenticalTrajectories) {
   const Recording c = drive(sensors, 43, 3000);
   EXPECT_FALSE(same(a.estimate.back(), c.estimate.back()));
   EXPECT_TRUE(same(a.truth.back(), c.truth.back()));  // the seed only touches the sensors
+}
+
+TEST(Estimator, TheStampAddsTheLatencyItCannotSeeAndNothingElse) {
+  for (const bool noise : {true, false}) {
+    SensorParams sensors = test::defaultCar().sensors;
+    sensors.noise_enabled = noise;
+    const Recording a = drive(sensors, 42, 3000);
+    const Recording b = drive(sensors, 42, 3000, 0.005);
+    for (std::size_t k = 0; k < a.truth.size(); ++k) {
+      VehicleState later = a.estimate[k];
+      later.t_s += 0.005;
+      ASSERT_TRUE(same(later, b.estimate[k])) << k << (noise ? " noise on" : " noise off");
+      EXPECT_NEAR(b.estimate[k].t_s - a.truth[k].t_s, 0.005, 1e-12);
+    }
+  }
 }
 
 TEST(Estimator, NoiseOffGivesTheTruth) {

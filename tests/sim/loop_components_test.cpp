@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
 
 #include "control/llc.hpp"
@@ -216,46 +217,67 @@ struct StepCommand final : Component {
   }
 };
 
-/// Records when the plant's steering and motors first respond, and the estimator's lag.
+/// Records when the plant's steering and motors first respond, the estimate's age by its stamp,
+/// and how far its stamp is from the true time of the state it holds.
 struct FirstResponse final : Observer {
   const LoopLinks& links;
   double steer_s = -1.0, torque_s = -1.0;
   double max_estimate_lag_s = 0.0, min_estimate_lag_s = 1e9;
-  explicit FirstResponse(const LoopLinks& l) : links(l) {}
+  std::map<long, double> true_x_m;  ///< per millisecond of the plant's clock
+  double max_stamp_error_s = 0.0;   ///< |stamp - unstamped - true time| over the moving estimates
+  int matched = 0;
+  double unstamped_s;
+  FirstResponse(const LoopLinks& l, double unstamped) : links(l), unstamped_s(unstamped) {}
   bool observe(double t_s) override {
     const PlantReport& r = *links.truth.lastSent();
     if (steer_s < 0.0 && r.applied.steering_rad > 0.0) steer_s = t_s - 1e-3;  // applied in the tick before
     if (torque_s < 0.0 && r.applied.torque_nm[kFL] > 0.0) torque_s = t_s - 1e-3;
+    true_x_m[std::lround(1e3 * r.t_s)] = r.truth.x_m;
     if (const VehicleState* e = links.estimate.lastSent()) {
       max_estimate_lag_s = std::max(max_estimate_lag_s, t_s - e->t_s);
       if (t_s > 0.05) min_estimate_lag_s = std::min(min_estimate_lag_s, t_s - e->t_s);
+      // noise off: the estimate is the true state of one plant step, which one its x tells
+      if (t_s > 0.15) {
+        for (const auto& [ms, x] : true_x_m)
+          if (x == e->x_m) {
+            max_stamp_error_s = std::max(max_stamp_error_s, std::abs(e->t_s - unstamped_s - 1e-3 * ms));
+            ++matched;
+          }
+      }
     }
     return false;
   }
 };
 
 TEST(PlantLinks, SteeringDeadTimeTorqueBusAndSensorLatencyAreTheLinksDelays) {
-  CarParams car = bundledCar();
-  car.sensors.noise_enabled = false;
-  const LinkDelays& d = car.delays;
-  ASSERT_GT(d.steering_s, d.torque_bus_s);
-  LoopLinks links(d, MpcDelayMode::kFixed);
-  PlantComponent plant(car, 0.0, 0.0, 0.0, 1e-3, {links.steering, links.torque_bus, links.sensors, links.truth});
-  EstimatorComponent estimator(car.sensors, 1, links.sensors, links.estimate);
-  StepCommand command(links.steering, links.torque_bus, 0.1);
-  Executor ex(1e-3);
-  ex.add(estimator, 1e-3);
-  ex.add(command, 1e-3);
-  ex.add(plant, 1e-3);
-  FirstResponse response(links);
-  ex.observe(response);
-  ex.run(0.3);
-  EXPECT_NEAR(response.steer_s, 0.1 + d.steering_s, 1e-9);
-  EXPECT_NEAR(response.torque_s, 0.1 + d.torque_bus_s, 1e-9);
-  // the estimate of the state at t reaches the controllers at t + sensors_s (observed one base
-  // tick after its plant step)
-  EXPECT_NEAR(response.min_estimate_lag_s, d.sensors_s + 1e-3, 1e-9);
-  EXPECT_NEAR(response.max_estimate_lag_s, d.sensors_s + 1e-3, 1e-9);
+  for (const double unstamped_s : {0.0, 0.005, 0.01}) {
+    CarParams car = bundledCar();
+    car.sensors.noise_enabled = false;
+    car.delays.sensors_unstamped_s = unstamped_s;
+    const LinkDelays& d = car.delays;
+    ASSERT_GT(d.steering_s, d.torque_bus_s);
+    LoopLinks links(d, MpcDelayMode::kFixed);
+    PlantComponent plant(car, 0.0, 0.0, 0.0, 1e-3, {links.steering, links.torque_bus, links.sensors, links.truth});
+    EstimatorComponent estimator(car.sensors, 1, d.sensors_unstamped_s, links.sensors, links.estimate);
+    StepCommand command(links.steering, links.torque_bus, 0.1);
+    Executor ex(1e-3);
+    ex.add(estimator, 1e-3);
+    ex.add(command, 1e-3);
+    ex.add(plant, 1e-3);
+    FirstResponse response(links, unstamped_s);
+    ex.observe(response);
+    ex.run(0.3);
+    EXPECT_NEAR(response.steer_s, 0.1 + d.steering_s, 1e-9);
+    EXPECT_NEAR(response.torque_s, 0.1 + d.torque_bus_s, 1e-9);
+    // the estimate of the state at t reaches the controllers at t + sensors_s (observed one base
+    // tick after its plant step), stamped t + sensors_unstamped_s: its age by the stamp shows
+    // only the rest of the latency
+    EXPECT_NEAR(response.min_estimate_lag_s, d.sensors_s - unstamped_s + 1e-3, 1e-9) << unstamped_s;
+    EXPECT_NEAR(response.max_estimate_lag_s, d.sensors_s - unstamped_s + 1e-3, 1e-9) << unstamped_s;
+    // stamp - true time of the state it holds = sensors_unstamped_s
+    EXPECT_GT(response.matched, 100) << "the moving car's estimates are found in its history";
+    EXPECT_LT(response.max_stamp_error_s, 1e-9) << unstamped_s;
+  }
 }
 
 }  // namespace

@@ -102,7 +102,8 @@ struct SteeringParams {
 /// What the estimator makes of the (delayed) true state: Gaussian white noise (1 sigma) on every
 /// signal, a first-order low-pass lag on the velocities, and slowly drifting velocity biases
 /// (Ornstein-Uhlenbeck processes: stationary 1-sigma and correlation time, clamped at 3 sigma).
-/// The sensor latency is a link delay (LinkDelays::sensors_s).
+/// The sensor latency is a link delay (LinkDelays::sensors_s); the part of it the estimate's stamp
+/// does not show is LinkDelays::sensors_unstamped_s.
 struct SensorParams {
   double noise_pos_m = kUnsetParam;
   double noise_yaw_rad = kUnsetParam;
@@ -124,6 +125,10 @@ struct SensorParams {
 /// computation time is a link delay as well: this fixed value, or the measured solve time.
 struct LinkDelays {
   double sensors_s = kUnsetParam;          ///< plant -> estimator output (sensor and estimator latency)
+  /// The part of sensors_s the estimate's time stamp does not show (sensor-internal sampling and
+  /// filtering, fusion): the estimator stamps each estimate with the true sample time plus this,
+  /// so a controller reading its age sees sensors_s - sensors_unstamped_s. 0 <= it <= sensors_s.
+  double sensors_unstamped_s = kUnsetParam;
   double steering_s = kUnsetParam;         ///< LLC -> steering actuator (bus and actuator controller)
   double torque_bus_s = kUnsetParam;      ///< motor controller -> inverters (CAN bus)
   double mpc_computation_s = kUnsetParam; ///< MPC -> LLC in the fixed mode (its solve time)

@@ -135,6 +135,11 @@ CarParams loadCarParams(const std::string& vehicle_yaml) {
   {
     auto s = sim.section("delays");
     p.delays.sensors_s = s.number("sensors_s", 0.0, 1.0);
+    p.delays.sensors_unstamped_s = s.number("sensors_unstamped_s", 0.0, 1.0);
+    if (!(p.delays.sensors_unstamped_s <= p.delays.sensors_s))
+      throw InputError(vehicle_yaml, s.lineOf("sensors_unstamped_s"),
+                       "'sim.delays.sensors_unstamped_s' must not exceed sim.delays.sensors_s (it is the part of "
+                       "the sensor latency the estimate's stamp does not show)");
     p.delays.steering_s = s.number("steering_s", 0.0, 1.0);
     p.delays.torque_bus_s = s.number("torque_bus_s", 0.0, 1.0);
     p.delays.mpc_computation_s = s.number("mpc_computation_s", 0.0, 1.0);

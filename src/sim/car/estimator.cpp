@@ -5,7 +5,8 @@
 
 namespace codrive::sim {
 
-Estimator::Estimator(const SensorParams& params, std::uint64_t seed) : params_(params), seed_(seed), rng_(seed) {
+Estimator::Estimator(const SensorParams& params, std::uint64_t seed, double unstamped_latency_s)
+    : params_(params), seed_(seed), unstamped_latency_s_(std::max(unstamped_latency_s, 0.0)), rng_(seed) {
   reset();
 }
 
@@ -14,6 +15,7 @@ void Estimator::reset() {
   unit_normal_.reset();
   estimate_ = VehicleState{};
   vx_filtered_mps_ = vy_filtered_mps_ = 0.0;
+  last_measured_s_ = 0.0;
   started_ = false;
   // the biases start from their stationary distribution: the car was powered up long before
   bias_vx_mps_ = params_.noise_enabled ? std::clamp(gauss(params_.vx_bias_sigma_mps), -3.0 * params_.vx_bias_sigma_mps,
@@ -37,10 +39,13 @@ const VehicleState& Estimator::update(const VehicleState& truth) {
   const SensorParams& p = params_;
   if (!p.noise_enabled) {
     estimate_ = truth;
+    estimate_.t_s += unstamped_latency_s_;
     return estimate_;
   }
-  const double dt_s = started_ ? std::max(truth.t_s - estimate_.t_s, 0.0) : 0.0;
+  const double dt_s = started_ ? std::max(truth.t_s - last_measured_s_, 0.0) : 0.0;
+  last_measured_s_ = truth.t_s;
   VehicleState m = truth;
+  m.t_s += unstamped_latency_s_;
   m.x_m += gauss(p.noise_pos_m);
   m.y_m += gauss(p.noise_pos_m);
   m.psi_rad += gauss(p.noise_yaw_rad);

@@ -6,6 +6,9 @@
 //   + a slowly drifting bias on v_x and v_y: an Ornstein-Uhlenbeck process with the stated
 //     stationary sigma and correlation time, started from its stationary distribution and
 //     clamped at 3 sigma (bounded).
+// Its time stamp is the measured state's true time plus the latency it cannot see
+// (unstamped_latency_s: the sensors' own sampling and filtering, the fusion), i.e. the time of
+// its newest measurement as the estimator knows it; 0 stamps the true sample time.
 // All random numbers come from one seeded std::mt19937_64, drawn in a fixed order per update,
 // so a seed and a sequence of updates give the same estimates. update() does not allocate.
 #include <cstdint>
@@ -18,12 +21,13 @@ namespace codrive::sim {
 
 class Estimator {
  public:
-  Estimator(const SensorParams& params, std::uint64_t seed);
+  /// unstamped_latency_s >= 0: added to each estimate's stamp (LinkDelays::sensors_unstamped_s).
+  Estimator(const SensorParams& params, std::uint64_t seed, double unstamped_latency_s = 0.0);
 
   /// Forget the filter and bias states and restart the random sequence from the seed.
   void reset();
   /// A new (delayed) measurement of the true state; its t_s must not decrease. Returns the
-  /// estimate (t_s = when the measured state was true).
+  /// estimate (t_s = when the measured state was true + unstamped_latency_s).
   const VehicleState& update(const VehicleState& measured);
   /// The last estimate (default state before the first update).
   const VehicleState& estimate() const { return estimate_; }
@@ -32,6 +36,7 @@ class Estimator {
   double vyBias_mps() const { return bias_vy_mps_; }
 
   const SensorParams& params() const { return params_; }
+  double unstampedLatency_s() const { return unstamped_latency_s_; }
 
  private:
   double gauss(double sigma);
@@ -40,11 +45,13 @@ class Estimator {
 
   SensorParams params_;
   std::uint64_t seed_;
+  double unstamped_latency_s_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
   VehicleState estimate_;
   double vx_filtered_mps_ = 0.0, vy_filtered_mps_ = 0.0;
   double bias_vx_mps_ = 0.0, bias_vy_mps_ = 0.0;
+  double last_measured_s_ = 0.0;  ///< true time of the previous measurement
   bool started_ = false;
 };
 

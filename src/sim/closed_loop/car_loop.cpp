@@ -70,7 +70,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   Link<PlanMessage> plan_raw(0.0, 2);
   FaultInjector<VehicleState> estimate_fault(estimate_raw, links.estimate, opt.faults.estimate);
   FaultInjector<PlanMessage> plan_fault(plan_raw, links.plan, opt.faults.plan);
-  EstimatorComponent estimator(car_params.sensors, opt.seed, links.sensors,
+  EstimatorComponent estimator(car_params.sensors, opt.seed, car_params.delays.sensors_unstamped_s, links.sensors,
                                opt.faults.estimate ? estimate_raw : links.estimate);
   // the grip correction is the full stack's: the paper's baseline plans with the model as it is
   planning::GripCorrectionSettings grip = race.grip;
@@ -126,6 +126,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   sum.delays.steering_s = car_params.delays.steering_s;
   sum.delays.torque_bus_s = car_params.delays.torque_bus_s;
   sum.delays.sensors_s = car_params.delays.sensors_s;
+  sum.delays.sensors_unstamped_s = car_params.delays.sensors_unstamped_s;
   sum.delays.mpc_mode = mpc_mode == MpcDelayMode::kMeasured ? "measured" : "fixed";
   sum.delays.mpc_computation_s =
       mpc_mode == MpcDelayMode::kMeasured ? 1e-3 * sum.mpc.median_ms : car_params.delays.mpc_computation_s;

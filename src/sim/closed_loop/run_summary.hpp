@@ -39,6 +39,7 @@ struct MpcStepRecord {
 /// The latencies a run had, per link (summary.json `delays_s`).
 struct RunDelays {
   double steering_s = 0.0, torque_bus_s = 0.0, sensors_s = 0.0;
+  double sensors_unstamped_s = 0.0;  ///< the part of sensors_s the estimate's stamp does not show
   double mpc_computation_s = 0.0;  ///< the fixed value, or the median measured solve time
   std::string mpc_mode = "fixed";  ///< "fixed", "measured" or "none" (model plant)
 };

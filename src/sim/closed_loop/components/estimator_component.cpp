@@ -2,9 +2,9 @@
 
 namespace codrive::sim {
 
-EstimatorComponent::EstimatorComponent(const SensorParams& params, std::uint64_t seed, Link<VehicleState>& sensors,
-                                       Link<VehicleState>& estimate)
-    : estimator_(params, seed), sensors_(sensors), estimate_(estimate) {}
+EstimatorComponent::EstimatorComponent(const SensorParams& params, std::uint64_t seed, double unstamped_latency_s,
+                                       Link<VehicleState>& sensors, Link<VehicleState>& estimate)
+    : estimator_(params, seed, unstamped_latency_s), sensors_(sensors), estimate_(estimate) {}
 
 void EstimatorComponent::step(double t_s) {
   const VehicleState* sample = sensors_.receive(t_s);
