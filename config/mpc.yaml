@@ -47,6 +47,10 @@ solver:
                             # falls back to the shifted previous plan). A tick takes 0.5 ms (median)
                             # and at most about 3 ms on a quiet machine (a standing start's two
                             # iterations, the longest QP): the margin is for a slower computer
+  computation_delay_s: 0.005  # MPC tick -> its plan acts, as the stack counts on it: within the
+                            # budget on this car's computer (median solve 0.5 ms here). The
+                            # baseline predicts its initial state over it (from the estimate's
+                            # stamp); the simulated car's own delay is sim.delays.mpc_computation_s
   hessian_floor_1: 0.03      # smallest Hessian eigenvalue (scaled variables): a proximal term
   qp_warm_start: false      # true: each QP starts from the previous tick's multipliers and slacks,
                             # shifted with the trajectory. Measured (FSG 2019, 5 laps): 15.5 QP

@@ -54,6 +54,7 @@ MpcSettings loadMpcSettings(const std::string& path) {
     s.sqp.max_iterations = static_cast<int>(c.number("sqp_iterations_1", 1, 100));
     s.sqp_iterations_low_speed = static_cast<int>(c.number("sqp_iterations_low_speed_1", 1, 100));
     s.sqp.time_limit_s = c.number("time_limit_s", 1e-4, 1.0);
+    s.computation_delay_s = c.number("computation_delay_s", 0.0, 1.0);
     s.sqp.hessian_floor = c.number("hessian_floor_1", 0.0, 1e6);
     s.sqp.qp.max_iterations = static_cast<int>(c.number("qp_iterations_1", 1, 1000));
     s.sqp.qp.warm_start = c.flag("qp_warm_start");

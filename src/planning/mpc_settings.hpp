@@ -39,6 +39,9 @@ struct MpcSettings {
   model::LowSpeedBlend low_speed{};
   int reinit_after_failures = 0;    ///< consecutive failures before re-initialising from TRO
   int sqp_iterations_low_speed = 0; ///< SQP iterations per tick below low_speed.v_dynamic_mps
+  /// MPC tick -> its plan acts, as the stack counts on it (the baseline predicts its initial
+  /// state over it); the plant's own delay is not the stack's to know.
+  double computation_delay_s = kUnset;
   /// The real-time QP (solver::realTimeQpSettings) with the file's iterations, tolerances and
   /// budget.
   solver::SqpSettings sqp{};

@@ -1,6 +1,6 @@
 #pragma once
 // Forward prediction of the measured state over the known latency, the way the paper's baseline
-// (vazquez2020) handled its delays: the estimate is measured at t_from (sensor latency before
+// (vazquez2020) handled its delays: the estimate is measured at t_from (its time stamp, before
 // the MPC tick) and the MPC's first input acts at t_to (after its computation time), so the MPC
 // starts from the planning model's state at t_to, integrated from the estimate with the inputs
 // of the previous plan. Only the baseline uses it; the full stack shifts its targets in the LLC.

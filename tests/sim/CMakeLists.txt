@@ -17,3 +17,7 @@ codrive_add_test(closed_loop_tests
 codrive_add_test(emergency_tests
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/emergency_test.cpp
   LIBS codrive_closed_loop)
+codrive_add_test(estimate_log_tests
+  SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/estimate_stamp_test.cpp
+  LIBS codrive_closed_loop)

@@ -39,9 +39,9 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   checkRaceStack(race, opt.stack);
   const MpcDelayMode mpc_mode = parseMpcDelayMode(opt.mpc_delay);
 
-  // the plant: the vehicle file's car, or a perturbed one (a study); the stack knows only the file
+  // the plant: the vehicle file's sim: section, or a perturbed car (a study). The plant side alone
+  // reads it: the stack knows its own settings and what its messages carry (the estimate's stamp)
   CarParams car_params = files.plant ? *files.plant : loadCarParams(files.vehicle_file);
-  const LinkDelays configured = files.plant ? loadCarParams(files.vehicle_file).delays : car_params.delays;
   car_params.sensors.noise_enabled = opt.noise;
   const control::LlcConfig llc_config = control::loadLlcConfig(files.llc_file);
   const control::LlcVehicle nominal = control::llcVehicleFrom(p);  // what the controllers know of the car
@@ -49,7 +49,8 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   mpc_settings.torque_vectoring = !baseline;
   const double mpc_period_s = 1.0 / mpc_settings.rate_hz;
   // the baseline holds each first input for one MPC period and plans from the state predicted
-  // over the known latency; the full LLC up-samples and shifts the targets instead
+  // from the estimate's stamp to when the plan acts; the full LLC up-samples and shifts the
+  // targets instead
   std::unique_ptr<control::LowLevelController> llc;
   if (baseline)
     llc = std::make_unique<control::BaselineLlc>(llc_config.baseline, nominal, mpc_period_s);
@@ -57,8 +58,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
     llc = std::make_unique<control::Llc>(llc_config.full, nominal);
   LatencyPrediction latency;
   latency.predict = baseline;
-  latency.sensors_s = configured.sensors_s;
-  latency.computation_s = configured.mpc_computation_s;
+  latency.computation_s = mpc_settings.computation_delay_s;
 
   // components and the links between them; the links hold every latency
   LoopLinks links(car_params.delays, mpc_mode);

@@ -4,8 +4,10 @@
 // the controllers seeing the estimator's delayed, noisy state; a safety layer hands the LLC a
 // stop when the MPC fails, plans to leave the track or the estimate is not finite. stack
 // "baseline" is the paper's baseline (vazquez2020): TRO and MPC-Curv without M_tv, the MPC
-// starting from the state predicted over the known latency (sensors + computation), and the
-// steering-based LLC holding the MPC's first input until the next solve.
+// starting from the state predicted from the estimate's stamp over the stack's computation time,
+// and the steering-based LLC holding the MPC's first input until the next solve. Only the plant
+// side reads the vehicle file's sim: section; the controllers know their own files and what the
+// messages carry.
 //
 // Each of these is a component (components/) with one step(t) at its rate; they exchange value
 // messages (messages.hpp) over links that hold each link's latency (loop_links.hpp, from the
@@ -20,7 +22,7 @@
 namespace codrive::sim {
 
 struct CarLoopFiles {
-  std::string vehicle_file;  ///< its sim: section configures the plant
+  std::string vehicle_file;  ///< its sim: section configures the plant (and nothing else)
   std::string llc_file;      ///< LLC gains
   /// When set, the plant instead of the vehicle file's sim: section (a perturbed car, codrive study).
   std::optional<CarParams> plant = std::nullopt;

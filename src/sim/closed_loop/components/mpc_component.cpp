@@ -60,12 +60,12 @@ void MpcComponent::step(double t_s) {
                                  prev.x[0](X::kFm) * (1.0 - 1.0 / settings_.time_scaling)
                            : 0.0;
   if (latency_.predict) {
-    // measured sensors_s ago, acted on computation_s from now: start from the model's state then.
+    // measured at its stamp, acted on computation_s from now: start from the model's state then.
     // F_M and delta are the planner's own commands (held by the LLC): continued from the
     // previous plan, so the new plan starts from the command in force when it acts, not from
     // a steering angle that lags it by the actuator's dead time and response
     planning::PredictedState from;
-    from.t_s = t_s - latency_.sensors_s;
+    from.t_s = est->t_s;
     from.s_m = e.s_m;
     from.x = e.x;
     from.x(X::kFm) = planning::planLiftedStateAt(prev, from.t_s, X::kFm, e.x(X::kFm));  // prev: empty at first

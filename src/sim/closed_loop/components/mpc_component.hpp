@@ -5,9 +5,11 @@
 //
 // Two ways of handling the loop's latency: the full stack plans from the estimate as it is and
 // its LLC shifts the targets by the system delay; the paper's baseline (vazquez2020) predicts the
-// estimate forward over the known latency (sensor latency + MPC computation time) with the
-// planning model and the previous plan's inputs (planning/state_predictor), so the plan's first
-// stage is the state when its first input acts, and stamps the plan with that time.
+// estimate forward from its time stamp to when the plan acts (the stack's MPC computation time
+// after the tick) with the planning model and the previous plan's inputs
+// (planning/state_predictor), so the plan's first stage is the state when its first input acts,
+// and stamps the plan with that time. The latency the stamp does not show stays unpredicted,
+// as on a car.
 #include <memory>
 
 #include "planning/grip_observer.hpp"
@@ -18,12 +20,12 @@
 
 namespace codrive::sim {
 
-/// The latency the baseline's MPC predicts over; predict = false (the full stack): none. Both
-/// are the stack's configured figures (the vehicle file's delays), not the plant's: in a study
-/// the car's own latencies differ from what the stack was set up for.
+/// The latency the baseline's MPC predicts over: from the estimate's stamp to computation_s
+/// after the tick; predict = false (the full stack): none. computation_s is the stack's own
+/// figure (MpcSettings::computation_delay_s), not the plant's: in a study the car's own latencies
+/// differ from what the stack was set up for.
 struct LatencyPrediction {
   bool predict = false;
-  double sensors_s = 0.0;        ///< age of the estimate at the MPC tick
   /// MPC tick -> its first input acts: the stack's configured delay, under --mpc-delay measured
   /// too (the stack knows its budget, not how long the next solve will take)
   double computation_s = 0.0;
