@@ -28,6 +28,9 @@ perturbation:
   sensor_latency_s:         # [s] delays.sensors_s set to u: sensor and estimator latency
     min: 0.005
     max: 0.025
+  sensor_unstamped_latency_s:  # [s] delays.sensors_unstamped_s set to u, at most the run's
+    min: 0.0                #     sensors_s: the part of the latency the estimate's stamp does
+    max: 0.010              #     not show (the sensors' own filtering, the fusion)
 # MPC -> LLC latency: fixed = the vehicle file's sim.delays.mpc_computation_s on every run
 # (reproducible: a run's result does not depend on the machine's load), off = no latency.
 mpc_computation_delay: fixed

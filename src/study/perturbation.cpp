@@ -1,5 +1,6 @@
 #include "study/perturbation.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace codrive::study {
@@ -52,6 +53,8 @@ sim::CarParams perturbedPlant(const sim::CarParams& nominal, const RunDraw& d, c
   p.aero.lift_coeff_ns2pm2 *= 1.0 + d.value("lift_rel_1");
   p.delays.steering_s = d.value("steering_dead_time_s");
   p.delays.sensors_s = d.value("sensor_latency_s");
+  // the part of it the estimate's stamp does not show: at most all of it
+  p.delays.sensors_unstamped_s = std::min(d.value("sensor_unstamped_latency_s"), p.delays.sensors_s);
   if (config.mpc_computation_delay == "off") p.delays.mpc_computation_s = 0.0;
   return p;
 }

@@ -18,6 +18,7 @@ const Bounds kBounds[] = {
     {"peak_friction_rel_1", -0.5, 0.5},  {"load_sensitivity_1", -1.0, 0.0},
     {"cog_shift_m", -0.3, 0.3},          {"lift_rel_1", -0.9, 1.0},
     {"steering_dead_time_s", 0.0, 0.2},  {"sensor_latency_s", 0.0, 0.2},
+    {"sensor_unstamped_latency_s", 0.0, 0.2},
 };
 }  // namespace
 

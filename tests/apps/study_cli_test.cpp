@@ -102,7 +102,9 @@ TEST(StudyCli, ShardsMergeIntoTheUnshardedStudy) {
     for (const char* key : {"id", "stack", "perturbation", "laps_completed", "left_track", "lap_times_s",
                             "best_lap_s", "max_excess_m", "emergency_activations", "mpc_max_ms", "mpc_failures"})
       EXPECT_TRUE(run.contains(key)) << key;
-  EXPECT_EQ(w.at("runs")[1].at("perturbation").size(), 8u);
+  EXPECT_EQ(w.at("runs")[1].at("perturbation").size(), 9u);
+  EXPECT_TRUE(w.at("runs")[1].at("perturbation").contains("sensor_unstamped_latency_s"));
+  EXPECT_TRUE(w.at("settings").at("ranges").contains("sensor_unstamped_latency_s"));
   for (const char* key : {"completion_rate", "best_lap_mean_s", "best_lap_std_s", "tro_lap_time_s"})
     EXPECT_TRUE(w.at("stacks").at("full").contains(key)) << key;
   for (const char* key : {"track", "laps", "runs", "seed", "ranges", "shard"})

@@ -70,6 +70,8 @@ TEST(StudyConfig, BundledRangesAreTheStudysRanges) {
   EXPECT_DOUBLE_EQ(c.range("steering_dead_time_s").max, 0.050);
   EXPECT_DOUBLE_EQ(c.range("sensor_latency_s").min, 0.005);
   EXPECT_DOUBLE_EQ(c.range("sensor_latency_s").max, 0.025);
+  EXPECT_DOUBLE_EQ(c.range("sensor_unstamped_latency_s").min, 0.0);
+  EXPECT_DOUBLE_EQ(c.range("sensor_unstamped_latency_s").max, 0.010);
   EXPECT_EQ(c.mpc_computation_delay, "fixed");
 }
 
@@ -155,6 +157,27 @@ TEST(StudyDraw, RunIDependsOnSeedAndIdOnly) {
   EXPECT_DOUBLE_EQ(drawRun(c, 1, 0).value("mass_rel_1"), 0.0887128461729709);
 }
 
+TEST(StudyDraw, TheUnstampedLatencyIsAtMostTheRunsSensorLatency) {
+  StudyConfig c = loadStudyConfig(CODRIVE_STUDY_YAML);
+  const sim::CarParams nominal = sim::loadCarParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
+  // short sensor latencies, long unstamped ones: every draw is clamped to its run's sensors_s
+  for (Range& r : c.ranges) {
+    if (r.name == "sensor_latency_s") r = {r.name, 0.002, 0.004};
+    if (r.name == "sensor_unstamped_latency_s") r = {r.name, 0.003, 0.010};
+  }
+  int clamped = 0;
+  for (int i = 0; i < 50; ++i) {
+    const RunDraw d = drawRun(c, 1, i);
+    const sim::CarParams p = perturbedPlant(nominal, d, c);
+    EXPECT_LE(p.delays.sensors_unstamped_s, p.delays.sensors_s) << i;
+    EXPECT_GE(p.delays.sensors_unstamped_s, std::min(0.003, p.delays.sensors_s)) << i;
+    clamped += p.delays.sensors_unstamped_s == p.delays.sensors_s;
+  }
+  EXPECT_GT(clamped, 25) << "most draws above the run's sensor latency";
+  // a new range is drawn last: the earlier ranges of run i are what they were
+  EXPECT_EQ(rangeNames().back(), "sensor_unstamped_latency_s");
+}
+
 TEST(StudyDraw, PerturbsThePlantAsConfigured) {
   const StudyConfig c = loadStudyConfig(CODRIVE_STUDY_YAML);
   const sim::CarParams nominal = sim::loadCarParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
@@ -171,6 +194,7 @@ TEST(StudyDraw, PerturbsThePlantAsConfigured) {
   EXPECT_DOUBLE_EQ(p.aero.lift_coeff_ns2pm2, nominal.aero.lift_coeff_ns2pm2 * (1.0 + d.value("lift_rel_1")));
   EXPECT_DOUBLE_EQ(p.delays.steering_s, d.value("steering_dead_time_s"));
   EXPECT_DOUBLE_EQ(p.delays.sensors_s, d.value("sensor_latency_s"));
+  EXPECT_DOUBLE_EQ(p.delays.sensors_unstamped_s, std::min(d.value("sensor_unstamped_latency_s"), p.delays.sensors_s));
   EXPECT_DOUBLE_EQ(p.delays.mpc_computation_s, nominal.delays.mpc_computation_s);
   StudyConfig off = c;
   off.mpc_computation_delay = "off";
