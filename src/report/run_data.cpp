@@ -31,9 +31,17 @@ constexpr double kMpcBin_s = 0.25;           // MPC step times: the slowest step
 constexpr std::size_t kMpcBinsMax = 1000;
 constexpr double kMpcHistogramBin_ms = 0.5;
 
+// What a team plots from its logs (speed along the track, inputs, g-g) comes from the measured
+// columns; where the car was on the map, drawn against the real edges, from the truth (true_),
+// or from x_m, y_m, psi_rad in a log of an earlier release, which held the truth there.
 const std::vector<std::string> kLogColumns = {
     "t_s",      "lap",       "x_m",          "y_m",          "psi_rad",      "vx_mps",       "ax_mps2",       "ay_mps2",
     "s_m",      "delta_rad", "torque_fl_nm", "torque_fr_nm", "torque_rl_nm", "torque_rr_nm", "yaw_moment_nm", "emergency"};
+
+/// The column of the car's true pose on the map: `true_NAME`, else NAME.
+const std::vector<double>& poseColumn(const CsvTable& log, const std::string& name) {
+  return log.column(log.has("true_" + name) ? "true_" + name : name);
+}
 
 struct LapRows {
   int lap;
@@ -208,8 +216,8 @@ nlohmann::json runData(const std::string& dir) {
   }
   const std::vector<std::size_t> line = everyDistance(s, line_lap->begin, line_lap->end, kBestLapLineStep_m);
   j["line"] = {{"lap", line_lap->lap},
-               {"x_m", pick(log.column("x_m"), line, 2)},
-               {"y_m", pick(log.column("y_m"), line, 2)},
+               {"x_m", pick(poseColumn(log, "x_m"), line, 2)},
+               {"y_m", pick(poseColumn(log, "y_m"), line, 2)},
                {"vx_mps", pick(vx, line, 2)}};
 
   std::vector<std::size_t> moving;
@@ -224,9 +232,9 @@ nlohmann::json runData(const std::string& dir) {
   const std::vector<std::size_t> rows = everyNth(0, log.rows(), kReplayStride, kReplayMax);
   j["replay"] = {{"t_s", pick(log.column("t_s"), rows, 3)},
                  {"lap", pick(log.column("lap"), rows, 0)},
-                 {"x_m", pick(log.column("x_m"), rows, 2)},
-                 {"y_m", pick(log.column("y_m"), rows, 2)},
-                 {"psi_deg", pick(log.column("psi_rad"), rows, 1, kRadToDeg)},
+                 {"x_m", pick(poseColumn(log, "x_m"), rows, 2)},
+                 {"y_m", pick(poseColumn(log, "y_m"), rows, 2)},
+                 {"psi_deg", pick(poseColumn(log, "psi_rad"), rows, 1, kRadToDeg)},
                  {"vx_mps", pick(vx, rows, 2)},
                  {"delta_deg", pick(log.column("delta_rad"), rows, 2, kRadToDeg)},
                  {"torque_nm", pick(torque, rows, 0)},

@@ -139,24 +139,6 @@ void writeSummaryJson(const sim::RunSummary& run, const std::string& path, const
   openOutput(path) << summaryJson(run, settings).dump(2) << '\n';
 }
 
-void writeLogCsv(const sim::RunSummary& run, const std::string& path) {
-  std::ofstream out = openOutput(path);
-  out.precision(9);
-  out << "t_s,lap,x_m,y_m,psi_rad,vx_mps,vy_mps,r_radps,ax_mps2,ay_mps2,s_m,n_m,mu_rad,excess_m,target_ax_mps2,"
-         "target_r_radps,target_delta_rad,delta_rad,delta_cmd_rad,torque_fl_nm,torque_fr_nm,torque_rl_nm,torque_rr_nm,"
-         "yaw_moment_nm,mtv_plan_nm,fm_plan_n,slip_fl_1,slip_fr_1,slip_rl_1,slip_rr_1,emergency,delay_shift_s,grip_factor_1,lateral_grip_factor_1\n";
-  for (const sim::LogRow& r : run.log) {
-    out << r.t_s << ',' << r.lap << ',' << r.x_m << ',' << r.y_m << ',' << r.psi_rad << ',' << r.vx_mps << ','
-        << r.vy_mps << ',' << r.r_radps << ',' << r.ax_mps2 << ',' << r.ay_mps2 << ',' << r.s_m << ',' << r.n_m << ','
-        << r.mu_rad << ',' << r.excess_m << ',' << r.target_ax_mps2 << ',' << r.target_r_radps << ','
-        << r.target_delta_rad << ',' << r.delta_rad << ',' << r.delta_cmd_rad << ',' << r.torque_fl_nm << ','
-        << r.torque_fr_nm << ',' << r.torque_rl_nm << ',' << r.torque_rr_nm << ',' << r.yaw_moment_nm << ','
-        << r.mtv_plan_nm << ',' << r.fm_plan_n << ',' << r.slip_fl_1 << ',' << r.slip_fr_1 << ',' << r.slip_rl_1 << ','
-        << r.slip_rr_1 << ',' << (r.emergency ? 1 : 0) << ',' << r.delay_shift_s << ',' << r.grip_factor_1 << ','
-        << r.lateral_grip_factor_1 << '\n';
-  }
-}
-
 void writeMpcStepsCsv(const sim::RunSummary& run, const std::string& path) {
   std::ofstream out = openOutput(path);
   out.precision(9);

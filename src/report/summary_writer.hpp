@@ -1,10 +1,12 @@
 #pragma once
-// Writers of a closed-loop run's outputs: summary.json and log.csv (design contract), and
-// mpc_steps.csv (one row per MPC-Curv step, for the report's timing figure).
+// Writers of a closed-loop run's outputs: summary.json and log.csv (design contract; log.csv's
+// columns in report/log_writer), and mpc_steps.csv (one row per MPC-Curv step, for the report's
+// timing figure).
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "report/log_writer.hpp"
 #include "sim/closed_loop/run_summary.hpp"
 
 namespace codrive::report {
@@ -16,7 +18,6 @@ nlohmann::json carParamsJson(const sim::CarParams& params);
 nlohmann::json summaryJson(const sim::RunSummary& run, const nlohmann::json& settings = nlohmann::json::object());
 void writeSummaryJson(const sim::RunSummary& run, const std::string& path,
                       const nlohmann::json& settings = nlohmann::json::object());
-void writeLogCsv(const sim::RunSummary& run, const std::string& path);
 /// `t_s,solve_ms,ok`: each MPC-Curv step's tick, measured solve time and success (1/0).
 void writeMpcStepsCsv(const sim::RunSummary& run, const std::string& path);
 

@@ -261,6 +261,8 @@ void expectRunSettings(const nlohmann::json& j, double ds_m) {
   EXPECT_EQ(s["run"]["laps"], 1);
 }
 
+void expectLogAsRecorded(const std::string& path);
+
 TEST(Cli, SimulateSummaryHasThePlantAndTheDelays) {
   for (const std::string mode : {"fixed", "measured"}) {
     const std::string dir = ::testing::TempDir() + "/cli_simulate_" + mode;
@@ -272,7 +274,38 @@ TEST(Cli, SimulateSummaryHasThePlantAndTheDelays) {
     expectPlantAndDelays(j, mode);
     expectRunSettings(j, std::stod(ds));
     EXPECT_TRUE(std::filesystem::exists(dir + "/log.csv"));
+    if (mode == "fixed") expectLogAsRecorded(dir + "/log.csv");
   }
+}
+
+/// log.csv as a car records it: what the car's computer had without a prefix, the truth true_.
+void expectLogAsRecorded(const std::string& path) {
+  std::ifstream in(path);
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_EQ(header,
+            "t_s,t_est_s,lap,x_m,y_m,psi_rad,vx_mps,vy_mps,r_radps,ax_mps2,ay_mps2,s_m,n_m,mu_rad,target_ax_mps2,"
+            "target_r_radps,target_delta_rad,delta_rad,delta_cmd_rad,torque_fl_nm,torque_fr_nm,torque_rl_nm,"
+            "torque_rr_nm,yaw_moment_nm,mtv_plan_nm,fm_plan_n,slip_fl_1,slip_fr_1,slip_rl_1,slip_rr_1,emergency,"
+            "delay_shift_s,grip_factor_1,lateral_grip_factor_1,true_x_m,true_y_m,true_psi_rad,true_vx_mps,"
+            "true_vy_mps,true_r_radps,true_ax_mps2,true_ay_mps2,true_delta_rad,true_s_m,true_n_m,true_mu_rad,"
+            "true_excess_m,true_torque_fl_nm,true_torque_fr_nm,true_torque_rl_nm,true_torque_rr_nm,true_slip_fl_1,"
+            "true_slip_fr_1,true_slip_rl_1,true_slip_rr_1");
+  int rows = 0, noisy = 0;
+  while (std::getline(in, row)) {
+    std::vector<double> v;
+    std::stringstream cells(row);
+    for (std::string c; std::getline(cells, c, ',');) v.push_back(std::stod(c));
+    ASSERT_EQ(v.size(), 55u) << row;
+    // the estimate's stamp: the 10 ms sensor latency less the 5 ms it does not show, within a tick
+    if (v[0] > 0.1) {
+      EXPECT_NEAR(v[0] - v[1], 0.0055, 0.0005 + 1e-9) << row;
+    }
+    noisy += v[3] != v[34];  // x_m against true_x_m
+    ++rows;
+  }
+  EXPECT_GT(rows, 1000);
+  EXPECT_GT(noisy, rows / 2) << "the estimate is not the truth";
 }
 
 TEST(Cli, IdentifyWritesVehicleAndReport) {

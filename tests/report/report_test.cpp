@@ -140,7 +140,8 @@ TEST(ReportData, SimulateRunThinnedForThePage) {
     }
     EXPECT_LT(s.front(), 0.2);
     EXPECT_GT(s.back(), length_m - 0.2);
-    // the mean over each metre of v = 15 + 0.5 sin(7 phi) stays within the signal's range
+    // the mean over each metre of the measured v = 15 + 0.5 sin(7 phi) stays within the signal's
+    // range (the truth is 10 % faster)
     for (double v : trace["vx_mps"].get<std::vector<double>>()) EXPECT_NEAR(v, run.speed_mps, 0.51);
   }
   // the g-g cloud at 20 Hz: 3 laps of 25 s, the lateral acceleration v^2 / R
@@ -149,11 +150,16 @@ TEST(ReportData, SimulateRunThinnedForThePage) {
   EXPECT_NEAR(ay[10], run.speed_mps * run.speed_mps / run.radius_m, 0.01);
   // the replay at 10 Hz
   EXPECT_NEAR(static_cast<double>(st["replay"]["t_s"].size()), 3 * length_m / run.speed_mps * 10.0, 2.0);
-  // the line on the map: the best lap every half metre, on the circle
+  // the line on the map: the best lap every half metre where the car truly was (5 cm outside
+  // the circle the estimate says), drawn against the real edges
   const auto x = st["line"]["x_m"].get<std::vector<double>>(), y = st["line"]["y_m"].get<std::vector<double>>();
   EXPECT_EQ(st["line"]["lap"], 2);
   EXPECT_NEAR(static_cast<double>(x.size()), length_m / (std::ceil(0.5 / row_m) * row_m), 2.0);
-  for (std::size_t i = 0; i < x.size(); i += 50) EXPECT_NEAR(std::hypot(x[i], y[i] - run.radius_m), run.radius_m, 0.01);
+  for (std::size_t i = 0; i < x.size(); i += 50)
+    EXPECT_NEAR(std::hypot(x[i], y[i] - run.radius_m), run.radius_m + 0.05, 0.012);
+  const auto rx = st["replay"]["x_m"].get<std::vector<double>>(), ry = st["replay"]["y_m"].get<std::vector<double>>();
+  for (std::size_t i = 0; i < rx.size(); i += 50)
+    EXPECT_NEAR(std::hypot(rx[i], ry[i] - run.radius_m), run.radius_m + 0.05, 0.012);
   // MPC steps: every 25 ms; 1 in 97 marked failed; 2 .. 8 ms, none over the 25 ms budget
   const nlohmann::json& mpc = st["mpc"];
   EXPECT_DOUBLE_EQ(mpc["period_ms"].get<double>(), 25.0);
@@ -194,7 +200,7 @@ TEST(ReportData, TenLapComparePageStaysLight) {
   writeText(dir, "compare.json", R"({"track": "synthetic_circle"})");
   const std::size_t log_bytes = fs::file_size(dir + "/full/log.csv");
   const std::size_t page_bytes = reportData(dir).dump().size();
-  EXPECT_GT(log_bytes, 5'000'000u) << "50000 rows of 31 columns a stack";
+  EXPECT_GT(log_bytes, 5'000'000u) << "50000 rows of 55 columns a stack";
   EXPECT_LT(page_bytes, 1'500'000u) << "the data of two 10-lap runs";
   fs::remove_all(dir);  // 18 MB of logs
 }

@@ -53,6 +53,19 @@ inline void writeSyntheticRun(const std::string& dir, const SyntheticRun& o) {
     r.delta_rad = 1.53 / o.radius_m;
     r.torque_fl_nm = r.torque_fr_nm = r.torque_rl_nm = r.torque_rr_nm = 40.0 + 20.0 * std::sin(3.0 * phi);
     r.yaw_moment_nm = 100.0 * std::sin(11.0 * phi);
+    // what the car's computer had; the truth lies 5 cm outside and is 10 % faster
+    r.t_est_s = t - 0.005;
+    r.n_m = 0.0;
+    r.truth.x_m = (o.radius_m + 0.05) * std::sin(phi);
+    r.truth.y_m = o.radius_m - (o.radius_m + 0.05) * std::cos(phi);
+    r.truth.psi_rad = r.psi_rad;
+    r.truth.vx_mps = 1.1 * r.vx_mps;
+    r.truth.ax_mps2 = r.ax_mps2;
+    r.truth.ay_mps2 = r.ay_mps2;
+    r.truth.delta_rad = r.delta_rad;
+    r.truth.s_m = r.s_m;
+    r.truth.n_m = -0.05;
+    r.truth.torque_nm.fill(r.torque_fl_nm);
     s.log.push_back(r);
   }
   for (int l = 1; l <= o.laps; ++l) s.laps.push_back({l, lap_s + o.lap_time_offset_s + 0.1 * l, false, 0.0});

@@ -20,4 +20,5 @@ codrive_add_test(emergency_tests
 codrive_add_test(estimate_log_tests
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/estimate_stamp_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/log_as_recorded_test.cpp
   LIBS codrive_closed_loop)

@@ -55,12 +55,12 @@ void expectStoppedInside(const RunSummary& s, const std::string& cause) {
   const auto first = std::find_if(s.log.begin(), s.log.end(), [](const LogRow& r) { return r.emergency; });
   ASSERT_NE(first, s.log.end());
   EXPECT_GE(first->t_s, kFaultAt_s) << "no take-over before the fault";
-  EXPECT_GT(first->vx_mps, 8.0) << "the fault came at speed";
+  EXPECT_GT(first->truth.vx_mps, 8.0) << "the fault came at speed (the true speed: the estimate may be the fault)";
   EXPECT_LT(s.final_speed_mps, 0.1) << "the car stands";
   EXPECT_NE(s.failure.find("safe stop"), std::string::npos) << "the run ends in the safe stop: " << s.failure;
   EXPECT_EQ(s.max_abs_n_excess_m, 0.0) << "the body never went past the edge";
   EXPECT_FALSE(s.left_track);
-  std::cout << cause << ": take-over at " << first->t_s << " s, " << first->vx_mps << " m/s; final speed "
+  std::cout << cause << ": take-over at " << first->t_s << " s, " << first->truth.vx_mps << " m/s; final speed "
             << s.final_speed_mps << " m/s, emergency for " << s.emergency_time_s << " s\n";
 }
 

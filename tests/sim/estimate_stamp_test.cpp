@@ -1,17 +1,24 @@
 // The latency the estimate's stamp does not show (sim.delays.sensors_unstamped_s): the estimator
-// stamps each estimate with the true sample time plus it, and the baseline predicts from the
-// stamp to when its plan acts.
+// stamps each estimate with the true sample time plus it, and both stacks take their latency
+// from the stamp alone. The full stack's LLC reads the estimate's age for its delay shift; the
+// baseline predicts from the stamp to when its plan acts. Neither reads the vehicle file's sim:
+// section: the same plant with another file's delays drives bit for bit the same.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "sim/closed_loop/car_loop.hpp"
 #include "sim/closed_loop/components/mpc_component.hpp"
+#include "support/bundled_llc.hpp"
 
 namespace codrive::sim {
 namespace {
 
 const std::string kVehicleFile = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
+const std::string kLlcFile = std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml";
 
 RaceSetup race(const std::string& stack) {
   RaceInputs in;
@@ -29,6 +36,54 @@ const RaceSetup& preparedRace(const std::string& stack) {
   static const RaceSetup full = race("full");
   static const RaceSetup baseline = race("baseline");
   return stack == "full" ? full : baseline;
+}
+
+RunSummary drive(const std::string& stack, const CarParams& plant, const std::string& vehicle_file, double t_s,
+                 bool noise = false) {
+  LoopOptions opt;
+  opt.laps = 1;
+  opt.stack = stack;
+  opt.noise = noise;
+  opt.max_time_s = t_s;
+  return runOnCar(preparedRace(stack), {vehicle_file, kLlcFile, plant}, opt);
+}
+
+CarParams carWithUnstamped(double unstamped_s) {
+  CarParams car = loadCarParams(kVehicleFile);
+  car.delays.sensors_unstamped_s = unstamped_s;
+  return car;
+}
+
+TEST(EstimateStamp, TheFullStacksLlcSeesOnlyTheLatencyTheStampShows) {
+  const control::LlcGains& llc = codrive::testing::bundledLlcConfig().full;
+  ASSERT_TRUE(llc.adaptive_shift);
+  for (const double unstamped_s : {0.0, 0.005, 0.01}) {
+    const CarParams car = carWithUnstamped(unstamped_s);
+    const double visible_s = car.delays.sensors_s - unstamped_s;
+    const RunSummary s = drive("full", car, kVehicleFile, 1.5);
+    ASSERT_GT(s.log.size(), 250u);
+    EXPECT_DOUBLE_EQ(s.delays.sensors_unstamped_s, unstamped_s);
+    int rows = 0;
+    for (const LogRow& r : s.log) {
+      if (r.t_s < car.delays.sensors_s + 2e-3) continue;  // the first sample's arrival
+      // the row's estimate is the newest one (estimated one base tick before the row): its stamp
+      // lags the computer's clock by the visible latency
+      EXPECT_NEAR(r.t_s - r.t_est_s, visible_s + 1e-3, 1e-9) << "t " << r.t_s << ", unstamped " << unstamped_s;
+      ++rows;
+    }
+    EXPECT_GT(rows, 250);
+    // until the steering has moved enough for the steering lag estimator (the launch's first
+    // tenth of a second), the lag is the reference one and the shift moves with the estimate's
+    // age by its stamp alone
+    int reference_rows = 0;
+    for (const LogRow& r : s.log) {
+      if (r.t_s < car.delays.sensors_s + 2e-3) continue;  // the first sample's arrival
+      if (std::abs(r.delay_shift_s - (llc.sampler.delay_shift_s + visible_s - llc.estimate_age_reference_s)) > 1e-9)
+        break;
+      ++reference_rows;
+    }
+    EXPECT_GE(reference_rows, 20) << "unstamped " << unstamped_s;
+  }
 }
 
 TEST(EstimateStamp, TheBaselinePredictsFromTheEstimatesStamp) {
@@ -70,6 +125,51 @@ TEST(EstimateStamp, TheBaselinePredictsFromTheEstimatesStamp) {
   const double from_new = advance_m(0.0);    // 5 ms
   EXPECT_NEAR(from_old, x.vx_mps * 0.015, 0.02 * x.vx_mps * 0.015);
   EXPECT_NEAR(from_new, x.vx_mps * 0.005, 0.02 * x.vx_mps * 0.005);
+}
+
+/// The bundled vehicle file with every latency of its sim: section changed.
+std::string vehicleFileWithOtherDelays(const std::string& dir) {
+  std::ifstream in(kVehicleFile);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"sensors_s: 0.01 ", "sensors_s: 0.04 "},
+                                 {"sensors_unstamped_s: 0.005", "sensors_unstamped_s: 0.02"},
+                                 {"steering_s: 0.02 ", "steering_s: 0.05 "},
+                                 {"torque_bus_s: 0.003", "torque_bus_s: 0.01"},
+                                 {"mpc_computation_s: 0.005", "mpc_computation_s: 0.02"}}) {
+    const std::size_t at = s.find(from, s.find("\nsim:"));
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) s.replace(at, from.size(), to);
+  }
+  const std::string path = dir + "/vehicle.yaml";
+  std::ofstream(path) << s;
+  EXPECT_DOUBLE_EQ(loadCarParams(path).delays.sensors_s, 0.04);
+  return path;
+}
+
+TEST(EstimateStamp, NeitherStackReadsTheVehicleFilesSimSection) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "codrive_estimate_stamp_sim_section";
+  std::filesystem::create_directories(dir);
+  const std::string other = vehicleFileWithOtherDelays(dir.string());
+  const CarParams car = loadCarParams(kVehicleFile);
+  for (const std::string stack : {"full", "baseline"}) {
+    // the same plant; the file the stack is given says other latencies
+    const RunSummary a = drive(stack, car, kVehicleFile, 4.0, true);
+    const RunSummary b = drive(stack, car, other, 4.0, true);
+    ASSERT_EQ(a.log.size(), b.log.size()) << stack;
+    ASSERT_GT(a.log.size(), 700u);
+    int differ = 0;
+    for (std::size_t k = 0; k < a.log.size(); ++k) {
+      const LogRow& p = a.log[k];
+      const LogRow& q = b.log[k];
+      differ += p.delta_cmd_rad != q.delta_cmd_rad || p.torque_fl_nm != q.torque_fl_nm ||
+                p.torque_rr_nm != q.torque_rr_nm || p.truth.x_m != q.truth.x_m || p.truth.y_m != q.truth.y_m;
+    }
+    EXPECT_EQ(differ, 0) << stack << ": the stack read the vehicle file's sim: section";
+    EXPECT_GT(a.log.back().truth.vx_mps, 8.0) << stack << ": the car is racing";
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -83,7 +83,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   LlcComponent llc_component(std::move(llc),
                              {links.targets, links.estimate, links.steering, links.torque_request, links.llc_report});
   MotorComponent motors(control::withVehicle(llc_config.motor, nominal), nominal.geometry(), kPlantPeriod_s,
-                        links.torque_request, links.estimate, links.torque_bus);
+                        links.torque_request, links.estimate, links.torque_bus, links.motor_report);
 
   Executor executor(kPlantPeriod_s);
   executor.add(estimator, kPlantPeriod_s);
@@ -103,7 +103,8 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
                    opt.abort_excess_m, t_max);
   MetricsObserver metrics(links, llc_config.motor.slip_ratio_min_1, llc_config.motor.slip_ratio_max_1,
                           kPlantPeriod_s);
-  LogObserver log(links, laps.monitor(), static_cast<int>(std::lround(kLlcPeriod_s / kPlantPeriod_s)), sum.log);
+  LogObserver log(links, laps.monitor(), *race.track, static_cast<int>(std::lround(kLlcPeriod_s / kPlantPeriod_s)),
+                  sum.log);
   ProgressObserver progress(opt.progress, [&laps] { return laps.fraction(); });
   SafeStopObserver safe_stop(links.targets, links.truth);
   executor.observe(laps);

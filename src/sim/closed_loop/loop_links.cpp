@@ -29,6 +29,7 @@ LoopLinks::LoopLinks(const LinkDelays& d, MpcDelayMode mpc_mode)
       torque_request(0.0, 2),
       torque_bus(d.torque_bus_s, capacity(d.torque_bus_s)),
       truth(0.0, 2),
-      llc_report(0.0, 2) {}
+      llc_report(0.0, 2),
+      motor_report(0.0, 2) {}
 
 }  // namespace codrive::sim

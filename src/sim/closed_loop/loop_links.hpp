@@ -6,7 +6,8 @@
 //                                 │                     (MPC computation)  │  (dead time)
 //                                 └──► LLC, motor controller    LLC ─torque_request─► motor
 //                                                   motor controller ─torque_bus─► plant
-//   plant ─truth─► observers only (simulation ground truth); LLC ─llc_report─► observers.
+//   plant ─truth─► observers only (simulation ground truth); LLC ─llc_report─► observers;
+//   motor controller ─motor_report─► observers.
 #include <string>
 
 #include "sim/car/car_params.hpp"
@@ -36,6 +37,7 @@ struct LoopLinks {
   Link<TorqueMessage> torque_bus;      ///< motor controller -> inverters: torque_bus_s
   Link<PlantReport> truth;             ///< plant -> observers: 0
   Link<LlcReport> llc_report;          ///< LLC -> observers: 0
+  Link<MotorReport> motor_report;      ///< motor controller -> observers: 0
 };
 
 }  // namespace codrive::sim

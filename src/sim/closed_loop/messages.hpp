@@ -84,12 +84,21 @@ struct LlcReport {
   control::LlcDiagnostics diagnostics;
 };
 
+/// What the motor controller did this tick, for the observers (motor controller -> log).
+struct MotorReport {
+  double t_s = 0.0;
+  /// its slip ratios: the measured wheel speeds against the ground speeds of the estimate,
+  /// (omega R - v) / max(|v|, v_min) as the plant's
+  WheelArray slip_ratio_1{};
+};
+
 /// The plant's truth (simulation only: for the observers, never for a controller).
 struct PlantReport {
   double t_s = 0.0;
   VehicleState truth;                ///< incl. the IMU accelerations and the shaft angle
   CarOutputs outputs;
   ActuatorCommand applied;           ///< the commands as they reached the actuators
+  WheelArray motor_torque_nm{};      ///< the torques the motors apply at the wheels
 };
 
 }  // namespace codrive::sim

@@ -122,21 +122,37 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
     }
     laps.update(t, s.x_m, s.q(X::kN), s.q(X::kMu));
     if (opt.keep_log && (step + 1) % 5 == 0) {
+      // no estimator and no delays here: what the computer has is the truth itself, so the
+      // estimate's columns, its stamp and its track position are the true_ ones
       LogRow r{};
-      r.t_s = t;
-      r.x_m = s.x_m;
-      r.y_m = s.q(X::kN);
-      r.psi_rad = s.q(X::kMu);
-      r.vx_mps = s.q(X::kVx);
-      r.vy_mps = s.q(X::kVy);
-      r.r_radps = s.q(X::kR);
-      r.ax_mps2 = ax;
-      r.ay_mps2 = ay;
-      r.s_m = laps.s();
-      r.n_m = laps.n();
-      r.mu_rad = laps.mu();
-      r.excess_m = laps.excess();
-      r.delta_rad = r.delta_cmd_rad = r.target_delta_rad = s.q(X::kDelta);
+      LogTruth& q = r.truth;
+      q.x_m = s.x_m;
+      q.y_m = s.q(X::kN);
+      q.psi_rad = s.q(X::kMu);
+      q.vx_mps = s.q(X::kVx);
+      q.vy_mps = s.q(X::kVy);
+      q.r_radps = s.q(X::kR);
+      q.ax_mps2 = ax;
+      q.ay_mps2 = ay;
+      q.delta_rad = s.q(X::kDelta);
+      q.s_m = laps.s();
+      q.n_m = laps.n();
+      q.mu_rad = laps.mu();
+      q.excess_m = laps.excess();
+      r.t_s = r.t_est_s = t;
+      r.x_m = q.x_m;
+      r.y_m = q.y_m;
+      r.psi_rad = q.psi_rad;
+      r.vx_mps = q.vx_mps;
+      r.vy_mps = q.vy_mps;
+      r.r_radps = q.r_radps;
+      r.ax_mps2 = q.ax_mps2;
+      r.ay_mps2 = q.ay_mps2;
+      r.delta_rad = q.delta_rad;
+      r.s_m = q.s_m;
+      r.n_m = q.n_m;
+      r.mu_rad = q.mu_rad;
+      r.delta_cmd_rad = r.target_delta_rad = s.q(X::kDelta);
       r.target_r_radps = plan ? plan->x.front()(X::kR) : 0.0;
       r.mtv_plan_nm = r.yaw_moment_nm = u(U::kMtv);
       r.grip_factor_1 = 1.0;

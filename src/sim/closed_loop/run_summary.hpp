@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/signals.hpp"
 #include "sim/car/car_params.hpp"
 #include "sim/closed_loop/lap_monitor.hpp"
 #include "solver/sqp/sqp_solver.hpp"
@@ -16,17 +17,36 @@ struct TimingStats {
   static TimingStats of(std::vector<double> samples_s);
 };
 
-/// One row per LLC tick (200 Hz).
+/// The plant's truth at a log row: simulation only, what no car's computer has (log.csv's
+/// columns prefixed true_).
+struct LogTruth {
+  double x_m, y_m, psi_rad, vx_mps, vy_mps, r_radps, ax_mps2, ay_mps2, delta_rad;
+  double s_m, n_m, mu_rad, excess_m;  ///< the lap monitor's, on the real track
+  WheelArray torque_nm;               ///< applied at the wheels (the motors' torque)
+  WheelArray slip_ratio_1;            ///< the plant's kinematic slip ratios
+};
+
+/// One row per LLC tick (200 Hz) of log.csv: what the car's computer has (the estimate, its
+/// track position, the commands it sent, the controllers' internals), then the truth.
 struct LogRow {
-  double t_s, x_m, y_m, psi_rad, vx_mps, vy_mps, r_radps, ax_mps2, ay_mps2, s_m, n_m, mu_rad, excess_m;
-  double target_ax_mps2, target_r_radps, target_delta_rad, delta_rad, delta_cmd_rad;
-  double torque_fl_nm, torque_fr_nm, torque_rl_nm, torque_rr_nm, yaw_moment_nm, mtv_plan_nm, fm_plan_n;
+  double t_s;      ///< the computer's clock at the row
+  double t_est_s;  ///< the estimate's stamp
+  /// the estimate; delta_rad the measured steering angle
+  double x_m, y_m, psi_rad, vx_mps, vy_mps, r_radps, ax_mps2, ay_mps2, delta_rad;
+  double s_m, n_m, mu_rad;  ///< the estimate projected onto the track (the car's own track position)
+  double target_ax_mps2, target_r_radps, target_delta_rad, delta_cmd_rad;
+  /// the torques the motor controller sent to the inverters (before the torque bus)
+  double torque_fl_nm, torque_fr_nm, torque_rl_nm, torque_rr_nm;
+  double yaw_moment_nm, mtv_plan_nm, fm_plan_n;
+  /// the slip ratios as the car estimates them: measured wheel speeds against the estimated
+  /// ground speeds (the traction control's)
   double slip_fl_1, slip_fr_1, slip_rl_1, slip_rr_1;
-  double delay_shift_s;  ///< the LLC's target lead (full: adapted to the measured steering lag)
+  double delay_shift_s;  ///< the LLC's target lead (full: adapted to the measured delays)
   double grip_factor_1;  ///< the MPC's braking grip correction (full: grip observer)
   double lateral_grip_factor_1;  ///< its cornering grip correction
   int lap;
   bool emergency;
+  LogTruth truth;
 };
 
 /// One MPC-Curv step: its tick, the solve's measured wall time, whether it succeeded

@@ -4,9 +4,9 @@ namespace codrive::sim {
 
 MotorComponent::MotorComponent(const control::MotorControllerParams& params, const control::WheelGeometry& geometry,
                                double period_s, Link<TorqueMessage>& request, Link<VehicleState>& estimate,
-                               Link<TorqueMessage>& torque_bus)
+                               Link<TorqueMessage>& torque_bus, Link<MotorReport>& report)
     : motors_(params), geometry_(geometry), period_s_(period_s), request_(request), estimate_(estimate),
-      bus_(torque_bus) {}
+      bus_(torque_bus), report_(report) {}
 
 void MotorComponent::step(double t_s) {
   const VehicleState* est = estimate_.receive(t_s);
@@ -20,6 +20,7 @@ void MotorComponent::step(double t_s) {
       control::wheelGroundSpeeds(est->vx_mps, est->vy_mps, est->r_radps, est->delta_rad, geometry_);
   bus_.send(t_s, TorqueMessage{t_s, motors_.step(request ? request->torque_nm : zero, est->omega_radps, ground,
                                                  dt_s)});
+  report_.send(t_s, MotorReport{t_s, motors_.status().slip_ratio_1});
 }
 
 }  // namespace codrive::sim

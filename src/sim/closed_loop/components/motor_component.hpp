@@ -1,7 +1,7 @@
 #pragma once
 // The motor controller with traction control (control::MotorController) at 1 kHz: the LLC's
 // newest wheel torque requests, limited to the slip band on the estimated wheel and ground
-// speeds, go over the torque bus to the inverters.
+// speeds, go over the torque bus to the inverters; the slip ratios it saw go to the observers.
 #include "control/motor_controller.hpp"
 #include "control/wheel_geometry.hpp"
 #include "sim/closed_loop/executor.hpp"
@@ -14,7 +14,7 @@ class MotorComponent final : public Component {
  public:
   MotorComponent(const control::MotorControllerParams& params, const control::WheelGeometry& geometry,
                  double period_s, Link<TorqueMessage>& request, Link<VehicleState>& estimate,
-                 Link<TorqueMessage>& torque_bus);
+                 Link<TorqueMessage>& torque_bus, Link<MotorReport>& report);
   void step(double t_s) override;
 
  private:
@@ -25,6 +25,7 @@ class MotorComponent final : public Component {
   Link<TorqueMessage>& request_;
   Link<VehicleState>& estimate_;
   Link<TorqueMessage>& bus_;
+  Link<MotorReport>& report_;
 };
 
 }  // namespace codrive::sim

@@ -1,38 +1,48 @@
 #include "sim/closed_loop/observers/log_observer.hpp"
 
+#include <limits>
+
 namespace codrive::sim {
 
-LogObserver::LogObserver(const LoopLinks& links, const LapMonitor& laps, int every_ticks, std::vector<LogRow>& rows)
-    : links_(links), laps_(laps), every_(every_ticks), rows_(rows) {}
+LogObserver::LogObserver(const LoopLinks& links, const LapMonitor& laps, const track::ReferencePath& track,
+                         int every_ticks, std::vector<LogRow>& rows)
+    : links_(links), laps_(laps), track_(track), every_(every_ticks), rows_(rows) {}
 
 bool LogObserver::observe(double t_s) {
   if (++calls_ % every_ != 0) return false;
   const PlantReport* plant = links_.truth.lastSent();
+  const VehicleState* est = links_.estimate.lastSent();
   const LlcReport* llc = links_.llc_report.lastSent();
   const TorqueMessage* torque = links_.torque_bus.lastSent();
   const TargetsMessage* targets = links_.targets.lastSent();
-  if (!plant || !llc || !torque) return false;
-  const VehicleState& truth = plant->truth;
-  const CarOutputs& out = plant->outputs;
+  const MotorReport* motors = links_.motor_report.lastSent();
+  if (!plant || !est || !llc || !torque) return false;
   const control::LlcDiagnostics& d = llc->diagnostics;
   LogRow r{};
+  // what the car's computer has
   r.t_s = t_s;
-  r.x_m = truth.x_m;
-  r.y_m = truth.y_m;
-  r.psi_rad = truth.psi_rad;
-  r.vx_mps = truth.vx_mps;
-  r.vy_mps = truth.vy_mps;
-  r.r_radps = truth.r_radps;
-  r.ax_mps2 = out.ax_mps2;
-  r.ay_mps2 = out.ay_mps2;
-  r.s_m = laps_.s();
-  r.n_m = laps_.n();
-  r.mu_rad = laps_.mu();
-  r.excess_m = laps_.excess();
+  r.t_est_s = est->t_s;
+  r.x_m = est->x_m;
+  r.y_m = est->y_m;
+  r.psi_rad = est->psi_rad;
+  r.vx_mps = est->vx_mps;
+  r.vy_mps = est->vy_mps;
+  r.r_radps = est->r_radps;
+  r.ax_mps2 = est->ax_mps2;
+  r.ay_mps2 = est->ay_mps2;
+  r.delta_rad = est->delta_rad;
+  if (finiteEstimate(*est)) {
+    const track::FrenetPose f = track_.project(est->x_m, est->y_m, est->psi_rad, s_est_m_);
+    s_est_m_ = f.s_m;
+    r.s_m = f.s_m;
+    r.n_m = f.n_m;
+    r.mu_rad = f.mu_rad;
+  } else {  // a non-finite estimate has no place on the track (and must not spoil the warm start)
+    r.s_m = r.n_m = r.mu_rad = std::numeric_limits<double>::quiet_NaN();
+  }
   r.target_ax_mps2 = d.targets.ax_mps2;
   r.target_r_radps = d.targets.r_radps;
   r.target_delta_rad = d.targets.delta_rad;
-  r.delta_rad = truth.delta_rad;
   r.delta_cmd_rad = llc->command.steering_rad;
   r.torque_fl_nm = torque->torque_nm[kFL];
   r.torque_fr_nm = torque->torque_nm[kFR];
@@ -45,12 +55,31 @@ bool LogObserver::observe(double t_s) {
   r.grip_factor_1 = plan ? plan->grip_factor_1 : 1.0;
   r.lateral_grip_factor_1 = plan ? plan->lateral_grip_factor_1 : 1.0;
   r.fm_plan_n = d.targets.fm_n;
-  r.slip_fl_1 = out.slip_ratio_1[kFL];
-  r.slip_fr_1 = out.slip_ratio_1[kFR];
-  r.slip_rl_1 = out.slip_ratio_1[kRL];
-  r.slip_rr_1 = out.slip_ratio_1[kRR];
+  const WheelArray slip = motors ? motors->slip_ratio_1 : WheelArray{};
+  r.slip_fl_1 = slip[kFL];
+  r.slip_fr_1 = slip[kFR];
+  r.slip_rl_1 = slip[kRL];
+  r.slip_rr_1 = slip[kRR];
   r.lap = static_cast<int>(laps_.laps().size()) + 1;
   r.emergency = targets && targets->emergency;
+  // the plant's truth
+  const VehicleState& truth = plant->truth;
+  LogTruth& q = r.truth;
+  q.x_m = truth.x_m;
+  q.y_m = truth.y_m;
+  q.psi_rad = truth.psi_rad;
+  q.vx_mps = truth.vx_mps;
+  q.vy_mps = truth.vy_mps;
+  q.r_radps = truth.r_radps;
+  q.ax_mps2 = plant->outputs.ax_mps2;
+  q.ay_mps2 = plant->outputs.ay_mps2;
+  q.delta_rad = truth.delta_rad;
+  q.s_m = laps_.s();
+  q.n_m = laps_.n();
+  q.mu_rad = laps_.mu();
+  q.excess_m = laps_.excess();
+  q.torque_nm = plant->motor_torque_nm;
+  q.slip_ratio_1 = plant->outputs.slip_ratio_1;
   rows_.push_back(r);
   return false;
 }

@@ -1,6 +1,9 @@
 #pragma once
-// log.csv's rows (LogRow), one per LLC tick: the plant's truth and the lap monitor's track
-// position, the LLC's targets and commands, the torques sent to the motors, the safety state.
+// log.csv's rows (LogRow), one per LLC tick, as a car records them: what its computer has (the
+// newest estimate and its stamp, the estimate's own track position, the LLC's targets and
+// commands, the torques sent to the inverters, the traction control's slip ratios, the safety
+// state), and apart from it the plant's truth (pose, velocities, the lap monitor's track
+// position and body excess, the torques at the wheels, the slip ratios).
 #include <functional>
 #include <vector>
 
@@ -13,13 +16,17 @@ namespace codrive::sim {
 
 class LogObserver final : public Observer {
  public:
+  /// track: the car's own (the estimate is projected onto it, warm-started as MPC-Curv does);
   /// every_ticks: a row after every that many base ticks (the LLC's period).
-  LogObserver(const LoopLinks& links, const LapMonitor& laps, int every_ticks, std::vector<LogRow>& rows);
+  LogObserver(const LoopLinks& links, const LapMonitor& laps, const track::ReferencePath& track, int every_ticks,
+              std::vector<LogRow>& rows);
   bool observe(double t_s) override;
 
  private:
   const LoopLinks& links_;
   const LapMonitor& laps_;
+  const track::ReferencePath& track_;
+  double s_est_m_ = 0.0;  ///< warm start of the estimate's projection
   int every_;
   long calls_ = 0;
   std::vector<LogRow>& rows_;
