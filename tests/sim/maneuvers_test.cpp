@@ -12,6 +12,15 @@ namespace {
 
 constexpr double kPaper0To100_s = 2.1;
 
+/// The bundled car with sensors that see the truth at once (no noise, no latency): the plant and
+/// its traction control or circle driver alone.
+CarParams withIdealSensors(CarParams car) {
+  car.sensors.noise_enabled = false;
+  car.delays.sensors_s = 0.0;
+  car.delays.sensors_unstamped_s = 0.0;
+  return car;
+}
+
 TEST(Maneuvers, LaunchWithoutTractionControl) {
   const LaunchResult r = runLaunch(test::defaultCar());
   ASSERT_TRUE(r.reached_100_kmh);
@@ -24,7 +33,7 @@ TEST(Maneuvers, LaunchWithoutTractionControl) {
 }
 
 TEST(Maneuvers, LaunchWithTractionControl) {
-  const CarParams& car = test::defaultCar();
+  const CarParams car = withIdealSensors(test::defaultCar());
   control::MotorControllerParams mp = codrive::testing::bundledLlcConfig().motor;  // as codrive maneuver
   mp.traction_control = true;
   mp.torque_max_nm = car.powertrain.motor_torque_max_nm;
@@ -46,7 +55,7 @@ TEST(Maneuvers, LaunchWithTractionControl) {
 }
 
 TEST(Maneuvers, SkidpadReachesTheTyreLimit) {
-  const CarParams& car = test::defaultCar();
+  const CarParams car = withIdealSensors(test::defaultCar());
   const SkidpadResult r = runSkidpad(car);
   EXPECT_NEAR(r.radius_m, r.target_radius_m, 0.3);
   EXPECT_LT(r.max_lateral_error_m, 0.5);
