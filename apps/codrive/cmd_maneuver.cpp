@@ -1,6 +1,9 @@
 // codrive maneuver: the four-wheel simulator alone on a standard test (full-throttle launch,
-// constant-radius skidpad, coast-down); writes DIR/maneuver.json and DIR/log.csv (200 Hz, the
-// columns codrive identify reads; for the skidpad the final steady run).
+// constant-radius skidpad, coast-down); writes DIR/maneuver.json (the plant's figures, from its
+// true state) and DIR/log.csv (200 Hz, as a car records it: the columns codrive identify reads
+// hold what the car's computer had, the estimate of the vehicle file's sensors with noise, seed
+// sim::kManeuverSensorSeed; the truth is in the columns prefixed true_; for the skidpad its final
+// steady run).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -10,8 +13,9 @@
 #include "command.hpp"
 #include "control/llc_config.hpp"
 #include "control/motor_controller.hpp"
+#include "control/wheel_geometry.hpp"
 #include "core/error.hpp"
-#include "report/output_file.hpp"
+#include "report/log_writer.hpp"
 #include "sim/car/car.hpp"
 #include "sim/car/car_params.hpp"
 #include "sim/car/maneuvers.hpp"
@@ -27,53 +31,112 @@ struct ManeuverOptions {
   std::string out;
 };
 
-/// 200 Hz rows of the true state and the applied torques; a restart of the car's clock (the
+/// The log.csv columns of a manoeuvre: no track, no MPC, no LLC.
+const std::vector<std::string> kManeuverColumns = {
+    "t_s",          "t_est_s",           "x_m",               "y_m",               "psi_rad",
+    "vx_mps",       "vy_mps",            "r_radps",           "ax_mps2",           "ay_mps2",
+    "delta_rad",    "delta_cmd_rad",     "torque_fl_nm",      "torque_fr_nm",      "torque_rl_nm",
+    "torque_rr_nm", "slip_fl_1",         "slip_fr_1",         "slip_rl_1",         "slip_rr_1",
+    "true_x_m",     "true_y_m",          "true_psi_rad",      "true_vx_mps",       "true_vy_mps",
+    "true_r_radps", "true_ax_mps2",      "true_ay_mps2",      "true_delta_rad",    "true_torque_fl_nm",
+    "true_torque_fr_nm", "true_torque_rl_nm", "true_torque_rr_nm", "true_slip_fl_1", "true_slip_fr_1",
+    "true_slip_rl_1", "true_slip_rr_1"};
+
+/// The wheels as the car's computer sees them: the plant's geometry and wheel radius (what the
+/// launch's traction control is given) and the traction control's slip floor.
+struct WheelView {
+  control::WheelGeometry geometry;
+  double radius_m = 0.0, slip_speed_min_mps = 0.0;
+  WheelArray groundSpeeds_mps(const VehicleState& e) const {
+    return control::wheelGroundSpeeds(e.vx_mps, e.vy_mps, e.r_radps, e.delta_rad, geometry);
+  }
+};
+
+WheelView wheelView(const sim::CarParams& car, const control::MotorControllerParams& motor) {
+  const sim::ChassisParams& c = car.chassis;
+  return {{c.lf_m, c.lr_m, 0.5 * (c.track_front_m + c.track_rear_m)}, car.wheels.radius_m, motor.slip_speed_min_mps};
+}
+
+/// 200 Hz rows: the estimate the command was made from and the command as sent, beside the
+/// true state, the torques at the wheels and the true slip; a restart of the car's clock (the
 /// skidpad's next run) starts the log afresh.
 class ManeuverLog {
  public:
+  explicit ManeuverLog(const WheelView& wheels) : wheels_(wheels) {}
   sim::CarObserver observer() {
-    return [this](const sim::Car& car) {
+    return [this](const sim::Car& car, const VehicleState& est, const ActuatorCommand& sent) {
       if (car.time() < last_t_s_) {
         rows_.clear();
         steps_ = 0;
       }
       last_t_s_ = car.time();
-      if (++steps_ % 5 == 0) rows_.push_back({car.truth(), car.state().motor_torque_nm});
+      if (++steps_ % 5 == 0) rows_.push_back(row(car, est, sent));
     };
   }
-  void write(const std::string& path) const {
-    std::ofstream out = report::openOutput(path);
-    out.precision(9);
-    out << "t_s,vx_mps,vy_mps,r_radps,ax_mps2,ay_mps2,delta_rad,torque_fl_nm,torque_fr_nm,torque_rl_nm,torque_rr_nm\n";
-    for (const Row& row : rows_) {
-      const VehicleState& r = row.state;
-      const WheelArray& t = row.torque_nm;
-      out << r.t_s << ',' << r.vx_mps << ',' << r.vy_mps << ',' << r.r_radps << ',' << r.ax_mps2 << ',' << r.ay_mps2
-          << ',' << r.delta_rad << ',' << t[0] << ',' << t[1] << ',' << t[2] << ',' << t[3] << '\n';
-    }
-  }
+  void write(const std::string& path) const { report::writeLogCsv(rows_, path, kManeuverColumns); }
 
  private:
-  struct Row {
-    VehicleState state;
-    WheelArray torque_nm;
-  };
-  std::vector<Row> rows_;
+  sim::LogRow row(const sim::Car& car, const VehicleState& est, const ActuatorCommand& sent) const {
+    sim::LogRow r{};
+    r.t_s = car.time();
+    r.t_est_s = est.t_s;
+    r.x_m = est.x_m;
+    r.y_m = est.y_m;
+    r.psi_rad = est.psi_rad;
+    r.vx_mps = est.vx_mps;
+    r.vy_mps = est.vy_mps;
+    r.r_radps = est.r_radps;
+    r.ax_mps2 = est.ax_mps2;
+    r.ay_mps2 = est.ay_mps2;
+    r.delta_rad = est.delta_rad;
+    r.delta_cmd_rad = sent.steering_rad;
+    r.torque_fl_nm = sent.torque_nm[kFL];
+    r.torque_fr_nm = sent.torque_nm[kFR];
+    r.torque_rl_nm = sent.torque_nm[kRL];
+    r.torque_rr_nm = sent.torque_nm[kRR];
+    const WheelArray ground = wheels_.groundSpeeds_mps(est);
+    WheelArray slip{};
+    for (int i = 0; i < 4; ++i)
+      slip[i] = control::wheelSlipRatio_1(est.omega_radps[i], ground[i], wheels_.radius_m, wheels_.slip_speed_min_mps);
+    r.slip_fl_1 = slip[kFL];
+    r.slip_fr_1 = slip[kFR];
+    r.slip_rl_1 = slip[kRL];
+    r.slip_rr_1 = slip[kRR];
+    const VehicleState truth = car.truth();
+    sim::LogTruth& q = r.truth;
+    q.x_m = truth.x_m;
+    q.y_m = truth.y_m;
+    q.psi_rad = truth.psi_rad;
+    q.vx_mps = truth.vx_mps;
+    q.vy_mps = truth.vy_mps;
+    q.r_radps = truth.r_radps;
+    q.ax_mps2 = truth.ax_mps2;
+    q.ay_mps2 = truth.ay_mps2;
+    q.delta_rad = truth.delta_rad;
+    q.torque_nm = car.state().motor_torque_nm;
+    q.slip_ratio_1 = car.outputs().slip_ratio_1;
+    return r;
+  }
+
+  WheelView wheels_;
+  std::vector<sim::LogRow> rows_;
   long steps_ = 0;
   double last_t_s_ = -1.0;
 };
 
 nlohmann::json launch(const sim::CarParams& car, control::MotorControllerParams mp, bool traction_control,
                       bool& ok, ManeuverLog& log) {
-  // the LLC file's traction control on the plant's own motors and wheels
+  // the LLC file's traction control on the plant's own motors and wheels, on the estimate
   mp.traction_control = true;
   mp.torque_max_nm = car.powertrain.motor_torque_max_nm;
   mp.wheel_radius_m = car.wheels.radius_m;
   control::MotorController tc(mp);
+  const WheelView wheels = wheelView(car, mp);
   sim::TorqueFilter filter;
   if (traction_control)
-    filter = [&tc](const WheelArray& request, const WheelArray& omega, const WheelArray& ground,
-                   double dt) { return tc.step(request, omega, ground, dt); };
+    filter = [&tc, wheels](const WheelArray& request, const VehicleState& est, double dt) {
+      return tc.step(request, est.omega_radps, wheels.groundSpeeds_mps(est), dt);
+    };
   const sim::LaunchResult r = sim::runLaunch(car, filter, 6.0, log.observer());
   ok = r.reached_100_kmh;
   std::cerr << "codrive maneuver: launch, traction control " << (traction_control ? "on" : "off")
@@ -131,7 +194,7 @@ int runManeuver(const ManeuverOptions& o) {
 
   bool ok = false;
   nlohmann::json result;
-  ManeuverLog log;
+  ManeuverLog log(wheelView(car, llc.motor));
   if (o.type == "launch") result = launch(car, llc.motor, o.traction_control == "on", ok, log);
   if (o.type == "skidpad") result = skidpad(car, ok, log);
   if (o.type == "coastdown") result = coastdown(car, ok, log);

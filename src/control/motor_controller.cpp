@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "control/wheel_geometry.hpp"
 #include "core/error.hpp"
 
 namespace codrive::control {
@@ -69,7 +70,7 @@ WheelArray MotorController::step(const WheelArray& torque_request_nm,
     const double demand = std::clamp(request, -p.torque_max_nm, p.torque_max_nm);
     const double slip_scale_mps = std::max(std::abs(v), p.slip_speed_min_mps);
     const double wheel_speed_mps = omega * p.wheel_radius_m;
-    status_.slip_ratio_1[i] = (wheel_speed_mps - v) / slip_scale_mps;
+    status_.slip_ratio_1[i] = wheelSlipRatio_1(omega, v, p.wheel_radius_m, p.slip_speed_min_mps);
 
     if (!p.traction_control) {
       torque_nm[i] = demand;

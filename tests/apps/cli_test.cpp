@@ -341,7 +341,30 @@ TEST(Cli, IdentifyFromLogsAndBadLogs) {
   int rows = 0;
   {
     std::ifstream in(coast + "/log.csv");
-    for (std::string line; std::getline(in, line);) ++rows;
+    std::string header;
+    std::getline(in, header);
+    // as a car records it: the estimate and the commands sent, the truth apart
+    EXPECT_EQ(header,
+              "t_s,t_est_s,x_m,y_m,psi_rad,vx_mps,vy_mps,r_radps,ax_mps2,ay_mps2,delta_rad,delta_cmd_rad,"
+              "torque_fl_nm,torque_fr_nm,torque_rl_nm,torque_rr_nm,slip_fl_1,slip_fr_1,slip_rl_1,slip_rr_1,"
+              "true_x_m,true_y_m,true_psi_rad,true_vx_mps,true_vy_mps,true_r_radps,true_ax_mps2,true_ay_mps2,"
+              "true_delta_rad,true_torque_fl_nm,true_torque_fr_nm,true_torque_rl_nm,true_torque_rr_nm,"
+              "true_slip_fl_1,true_slip_fr_1,true_slip_rl_1,true_slip_rr_1");
+    rows = 1;
+    int noisy = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++rows;
+      std::vector<double> v;
+      std::stringstream cells(line);
+      for (std::string c; std::getline(cells, c, ',');) v.push_back(std::stod(c));
+      ASSERT_EQ(v.size(), 37u) << line;
+      if (v[0] > 0.1) {
+        EXPECT_NEAR(v[0] - v[1], 0.0055, 0.0005 + 1e-9) << line;
+      }
+      EXPECT_NEAR(v[5], v[23], 0.5) << line;  // vx_mps near true_vx_mps
+      noisy += v[5] != v[23];
+    }
+    EXPECT_GT(noisy, rows / 2) << "the vehicle file's sensors, noise on";
   }
   expectBadInput("identify" + vehicle + " --log " + coast + "/log.csv" + kOut, coast + "/log.csv", rows);
   // a good log: a slalom while slowing down, in the fm_n convention; a single log has no validation

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "control/motor_controller.hpp"
+#include "control/wheel_geometry.hpp"
 #include "sim/car/maneuvers.hpp"
 #include "sim_test_util.hpp"
 #include "support/bundled_llc.hpp"
@@ -39,9 +40,12 @@ TEST(Maneuvers, LaunchWithTractionControl) {
   mp.torque_max_nm = car.powertrain.motor_torque_max_nm;
   mp.wheel_radius_m = car.wheels.radius_m;
   control::MotorController tc(mp);
-  const LaunchResult r = runLaunch(
-      car, [&tc](const WheelArray& request, const WheelArray& omega, const WheelArray& ground,
-                 double dt) { return tc.step(request, omega, ground, dt); });
+  const control::WheelGeometry geometry{car.chassis.lf_m, car.chassis.lr_m, car.chassis.track_front_m};
+  // on the estimate, as on the car: measured wheel speeds against the estimated ground speeds
+  const LaunchResult r = runLaunch(car, [&](const WheelArray& request, const VehicleState& est, double dt) {
+    return tc.step(request, est.omega_radps,
+                   control::wheelGroundSpeeds(est.vx_mps, est.vy_mps, est.r_radps, est.delta_rad, geometry), dt);
+  });
   ASSERT_TRUE(r.reached_100_kmh);
   EXPECT_NEAR(r.time_0_100_kmh_s, kPaper0To100_s, 0.15 * kPaper0To100_s);
   // and inside what a four-wheel-drive Formula Student car does
@@ -77,6 +81,56 @@ TEST(Maneuvers, CoastdownMatchesResistancesOverEquivalentMass) {
   const double expected = (0.7 * 400.0 + 180.0) / (190.0 + 4.0 * 0.4 / (0.231 * 0.231));
   EXPECT_NEAR(r.expected_decel_mps2, expected, 1e-9);
   EXPECT_NEAR(r.decel_at_v0_mps2, expected, 0.02 * expected);
+}
+
+TEST(Maneuvers, OnTheBundledSensorsTheDriversAreCloseToIdeal) {
+  // the vehicle file's sensors (noise, 10 ms latency): the traction control reacts to the spin
+  // late and cuts torque on noise, the circle driver wanders on the noisy pose
+  const CarParams& car = test::defaultCar();
+  const CarParams ideal = withIdealSensors(car);
+  control::MotorControllerParams mp = codrive::testing::bundledLlcConfig().motor;
+  mp.traction_control = true;
+  mp.torque_max_nm = car.powertrain.motor_torque_max_nm;
+  mp.wheel_radius_m = car.wheels.radius_m;
+  const control::WheelGeometry geometry{car.chassis.lf_m, car.chassis.lr_m, car.chassis.track_front_m};
+  auto launch = [&](const CarParams& c) {
+    control::MotorController tc(mp);
+    return runLaunch(c, [&](const WheelArray& request, const VehicleState& est, double dt) {
+      return tc.step(request, est.omega_radps,
+                     control::wheelGroundSpeeds(est.vx_mps, est.vy_mps, est.r_radps, est.delta_rad, geometry), dt);
+    });
+  };
+  const LaunchResult sensed = launch(car);
+  ASSERT_TRUE(sensed.reached_100_kmh);
+  EXPECT_NEAR(sensed.time_0_100_kmh_s, kPaper0To100_s, 0.15 * kPaper0To100_s);
+  EXPECT_GT(sensed.time_0_100_kmh_s, launch(ideal).time_0_100_kmh_s) << "the estimate costs time";
+  EXPECT_LT(sensed.max_slip_ratio_moving_1, mp.slip_ratio_max_1 + 0.05);
+  const SkidpadResult circle = runSkidpad(car);
+  EXPECT_NEAR(circle.radius_m, circle.target_radius_m, 0.3);
+  EXPECT_NEAR(circle.steady_ay_mps2, runSkidpad(ideal).steady_ay_mps2, 0.01 * circle.steady_ay_mps2);
+}
+
+TEST(Maneuvers, DriveOnTheEstimateAndReportTheTruth) {
+  // the driver sees the estimate of the vehicle file's sensors, one step after its stamp
+  CarParams car = test::defaultCar();
+  ASSERT_TRUE(car.sensors.noise_enabled);
+  const double visible_s = car.delays.sensors_s - car.delays.sensors_unstamped_s;
+  int rows = 0, noisy = 0;
+  const CoastdownResult noisy_run = runCoastdown(car, 20.0, [&](const Car& c, const VehicleState& est,
+                                                                const ActuatorCommand& sent) {
+    EXPECT_DOUBLE_EQ(sent.torque_nm[kFL], 0.0);
+    if (c.time() < 0.05) return;
+    EXPECT_NEAR(c.time() - est.t_s, visible_s + 1e-3, 1e-9);
+    EXPECT_NEAR(est.vx_mps, c.state().vx_mps, 0.5);
+    noisy += est.vx_mps != c.state().vx_mps;
+    ++rows;
+  });
+  EXPECT_GT(rows, 100);
+  EXPECT_GT(noisy, rows / 2);
+  // the figures are the plant's, from its true state: the same without noise
+  car.sensors.noise_enabled = false;
+  const CoastdownResult clean = runCoastdown(car, 20.0);
+  EXPECT_EQ(noisy_run.decel_at_v0_mps2, clean.decel_at_v0_mps2);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "core/angles.hpp"
 #include "sim/car/car.hpp"
 #include "sim/car/delay_line.hpp"
+#include "sim/car/estimate_feed.hpp"
 
 namespace codrive::sim {
 namespace {
@@ -13,14 +14,14 @@ namespace {
 constexpr double kDt_s = 1e-3;
 constexpr double kSpeed100kmh_mps = 100.0 / 3.6;
 
-/// Drives a left-hand circle of radius R around (0, R): path feedback sets a curvature, a
-/// yaw-rate integrator on top of the kinematic steering absorbs the understeer; PI on speed.
+/// Drives a left-hand circle of radius R around (0, R) on the estimated state: path feedback
+/// sets a curvature, a yaw-rate integrator on top of the kinematic steering absorbs the
+/// understeer; PI on speed.
 class CircleDriver {
  public:
   CircleDriver(const CarParams& p, double radius_m) : p_(p), radius_m_(radius_m) {}
 
-  ActuatorCommand command(const Car& car, double speed_ref_mps, double speed_ref_rate_mps2) {
-    const CarState& s = car.state();
+  ActuatorCommand command(const VehicleState& s, double speed_ref_mps, double speed_ref_rate_mps2) {
     const double speed_mps = std::max(std::hypot(s.vx_mps, s.vy_mps), 1.0);
     const double dx = s.x_m;
     const double dy = s.y_m - radius_m_;
@@ -50,6 +51,7 @@ class CircleDriver {
     return cmd;
   }
 
+  /// The true distance from the circle (the result's, not the driver's).
   double lateralError_m(const Car& car) const {
     const CarState& s = car.state();
     return std::hypot(s.x_m, s.y_m - radius_m_) - radius_m_;
@@ -73,6 +75,8 @@ SkidpadRun driveSkidpad(const CarParams& p, const SkidpadOptions& o, double targ
                         double hold_s, const CarObserver& observe) {
   Car car(p);
   car.reset(0.0, 0.0, 0.0, o.speed_start_mps);
+  EstimateFeed sensed(p, kManeuverSensorSeed, kDt_s);
+  sensed.start(car);
   CircleDriver driver(p, o.radius_m);
   // The steering reaches the actuator after the same dead time as in the closed loop (the
   // steering link's delay); launch and coast-down do not steer and see their torques at once.
@@ -91,11 +95,14 @@ SkidpadRun driveSkidpad(const CarParams& p, const SkidpadOptions& o, double targ
     const double speed_ref = std::min(
         o.speed_start_mps + o.speed_ramp_mps2 * std::max(t - settle_s, 0.0), target_mps);
     run.end_speed_mps = speed_ref;
-    ActuatorCommand cmd = driver.command(car, speed_ref, ramping ? o.speed_ramp_mps2 : 0.0);
-    steering_link.push(t, cmd.steering_rad);
+    const VehicleState estimate = sensed.estimate();
+    const ActuatorCommand sent = driver.command(estimate, speed_ref, ramping ? o.speed_ramp_mps2 : 0.0);
+    ActuatorCommand cmd = sent;
+    steering_link.push(t, sent.steering_rad);
     cmd.steering_rad = steering_link.output();
     car.step(cmd, kDt_s);
-    if (observe) observe(car);
+    sensed.update(car);
+    if (observe) observe(car, estimate, sent);
     const double error_m = driver.lateralError_m(car);
     if (t > 2.0 && std::abs(error_m) > o.max_lateral_error_m) return run;  // circle lost
     if (car.time() > end_s - window_s) {
@@ -137,19 +144,21 @@ LaunchResult runLaunch(const CarParams& params, const TorqueFilter& traction_con
                        double time_limit_s, const CarObserver& observe) {
   Car car(params);
   car.reset(0.0, 0.0, 0.0, 0.0);
+  EstimateFeed sensed(params, kManeuverSensorSeed, kDt_s);
+  sensed.start(car);
   LaunchResult result;
   result.traction_control = static_cast<bool>(traction_control);
   ActuatorCommand request;
   request.torque_nm.fill(params.powertrain.motor_torque_max_nm);
   while (car.time() < time_limit_s) {
+    const VehicleState estimate = sensed.estimate();
     ActuatorCommand cmd = request;
-    if (traction_control)
-      cmd.torque_nm = traction_control(request.torque_nm, car.state().omega_radps,
-                                       car.outputs().wheel_ground_speed_mps, kDt_s);
+    if (traction_control) cmd.torque_nm = traction_control(request.torque_nm, estimate, kDt_s);
     const double v_before = car.state().vx_mps;
     const double x_before = car.state().x_m;
     car.step(cmd, kDt_s);
-    if (observe) observe(car);
+    sensed.update(car);
+    if (observe) observe(car, estimate, cmd);
     for (double k : car.outputs().slip_ratio_1) {
       result.max_slip_ratio_1 = std::max(result.max_slip_ratio_1, k);
       if (car.state().vx_mps > 5.0)
@@ -198,6 +207,8 @@ double expectedCoastdownDecel_mps2(const CarParams& params, double v_mps) {
 CoastdownResult runCoastdown(const CarParams& params, double v0_mps, const CarObserver& observe) {
   Car car(params);
   car.reset(0.0, 0.0, 0.0, v0_mps + 1.0);
+  EstimateFeed sensed(params, kManeuverSensorSeed, kDt_s);
+  sensed.start(car);
   const ActuatorCommand idle;
   const double v_hi = v0_mps + 0.1;
   const double v_lo = v0_mps - 0.1;
@@ -205,8 +216,10 @@ CoastdownResult runCoastdown(const CarParams& params, double v0_mps, const CarOb
   double t_lo = -1.0;
   while (car.time() < 60.0 && t_lo < 0.0) {
     const double v_before = car.state().vx_mps;
+    const VehicleState estimate = sensed.estimate();
     car.step(idle, kDt_s);
-    if (observe) observe(car);
+    sensed.update(car);
+    if (observe) observe(car, estimate, idle);
     const double v = car.state().vx_mps;
     auto crossing = [&](double level) {
       return car.time() - kDt_s * (v - level) / (v - v_before);

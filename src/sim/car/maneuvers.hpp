@@ -1,6 +1,12 @@
 #pragma once
 // Standard open-loop tests of the four-wheel simulator alone: full-throttle launch, constant-
 // radius skidpad and coast-down. Free of I/O; the command line writes the results.
+//
+// What drives the car (the skidpad's circle driver, the launch's traction control) sees it as a
+// car's computer does: through the estimator of the vehicle file's sensors and delays (its noise
+// as the file sets noise_enabled, seed kManeuverSensorSeed; EstimateFeed). The results are the
+// plant's characterisation: computed from its true state.
+#include <cstdint>
 #include <functional>
 
 #include "core/signals.hpp"
@@ -8,15 +14,19 @@
 
 namespace codrive::sim {
 
+/// The seed of the manoeuvres' sensor noise.
+inline constexpr std::uint64_t kManeuverSensorSeed = 1;
+
 /// Sits between the driver's wheel torque request and the motors, e.g. traction control:
-/// (request_nm, omega_radps, wheel_ground_speed_mps, dt_s) -> torque_nm.
-using TorqueFilter = std::function<WheelArray(const WheelArray&, const WheelArray&,
-                                              const WheelArray&, double)>;
+/// (request_nm, estimate (measured wheel speeds, estimated velocities), dt_s) -> torque_nm.
+using TorqueFilter = std::function<WheelArray(const WheelArray&, const VehicleState&, double)>;
 
 class Car;
-/// Sees the car after every 1 ms step of a manoeuvre (e.g. to log it). A manoeuvre that drives
-/// several runs (the skidpad) restarts the car's time at each run.
-using CarObserver = std::function<void(const Car&)>;
+/// Sees the car after every 1 ms step of a manoeuvre (e.g. to log it): its true state, the
+/// estimate the step's command was made from, and that command as sent (before the steering
+/// link's delay). A manoeuvre that drives several runs (the skidpad) restarts the car's time at
+/// each run.
+using CarObserver = std::function<void(const Car&, const VehicleState& estimate, const ActuatorCommand& sent)>;
 
 struct LaunchResult {
   bool reached_100_kmh = false;
