@@ -202,7 +202,7 @@ TEST(ReportData, TenLapComparePageStaysLight) {
   const std::size_t page_bytes = reportData(dir).dump().size();
   EXPECT_GT(log_bytes, 5'000'000u) << "50000 rows of 55 columns a stack";
   EXPECT_LT(page_bytes, 1'500'000u) << "the data of two 10-lap runs";
-  fs::remove_all(dir);  // 18 MB of logs
+  fs::remove_all(dir);  // 35 MB of logs
 }
 
 TEST(ReportData, NoRunOrBadFilesAreBadInput) {
