@@ -39,9 +39,9 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   checkRaceStack(race, opt.stack);
   const MpcDelayMode mpc_mode = parseMpcDelayMode(opt.mpc_delay);
 
-  // the plant: the vehicle file's car, or a perturbed one (a study); the stack knows only the file
+  // the plant: the vehicle file's sim: section, or a perturbed car (a study). The plant side alone
+  // reads it: the stack knows its own settings and what its messages carry (the estimate's stamp)
   CarParams car_params = files.plant ? *files.plant : loadCarParams(files.vehicle_file);
-  const LinkDelays configured = files.plant ? loadCarParams(files.vehicle_file).delays : car_params.delays;
   car_params.sensors.noise_enabled = opt.noise;
   const control::LlcConfig llc_config = control::loadLlcConfig(files.llc_file);
   const control::LlcVehicle nominal = control::llcVehicleFrom(p);  // what the controllers know of the car
@@ -49,7 +49,8 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   mpc_settings.torque_vectoring = !baseline;
   const double mpc_period_s = 1.0 / mpc_settings.rate_hz;
   // the baseline holds each first input for one MPC period and plans from the state predicted
-  // over the known latency; the full LLC up-samples and shifts the targets instead
+  // from the estimate's stamp to when the plan acts; the full LLC up-samples and shifts the
+  // targets instead
   std::unique_ptr<control::LowLevelController> llc;
   if (baseline)
     llc = std::make_unique<control::BaselineLlc>(llc_config.baseline, nominal, mpc_period_s);
@@ -57,8 +58,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
     llc = std::make_unique<control::Llc>(llc_config.full, nominal);
   LatencyPrediction latency;
   latency.predict = baseline;
-  latency.sensors_s = configured.sensors_s;
-  latency.computation_s = configured.mpc_computation_s;
+  latency.computation_s = mpc_settings.computation_delay_s;
 
   // components and the links between them; the links hold every latency
   LoopLinks links(car_params.delays, mpc_mode);
@@ -70,7 +70,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   Link<PlanMessage> plan_raw(0.0, 2);
   FaultInjector<VehicleState> estimate_fault(estimate_raw, links.estimate, opt.faults.estimate);
   FaultInjector<PlanMessage> plan_fault(plan_raw, links.plan, opt.faults.plan);
-  EstimatorComponent estimator(car_params.sensors, opt.seed, links.sensors,
+  EstimatorComponent estimator(car_params.sensors, opt.seed, car_params.delays.sensors_unstamped_s, links.sensors,
                                opt.faults.estimate ? estimate_raw : links.estimate);
   // the grip correction is the full stack's: the paper's baseline plans with the model as it is
   planning::GripCorrectionSettings grip = race.grip;
@@ -83,7 +83,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   LlcComponent llc_component(std::move(llc),
                              {links.targets, links.estimate, links.steering, links.torque_request, links.llc_report});
   MotorComponent motors(control::withVehicle(llc_config.motor, nominal), nominal.geometry(), kPlantPeriod_s,
-                        links.torque_request, links.estimate, links.torque_bus);
+                        links.torque_request, links.estimate, links.torque_bus, links.motor_report);
 
   Executor executor(kPlantPeriod_s);
   executor.add(estimator, kPlantPeriod_s);
@@ -103,7 +103,8 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
                    opt.abort_excess_m, t_max);
   MetricsObserver metrics(links, llc_config.motor.slip_ratio_min_1, llc_config.motor.slip_ratio_max_1,
                           kPlantPeriod_s);
-  LogObserver log(links, laps.monitor(), static_cast<int>(std::lround(kLlcPeriod_s / kPlantPeriod_s)), sum.log);
+  LogObserver log(links, laps.monitor(), *race.track, static_cast<int>(std::lround(kLlcPeriod_s / kPlantPeriod_s)),
+                  sum.log);
   ProgressObserver progress(opt.progress, [&laps] { return laps.fraction(); });
   SafeStopObserver safe_stop(links.targets, links.truth);
   executor.observe(laps);
@@ -126,6 +127,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   sum.delays.steering_s = car_params.delays.steering_s;
   sum.delays.torque_bus_s = car_params.delays.torque_bus_s;
   sum.delays.sensors_s = car_params.delays.sensors_s;
+  sum.delays.sensors_unstamped_s = car_params.delays.sensors_unstamped_s;
   sum.delays.mpc_mode = mpc_mode == MpcDelayMode::kMeasured ? "measured" : "fixed";
   sum.delays.mpc_computation_s =
       mpc_mode == MpcDelayMode::kMeasured ? 1e-3 * sum.mpc.median_ms : car_params.delays.mpc_computation_s;
