@@ -19,9 +19,7 @@ const std::string kVehicle = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.ya
 identify::ManeuverLogs driveBundled() {
   const model::VehicleParams base = model::loadVehicleParams(kVehicle);
   const sim::CarParams car = sim::loadCarParams(kVehicle);
-  identify::EstimatorSetup estimator;
-  estimator.sensors_s = car.delays.sensors_s;
-  identify::CarPlant plant(car, {base.wheel_radius_m, base.track_width_m}, estimator);
+  identify::CarPlant plant(car, {base.wheel_radius_m, base.track_width_m}, identify::EstimatorSetup::of(car));
   return identify::driveIdentificationManeuvers(plant);
 }
 

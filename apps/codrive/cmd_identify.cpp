@@ -160,11 +160,7 @@ int runIdentify(const IdentifyOptions& o) {
   if (o.logs.empty()) {
     // the simulated test day: the plant and its estimator come from the vehicle file's sim: section
     const sim::CarParams car = sim::loadCarParams(o.vehicle);
-    identify::EstimatorSetup estimator;
-    estimator.noise = o.noise == "on";
-    estimator.seed = o.seed;
-    estimator.sensors_s = car.delays.sensors_s;
-    identify::CarPlant plant(car, conversion, estimator);
+    identify::CarPlant plant(car, conversion, identify::EstimatorSetup::of(car, o.noise == "on", o.seed));
     const identify::ManeuverLogs logs = identify::driveIdentificationManeuvers(plant);
     id = identify::identifyPlanningModel(logs.fit, logs.validation, base, settings);
     report::ensureDirectory(o.out + "/logs");

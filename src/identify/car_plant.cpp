@@ -25,8 +25,7 @@ LogSample sampleOf(const VehicleState& s) {
 CarPlant::CarPlant(const sim::CarParams& params, const TorqueConversion& conversion, const EstimatorSetup& estimator)
     : car_(params),
       conversion_(conversion),
-      setup_(estimator),
-      estimator_(withNoise(params.sensors, estimator.noise), estimator.seed),
+      estimator_(withNoise(params.sensors, estimator.noise), estimator.seed, estimator.unstamped_s),
       sensors_(estimator.sensors_s, 1e-3, VehicleState{}) {}
 
 void CarPlant::reset(double vx_mps) {
@@ -37,9 +36,7 @@ void CarPlant::reset(double vx_mps) {
   sensors_.reset(now);  // the car was rolling like this before the log starts
   sensors_.push(0.0, now);
   last_sample_s_ = -1e300;
-  VehicleState m = sensors_.output();
-  m.t_s += setup_.unstamped_s;
-  estimator_.update(m);
+  estimator_.update(sensors_.output());
 }
 
 void CarPlant::step(const ActuatorCommand& cmd, double dt_s) {
@@ -50,9 +47,7 @@ void CarPlant::step(const ActuatorCommand& cmd, double dt_s) {
   const double sampled_s = sensors_.outputTime_s();
   if (sampled_s > last_sample_s_) {
     last_sample_s_ = sampled_s;
-    VehicleState m = sensors_.output();
-    m.t_s = std::max(m.t_s, 0.0) + setup_.unstamped_s;  // what the estimator believes
-    estimator_.update(m);
+    estimator_.update(sensors_.output());  // stamped as the estimator believes
   }
 }
 

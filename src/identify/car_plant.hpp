@@ -18,6 +18,10 @@ struct EstimatorSetup {
   std::uint64_t seed = 1;
   double sensors_s = 0.01;     ///< the plant -> estimate latency
   double unstamped_s = 0.005;  ///< the part of it the estimate's stamp does not see
+  /// The plant's own latencies (its sim.delays), with this noise and seed.
+  static EstimatorSetup of(const sim::CarParams& car, bool noise = true, std::uint64_t seed = 1) {
+    return {noise, seed, car.delays.sensors_s, car.delays.sensors_unstamped_s};
+  }
 };
 
 class CarPlant final : public Plant {
@@ -37,7 +41,6 @@ class CarPlant final : public Plant {
  private:
   sim::Car car_;
   TorqueConversion conversion_;
-  EstimatorSetup setup_;
   sim::Estimator estimator_;
   sim::DelayLine<VehicleState> sensors_;
   double last_sample_s_ = -1e300;

@@ -16,9 +16,8 @@ TEST(BundledVehicle, PlanningSectionsAreTheIdentifiedOnes) {
   const std::string path = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
   const model::VehicleParams bundled = model::loadVehicleParams(path);
   const sim::CarParams car = sim::loadCarParams(path);
-  EstimatorSetup estimator;  // as codrive identify drives it by default
-  estimator.sensors_s = car.delays.sensors_s;
-  CarPlant plant(car, {bundled.wheel_radius_m, bundled.track_width_m}, estimator);
+  // as codrive identify drives it by default: noise on, seed 1
+  CarPlant plant(car, {bundled.wheel_radius_m, bundled.track_width_m}, EstimatorSetup::of(car));
   FitSettings settings;
   settings.threads = 2;
   const Identification id = identifyFromManeuvers(plant, bundled, settings);

@@ -24,11 +24,7 @@ Identification identifyWith(bool noise, std::uint64_t seed, double noise_scale =
                         &s.noise_delta_rad, &s.noise_ddelta_radps, &s.noise_omega_radps, &s.vx_bias_sigma_mps,
                         &s.vy_bias_sigma_mps})
     *sigma *= noise_scale;
-  EstimatorSetup estimator;
-  estimator.noise = noise;
-  estimator.seed = seed;
-  estimator.sensors_s = car.delays.sensors_s;
-  CarPlant plant(car, {base.wheel_radius_m, base.track_width_m}, estimator);
+  CarPlant plant(car, {base.wheel_radius_m, base.track_width_m}, EstimatorSetup::of(car, noise, seed));
   FitSettings settings;
   settings.threads = 2;
   return identifyFromManeuvers(plant, base, settings);
