@@ -1,5 +1,4 @@
-# identify: Planning sections (tyre, aero, chassis.yaw_inertia_kgm2) identified by `codrive identify` from the
-# identify: manoeuvres driven on this file's sim: plant: ramp_steer_10mps, ramp_steer_14mps, ramp_steer_18mps, sine_steer_14mps, full_acceleration, coast_down
+# identify: Planning sections (tyre, aero, chassis.yaw_inertia_kgm2) identified by `codrive identify` from manoeuvres driven on this file's sim: plant, estimator in the loop (noise on, seed 1): ramp_steer_10mps, ramp_steer_14mps, ramp_steer_18mps, ramp_steer_22mps, yaw_moment_ramp_steer_10mps, yaw_moment_ramp_steer_14mps, yaw_moment_ramp_steer_18mps, sine_steer_14mps, full_acceleration, coast_down
 # identify: validated on the held-back slalom_15mps
 # identify: (input file: config/vehicle.yaml; see identify.json for the confidence intervals)
 # codrive default vehicle: a four-wheel-drive electric Formula Student car.
@@ -19,7 +18,7 @@
 
 chassis:
   mass_kg: 190.0              # gotthard without driver
-  yaw_inertia_kgm2: 115.304   # identified (gotthard's published figure: 110)
+  yaw_inertia_kgm2: 113.636   # identified (gotthard's published figure: 110)
   lf_m: 0.765                 # CoG to front axle (wheelbase 1.53 m, 50/50 split)
   lr_m: 0.765                 # CoG to rear axle
   corner_length_m: 1.45       # L_c: CoG to the furthest body corner, longitudinal
@@ -31,19 +30,21 @@ chassis:
 
 tyre:                         # simplified Magic Formula per axle, normalised by the axle load
   front:
-    pacejka_b_1: 11.8915      # identified; the plant's tyre: gotthard B 12.56
-    pacejka_c_1: 1.56586      # identified; the plant's tyre: gotthard C 1.38
-    pacejka_d_1: 1.43785      # identified: the axle's peak friction (the tyre's 1.6 less load sensitivity)
+    pacejka_b_1: 12.004       # identified; the plant's tyre: gotthard B 12.56
+    pacejka_c_1: 1.53395      # identified; the plant's tyre: gotthard C 1.38
+    pacejka_d_1: 1.51242      # identified: the axle's peak friction (the tyre's 1.6 less load sensitivity)
   rear:
-    pacejka_b_1: 9.49675      # identified
-    pacejka_c_1: 1.99         # identified, at its bound: the rear axle's force falls off sharply past its peak
-    pacejka_d_1: 1.54456      # identified
+    pacejka_b_1: 12.3039      # identified
+    pacejka_c_1: 1.37506      # identified
+    pacejka_d_1: 1.78169      # identified: above the tyre's 1.6, as the model splits downforce by
+                              # the axle distances (50/50) where the plant's rear takes 55 %
 
 aero:
-  lift_coeff_ns2pm2: 1.77775  # identified; downforce = C_l v_x^2 (plant: gotthard's 1.9032)
-  drag_coeff_ns2pm2: 0.603961 # identified; drag = C_d v_x^2 acting on the model's mass (plant: 0.7 on
+  lift_coeff_ns2pm2: 1.18274  # identified; downforce = C_l v_x^2 (plant: gotthard's 1.9032, whose
+                              # grip the model's rear D partly carries)
+  drag_coeff_ns2pm2: 0.596093 # identified; drag = C_d v_x^2 acting on the model's mass (plant: 0.7 on
                               # its mass plus the wheels' spin inertia)
-  rolling_resistance_n: 155.697 # identified; C_r0 (plant: 180 N, on the same equivalent mass)
+  rolling_resistance_n: 156.485 # identified; C_r0 (plant: 180 N, on the same equivalent mass)
 
 limits:
   fm_max_n: 3246.0            # motor force per axle: 2 x 375 N m / 0.231 m

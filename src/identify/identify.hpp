@@ -20,7 +20,9 @@ struct Validation {
   PredictionError identified;
   PredictionError nominal;
   /// The identified model predicts the held-back drive worse than the nominal one: refused.
-  bool worseThanNominal() const { return available && identified.score() > nominal.score(); }
+  /// Within 0.1 % they are the same model (a vehicle file identified again from its own plant
+  /// differs by the six digits the file keeps).
+  bool worseThanNominal() const { return available && identified.score() > 1.001 * nominal.score(); }
 };
 
 struct Identification {
