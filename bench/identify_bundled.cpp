@@ -19,7 +19,7 @@ const std::string kVehicle = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.ya
 identify::ManeuverLogs driveBundled() {
   const model::VehicleParams base = model::loadVehicleParams(kVehicle);
   const sim::CarParams car = sim::loadCarParams(kVehicle);
-  identify::CarPlant plant(car, {base.wheel_radius_m, base.track_width_m}, identify::EstimatorSetup::of(car));
+  identify::CarPlant plant(car, {base.wheel_radius_m, base.track_width_m}, identify::EstimatorSetup{});
   return identify::driveIdentificationManeuvers(plant);
 }
 

@@ -21,11 +21,13 @@ full:
                                  # is known only roughly (30 ms more of it turns the car in 30 ms
                                  # late in every corner), and the MPC plans from the estimate as
                                  # if it were current, so its plan runs late by the estimate's age
-  estimate_age_reference_s: 0.010 # the age delay_shift_s is tuned for: 10 ms sensor latency
-                                 # (the sim.delays.sensors_s of the vehicle file)
-  steering_lag_reference_s: 0.061 # the lag delay_shift_s is tuned for: the nominal car's measured
-                                 # lag (20 ms dead time + the servo's response); also the estimate
-                                 # until the steering has moved enough to tell the candidates apart
+  estimate_age_reference_s: 0.005 # the age delay_shift_s is tuned for: the nominal car's estimate
+                                 # is 5 ms old by its stamp (10 ms sensor latency, 5 ms of it
+                                 # before the stamp: the sensors' own sampling and filtering)
+  steering_lag_reference_s: 0.066 # the lag delay_shift_s is tuned for: the nominal car's measured
+                                 # lag (20 ms dead time + the servo's response + the 5 ms the
+                                 # angle's stamp hides); also the estimate until the steering has
+                                 # moved enough to tell the candidates apart
   steering_lag_min_s: 0.02       # candidate lags from min to max in steps (a bank of pure delays)
   steering_lag_max_s: 0.12
   steering_lag_step_s: 0.005     # 5 ms: the LLC period; a parabola refines between candidates
@@ -43,8 +45,8 @@ full:
                                  # 3 ms torque bus, 5 ms motor current loop. The gain scales with
                                  # reference / (actuation + measured estimate age), never above
                                  # itself: at 25 ms latency 2700 N m s, where 5000 limit-cycles
-  yaw_actuation_delay_s: 0.008   # torque bus and motor response, which the estimate's age does not
-                                 # show
+  yaw_actuation_delay_s: 0.013   # what the estimate's age does not show: torque bus and motor
+                                 # response (8 ms) and the nominal 5 ms of sensing before the stamp
   yaw_full_gain_below_mps: 17.0  # above this speed the gain falls as 1 / v_x (2500 N m s at 34 m/s):
                                  # the tyres' yaw damping falls as 1 / v_x, and at the full gain a
                                  # car 10 % lighter in yaw than its model limit-cycled at 4 Hz on the

@@ -18,7 +18,7 @@
 
 chassis:
   mass_kg: 190.0              # gotthard without driver
-  yaw_inertia_kgm2: 113.636   # identified (gotthard's published figure: 110)
+  yaw_inertia_kgm2: 115.533   # identified (gotthard's published figure: 110)
   lf_m: 0.765                 # CoG to front axle (wheelbase 1.53 m, 50/50 split)
   lr_m: 0.765                 # CoG to rear axle
   corner_length_m: 1.45       # L_c: CoG to the furthest body corner, longitudinal
@@ -30,21 +30,21 @@ chassis:
 
 tyre:                         # simplified Magic Formula per axle, normalised by the axle load
   front:
-    pacejka_b_1: 12.004       # identified; the plant's tyre: gotthard B 12.56
-    pacejka_c_1: 1.53395      # identified; the plant's tyre: gotthard C 1.38
-    pacejka_d_1: 1.51242      # identified: the axle's peak friction (the tyre's 1.6 less load sensitivity)
+    pacejka_b_1: 12.1706      # identified; the plant's tyre: gotthard B 12.56
+    pacejka_c_1: 1.53131      # identified; the plant's tyre: gotthard C 1.38
+    pacejka_d_1: 1.50621      # identified: the axle's peak friction (the tyre's 1.6 less load sensitivity)
   rear:
-    pacejka_b_1: 12.3039      # identified
-    pacejka_c_1: 1.37506      # identified
-    pacejka_d_1: 1.78169      # identified: above the tyre's 1.6, as the model splits downforce by
+    pacejka_b_1: 12.7376      # identified
+    pacejka_c_1: 1.35271      # identified
+    pacejka_d_1: 1.77056      # identified: above the tyre's 1.6, as the model splits downforce by
                               # the axle distances (50/50) where the plant's rear takes 55 %
 
 aero:
-  lift_coeff_ns2pm2: 1.18274  # identified; downforce = C_l v_x^2 (plant: gotthard's 1.9032, whose
+  lift_coeff_ns2pm2: 1.20763  # identified; downforce = C_l v_x^2 (plant: gotthard's 1.9032, whose
                               # grip the model's rear D partly carries)
-  drag_coeff_ns2pm2: 0.596093 # identified; drag = C_d v_x^2 acting on the model's mass (plant: 0.7 on
+  drag_coeff_ns2pm2: 0.598436 # identified; drag = C_d v_x^2 acting on the model's mass (plant: 0.7 on
                               # its mass plus the wheels' spin inertia)
-  rolling_resistance_n: 156.485 # identified; C_r0 (plant: 180 N, on the same equivalent mass)
+  rolling_resistance_n: 157.105 # identified; C_r0 (plant: 180 N, on the same equivalent mass)
 
 limits:
   fm_max_n: 3246.0            # motor force per axle: 2 x 375 N m / 0.231 m

@@ -160,7 +160,7 @@ int runIdentify(const IdentifyOptions& o) {
   if (o.logs.empty()) {
     // the simulated test day: the plant and its estimator come from the vehicle file's sim: section
     const sim::CarParams car = sim::loadCarParams(o.vehicle);
-    identify::CarPlant plant(car, conversion, identify::EstimatorSetup::of(car, o.noise == "on", o.seed));
+    identify::CarPlant plant(car, conversion, identify::EstimatorSetup{o.noise == "on", o.seed});
     const identify::ManeuverLogs logs = identify::driveIdentificationManeuvers(plant);
     id = identify::identifyPlanningModel(logs.fit, logs.validation, base, settings);
     report::ensureDirectory(o.out + "/logs");

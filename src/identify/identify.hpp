@@ -19,10 +19,9 @@ struct Validation {
   std::string source;            ///< the held-back manoeuvre or log
   PredictionError identified;
   PredictionError nominal;
-  /// The identified model predicts the held-back drive worse than the nominal one: refused.
-  /// Within 0.1 % they are the same model (a vehicle file identified again from its own plant
-  /// differs by the six digits the file keeps).
-  bool worseThanNominal() const { return available && identified.score() > 1.001 * nominal.score(); }
+  /// The identified model predicts the held-back drive significantly worse than the nominal
+  /// one (open_loop.hpp): refused.
+  bool worseThanNominal() const { return available && significantlyWorse(identified, nominal); }
 };
 
 struct Identification {

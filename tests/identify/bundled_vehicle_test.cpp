@@ -17,7 +17,7 @@ TEST(BundledVehicle, PlanningSectionsAreTheIdentifiedOnes) {
   const model::VehicleParams bundled = model::loadVehicleParams(path);
   const sim::CarParams car = sim::loadCarParams(path);
   // as codrive identify drives it by default: noise on, seed 1
-  CarPlant plant(car, {bundled.wheel_radius_m, bundled.track_width_m}, EstimatorSetup::of(car));
+  CarPlant plant(car, {bundled.wheel_radius_m, bundled.track_width_m}, EstimatorSetup{});
   FitSettings settings;
   settings.threads = 2;
   const Identification id = identifyFromManeuvers(plant, bundled, settings);

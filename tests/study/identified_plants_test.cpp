@@ -38,7 +38,7 @@ std::string identifiedVehicle(const sim::CarParams& plant, std::uint64_t seed, c
   base.mass_kg = plant.chassis.mass_kg;  // weighed, with the axle loads: measured, not fitted
   base.lf_m = plant.chassis.lf_m;
   base.lr_m = plant.chassis.lr_m;
-  identify::CarPlant car(plant, {base.wheel_radius_m, base.track_width_m}, identify::EstimatorSetup::of(plant, true, seed));
+  identify::CarPlant car(plant, {base.wheel_radius_m, base.track_width_m}, identify::EstimatorSetup{true, seed});
   identify::FitSettings settings;
   settings.threads = 2;
   const identify::Identification result = identify::identifyFromManeuvers(car, base, settings);
