@@ -334,7 +334,9 @@ TEST(Cli, IdentifyWritesVehicleAndReport) {
   EXPECT_EQ(j["maneuvers"]["noise"], "on");
   EXPECT_TRUE(j["validation"]["available"].get<bool>());
   EXPECT_TRUE(j["validation"]["accepted"].get<bool>());
-  EXPECT_LE(j["validation"]["identified"]["score"].get<double>(), j["validation"]["nominal"]["score"].get<double>());
+  // the bundled file is what identify finds on its plant: the same model, the same prediction
+  EXPECT_NEAR(j["validation"]["identified"]["score"].get<double>(), j["validation"]["nominal"]["score"].get<double>(),
+              1e-3 * j["validation"]["nominal"]["score"].get<double>());
   // the logs hold what the car recorded, the truth apart
   const std::string header = readText(dir + "/logs/slalom_15mps.csv").substr(0, 200);
   EXPECT_EQ(header.rfind("t_s,t_est_s,vx_mps", 0), 0u) << header;

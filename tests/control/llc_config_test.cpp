@@ -49,7 +49,7 @@ TEST(LlcConfig, BundledFileLoadsWithItsValues) {
   const LlcConfig c = loadLlcConfig(defaultLlcConfigPath());
   EXPECT_DOUBLE_EQ(c.full.sampler.delay_shift_s, 0.06);
   EXPECT_TRUE(c.full.adaptive_shift);
-  EXPECT_DOUBLE_EQ(c.full.steering_lag.configured_s, 0.061);
+  EXPECT_DOUBLE_EQ(c.full.steering_lag.configured_s, 0.066);
   EXPECT_DOUBLE_EQ(c.full.yaw.kp_nm_per_radps, 5000.0);
   EXPECT_DOUBLE_EQ(c.full.acceleration.ki_nm_per_mps, 200.0);
   EXPECT_DOUBLE_EQ(c.full.steering.kd_s, 0.02);

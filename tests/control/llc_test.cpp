@@ -95,7 +95,7 @@ TEST(Llc, StopsInAControlledWayWhenTrajectoriesStop) {
   ASSERT_TRUE(llc.setTrajectory(constantTargets(0.0, 0.0, 15.0, 0.0, 0.0)));
   double t = 0.0, v_at_fallback = -1.0, t_at_fallback = 0.0;
   for (int k = 0; k < 2400; ++k, t += dt) {  // 12 s, no new trajectory after the first
-    plant.state.t_s = t - 0.010;  // estimates of the age the delay shift is tuned for
+    plant.state.t_s = t - 0.005;  // estimates of the age the delay shift is tuned for
     plant.apply(llc.step(t, plant.state), dt);
     if (llc.diagnostics().fallback && v_at_fallback < 0.0) {
       v_at_fallback = plant.state.vx_mps;
@@ -237,7 +237,7 @@ TEST(YawGainSchedule, AnOlderEstimateGivesASmallerYawMoment) {
   ASSERT_TRUE(stale.setTrajectory(constantTargets(0.0, 0.0, 8.0, 0.3, 0.0)));
   VehicleState est;
   est.vx_mps = 8.0;
-  est.t_s = 0.09;
+  est.t_s = 0.095;  // the nominal car's estimate by its stamp: the full gain
   fresh.step(0.1, est);
   est.t_s = 0.075;
   stale.step(0.1, est);
