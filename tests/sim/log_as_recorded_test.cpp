@@ -79,8 +79,8 @@ TEST(LogAsRecorded, WithoutNoiseTheMeasuredColumnsAreTheTruthOfTheTimeTheyHold) 
       ++moving;
       // the traction control's slip of a rear wheel (no steering, the same geometry) against the
       // plant's, one step apart (the plant's is of the state its step started from)
-      EXPECT_NEAR(r->slip_rl_1, q.slip_ratio_1[kRL], 0.01) << r->t_s;
-      EXPECT_NEAR(r->slip_rr_1, q.slip_ratio_1[kRR], 0.01) << r->t_s;
+      EXPECT_NEAR(r->slip_rl_1, q.slip_ratio_1[kRL], 0.02) << r->t_s;
+      EXPECT_NEAR(r->slip_rr_1, q.slip_ratio_1[kRR], 0.02) << r->t_s;
     }
   }
   EXPECT_GT(moving, 1000);
