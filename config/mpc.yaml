@@ -104,13 +104,14 @@ emergency:              # the safety layer: when it takes MPC-Curv's place, and 
 
 planning_grip:          # the share of the planning model's usable grip (the vehicle file's
                         # friction_ellipse.lambda_1) each stack's TRO and MPC-Curv plan with: a
-                        # margin for a car that is not its model, chosen by study (codrive study).
-                        # Default circuit, 20 perturbed cars x 3 laps: the full stack completes
-                        # 20/20 at 1.0 (mean best lap 24.13 s) and 0.97 gained nothing before
-                        # the yaw gain's speed schedule (18/20, as at 1.0); the baseline completes
-                        # 13/20 at 1.0 (26.18 s) and 11/20 at 0.95 (26.85 s): its failures are
-                        # grazes of the slow hairpin, not grip
-  full_1: 1.0
+                        # margin for a car that is not its model, chosen by study (codrive study,
+                        # tuning seed 7, 20 perturbed cars x 3 laps, never the reporting seed 1).
+                        # With the planning model identified on the estimator's logs, the full
+                        # stack completes 19/20 on FSG 2019 and 17/20 on the default circuit at
+                        # 1.0 (mean best laps 18.89 and 23.68 s), 20/20 and 19/20 at 0.97 (19.18
+                        # and 24.08 s). The baseline completes 13/20 at 1.0 and 11/20 at 0.95 on
+                        # the default circuit: its failures are grazes of the slow hairpin, not grip
+  full_1: 0.97
   baseline_1: 1.0
 
 grip_observer:          # the full stack's online correction of the model's grip: where the plan or
