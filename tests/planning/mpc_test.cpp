@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "core/error.hpp"
@@ -157,9 +158,21 @@ TEST_F(MpcDefaultTrack, StartsOffTheLineByAMetreAndThreeTenthsOfARadian) {
     ASSERT_TRUE(finitePlan(p));
     EXPECT_TRUE(p.ok) << p.status;
   }
-  // the plan steers back: the heading error shrinks along the horizon
+  // the plan steers back onto the racing line within its horizon: in its second half it
+  // passes within 0.3 m and 0.15 rad of the line (it may weave on: in this slow corner the
+  // horizon's end is a heading of its own, not the line's)
   const MpcPlan& p = mpc.plan();
-  EXPECT_LT(std::abs(p.x.back()(X::kMu)), std::abs(e.x(X::kMu)));
+  const std::vector<double>& s = race_->line.s_m;
+  const double lap_m = race_->track->length();
+  double closest_n = INFINITY, closest_mu = INFINITY;
+  for (std::size_t j = p.x.size() / 2; j < p.x.size(); ++j) {
+    const double s_j = std::fmod(p.s_m[j], lap_m);
+    const std::size_t k = std::min<std::size_t>(std::lower_bound(s.begin(), s.end(), s_j) - s.begin(), s.size() - 1);
+    closest_n = std::min(closest_n, std::abs(p.x[j](X::kN) - race_->line.x[k](X::kN)));
+    closest_mu = std::min(closest_mu, std::abs(p.x[j](X::kMu) - race_->line.x[k](X::kMu)));
+  }
+  EXPECT_LT(closest_n, 0.3) << "started 1 m off the line";
+  EXPECT_LT(closest_mu, 0.15) << "started 0.3 rad off the line";
 }
 
 TEST_F(MpcDefaultTrack, InfeasibleInitialStateOutsideTheTrackGivesAFinitePlan) {
