@@ -12,12 +12,14 @@
 # recorded MPC QPs (Dumps/MpcQpDump.*: over two minutes each even without sanitizers; the
 # Riccati solver itself is covered by the other QP tests), and the cross-checks against Ipopt
 # (TroSolversAgree*, MpcDefaultTrack.ConvergedSqpEqualsIpopt: most of their time is Ipopt's own
-# solve; codrive's side of them is in the tests kept). They drive the same code as the tests
+# solve; codrive's side of them is in the tests kept), the identified plants' 15 races
+# (IdentifiedPlants.*) and the identification's many-seed statistics (IdentifyWithEstimator's
+# triple-noise and coverage tests: 23 fits; the three-seed test keeps the same code). They drive the same code as the tests
 # kept, for minutes instead of seconds (scripts/test.sh runs them without sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-long_closed_loop='^(FullStackOnCar|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|ReportBrowser)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree'
+long_closed_loop='^(FullStackOnCar|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|ReportBrowser|IdentifiedPlants)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree|^IdentifyWithEstimator\.(TripleNoise|IntervalsCover)'
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${SANITIZE_CXXFLAGS:--O1}" \
   -DCODRIVE_SANITIZE=ON -DCODRIVE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"

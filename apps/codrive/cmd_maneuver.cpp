@@ -104,15 +104,7 @@ class ManeuverLog {
     r.slip_rr_1 = slip[kRR];
     const VehicleState truth = car.truth();
     sim::LogTruth& q = r.truth;
-    q.x_m = truth.x_m;
-    q.y_m = truth.y_m;
-    q.psi_rad = truth.psi_rad;
-    q.vx_mps = truth.vx_mps;
-    q.vy_mps = truth.vy_mps;
-    q.r_radps = truth.r_radps;
-    q.ax_mps2 = truth.ax_mps2;
-    q.ay_mps2 = truth.ay_mps2;
-    q.delta_rad = truth.delta_rad;
+    q.setState(truth);
     q.torque_nm = car.state().motor_torque_nm;
     q.slip_ratio_1 = car.outputs().slip_ratio_1;
     return r;

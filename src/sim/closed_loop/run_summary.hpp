@@ -24,6 +24,18 @@ struct LogTruth {
   double s_m, n_m, mu_rad, excess_m;  ///< the lap monitor's, on the real track
   WheelArray torque_nm;               ///< applied at the wheels (the motors' torque)
   WheelArray slip_ratio_1;            ///< the plant's kinematic slip ratios
+  /// The pose, velocities, IMU and steering angle of the plant's state.
+  void setState(const VehicleState& s) {
+    x_m = s.x_m;
+    y_m = s.y_m;
+    psi_rad = s.psi_rad;
+    vx_mps = s.vx_mps;
+    vy_mps = s.vy_mps;
+    r_radps = s.r_radps;
+    ax_mps2 = s.ax_mps2;
+    ay_mps2 = s.ay_mps2;
+    delta_rad = s.delta_rad;
+  }
 };
 
 /// One row per LLC tick (200 Hz) of log.csv: what the car's computer has (the estimate, its

@@ -65,15 +65,7 @@ bool LogObserver::observe(double t_s) {
   // the plant's truth
   const VehicleState& truth = plant->truth;
   LogTruth& q = r.truth;
-  q.x_m = truth.x_m;
-  q.y_m = truth.y_m;
-  q.psi_rad = truth.psi_rad;
-  q.vx_mps = truth.vx_mps;
-  q.vy_mps = truth.vy_mps;
-  q.r_radps = truth.r_radps;
-  q.ax_mps2 = plant->outputs.ax_mps2;
-  q.ay_mps2 = plant->outputs.ay_mps2;
-  q.delta_rad = truth.delta_rad;
+  q.setState(truth);  // its IMU accelerations are the plant's outputs
   q.s_m = laps_.s();
   q.n_m = laps_.n();
   q.mu_rad = laps_.mu();
