@@ -317,7 +317,7 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
   lo << 0.5, 0.3, 0.1, 0.5, 0.3, 0.1, 0.0, 1.0;
   hi << 100.0, 1.99, 5.0, 100.0, 1.99, 5.0, 50.0, 1e5;
   for (int i = 0; i < kNtheta; ++i) {
-    ParameterEstimate e{kNames[i], kUnits[i], theta(i), 0.0, lateral_ok && !lateral.held[i]};
+    ParameterEstimate e{kNames[i], kUnits[i], theta(i), 0.0, lateral_ok && !lateral.held[i], false, ""};
     if (e.identified) {
       e.ci95_half = lateral.ci95_half(i);
       e.at_bound = theta(i) <= lo(i) || theta(i) >= hi(i);
@@ -361,8 +361,8 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
     }
   }
   std::array<ParameterEstimate, 2> resist = {
-      ParameterEstimate{"aero.drag_coeff_ns2pm2", "N s^2/m^2", base.drag_coeff_ns2pm2, 0.0, false},
-      ParameterEstimate{"aero.rolling_resistance_n", "N", base.rolling_resistance_n, 0.0, false}};
+      ParameterEstimate{"aero.drag_coeff_ns2pm2", "N s^2/m^2", base.drag_coeff_ns2pm2, 0.0, false, false, ""},
+      ParameterEstimate{"aero.rolling_resistance_n", "N", base.rolling_resistance_n, 0.0, false, false, ""}};
   for (int k = 0; k < 2; ++k) {
     const int i = k == 0 ? 1 : 0;  // value(0) = C_r0, value(1) = C_d
     ParameterEstimate& e = resist[k];
