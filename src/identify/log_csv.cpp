@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "identify/fit_segments.hpp"
 #include "track/text_input.hpp"
 
 namespace codrive::identify {
@@ -14,7 +15,6 @@ namespace {
 
 constexpr double kSteeringExcitation_rad = 0.02;
 constexpr double kSpeedExcitation_mps = 3.0;
-constexpr double kDynamicSpeed_mps = 3.5;
 constexpr double kMaxTime_s = 1e10;  // absolute UNIX times in seconds fit
 
 /// The largest magnitude each signal can have on a car, in codrive's units, and its unit.
@@ -183,7 +183,7 @@ void checkExcitation(const std::vector<DriveLog>& logs) {
   for (const DriveLog& l : logs) {
     double v_lo = INFINITY, v_hi = -INFINITY;
     for (const LogSample& s : l.rows) {
-      if (s.vx_mps > kDynamicSpeed_mps) {
+      if (s.vx_mps > kFitSpeedMin_mps) {
         steer = std::max(steer, std::abs(s.delta_rad));
         ++dynamic_rows;
       }

@@ -40,6 +40,26 @@ Eigen::VectorXd thetaOf(const model::VehicleParams& p) {
   return t;
 }
 
+/// Physical bounds of theta (B, C, D per axle, C_l, I_z): C below 2 keeps the curve's peak.
+Eigen::VectorXd thetaLower() {
+  Eigen::VectorXd t(kNtheta);
+  t << 0.5, 0.3, 0.1, 0.5, 0.3, 0.1, 0.0, 1.0;
+  return t;
+}
+Eigen::VectorXd thetaUpper() {
+  Eigen::VectorXd t(kNtheta);
+  t << 100.0, 1.99, 5.0, 100.0, 1.99, 5.0, 50.0, 1e5;
+  return t;
+}
+
+/// Why a parameter whose interval is too wide is not identified.
+std::string uninformedReason(double max_relative_ci95) {
+  return "the logs do not inform it: ci95 wider than " +
+         std::to_string(static_cast<int>(std::lround(100.0 * max_relative_ci95))) + " % of the value";
+}
+
+constexpr double kNormal975 = 1.959963984540054;  // the normal distribution's 0.975 quantile
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -159,9 +179,7 @@ struct LateralResult {
 
 LateralResult fitLateral(LateralProblem& problem, const model::VehicleParams& base, const FitSettings& settings) {
   const Eigen::VectorXd theta_base = thetaOf(base);
-  Eigen::VectorXd lo(kNtheta), hi(kNtheta);
-  lo << 0.5, 0.3, 0.1, 0.5, 0.3, 0.1, 0.0, 1.0;
-  hi << 100.0, 1.99, 5.0, 100.0, 1.99, 5.0, 50.0, 1e5;
+  const Eigen::VectorXd lo = thetaLower(), hi = thetaUpper();
   BlockLmSettings lm_settings;
   lm_settings.threads = settings.threads;
   LateralResult out;
@@ -288,7 +306,7 @@ LinearFit fitResistances(const model::VehicleParams& p, const std::vector<Segmen
 double studentT975(int dof) {
   if (dof < 1) return INFINITY;
   // Cornish-Fisher expansion about the normal quantile: within 0.2 % from 3 degrees of freedom
-  const double z = 1.959963984540054, n = dof;
+  const double z = kNormal975, n = dof;
   const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z;
   return z + (z3 + z) / (4.0 * n) + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * n * n) +
          (3.0 * z7 + 19.0 * z5 + 17.0 * z3 - 15.0 * z) / (384.0 * n * n * n);
@@ -313,9 +331,7 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
   fit.r_scale_radps = problem.scale(LateralProblem::kR);
   fit.ay_scale_mps2 = problem.scale(LateralProblem::kAy);
   fit.vy_scale_mps = problem.scale(LateralProblem::kVy);
-  Eigen::VectorXd lo(kNtheta), hi(kNtheta);
-  lo << 0.5, 0.3, 0.1, 0.5, 0.3, 0.1, 0.0, 1.0;
-  hi << 100.0, 1.99, 5.0, 100.0, 1.99, 5.0, 50.0, 1e5;
+  const Eigen::VectorXd lo = thetaLower(), hi = thetaUpper();
   for (int i = 0; i < kNtheta; ++i) {
     ParameterEstimate e{kNames[i], kUnits[i], theta(i), 0.0, lateral_ok && !lateral.held[i], false, ""};
     if (e.identified) {
@@ -326,9 +342,7 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
     } else if (!lateral_ok) {
       e.reason = std::string("the lateral fit failed (") + toString(lateral.lm.status) + ")";
     } else {
-      e.reason = "the logs do not inform it: ci95 wider than " +
-                 std::to_string(static_cast<int>(std::lround(100.0 * settings.max_relative_ci95))) +
-                 " % of the value";
+      e.reason = uninformedReason(settings.max_relative_ci95);
     }
     fit.parameters.push_back(e);
   }
@@ -356,7 +370,7 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
       double half = res.ci95_half(i);
       for (int k = 0; k < 4; k += 2)
         if (shifted[k].ok && shifted[k + 1].ok)
-          half = std::hypot(half, 1.959963984540054 * 0.5 * std::abs(shifted[k].value(i) - shifted[k + 1].value(i)));
+          half = std::hypot(half, kNormal975 * 0.5 * std::abs(shifted[k].value(i) - shifted[k + 1].value(i)));
       res.ci95_half(i) = half;
     }
   }
@@ -371,9 +385,7 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
     } else if (!res_ok) {
       e.reason = "too few straight rows, or less than 3 m/s of speed range, to tell drag from rolling resistance";
     } else if (!(res.ci95_half(i) < settings.max_relative_ci95 * std::abs(res.value(i)))) {
-      e.reason = "the logs do not inform it: ci95 wider than " +
-                 std::to_string(static_cast<int>(std::lround(100.0 * settings.max_relative_ci95))) +
-                 " % of the value";
+      e.reason = uninformedReason(settings.max_relative_ci95);
     } else {
       e.identified = true;
       e.value = res.value(i);
