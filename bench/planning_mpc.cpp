@@ -19,6 +19,7 @@ const sim::RaceSetup& race() {
     in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
     in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
     in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
+    in.stack = sim::loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", "full");
     return sim::prepareRace(in);
   }();
   return r;

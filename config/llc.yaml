@@ -13,14 +13,15 @@ full:
                                  # (chosen by study against 50 ms: nominal flying lap 24.15 against
                                  # 24.42 s on the default circuit, and a perturbed car that ran
                                  # 1 m wide at 50 ms stays on the track)
-  adaptive_delay_shift: true     # true: the shift moves with the delays measured online: the
-                                 # steering lag (steering command -> measured angle) and the
-                                 # estimate's age (its time stamp against the LLC's clock):
-                                 # shift = delay_shift_s + (lag - steering_lag_reference_s) +
-                                 # (age - estimate_age_reference_s). A car's steering dead time
-                                 # is known only roughly (30 ms more of it turns the car in 30 ms
-                                 # late in every corner), and the MPC plans from the estimate as
-                                 # if it were current, so its plan runs late by the estimate's age
+                                 # With the adaptive_delay_shift aid (config/stacks.yaml) the
+                                 # shift moves with the delays measured online: the steering lag
+                                 # (steering command -> measured angle) and the estimate's age
+                                 # (its time stamp against the LLC's clock): shift =
+                                 # delay_shift_s + (lag - steering_lag_reference_s) + (age -
+                                 # estimate_age_reference_s). A car's steering dead time is known
+                                 # only roughly (30 ms more of it turns the car in 30 ms late in
+                                 # every corner), and the MPC plans from the estimate as if it
+                                 # were current, so its plan runs late by the estimate's age
   estimate_age_reference_s: 0.005 # the age delay_shift_s is tuned for: the nominal car's estimate
                                  # is 5 ms old by its stamp (10 ms sensor latency, 5 ms of it
                                  # before the stamp: the sensors' own sampling and filtering)
@@ -41,6 +42,7 @@ full:
   yaw_kp_nm_per_radps: 5000.0    # tau_z per rad/s of yaw-rate error at the reference loop delay;
                                  # with I_z = 110 kg m^2 a crossover of 45 rad/s: fast against
                                  # mismatch, 43 degrees of phase margin at 18 ms
+                                 # With the yaw_gain_schedule aid (config/stacks.yaml):
   yaw_reference_delay_s: 0.018   # the yaw loop's delay that gain is for: 10 ms sensor latency,
                                  # 3 ms torque bus, 5 ms motor current loop. The gain scales with
                                  # reference / (actuation + measured estimate age), never above

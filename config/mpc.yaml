@@ -102,25 +102,12 @@ emergency:              # the safety layer: when it takes MPC-Curv's place, and 
   gain_n_radpm: 0.15        # steering per metre off the centre line (about 1 s to halve it at 10 m/s)
   gain_mu_1: 0.8            # steering per radian of heading error to the centre line
 
-planning_grip:          # the share of the planning model's usable grip (the vehicle file's
-                        # friction_ellipse.lambda_1) each stack's TRO and MPC-Curv plan with: a
-                        # margin for a car that is not its model, chosen by study (codrive study,
-                        # tuning seed 7, 20 perturbed cars x 3 laps, never the reporting seed 1).
-                        # With the planning model identified on the estimator's logs, the full
-                        # stack completes 19/20 on FSG 2019 and 17/20 on the default circuit at
-                        # 1.0 (mean best laps 18.89 and 23.68 s), 20/20 and 19/20 at 0.97 (19.18
-                        # and 24.08 s). The baseline completes 13/20 at 1.0 and 11/20 at 0.95 on
-                        # the default circuit: its failures are grazes of the slow hairpin, not grip
-  full_1: 0.97
-  baseline_1: 1.0
-
 grip_observer:          # the full stack's online correction of the model's grip: where the plan or
                         # the car is near the limit, planned against measured. A car that brakes
                         # less than planned gets a larger rho_long (planned to brake earlier instead
                         # of arriving too fast), one that corners less (its yaw rate below the plan's
                         # while the steering follows) a smaller lambda. Never more grip than the
                         # model's; the baseline plans with the model as it is
-  enabled: true
   memory_s: 6.0             # forgetting time: the last few braking zones and corners
   min_weight_s: 0.5         # active time before a correction counts (one braking zone)
   braking:                  # planned against measured deceleration -> rho_long x factor

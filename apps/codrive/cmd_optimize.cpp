@@ -76,7 +76,7 @@ int runOptimize(const OptimizeOptions& o) {
 void addOptimizeCommand(CLI::App& root, Action& action) {
   auto* sub = root.add_subcommand("optimize", "offline trajectory optimisation (TRO) of a track");
   auto o = std::make_shared<OptimizeOptions>();
-  addTrackVehicleOptions(sub, o->tv);
+  addTrackVehicleOptions(sub, o->tv, false);
   sub->add_option("--ds", o->ds_m, "spatial discretisation [m]")->check(CLI::Range(0.05, 10.0))->capture_default_str();
   addTroOptions(sub, o->tro);
   sub->add_option("--out", o->out, "output directory (created if missing)")->required();

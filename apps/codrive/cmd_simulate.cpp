@@ -18,7 +18,7 @@ struct SimulateOptions {
 int runSimulate(const SimulateOptions& o) {
   announceTrack(o.run.tv);
   const sim::RaceSetup race = prepareRaceFrom(o.run, o.stack);
-  const sim::RunSummary s = runAndWrite(race, o.run, o.stack, o.plant, o.out);
+  const sim::RunSummary s = runAndWrite(race, o.run, o.plant, o.out);
   std::printf("%s stack on the %s, %s: best flying lap %.3f s, mean %.3f s (TRO %.3f s), left track: %s\n",
               o.stack.c_str(), o.plant == "car" ? "four-wheel car" : "planning model", race.track_name.c_str(),
               s.best_lap_s, s.mean_lap_s, s.tro_lap_time_s, s.left_track ? "yes" : "no");
@@ -33,8 +33,9 @@ void addSimulateCommand(CLI::App& root, Action& action) {
   auto* sub = root.add_subcommand("simulate", "drive laps in closed loop and write summary.json, log.csv and report.html");
   auto o = std::make_shared<SimulateOptions>();
   addRunOptions(sub, o->run);
-  sub->add_option("--stack", o->stack, "full (the paper's stack) or baseline (its ablation)")
-      ->check(CLI::IsMember({"full", "baseline"}))
+  sub->add_option("--stack", o->stack,
+                  "a stack of --stacks-config: baseline (the paper's baseline), paper (the paper's full stack), "
+                  "full (paper with codrive's aids), baseline+aids; or <stack>-<aid> (that stack without one aid)")
       ->capture_default_str();
   sub->add_option("--plant", o->plant, "car (four-wheel simulator) or model (the planning model itself)")
       ->check(CLI::IsMember({"car", "model"}))

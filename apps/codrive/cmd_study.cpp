@@ -26,7 +26,9 @@ namespace {
 struct StudyCliOptions {
   TrackVehicleOptions tv;
   int runs = 0, laps = 0;
-  std::string stack = "both";
+  std::string stack = "all";
+  bool ablate = false;
+  std::string stacks_file;
   std::uint64_t seed = 1;
   int jobs = 0;
   std::string shard = "1/1";
@@ -62,8 +64,17 @@ std::string fmt(const nlohmann::json& v, const char* unit) {
   return b;
 }
 
+std::string intervalText(const nlohmann::json& m, double scale, const char* unit) {
+  if (!m.is_object()) return "-";
+  char b[128];
+  auto v = [scale](const nlohmann::json& x) { return x.is_number() ? scale * x.get<double>() : NAN; };
+  std::snprintf(b, sizeof b, "%+.3f%s [%+.3f, %+.3f]", v(m.at("mean")), unit, v(m.at("low")), v(m.at("high")));
+  return b;
+}
+
 void printStacks(const nlohmann::json& study) {
-  for (const auto& [name, s] : study.at("stacks").items()) {
+  for (const std::string& name : study.at("settings").at("stacks").get<std::vector<std::string>>()) {
+    const nlohmann::json& s = study.at("stacks").at(name);
     std::printf("%-8s completion %5.1f %% (%d of %d runs), best lap mean %s, std %s (TRO %s)\n", name.c_str(),
                 100.0 * s.at("completion_rate").get<double>(), s.at("completed_runs").get<int>(),
                 s.at("runs").get<int>(), fmt(s.at("best_lap_mean_s"), " s").c_str(),
@@ -71,6 +82,18 @@ void printStacks(const nlohmann::json& study) {
     std::printf("%-8s cones hit %d, off-courses %d, clean runs %d; best scored lap mean %s\n", "",
                 s.at("cones_hit").get<int>(), s.at("off_courses").get<int>(), s.at("clean_runs").get<int>(),
                 fmt(s.at("best_scored_lap_mean_s"), " s").c_str());
+  }
+  if (study.contains("ladder") && study.at("ladder").contains("rungs")) {
+    const nlohmann::json& ladder = study.at("ladder");
+    std::printf("ladder, paired against %s (95 %% intervals):\n", ladder.at("reference").get<std::string>().c_str());
+    for (const nlohmann::json& r : ladder.at("rungs")) {
+      const nlohmann::json& v = r.at("vs_reference");
+      if (!v.is_object()) continue;
+      std::printf("  %-28s completion %s, best lap %s (%d cars), gap closed %s\n",
+                  r.at("stack").get<std::string>().c_str(), intervalText(v.at("completion_diff_1"), 100.0, " %").c_str(),
+                  intervalText(v.at("best_lap_diff_s"), 1.0, " s").c_str(), v.at("both_completed").get<int>(),
+                  intervalText(v.at("gap_share_closed_1"), 100.0, " %").c_str());
+    }
   }
   int failures = 0, left = 0;
   double mpc_max = 0.0;
@@ -107,6 +130,43 @@ study::StudyProgress studyProgress() {
   };
 }
 
+/// --stack: "all" (every stack of the file, in its order), "both" (full, baseline) or a comma
+/// list of names; --ablate adds each listed stack without each of its aids in turn (one that
+/// equals a listed stack, e.g. baseline+aids without its one aid, is left out).
+std::vector<sim::StackSpec> studyStacks(const StudyCliOptions& o) {
+  const std::string file = o.stacks_file.empty() ? dataPath("config/stacks.yaml") : o.stacks_file;
+  std::vector<sim::StackSpec> stacks;
+  if (o.stack == "all") {
+    stacks = sim::loadStacks(file);
+  } else {
+    const std::string list = o.stack == "both" ? "full,baseline" : o.stack;
+    std::size_t begin = 0;
+    while (begin <= list.size()) {
+      const std::size_t end = std::min(list.find(',', begin), list.size());
+      const std::string name = list.substr(begin, end - begin);
+      if (name.empty()) throw InputError("", 0, "--stack: an empty name in '" + o.stack + "'");
+      for (const sim::StackSpec& s : stacks)
+        if (s.name == name) throw InputError("", 0, "--stack: '" + name + "' given twice");
+      stacks.push_back(sim::loadStack(file, name));
+      begin = end + 1;
+    }
+  }
+  if (o.ablate) {
+    const std::vector<sim::StackSpec> listed = stacks;
+    for (const sim::StackSpec& s : listed)
+      for (const sim::StackSpec& a : sim::ablations(s)) {
+        bool same = false;
+        for (const sim::StackSpec& t : stacks) {
+          bool same_aids = true;
+          for (const char* aid : sim::kAidNames) same_aids = same_aids && aidOn(t.aids, aid) == aidOn(a.aids, aid);
+          same = same || t.name == a.name || (t.baseline_llc == a.baseline_llc && sim::plansAlike(t, a) && same_aids);
+        }
+        if (!same) stacks.push_back(a);
+      }
+  }
+  return stacks;
+}
+
 int runStudyCommand(const StudyCliOptions& o) {
   if (o.runs < 1) throw InputError("", 0, "study: --runs N (N >= 1) is required");
   if (o.laps < 1) throw InputError("", 0, "study: --laps L (L >= 1) is required");
@@ -121,11 +181,11 @@ int runStudyCommand(const StudyCliOptions& o) {
   s.config_file = o.config_file.empty() ? dataPath("config/study.yaml") : o.config_file;
   s.map_file = o.map_file.empty() ? "" : resolveTrackArgument(o.map_file);
   s.scoring = sim::loadScoringSettings(o.scoring_file.empty() ? dataPath("config/scoring.yaml") : o.scoring_file);
-  s.track_margin_m = o.tv.track_margin_m;
+  s.track_margin_m = o.tv.track_margin_m;  // NaN unless given: each stack's own
   s.vmax_mps = o.tv.vmax_mps;
   s.runs = o.runs;
   s.laps = o.laps;
-  s.stacks = o.stack == "both" ? std::vector<std::string>{"full", "baseline"} : std::vector<std::string>{o.stack};
+  s.stacks = studyStacks(o);
   s.seed = o.seed;
   s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   s.noise = o.noise == "on";
@@ -188,9 +248,13 @@ void addStudyCommand(CLI::App& root, Action& action) {
   addTrackVehicleOptions(sub, o->tv);
   sub->add_option("--runs", o->runs, "number of perturbed cars (required)")->check(CLI::Range(1, 1000000));
   sub->add_option("--laps", o->laps, "laps per run, lap 1 from standstill (required)")->check(CLI::Range(1, 1000));
-  sub->add_option("--stack", o->stack, "full, baseline or both")
-      ->check(CLI::IsMember({"full", "baseline", "both"}))
+  sub->add_option("--stack", o->stack,
+                  "stacks of --stacks-config as a comma list in ladder order (e.g. baseline,paper,full), all "
+                  "(every stack of the file) or both (full,baseline)")
       ->capture_default_str();
+  sub->add_flag("--ablate", o->ablate, "also each listed stack without each of its aids in turn, named <stack>-<aid> (default: off)");
+  sub->add_option("--stacks-config", o->stacks_file,
+                  "the stacks: LLC, aids, grip share and margin of each (default: config/stacks.yaml)");
   sub->add_option("--seed", o->seed, "study seed: run i's car and noise depend on (seed, i) only")->capture_default_str();
   sub->add_option("--jobs", o->jobs, "runs in parallel (default: the number of cores)")->check(CLI::Range(1, 1024));
   sub->add_option("--shard", o->shard, "K/M: only the runs i with i % M == K - 1 (1-based K)")->capture_default_str();

@@ -33,6 +33,8 @@ void addRunOptions(CLI::App* sub, RunOptions& o) {
       ->capture_default_str();
   sub->add_option("--mpc-config", o.mpc_file, "MPC-Curv tuning (default: config/mpc.yaml)");
   sub->add_option("--llc-config", o.llc_file, "LLC tuning (default: config/llc.yaml)");
+  sub->add_option("--stacks-config", o.stacks_file,
+                  "the stacks: LLC, aids, grip share and margin of each (default: config/stacks.yaml)");
   sub->add_option("--map", o.map_file,
                   "the map the stack plans on, e.g. a mapping run's (default: the --track file, which stays "
                   "the world the car drives and is scored in)");
@@ -43,6 +45,9 @@ std::string mpcConfigPath(const RunOptions& o) { return o.mpc_file.empty() ? dat
 std::string llcConfigPath(const RunOptions& o) { return o.llc_file.empty() ? dataPath("config/llc.yaml") : o.llc_file; }
 std::string scoringConfigPath(const RunOptions& o) {
   return o.scoring_file.empty() ? dataPath("config/scoring.yaml") : o.scoring_file;
+}
+std::string stacksConfigPath(const RunOptions& o) {
+  return o.stacks_file.empty() ? dataPath("config/stacks.yaml") : o.stacks_file;
 }
 std::string mapPath(const RunOptions& o) { return o.map_file.empty() ? "" : resolveTrackArgument(o.map_file); }
 
@@ -55,7 +60,7 @@ sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack) {
   in.track_margin_m = o.tv.track_margin_m;
   in.ds_m = o.ds_m;
   in.vmax_mps = o.tv.vmax_mps;
-  in.stack = stack;
+  in.stack = sim::loadStack(stacksConfigPath(o), stack);
   in.tro_file = troConfigPath(o.tro);
   in.tro_solver = o.tro.solver;
   std::cerr << "codrive: trajectory optimisation of " << (in.map_file.empty() ? in.track_file : in.map_file)
@@ -67,12 +72,12 @@ sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack) {
   return race;
 }
 
-sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& stack,
-                            const std::string& plant, const std::string& dir) {
+sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant,
+                            const std::string& dir) {
+  const std::string& stack = race.stack.name;
   report::ensureDirectory(dir);
   sim::LoopOptions lo;
   lo.laps = o.laps;
-  lo.stack = stack;
   lo.noise = o.noise == "on";
   lo.seed = o.seed;
   lo.mpc_delay = o.mpc_delay;
@@ -86,7 +91,7 @@ sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, con
     s = sim::runOnCar(race, files, lo);
   }
   progressDone();
-  report::writeSummaryJson(s, dir + "/summary.json", runSettingsJson(race, o, stack, plant));
+  report::writeSummaryJson(s, dir + "/summary.json", runSettingsJson(race, o, plant));
   report::writeLogCsv(s, dir + "/log.csv");
   report::writeMpcStepsCsv(s, dir + "/mpc_steps.csv");
   // what the report draws the run against: the line it tracked and the track's real edges

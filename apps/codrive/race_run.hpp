@@ -20,6 +20,7 @@ struct RunOptions {
   std::string mpc_delay = "fixed";
   TroOptions tro;
   std::string mpc_file, llc_file;
+  std::string stacks_file;   ///< --stacks-config ("": config/stacks.yaml)
   std::string map_file;      ///< --map: what the stack plans on ("": the --track file)
   std::string scoring_file;  ///< --scoring-config ("": config/scoring.yaml)
 };
@@ -28,14 +29,16 @@ void addRunOptions(CLI::App* sub, RunOptions& o);
 std::string mpcConfigPath(const RunOptions& o);
 std::string llcConfigPath(const RunOptions& o);
 std::string scoringConfigPath(const RunOptions& o);
+std::string stacksConfigPath(const RunOptions& o);
 /// The map --map means ("" without it; a bundled track's name like --track).
 std::string mapPath(const RunOptions& o);
-/// TRO and everything the runs need; torque_vectoring false for the baseline's line.
+/// TRO and everything the runs need for the stack of that name (config/stacks.yaml, or an
+/// ablation "<stack>-<aid>"); an unknown name is an InputError naming the file's stacks.
 sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack = "full");
 /// Runs one stack on one plant and writes DIR/summary.json, log.csv, mpc_steps.csv, and for the
 /// report raceline.csv (the line it tracked), track.csv and cones.csv.
-sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& stack,
-                            const std::string& plant, const std::string& dir);
+sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant,
+                            const std::string& dir);
 /// DIR/report.html; a missing asset is a warning on stderr (the run's outputs stand).
 void writeReportOf(const std::string& dir);
 /// 0 when the run completed on track, 3 otherwise (with a line on stderr saying why).

@@ -22,19 +22,23 @@ nlohmann::json troSettingsJson(const std::string& track_file, const track::Refer
   return j;
 }
 
-nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunOptions& o, const std::string& stack,
-                               const std::string& plant) {
+nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant) {
+  const std::string& stack = race.stack.name;
   nlohmann::json j = troSettingsJson(trackPath(o.tv), *race.track, race.track_options, vehiclePath(o.tv), race.vehicle,
                                      troConfigPath(o.tro), race.tro_settings, o.ds_m, race.planning_grip_1);
   const std::string mpc_file = mpcConfigPath(o);
   j["mpc"] = {{"file", mpc_file},
               {"values", report::yamlFileJson(mpc_file)},
               {"vmax_mps", report::finiteOrNull(o.tv.vmax_mps)},
-              {"torque_vectoring", stack != "baseline"}};
+              {"torque_vectoring", race.stack.torque_vectoring}};
   if (plant == "car") {
     const std::string llc_file = llcConfigPath(o);
-    j["llc"] = {{"file", llc_file}, {"values", report::yamlFileJson(llc_file)}, {"section", stack}};
+    j["llc"] = {{"file", llc_file},
+                {"values", report::yamlFileJson(llc_file)},
+                {"section", race.stack.baseline_llc ? "baseline" : "full"}};
   }
+  j["stack"] = report::stackJson(race.stack, race.track_margin_m);
+  j["stack"]["file"] = stacksConfigPath(o);
   j["map"] = mapPath(o).empty() ? nlohmann::json(nullptr) : nlohmann::json{{"file", mapPath(o)}};
   j["scoring"] = {{"file", scoringConfigPath(o)}, {"values", report::yamlFileJson(scoringConfigPath(o))}};
   j["run"] = {{"stack", stack},         {"plant", plant},        {"laps", o.laps},

@@ -1,5 +1,6 @@
 #include "track_options.hpp"
 
+#include <cmath>
 #include <iostream>
 
 #include "bundled_tracks.hpp"
@@ -8,15 +9,23 @@
 
 namespace codrive::app {
 
-void addTrackVehicleOptions(CLI::App* sub, TrackVehicleOptions& o) {
+void addTrackVehicleOptions(CLI::App* sub, TrackVehicleOptions& o, bool stack_margin) {
   sub->add_option("--track", o.track_file,
                   "track: a file (centre-line CSV, cone CSV or cone YAML) or the name of a bundled track "
                   "(codrive tracks lists them) (default: data/tracks/default_circuit.csv)");
   sub->add_option("--vehicle", o.vehicle_file, "vehicle YAML (default: config/vehicle.yaml)");
   sub->add_option("--vmax", o.vmax_mps, "speed limit [m/s] (default: none)")->check(CLI::Range(0.5, 200.0));
-  sub->add_option("--track-margin", o.track_margin_m, "room kept free at each track edge [m]")
-      ->check(CLI::Range(0.0, 5.0))
-      ->capture_default_str();
+  if (stack_margin) {
+    sub->add_option("--track-margin", o.track_margin_m,
+                    "room kept free at each track edge [m], for every stack (default: each stack's own, "
+                    "config/stacks.yaml)")
+        ->check(CLI::Range(0.0, 5.0));
+  } else {
+    o.track_margin_m = track::kStackTrackMargin_m;
+    sub->add_option("--track-margin", o.track_margin_m, "room kept free at each track edge [m]")
+        ->check(CLI::Range(0.0, 5.0))
+        ->capture_default_str();
+  }
 }
 
 std::string trackPath(const TrackVehicleOptions& o) { return resolveTrackArgument(o.track_file); }
@@ -34,7 +43,7 @@ std::string announceTrack(const TrackVehicleOptions& o) {
 
 track::TrackOptions trackOptionsFrom(const TrackVehicleOptions& o) {
   track::TrackOptions opt;
-  opt.safety_margin_m = o.track_margin_m;
+  opt.safety_margin_m = std::isnan(o.track_margin_m) ? track::kStackTrackMargin_m : o.track_margin_m;
   return opt;
 }
 

@@ -13,11 +13,14 @@ namespace codrive::app {
 struct TrackVehicleOptions {
   std::string track_file;  ///< as given: a path or a bundled track's name ("" = the default track)
   std::string vehicle_file;
-  double track_margin_m = track::kStackTrackMargin_m;
+  /// --track-margin; NaN: the stack's own (config/stacks.yaml), optimize's kStackTrackMargin_m
+  double track_margin_m = std::numeric_limits<double>::quiet_NaN();
   double vmax_mps = std::numeric_limits<double>::infinity();
 };
 
-void addTrackVehicleOptions(CLI::App* sub, TrackVehicleOptions& o);
+/// stack_margin: the commands that race stacks, each with its own margin unless --track-margin
+/// is given; optimize (false) keeps kStackTrackMargin_m.
+void addTrackVehicleOptions(CLI::App* sub, TrackVehicleOptions& o, bool stack_margin = true);
 /// The track file --track means (see resolveTrackArgument).
 std::string trackPath(const TrackVehicleOptions& o);
 /// Checks the track file and says once on stderr which of its cones mark no boundary (one

@@ -9,8 +9,11 @@
   let player = null;   // the replay
 
   // ---------------------------------------------------------------- style
-  const STACK_COLOURS = {full: '#d62728', baseline: '#1f77b4', model: '#9467bd'};
-  const STACK_LABELS = {full: 'full stack', baseline: 'baseline', model: 'planning model'};
+  const STACK_COLOURS = {full: '#d62728', paper: '#ff7f0e', baseline: '#1f77b4', 'baseline+aids': '#17becf',
+                         model: '#9467bd'};
+  const STACK_LABELS = {full: 'full stack (paper + aids)', paper: 'paper\'s full stack', baseline: 'baseline',
+                        'baseline+aids': 'baseline + aids', model: 'planning model'};
+  const STACK_ORDER = ['baseline', 'paper', 'full', 'baseline+aids'];
   const TRO_COLOUR = '#2ca02c';
   const EDGE_COLOUR = '#5b5f66';
   const SURFACE_COLOUR = '#e4e6ea';
@@ -258,7 +261,9 @@
   const STACKS = DATA.stacks || [];
   const bestTrace = (st) => st.traces.find((t) => t.lap === st.best_lap) || st.traces.reduce(
       (a, b) => (b.s_m.length > a.s_m.length ? b : a), st.traces[0]);
-  const troFor = (name) => TRO.find((t) => t.stack === name) || (name === 'full' ? TRO.find((t) => !t.stack) : null);
+  // the paper's stack tracks the full stack's line when it plans alike (compare draws that line once)
+  const troFor = (name) => TRO.find((t) => t.stack === name) ||
+      (name === 'full' ? TRO.find((t) => !t.stack) : name === 'paper' ? troFor('full') : null);
   const troStyle = (t) => (t.label === 'TRO' ? {} : {borderDash: [7, 4]});
 
   function lapTime(st, lap) {
@@ -728,8 +733,8 @@
 
   // ---------------------------------------------------------------- a study
   function studyPage(study) {
-    const order = (a, b) => ['full', 'baseline'].indexOf(a) - ['full', 'baseline'].indexOf(b);
-    const names = Object.keys(study.stacks).sort(order);
+    const rank = (n) => (STACK_ORDER.includes(n) ? STACK_ORDER.indexOf(n) : STACK_ORDER.length);
+    const names = Object.keys(study.stacks).slice().sort((a, b) => rank(a) - rank(b));
     const st = study.settings;
     document.getElementById('subtitle').textContent =
         `${st.runs} cars with perturbed plants, ${st.laps} laps each, seed ${st.seed}, sensor noise ` +
@@ -750,6 +755,28 @@
                     known(x.cones_hit), known(x.off_courses), known(x.clean_runs),
                     x.best_scored_lap_mean_s ? fmt(x.best_scored_lap_mean_s) : '-'];
           }));
+
+    if (study.ladder && study.ladder.rungs) {
+      const ref = study.ladder.reference;
+      const iv = (m, scale, digits, unit) => (m ? `${fmt(scale * m.mean, digits)} [${fmt(scale * m.low, digits)}, ` +
+                                                   `${fmt(scale * m.high, digits)}]${unit}` : '-');
+      const l = section('ladder', 'The ladder',
+                        `Each stack against ${stackLabel(ref)} on the same cars: the completion difference over every ` +
+                        'car, the best-lap difference over the cars both completed (negative: faster), and the share of ' +
+                        `${stackLabel(ref)}'s gap to the stack's own TRO lap it closes; each a paired mean with its 95 % ` +
+                        'interval. The paper\'s claim is its full stack against its baseline; codrive\'s aids are the ' +
+                        'full stack against the paper\'s.');
+      table(l, ['stack', 'completed', 'best lap mean [s]', 'mean lap mean [s]', `completion vs ${ref} [%]`,
+                `best lap vs ${ref} [s]`, 'cars', 'gap closed [%]', 'vs the rung below [s]'],
+            study.ladder.rungs.map((r) => {
+              const v = r.vs_reference, p = r.vs_previous;
+              return [{node: el('span', {}, swatch(stackColour(r.stack)), stackLabel(r.stack))},
+                      `${r.completed_runs} of ${r.runs}`, fmt(r.best_lap_mean_s, 3), fmt(r.mean_lap_mean_s, 3),
+                      v ? iv(v.completion_diff_1, 100, 0, '') : '-', v ? iv(v.best_lap_diff_s, 1, 3, '') : '-',
+                      v ? String(v.both_completed) : '-', v ? iv(v.gap_share_closed_1, 100, 0, '') : '-',
+                      p ? `${iv(p.best_lap_diff_s, 1, 3, '')} vs ${stackLabel(p.stack)}` : '-'];
+            }));
+    }
 
     const f = section('fig-study', 'Completion and lap-time spread',
                       'The share of runs each stack completed, and the best laps of its completed runs (one point a ' +

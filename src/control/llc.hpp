@@ -24,14 +24,14 @@ namespace codrive::control {
 struct LlcGains {
   TargetSamplerParams sampler;
   YawRateControllerParams yaw;
-  YawGainSchedule yaw_schedule{true};
+  YawGainSchedule yaw_schedule;  ///< off unless a stack has the yaw_gain_schedule aid
   AccelerationControllerParams acceleration;
   SteeringCompensatorParams steering;
   /// The delay shift follows the measured delays: shift = sampler.delay_shift_s + (steering lag
   /// estimate - steering_lag.configured_s) + (estimate age - estimate_age_reference_s), the
   /// configured values being those the shift is tuned for. The MPC plans from the estimate as if
   /// it were current, so its plan runs late by the estimate's age.
-  bool adaptive_shift = false;
+  bool adaptive_shift = false;  ///< off unless a stack has the adaptive_delay_shift aid
   double estimate_age_reference_s = kUnset;
   SteeringLagEstimatorParams steering_lag;
   NormalLoadEstimatorParams loads;

@@ -162,7 +162,7 @@ LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file) 
       {"kp_nm_per_mps", &m.kp_nm_per_mps, 0.0, kExclusive, 1e5},
       {"ki_nm_per_m", &m.ki_nm_per_m, 0.0, kExclusive, 1e7},
   };
-  const std::vector<BoolKey> full_bools = {{"adaptive_delay_shift", &f.adaptive_shift}};
+  const std::vector<BoolKey> full_bools = {};  // the aids are a stack's (config/stacks.yaml)
   const std::vector<BoolKey> motor_bools = {{"traction_control", &m.traction_control}};
 
   std::set<std::string> seen;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/statistics.hpp"
 #include "identify/block_least_squares.hpp"
 #include "identify/fit_segments.hpp"
 #include "model/bicycle_model.hpp"
@@ -58,7 +59,8 @@ std::string uninformedReason(double max_relative_ci95) {
          std::to_string(static_cast<int>(std::lround(100.0 * max_relative_ci95))) + " % of the value";
 }
 
-constexpr double kNormal975 = 1.959963984540054;  // the normal distribution's 0.975 quantile
+using core::kNormal975;
+using core::studentT975;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -302,15 +304,6 @@ LinearFit fitResistances(const model::VehicleParams& p, const std::vector<Segmen
 }
 
 }  // namespace
-
-double studentT975(int dof) {
-  if (dof < 1) return INFINITY;
-  // Cornish-Fisher expansion about the normal quantile: within 0.2 % from 3 degrees of freedom
-  const double z = kNormal975, n = dof;
-  const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z;
-  return z + (z3 + z) / (4.0 * n) + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * n * n) +
-         (3.0 * z7 + 19.0 * z5 + 17.0 * z3 - 15.0 * z) / (384.0 * n * n * n);
-}
 
 ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::VehicleParams& base,
                           const FitSettings& settings) {

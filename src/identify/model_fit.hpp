@@ -81,7 +81,5 @@ struct ModelFit {
 ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::VehicleParams& base,
                           const FitSettings& settings = {});
 
-/// Student's t quantile of 0.975 for `dof` degrees of freedom (1.96 for many).
-double studentT975(int dof);
 
 }  // namespace codrive::identify

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/statistics.hpp"
 #include "identify/fit_segments.hpp"
 #include "identify/model_fit.hpp"
 
@@ -33,7 +34,7 @@ bool significantlyWorse(const PredictionError& a, const PredictionError& b) {
   double var = 0.0;
   for (double x : d) var += (x - mean) * (x - mean) / (m - 1);
   // one-sided 95 %: the two-sided 90 % quantile, about 0.84 of the 95 % one
-  const double t = 0.84 * studentT975(static_cast<int>(m) - 1);
+  const double t = 0.84 * core::studentT975(static_cast<int>(m) - 1);
   return mean > t * std::sqrt(var / m);
 }
 

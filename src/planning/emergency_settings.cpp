@@ -32,7 +32,7 @@ EmergencySettings loadEmergencySettings(const std::string& path, int reinit_afte
   e.finish();
   if (s.decel_mps2 > s.grip_mps2 || s.lateral_accel_mps2 > s.grip_mps2)
     throw InputError(path, e.line(), "emergency: decel_mps2 and lateral_accel_mps2 must not exceed grip_mps2");
-  for (const char* other : {"horizon", "cost", "soft_constraints", "low_speed", "solver", "grip_observer", "planning_grip"})
+  for (const char* other : {"horizon", "cost", "soft_constraints", "low_speed", "solver", "grip_observer"})
     if (root.has(other)) root.skip(other);
   root.finish();  // anything else at the top level is unknown
   return s;

@@ -11,7 +11,7 @@ GripCorrectionSettings loadGripObserverSettings(const std::string& path) {
   core::YamlSection root(core::loadYamlFile(path), path, "");
   auto g = root.section("grip_observer");
   GripObserverSettings common;
-  common.enabled = g.flag("enabled");
+  common.enabled = true;  // the file holds the tuning; a stack switches it (config/stacks.yaml aids)
   common.memory_s = g.number("memory_s", 0.01, 1000.0);
   common.min_weight_s = g.number("min_weight_s", 0.0, 100.0);
   auto direction = [&](const char* key) {
@@ -26,7 +26,7 @@ GripCorrectionSettings loadGripObserverSettings(const std::string& path) {
   s.braking = direction("braking");
   s.lateral = direction("lateral");
   g.finish();
-  for (const char* other : {"horizon", "cost", "soft_constraints", "low_speed", "solver", "emergency", "planning_grip"})
+  for (const char* other : {"horizon", "cost", "soft_constraints", "low_speed", "solver", "emergency"})
     if (root.has(other)) root.skip(other);
   root.finish();
   return s;

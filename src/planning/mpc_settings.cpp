@@ -69,7 +69,6 @@ MpcSettings loadMpcSettings(const std::string& path) {
   }
   root.skip("emergency");      // the safety layer's (loadEmergencySettings)
   root.skip("grip_observer");  // the full stack's grip correction (loadGripObserverSettings)
-  root.skip("planning_grip");  // each stack's share of the model's grip (loadPlanningGrip)
   root.finish();
   return s;
 }

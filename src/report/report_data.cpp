@@ -43,12 +43,16 @@ nlohmann::json reportData(const std::string& dir) {
   if (has(dir, "compare.json")) {
     const nlohmann::json compare = readJsonFile(dir + "/compare.json");
     page["kind"] = "compare";
-    page["title"] = "TRO, full stack and baseline on " + compare.value("track", std::string("the track"));
-    for (const std::string stack : {"full", "baseline"}) {
+    page["title"] = "TRO, the paper's stack, its baseline and codrive's full stack on " +
+                    compare.value("track", std::string("the track"));
+    for (const std::string stack : {"baseline", "paper", "full"}) {  // the ladder's order
       const std::string sub = dir + "/" + stack;
       if (!has(sub, "summary.json")) continue;
       page["stacks"].push_back(runData(sub));
-      addTroLine(page, sub, page["stacks"].back(), troLabel(stack), stack == "full" ? dir + "/tro/raceline.csv" : "");
+      // the paper's stack tracks the full stack's TRO line unless its tuning differs: drawn once
+      const bool own_line = stack != "paper" || compare.value("paper_tro_lap_time_s", 0.0) != compare.value("tro_lap_time_s", 0.0);
+      if (own_line)
+        addTroLine(page, sub, page["stacks"].back(), troLabel(stack), stack == "full" ? dir + "/tro/raceline.csv" : "");
       if (page["track"].is_null()) page["track"] = trackData(sub);
     }
     if (page["tro_lines"].empty() && has(dir, "tro/raceline.csv"))

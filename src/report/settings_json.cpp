@@ -57,4 +57,15 @@ nlohmann::json finiteOrNull(double value) {
   return nullptr;
 }
 
+nlohmann::json stackJson(const sim::StackSpec& s, double track_margin_m) {
+  nlohmann::json aids = nlohmann::json::object();
+  for (const char* aid : sim::kAidNames) aids[aid] = sim::aidOn(s.aids, aid);
+  return {{"name", s.name},
+          {"llc", s.baseline_llc ? "baseline" : "paper"},
+          {"torque_vectoring", s.torque_vectoring},
+          {"aids", aids},
+          {"planning_grip_1", s.planning_grip_1},
+          {"track_margin_m", track_margin_m}};
+}
+
 }  // namespace codrive::report

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/vehicle_params.hpp"
+#include "sim/closed_loop/stack_spec.hpp"
 #include "track/reference_path.hpp"
 
 namespace codrive::report {
@@ -22,6 +23,9 @@ nlohmann::json trackSettingsJson(const std::string& file, const track::Reference
 /// what the file said when it was run, whatever changes the file later sees. Bad YAML ->
 /// InputError.
 nlohmann::json yamlFileJson(const std::string& path);
+
+/// A stack as raced: its name, LLC, torque vectoring, aids, grip share and the margin in effect.
+nlohmann::json stackJson(const sim::StackSpec& stack, double track_margin_m);
 
 /// A number, or null where it is not finite (no speed limit: infinity).
 nlohmann::json finiteOrNull(double value);

@@ -21,7 +21,8 @@ nlohmann::json studyData(const std::string& path) {
                      {"noise", optional(settings, "noise")},
                      {"track_length_m", optional(settings, "track_length_m")}}},
                    {"stacks", nlohmann::json::object()},
-                   {"runs", nlohmann::json::array()}};
+                   {"runs", nlohmann::json::array()},
+                   {"ladder", optional(study, "ladder")}};
   for (const auto& [name, s] : member(study, "stacks", Kind::object, path).items()) {
     const std::string where = "stacks." + name;
     nlohmann::json out;

@@ -10,8 +10,10 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "report/settings_json.hpp"
 #include "sim/car/car_params.hpp"
 #include "sim/closed_loop/car_loop.hpp"
+#include "study/ladder.hpp"
 #include "study/perturbation.hpp"
 
 namespace codrive::study {
@@ -34,6 +36,7 @@ json runJson(const RunDraw& draw, const std::string& stack, const sim::RunSummar
   r["left_track"] = s.left_track;
   r["completed"] = error.empty() && s.completed && !s.left_track;
   r["lap_times_s"] = laps;
+  r["mean_lap_s"] = s.mean_lap_s > 0.0 ? json(s.mean_lap_s) : json(nullptr);
   // over the flying laps (2..L) as in summary.json; a one-lap study: that lap
   if (s.best_lap_s > 0.0)
     r["best_lap_s"] = s.best_lap_s;
@@ -134,6 +137,7 @@ json assembleStudy(json settings, json runs, const json& tro, json timing) {
   json st = json::object();
   for (const std::string& name : stacks) st[name] = statsOf(out["runs"], name, tro.at(name).get<double>());
   out["stacks"] = st;
+  out["ladder"] = ladderTable(out["runs"], stacks, tro);
   out["timing"] = std::move(timing);
   return out;
 }
@@ -196,7 +200,7 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
   json tro = json::object();
   std::string track_name;
   double track_length = 0.0;
-  auto inputsFor = [&](const std::string& stack) {
+  auto inputsFor = [&](const sim::StackSpec& stack) {
     sim::RaceInputs in;
     in.track_file = o.track_file;
     in.map_file = o.map_file;
@@ -209,23 +213,35 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
     in.stack = stack;
     return in;
   };
-  for (const std::string& stack : o.stacks) {
-    races.emplace(stack, sim::prepareRace(inputsFor(stack)));
-    const sim::RaceSetup& r = races.at(stack);
-    tro[stack] = r.tro.lap_time_s;
+  if (o.stacks.empty()) throw InputError("", 0, "study: no stack given");
+  for (const sim::StackSpec& stack : o.stacks) {
+    if (races.count(stack.name)) throw InputError("", 0, "study: stack '" + stack.name + "' given twice");
+    // stacks that plan alike share one TRO
+    const sim::RaceSetup* same = nullptr;
+    for (const auto& [name, r] : races)
+      if (sim::plansAlike(r.stack, stack)) same = &r;
+    if (same) {
+      sim::RaceSetup copy = *same;
+      copy.stack = stack;
+      races.emplace(stack.name, std::move(copy));
+    } else {
+      races.emplace(stack.name, sim::prepareRace(inputsFor(stack)));
+    }
+    const sim::RaceSetup& r = races.at(stack.name);
+    tro[stack.name] = r.tro.lap_time_s;
     track_name = r.track_name;
     track_length = r.track->length();
   }
 
   struct Task {
     RunDraw draw;
-    std::string stack;
+    const sim::StackSpec* stack;
   };
   std::vector<Task> tasks;
   for (int i = 0; i < o.runs; ++i) {
     if (i % o.shard_count != o.shard_index - 1) continue;
     const RunDraw d = drawRun(config, o.seed, i);
-    for (const std::string& stack : o.stacks) tasks.push_back({d, stack});
+    for (const sim::StackSpec& stack : o.stacks) tasks.push_back({d, &stack});
   }
 
   std::vector<json> results(tasks.size());
@@ -239,7 +255,6 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
       files.plant = perturbedPlant(nominal, t.draw, config);
       sim::LoopOptions lo;
       lo.laps = o.laps;
-      lo.stack = t.stack;
       lo.noise = o.noise;
       lo.seed = t.draw.noise_seed;
       lo.keep_log = static_cast<bool>(o.on_run);
@@ -250,20 +265,20 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
       try {
         if (config.perturbsMap()) {
           // the run's own map: its mapping errors drawn, its TRO on it (a failure is the run's)
-          sim::RaceInputs in = inputsFor(t.stack);
+          sim::RaceInputs in = inputsFor(*t.stack);
           in.map_errors = mapErrorsOf(t.draw);
           in.map_seed = t.draw.noise_seed ^ 0x6d6170u;  // "map": its own stream beside the sensors'
           sim::RaceSetup race = sim::prepareRace(in);
-          race.mpc.sqp.linearization_threads = races.at(t.stack).mpc.sqp.linearization_threads;
+          race.mpc.sqp.linearization_threads = races.at(t.stack->name).mpc.sqp.linearization_threads;
           s = sim::runOnCar(race, files, lo);
         } else {
-          s = sim::runOnCar(races.at(t.stack), files, lo);
+          s = sim::runOnCar(races.at(t.stack->name), files, lo);
         }
       } catch (const std::exception& e) {
         error = std::string("run failed: ") + e.what();
       }
-      results[k] = runJson(t.draw, t.stack, s, error);
-      if (o.on_run && error.empty()) o.on_run(t.draw.id, t.stack, s);
+      results[k] = runJson(t.draw, t.stack->name, s, error);
+      if (o.on_run && error.empty()) o.on_run(t.draw.id, t.stack->name, s);
       std::lock_guard<std::mutex> lock(report_mutex);
       ++done;
       if (progress) progress(results[k], done, static_cast<int>(tasks.size()));
@@ -289,7 +304,13 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
   settings["laps"] = o.laps;
   settings["runs"] = o.runs;
   settings["seed"] = o.seed;
-  settings["stacks"] = o.stacks;
+  json names = json::array(), specs = json::object();
+  for (const sim::StackSpec& st : o.stacks) {
+    names.push_back(st.name);
+    specs[st.name] = report::stackJson(st, races.at(st.name).track_margin_m);
+  }
+  settings["stacks"] = names;
+  settings["stack_specs"] = specs;  // each stack's LLC, aids and tuning as raced
   settings["noise"] = o.noise;
   settings["tro_solver"] = races.begin()->second.tro_settings.solver;
   settings["ranges"] = rangesJson(config);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/closed_loop/run_summary.hpp"
+#include "sim/closed_loop/stack_spec.hpp"
 #include "study/study_config.hpp"
 #include "track/track_options.hpp"
 
@@ -23,11 +24,11 @@ struct StudyOptions {
   std::string map_file;         ///< the map the stacks plan on ("": the track file)
   sim::ScoringSettings scoring;  ///< the penalties of a scored lap
   std::string tro_solver;  ///< TRO's NLP solver ("": the TRO file's)
-  double track_margin_m = track::kStackTrackMargin_m;
+  double track_margin_m = std::numeric_limits<double>::quiet_NaN();  ///< NaN: each stack's own
   double vmax_mps = std::numeric_limits<double>::infinity();
   int runs = 1;
   int laps = 1;
-  std::vector<std::string> stacks{"full"};  ///< "full" and/or "baseline", in this order
+  std::vector<sim::StackSpec> stacks;  ///< the ladder's rungs, in order (names unique)
   std::uint64_t seed = 1;
   int jobs = 1;
   int shard_index = 1, shard_count = 1;     ///< 1-based K of M: the runs i with i % M == K - 1
@@ -43,7 +44,7 @@ using StudyProgress = std::function<void(const nlohmann::json& run, int done, in
 /// Runs the study (its shard) and returns study.json. Bad input -> InputError.
 nlohmann::json runStudy(const StudyOptions& options, const StudyProgress& progress = {});
 
-/// Sorts the runs (by id, then stack in settings order) and computes `stacks` from them; the one
+/// Sorts the runs (by id, then stack in settings order) and computes `stacks` and `ladder` from them; the one
 /// place where both a study and a merge of its shards get their result, so the two are identical.
 /// tro_lap_time_s: per stack name.
 nlohmann::json assembleStudy(nlohmann::json settings, nlohmann::json runs, const nlohmann::json& tro_lap_time_s,

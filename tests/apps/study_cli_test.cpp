@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,18 +23,25 @@ using nlohmann::json;
 
 struct Result {
   int status = -1;
+  std::string out;
   std::string err;
 };
 
 std::string testName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
 
 Result sh(const std::string& cmd, int timeout_s = 120) {
+  const std::string out_file = ::testing::TempDir() + "/study_cli_out_" + testName() + ".txt";
   const std::string err_file = ::testing::TempDir() + "/study_cli_err_" + testName() + ".txt";
-  const int raw = std::system(("timeout " + std::to_string(timeout_s) + " " + cmd + " >/dev/null 2>" + err_file).c_str());
+  const int raw = std::system(
+      ("timeout " + std::to_string(timeout_s) + " " + cmd + " >" + out_file + " 2>" + err_file).c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  const auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  r.out = slurp(out_file);
+  r.err = slurp(err_file);
   return r;
 }
 
@@ -125,6 +133,44 @@ TEST(StudyCli, ShardsMergeIntoTheUnshardedStudy) {
   EXPECT_EQ(readJson(two + "/study.json").at("runs")[0].at("noise_seed"), w.at("runs")[0].at("noise_seed"));
 }
 
+TEST(StudyCli, TheLadderPairsEveryStackWithTheBaselineAndAblatesTheAids) {
+  const std::string out = dir("ladder");
+  const Result r = codrive("study --runs 1 --laps 1 --stack baseline,paper,full --ablate --seed 3 --noise off "
+                           "--mpc-config " + deterministicMpc() + " --jobs 2 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("ladder, paired against baseline"), std::string::npos) << r.out;
+  const json s = readJson(out + "/study.json");
+  const std::vector<std::string> stacks = {"baseline", "paper", "full", "full-grip_observer",
+                                           "full-adaptive_delay_shift", "full-yaw_gain_schedule"};
+  EXPECT_EQ(s.at("settings").at("stacks").get<std::vector<std::string>>(), stacks);
+  EXPECT_EQ(s.at("runs").size(), stacks.size()) << "one car, every stack";
+  const json& specs = s.at("settings").at("stack_specs");
+  EXPECT_EQ(specs.at("paper").at("llc"), "paper");
+  EXPECT_FALSE(specs.at("paper").at("aids").at("grip_observer").get<bool>());
+  EXPECT_TRUE(specs.at("full").at("aids").at("yaw_gain_schedule").get<bool>());
+  EXPECT_FALSE(specs.at("full-yaw_gain_schedule").at("aids").at("yaw_gain_schedule").get<bool>());
+  EXPECT_TRUE(specs.at("full-yaw_gain_schedule").at("aids").at("grip_observer").get<bool>());
+  EXPECT_EQ(specs.at("baseline").at("llc"), "baseline");
+  const json& ladder = s.at("ladder");
+  EXPECT_EQ(ladder.at("reference"), "baseline");
+  ASSERT_EQ(ladder.at("rungs").size(), stacks.size());
+  for (std::size_t k = 0; k < stacks.size(); ++k) {
+    const json& rung = ladder.at("rungs")[k];
+    EXPECT_EQ(rung.at("stack"), stacks[k]);
+    for (const char* key : {"runs", "completed_runs", "completion_rate", "best_lap_mean_s", "mean_lap_mean_s",
+                            "tro_lap_time_s", "vs_reference", "vs_previous"})
+      EXPECT_TRUE(rung.contains(key)) << stacks[k] << " " << key;
+    if (k == 0) continue;
+    EXPECT_EQ(rung.at("vs_reference").at("stack"), "baseline");
+    EXPECT_EQ(rung.at("vs_reference").at("cars"), 1);
+    EXPECT_EQ(rung.at("vs_previous").at("stack"), stacks[k - 1]);
+  }
+  // the paper's stack and the full one plan alike: one TRO line; the baseline's has no M_tv
+  EXPECT_EQ(s.at("stacks").at("paper").at("tro_lap_time_s"), s.at("stacks").at("full").at("tro_lap_time_s"));
+  EXPECT_GT(s.at("stacks").at("baseline").at("tro_lap_time_s").get<double>(),
+            s.at("stacks").at("full").at("tro_lap_time_s").get<double>());
+}
+
 TEST(StudyCli, BadInputIsExit2) {
   EXPECT_EQ(codrive("study --help").status, 0);
   EXPECT_EQ(codrive("study merge --help").status, 0);
@@ -132,6 +178,9 @@ TEST(StudyCli, BadInputIsExit2) {
   EXPECT_EQ(codrive("study --laps 1" + out).status, 2) << "--runs is required";
   EXPECT_EQ(codrive("study --runs 1" + out).status, 2) << "--laps is required";
   EXPECT_EQ(codrive("study --runs 1 --laps 1 --stack other" + out).status, 2);
+  EXPECT_EQ(codrive("study --runs 1 --laps 1 --stack full,,baseline" + out).status, 2);
+  EXPECT_EQ(codrive("study --runs 1 --laps 1 --stack full,full" + out).status, 2);
+  EXPECT_EQ(codrive("study --runs 1 --laps 1 --stack paper-grip_observer" + out).status, 2) << "paper has no aids";
   EXPECT_EQ(codrive("study --runs 1 --laps 1 --shard 3/2" + out).status, 2);
   EXPECT_EQ(codrive("study --runs 1 --laps 1 --shard x" + out).status, 2);
   // a bad study.yaml: its file and line

@@ -48,7 +48,8 @@ void expectError(const std::string& text, const std::string& word, int line) {
 TEST(LlcConfig, BundledFileLoadsWithItsValues) {
   const LlcConfig c = loadLlcConfig(defaultLlcConfigPath());
   EXPECT_DOUBLE_EQ(c.full.sampler.delay_shift_s, 0.06);
-  EXPECT_TRUE(c.full.adaptive_shift);
+  EXPECT_FALSE(c.full.adaptive_shift) << "an aid: the stack switches it on (config/stacks.yaml)";
+  EXPECT_FALSE(c.full.yaw_schedule.enabled) << "an aid: the stack switches it on";
   EXPECT_DOUBLE_EQ(c.full.steering_lag.configured_s, 0.066);
   EXPECT_DOUBLE_EQ(c.full.yaw.kp_nm_per_radps, 5000.0);
   EXPECT_DOUBLE_EQ(c.full.acceleration.ki_nm_per_mps, 200.0);
@@ -79,6 +80,7 @@ TEST(LlcConfig, UnsetGainsAndVehicleDataAreRejected) {
   no_yaw.yaw.kp_nm_per_radps = kUnset;
   EXPECT_THROW(Llc(no_yaw, car), InputError);
   LlcGains no_schedule = c.full;
+  no_schedule.yaw_schedule.enabled = true;  // the yaw_gain_schedule aid, with a delay no file set
   no_schedule.yaw_schedule.actuation_delay_s = kUnset;
   EXPECT_THROW(Llc(no_schedule, car), InputError);
 }

@@ -229,7 +229,8 @@ TEST(YawGainSchedule, FallsAsOneOverSpeedAboveItsSpeed) {
 }
 
 TEST(YawGainSchedule, AnOlderEstimateGivesASmallerYawMoment) {
-  const LlcGains& g = testing::bundledLlcConfig().full;
+  LlcGains g = testing::bundledLlcConfig().full;
+  g.yaw_schedule.enabled = true;  // the full stack's yaw_gain_schedule aid
   const LlcVehicle car = testing::bundledLlcVehicle();
   Llc fresh(g, car);
   Llc stale(g, car);

@@ -26,6 +26,7 @@ class MpcDefaultTrack : public ::testing::Test {
     in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
     in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
     in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
+    in.stack = sim::loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", "full");
     race_ = new sim::RaceSetup(sim::prepareRace(in));
     // No wall-clock cut-offs in tests: results must not depend on the machine's load (the
     // real-time behaviour is measured by bench_mpc).

@@ -179,18 +179,24 @@ TEST(ReportData, SimulateRunThinnedForThePage) {
   EXPECT_NEAR(page["track"]["length_m"].get<double>(), length_m, 1e-3);
 }
 
-TEST(ReportData, CompareHasBothStacksAndBothLines) {
+TEST(ReportData, CompareHasTheLadderAndOneLinePerTuning) {
   const std::string dir = tempDir("compare");
   testing::writeSyntheticRun(dir + "/full", {"full", 2});
+  testing::writeSyntheticRun(dir + "/paper", {"paper", 2});
   testing::writeSyntheticRun(dir + "/baseline", {"baseline", 2, 60.0, 14.0});
-  writeText(dir, "compare.json", R"({"track": "synthetic_circle", "tro_lap_time_s": 24.0})");
+  writeText(dir, "compare.json", R"({"track": "synthetic_circle", "tro_lap_time_s": 24.0, "paper_tro_lap_time_s": 24.0})");
   const nlohmann::json page = reportData(dir);
   EXPECT_EQ(page["kind"], "compare");
-  ASSERT_EQ(page["stacks"].size(), 2u);
-  EXPECT_EQ(page["stacks"][1]["name"], "baseline");
+  ASSERT_EQ(page["stacks"].size(), 3u);
+  EXPECT_EQ(page["stacks"][0]["name"], "baseline");
+  EXPECT_EQ(page["stacks"][1]["name"], "paper");
+  EXPECT_EQ(page["stacks"][2]["name"], "full");
+  // the paper's stack plans as the full stack does here: their TRO line is drawn once
   ASSERT_EQ(page["tro_lines"].size(), 2u);
-  EXPECT_EQ(page["tro_lines"][1]["label"], "TRO without M_tv");
-  EXPECT_EQ(page["tro_lines"][1]["stack"], "baseline");
+  EXPECT_EQ(page["tro_lines"][0]["label"], "TRO without M_tv");
+  EXPECT_EQ(page["tro_lines"][0]["stack"], "baseline");
+  EXPECT_EQ(page["tro_lines"][1]["label"], "TRO");
+  EXPECT_EQ(page["tro_lines"][1]["stack"], "full");
 }
 
 TEST(ReportData, TenLapComparePageStaysLight) {

@@ -17,13 +17,12 @@ RunSummary drive(const std::string& track_file, int laps, const std::string& sta
   in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
   in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
   in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
-  in.stack = stack;
+  in.stack = loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", stack);
   RaceSetup race = prepareRace(in);
   // no wall-clock cut-offs: the outcome must not depend on the machine's load
   race.mpc.sqp.time_limit_s = 1.0;
   LoopOptions opt;
   opt.laps = laps;
-  opt.stack = stack;
   opt.keep_log = false;
   opt.noise = true;
   const CarLoopFiles files{in.vehicle_file, std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml"};

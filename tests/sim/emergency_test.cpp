@@ -36,6 +36,7 @@ RunSummary driveWith(const LoopFaults& faults) {
   in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
   in.mpc_file = kMpcFile;
   in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
+  in.stack = loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", "full");
   RaceSetup race = prepareRace(in);
   race.mpc.sqp.time_limit_s = 1.0;  // no wall-clock cut-offs: the outcome must not depend on the load
   LoopOptions opt;

@@ -26,7 +26,7 @@ RaceSetup race(const std::string& stack) {
   in.vehicle_file = kVehicleFile;
   in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
   in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
-  in.stack = stack;
+  in.stack = loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", stack);
   RaceSetup r = prepareRace(in);
   r.mpc.sqp.time_limit_s = 1.0;  // no wall-clock cut-offs: runs compare bit for bit
   return r;
@@ -42,7 +42,6 @@ RunSummary drive(const std::string& stack, const CarParams& plant, const std::st
                  bool noise = false) {
   LoopOptions opt;
   opt.laps = 1;
-  opt.stack = stack;
   opt.noise = noise;
   opt.max_time_s = t_s;
   return runOnCar(preparedRace(stack), {vehicle_file, kLlcFile, plant}, opt);
@@ -55,8 +54,8 @@ CarParams carWithUnstamped(double unstamped_s) {
 }
 
 TEST(EstimateStamp, TheFullStacksLlcSeesOnlyTheLatencyTheStampShows) {
+  ASSERT_TRUE(loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", "full").aids.adaptive_delay_shift);
   const control::LlcGains& llc = codrive::testing::bundledLlcConfig().full;
-  ASSERT_TRUE(llc.adaptive_shift);
   for (const double unstamped_s : {0.0, 0.005, 0.01}) {
     const CarParams car = carWithUnstamped(unstamped_s);
     const double visible_s = car.delays.sensors_s - unstamped_s;

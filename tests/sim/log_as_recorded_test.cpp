@@ -27,6 +27,7 @@ RunSummary driveRecorded(bool noise) {
   in.vehicle_file = kRecordedVehicleFile;
   in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
   in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
+  in.stack = loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", "full");
   RaceSetup race = prepareRace(in);
   race.mpc.sqp.time_limit_s = 1.0;  // no wall-clock cut-offs
   CarParams car = loadCarParams(kRecordedVehicleFile);

@@ -17,6 +17,7 @@ TEST_P(FullStackOnAMappingRunsMap, DrivesTenLapsWithoutAnOffCourse) {
   in.vehicle_file = test::vehiclePath();
   in.mpc_file = test::dataPath("config/mpc.yaml");
   in.tro_file = test::dataPath("config/tro.yaml");
+  in.stack = loadStack(test::dataPath("config/stacks.yaml"), "full");
   in.map_errors = {0.15, 0.15, 0.10, 2};  // the mapping run: noise, 15 % missed, 10 % twice, 2 colours wrong
   in.map_seed = 1;
   const RaceSetup race = prepareRace(in);

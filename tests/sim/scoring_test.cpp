@@ -35,6 +35,7 @@ RunSummary drive(const std::string& world, const std::string& map, int laps) {
   in.vehicle_file = test::vehiclePath();
   in.mpc_file = test::dataPath("config/mpc.yaml");
   in.tro_file = test::dataPath("config/tro.yaml");
+  in.stack = loadStack(test::dataPath("config/stacks.yaml"), "full");
   const RaceSetup race = prepareRace(in);
   LoopOptions lo;
   lo.laps = laps;

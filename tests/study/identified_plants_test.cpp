@@ -65,6 +65,7 @@ TEST(IdentifiedPlants, FullStackRacesEachOnItsOwnIdentifiedModel) {
       in.vehicle_file = vehicle;
       in.mpc_file = kRoot + "/config/mpc.yaml";
       in.tro_file = kRoot + "/config/tro.yaml";
+      in.stack = sim::loadStack(kRoot + "/config/stacks.yaml", "full");
       sim::RaceSetup race = sim::prepareRace(in);
       race.mpc.sqp.time_limit_s = 1.0;  // the outcome must not depend on the machine's load
       sim::LoopOptions opt;

@@ -36,18 +36,21 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
   const model::VehicleParams& p = race.vehicle;
-  const bool baseline = opt.stack == "baseline";
-  checkRaceStack(race, opt.stack);
+  const StackSpec& stack = race.stack;
+  const bool baseline = stack.baseline_llc;
   const MpcDelayMode mpc_mode = parseMpcDelayMode(opt.mpc_delay);
 
   // the plant: the vehicle file's sim: section, or a perturbed car (a study). The plant side alone
   // reads it: the stack knows its own settings and what its messages carry (the estimate's stamp)
   CarParams car_params = files.plant ? *files.plant : loadCarParams(files.vehicle_file);
   car_params.sensors.noise_enabled = opt.noise;
-  const control::LlcConfig llc_config = control::loadLlcConfig(files.llc_file);
+  control::LlcConfig llc_config = control::loadLlcConfig(files.llc_file);
+  // codrive's aids beyond the paper, as the stack has them
+  llc_config.full.adaptive_shift = stack.aids.adaptive_delay_shift;
+  llc_config.full.yaw_schedule.enabled = stack.aids.yaw_gain_schedule;
   const control::LlcVehicle nominal = control::llcVehicleFrom(p);  // what the controllers know of the car
   planning::MpcSettings mpc_settings = race.mpc;
-  mpc_settings.torque_vectoring = !baseline;
+  mpc_settings.torque_vectoring = stack.torque_vectoring;
   const double mpc_period_s = 1.0 / mpc_settings.rate_hz;
   // the baseline holds each first input for one MPC period and plans from the state predicted
   // from the estimate's stamp to when the plan acts; the full LLC up-samples and shifts the
@@ -75,10 +78,10 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   FaultInjector<PlanMessage> plan_fault(plan_raw, links.plan, opt.faults.plan);
   EstimatorComponent estimator(car_params.sensors, opt.seed, car_params.delays.sensors_unstamped_s, links.sensors,
                                opt.faults.estimate ? estimate_raw : links.estimate);
-  // the grip correction is the full stack's: the paper's baseline plans with the model as it is
+  // the grip correction is an aid: the paper's stacks plan with the model as it is
   planning::GripCorrectionSettings grip = race.grip;
-  grip.braking.enabled = grip.braking.enabled && !baseline;
-  grip.lateral.enabled = grip.lateral.enabled && !baseline;
+  grip.braking.enabled = grip.braking.enabled && stack.aids.grip_observer;
+  grip.lateral.enabled = grip.lateral.enabled && stack.aids.grip_observer;
   MpcComponent mpc(p, mpc_settings, race.line, race.track, links.estimate, opt.faults.plan ? plan_raw : links.plan,
                    latency, grip);
   SafetyComponent safety(p, race.emergency, race.track, {race.track_margin_m, p.corner_length_m, p.corner_width_m},
@@ -121,7 +124,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
 
   const double t_end = executor.run(t_max + 1.0);
 
-  sum.stack = opt.stack;
+  sum.stack = stack.name;
   sum.track = race.track_name;
   sum.map = race.track->mapReport();
   sum.plant = "car";

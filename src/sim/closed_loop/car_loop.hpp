@@ -2,10 +2,11 @@
 // The full closed loop on the four-wheel simulator, multi-rate as on the car:
 //   MPC-Curv 40 Hz -> LLC 200 Hz -> motor controller with traction control 1 kHz -> car 1 kHz,
 // the controllers seeing the estimator's delayed, noisy state; a safety layer hands the LLC a
-// stop when the MPC fails, plans to leave the track or the estimate is not finite. stack
-// "baseline" is the paper's baseline (vazquez2020): TRO and MPC-Curv without M_tv, the MPC
-// starting from the state predicted from the estimate's stamp over the stack's computation time,
-// and the steering-based LLC holding the MPC's first input until the next solve. Only the plant
+// stop when the MPC fails, plans to leave the track or the estimate is not finite. The race's
+// stack (RaceSetup::stack, config/stacks.yaml) chooses the LLC, torque vectoring and the aids:
+// the baseline LLC is the paper's baseline's (vazquez2020): the MPC starting from the state
+// predicted from the estimate's stamp over the stack's computation time, and the steering-based
+// LLC holding the MPC's first input until the next solve. Only the plant
 // side reads the vehicle file's sim: section; the controllers know their own files and what the
 // messages carry.
 //

@@ -18,7 +18,6 @@ struct LoopFaults {
 
 struct LoopOptions {
   int laps = 5;                  ///< lap 1 from standstill, then flying laps
-  std::string stack = "full";    ///< "full" or "baseline"
   bool noise = true;             ///< sensor noise (the car plant)
   std::uint64_t seed = 1;
   bool keep_log = true;

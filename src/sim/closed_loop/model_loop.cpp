@@ -50,14 +50,13 @@ PlanarState rk4(const model::VehicleParams& p, const model::LowSpeedBlend& blend
 RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
-  checkRaceStack(race, opt.stack);
   const model::VehicleParams& p = race.vehicle;
   planning::MpcSettings mpc_settings = race.mpc;
-  mpc_settings.torque_vectoring = opt.stack != "baseline";
+  mpc_settings.torque_vectoring = race.stack.torque_vectoring;
   planning::MpcCurv mpc(p, mpc_settings, race.line, race.track);
 
   RunSummary sum;
-  sum.stack = opt.stack;
+  sum.stack = race.stack.name;
   sum.track = race.track_name;
   sum.map = race.track->mapReport();
   sum.plant = "model";

@@ -1,5 +1,6 @@
 #include "sim/closed_loop/race_setup.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "core/error.hpp"
@@ -20,8 +21,9 @@ track::ReferencePath stackTrack(const RaceInputs& in, const track::TrackOptions&
 }  // namespace
 
 RaceSetup prepareRace(const RaceInputs& in) {
+  if (in.stack.name.empty()) throw std::invalid_argument("prepareRace: no stack given (loadStack)");
   RaceSetup r;
-  r.planning_grip_1 = planning::loadPlanningGrip(in.mpc_file).forStack(in.stack);  // throws on an unknown stack
+  r.planning_grip_1 = in.stack.planning_grip_1;
   r.stack = in.stack;
   r.vehicle = planning::withPlanningGrip(model::loadVehicleParams(in.vehicle_file), r.planning_grip_1);
   r.mpc = planning::loadMpcSettings(in.mpc_file);
@@ -29,26 +31,21 @@ RaceSetup prepareRace(const RaceInputs& in) {
   r.emergency = planning::loadEmergencySettings(in.mpc_file, r.mpc.reinit_after_failures);
   r.grip = planning::loadGripObserverSettings(in.mpc_file);
   track::TrackOptions opt;
-  opt.safety_margin_m = in.track_margin_m;
+  opt.safety_margin_m = std::isnan(in.track_margin_m) ? in.stack.track_margin_m : in.track_margin_m;
   r.world = loadWorld(in.track_file);
   r.track = std::make_shared<const track::ReferencePath>(stackTrack(in, opt));
   r.track_name = r.track->name();
-  r.track_margin_m = in.track_margin_m;
+  r.track_margin_m = opt.safety_margin_m;
   r.track_options = opt;
   planning::TroSettings tro = planning::loadTroSettings(in.tro_file);
   tro.vmax_mps = in.vmax_mps;
-  tro.torque_vectoring = in.stack != "baseline";
+  tro.torque_vectoring = in.stack.torque_vectoring;
   if (!in.tro_solver.empty()) tro.solver = in.tro_solver;
   r.tro_settings = tro;
   r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
   if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + planning::troFailureText(r.tro));
   r.line = planning::makeRaceline(r.tro, *r.track);
   return r;
-}
-
-void checkRaceStack(const RaceSetup& race, const std::string& stack) {
-  if (!race.stack.empty() && race.stack != stack)
-    throw std::invalid_argument("a " + race.stack + " stack's race driven by the " + stack + " stack");
 }
 
 }  // namespace codrive::sim

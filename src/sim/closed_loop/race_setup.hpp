@@ -2,6 +2,7 @@
 // Everything a closed-loop run needs before the car moves: track, planning model, the TRO line
 // (offline), the racing line as MPC-Curv's reference path, and the MPC tuning.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "planning/mpc_settings.hpp"
 #include "planning/planning_grip.hpp"
 #include "planning/raceline.hpp"
+#include "sim/closed_loop/stack_spec.hpp"
 #include "sim/closed_loop/world.hpp"
 #include "track/map_errors.hpp"
 #include "track/track_options.hpp"
@@ -29,22 +31,24 @@ struct RaceInputs {
   std::string vehicle_file;
   std::string mpc_file;
   std::string tro_file;  ///< TRO tuning (config/tro.yaml)
-  double track_margin_m = track::kStackTrackMargin_m;  ///< room kept free at each edge
+  /// Room kept free at each edge [m]; NaN: the stack's own (StackSpec::track_margin_m).
+  double track_margin_m = std::numeric_limits<double>::quiet_NaN();
   double vmax_mps = 1e9;
   double ds_m = kTroDs_m;
-  /// "full" or "baseline": the baseline's TRO has no M_tv; each plans with its own share of the
-  /// model's grip (planning_grip: of the MPC file)
-  std::string stack = "full";
+  /// The stack that races (loadStack from config/stacks.yaml): whether its TRO has M_tv, the
+  /// share of the model's grip it plans with, its margin. Required (a stack without a name is
+  /// std::invalid_argument).
+  StackSpec stack;
   std::string tro_solver;  ///< TRO's NLP solver, codrive or ipopt ("": the TRO file's solver.name)
 };
 
 struct RaceSetup {
-  std::string stack;                  ///< whose line and planning model these are
+  StackSpec stack;                    ///< whose line and planning model these are
   std::string track_name;
   double track_margin_m = 0.0;
   track::TrackOptions track_options;  ///< how the track file became the track
   planning::TroSettings tro_settings; ///< the TRO's, as solved
-  double planning_grip_1 = 1.0;        ///< the stack's share of the model's grip (planning_grip:)
+  double planning_grip_1 = 1.0;        ///< the stack's share of the model's grip
   model::VehicleParams vehicle;        ///< the planning model, its lambda scaled by that share
   std::shared_ptr<const track::ReferencePath> track;      ///< the stack's map: centre line, widths less margin
   World world;                                            ///< where the car drives: the true track and cones
@@ -52,14 +56,11 @@ struct RaceSetup {
   planning::Raceline line;
   planning::MpcSettings mpc;
   planning::EmergencySettings emergency;  ///< the safety layer's (emergency: of the MPC file)
-  planning::GripCorrectionSettings grip;  ///< the full stack's grip correction (grip_observer:)
+  planning::GripCorrectionSettings grip;  ///< the grip observer's tuning (grip_observer:), used by a
+                                          ///< stack with that aid
 };
 
 /// Loads and solves TRO. Bad input -> InputError; a failed TRO -> std::runtime_error.
 RaceSetup prepareRace(const RaceInputs& in);
-
-/// A race is prepared for one stack (its line, its planning grip): driving it with the other
-/// stack -> std::invalid_argument.
-void checkRaceStack(const RaceSetup& race, const std::string& stack);
 
 }  // namespace codrive::sim
