@@ -102,17 +102,32 @@ emergency:              # the safety layer: when it takes MPC-Curv's place, and 
   gain_n_radpm: 0.15        # steering per metre off the centre line (about 1 s to halve it at 10 m/s)
   gain_mu_1: 0.8            # steering per radian of heading error to the centre line
 
-grip_observer:          # the full stack's online correction of the model's grip: where the plan or
-                        # the car is near the limit, planned against measured. A car that brakes
-                        # less than planned gets a larger rho_long (planned to brake earlier instead
-                        # of arriving too fast), one that corners less (its yaw rate below the plan's
-                        # while the steering follows) a smaller lambda. Never more grip than the
-                        # model's; the baseline plans with the model as it is
-  memory_s: 6.0             # forgetting time: the last few braking zones and corners
-  min_weight_s: 0.5         # active time before a correction counts (one braking zone)
+grip_observer:          # online correction of the model's grip from the IMU (aid grip_observer of
+                        # config/stacks.yaml): where the plan or the car is near the plan's limit,
+                        # the acceleration planned against the one measured. A car that falls short
+                        # gets a smaller lambda (combined) or a larger rho_long (braking); one that
+                        # follows earns grip back, never more than the model's
+  memory_s: 3.0             # forgetting time of the sums: the last two or three corners, so a wet
+                            # patch or a drying line shows within a few corners
+  min_weight_s: 0.5         # counted time before the factor moves (one braking zone or corner)
+  active_share_1: 0.8       # a tick counts where planned or measured exceeds 80 % of the plan's own
+                            # limit at the speed (lambda D F_N / m): the plan uses its grip there
+  dead_band_1: 0.06         # short of the plan by more than 6 %: the factor rises to what the car
+                            # did. Below it lie the response's lag and the IMU's noise on a healthy
+                            # car (planned over measured on the nominal car: median 0.98, 95th
+                            # percentile 1.03 over 3 s windows)
+  recovery_per_s: 0.08      # the car following its plan: the factor falls 8 % per counted second, so
+                            # a cautious start is back at the model's grip within a dry lap (8-10 s
+                            # near the limit on a 24 s lap); a plan probes a wet car's limit by up
+                            # to about 14 % before the shortfall shows. Tuned on FSG 2019, FSG 2023
+                            # and the default circuit at 0 %, -20 % and -35 % friction (slower
+                            # recovery or a shorter memory: 0.1-0.5 s slower dry laps, no safer wet)
+  cautious_start_share_1: 0.7  # aid cautious_start: the first corners at 70 % of the model's grip
+                            # (a surface nothing is known of: 35 % less friction leaves the car about
+                            # 0.8 of its own limit at this share)
   braking:                  # planned against measured deceleration -> rho_long x factor
-    active_above_mps2: 12.0 # planned or measured braking above this: two thirds of the limit
-    max_factor_1: 1.5       # at most a third less planned longitudinal force
-  lateral:                  # planned against measured |v_x r| -> lambda / factor
-    active_above_mps2: 12.0 # planned or measured cornering above this
-    max_factor_1: 1.15      # at most 13 % less planned grip: beyond it the car is not the model's
+    max_factor_1: 2.0       # at most half the planned longitudinal force: braking on a track 35 %
+                            # less grippy, where traction control holds the wheels off the peak
+  lateral:                  # planned against measured combined acceleration -> lambda / factor
+    max_factor_1: 1.6       # at most 38 % less planned grip: a track 35 % less grippy than the
+                            # model's, with the combined-slip loss that comes with it

@@ -11,24 +11,24 @@
 
 baseline:                  # the paper's baseline: no M_tv, the earlier LLC
   llc: baseline
-  aids: {grip_observer: false, adaptive_delay_shift: false, yaw_gain_schedule: false}
+  aids: {grip_observer: false, adaptive_delay_shift: false, yaw_gain_schedule: false, cautious_start: false}
   planning_grip_1: 1.0
   track_margin_m: 0.6
 
 paper:                     # the paper's full stack, exactly: fixed 60 ms delay shift, fixed yaw
   llc: paper               # gain 5000 N m s (config/llc.yaml full:), as tuned for the nominal car
-  aids: {grip_observer: false, adaptive_delay_shift: false, yaw_gain_schedule: false}
+  aids: {grip_observer: false, adaptive_delay_shift: false, yaw_gain_schedule: false, cautious_start: false}
   planning_grip_1: 0.97
   track_margin_m: 0.6
 
 full:                      # the paper's full stack with codrive's aids
   llc: paper
-  aids: {grip_observer: true, adaptive_delay_shift: true, yaw_gain_schedule: true}
+  aids: {grip_observer: true, adaptive_delay_shift: true, yaw_gain_schedule: true, cautious_start: true}
   planning_grip_1: 0.97
   track_margin_m: 0.6
 
 baseline+aids:             # the baseline with the aids it can have (the grip observer is MPC-level;
   llc: baseline            # the other two adapt the paper's LLC, which the baseline does not have)
-  aids: {grip_observer: true, adaptive_delay_shift: false, yaw_gain_schedule: false}
+  aids: {grip_observer: true, adaptive_delay_shift: false, yaw_gain_schedule: false, cautious_start: true}
   planning_grip_1: 1.0
   track_margin_m: 0.6

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.hpp"
 #include "core/yaml_strict.hpp"
 
 namespace codrive::planning {
@@ -14,10 +15,12 @@ GripCorrectionSettings loadGripObserverSettings(const std::string& path) {
   common.enabled = true;  // the file holds the tuning; a stack switches it (config/stacks.yaml aids)
   common.memory_s = g.number("memory_s", 0.01, 1000.0);
   common.min_weight_s = g.number("min_weight_s", 0.0, 100.0);
+  common.active_share_1 = g.number("active_share_1", 0.1, 1.0);
+  common.dead_band_1 = g.number("dead_band_1", 0.0, 1.0);
+  common.recovery_per_s = g.number("recovery_per_s", 0.0, 10.0);
   auto direction = [&](const char* key) {
     GripObserverSettings s = common;
     auto d = g.section(key);
-    s.active_above_mps2 = d.number("active_above_mps2", 0.1, 100.0);
     s.max_factor_1 = d.number("max_factor_1", 1.0, 10.0);
     d.finish();
     return s;
@@ -25,6 +28,12 @@ GripCorrectionSettings loadGripObserverSettings(const std::string& path) {
   GripCorrectionSettings s;
   s.braking = direction("braking");
   s.lateral = direction("lateral");
+  const double share = g.number("cautious_start_share_1", 0.1, 1.0);
+  s.cautious_start_factor_1 = 1.0 / share;
+  if (s.cautious_start_factor_1 > s.lateral.max_factor_1)
+    throw InputError(path, g.lineOf("cautious_start_share_1"),
+                     "grip_observer.cautious_start_share_1 below 1 / lateral.max_factor_1: a start the factor "
+                     "could never hold");
   g.finish();
   for (const char* other : {"horizon", "cost", "soft_constraints", "low_speed", "solver", "emergency"})
     if (root.has(other)) root.skip(other);
@@ -32,32 +41,50 @@ GripCorrectionSettings loadGripObserverSettings(const std::string& path) {
   return s;
 }
 
-GripObserver::GripObserver(const GripObserverSettings& settings) : settings_(settings) {}
-
-void GripObserver::reset() {
-  planned_ = achieved_ = weight_s_ = 0.0;
-  factor_ = 1.0;
+double gripLimit_mps2(const model::VehicleParams& p, double vx_mps) {
+  const double fn_n = p.mass_kg * model::VehicleParams::kGravity_mps2 + p.lift_coeff_ns2pm2 * vx_mps * vx_mps;
+  const double l = p.wheelbase_m();
+  const double d = (p.tyre_front.d_1 * p.lr_m + p.tyre_rear.d_1 * p.lf_m) / l;  // load-weighted peak
+  return p.ellipse_lambda * d * fn_n / p.mass_kg;
 }
 
-void GripObserver::update(double dt_s, double planned_mps2, double measured_mps2) {
+GripObserver::GripObserver(const GripObserverSettings& settings) : settings_(settings) { reset(); }
+
+void GripObserver::reset() {
+  planned_ = planned_model_ = achieved_ = weight_s_ = 0.0;
+  factor_ = settings_.enabled ? std::clamp(settings_.start_factor_1, 1.0, settings_.max_factor_1) : 1.0;
+}
+
+void GripObserver::update(double dt_s, double planned_mps2, double measured_mps2, double plan_limit_mps2) {
   if (!settings_.enabled || !std::isfinite(dt_s) || dt_s <= 0.0 || !std::isfinite(planned_mps2) ||
-      !std::isfinite(measured_mps2))
+      !std::isfinite(measured_mps2) || !std::isfinite(plan_limit_mps2))
     return;
-  const double keep = std::exp(-std::min(dt_s, 1.0) / settings_.memory_s);
+  dt_s = std::min(dt_s, 1.0);
+  const double keep = std::exp(-dt_s / settings_.memory_s);
   planned_ *= keep;
+  planned_model_ *= keep;
   achieved_ *= keep;
   weight_s_ *= keep;
   // the window holds every tick where the plan or the car is near the limit, so a response that
   // lags the plan counts its ramp out as well as its ramp in
   const double planned = std::max(planned_mps2, 0.0), achieved = std::max(measured_mps2, 0.0);
-  if (planned > settings_.active_above_mps2 || achieved > settings_.active_above_mps2) {
+  const double active_above = settings_.active_share_1 * plan_limit_mps2;
+  const bool counts = planned > active_above || achieved > active_above;
+  if (counts) {
     planned_ += planned * dt_s;
+    planned_model_ += planned * factor_ * dt_s;
     achieved_ += achieved * dt_s;
     weight_s_ += dt_s;
   }
-  if (weight_s_ < settings_.min_weight_s) return;
-  const double ratio = planned_ / std::max(achieved_, planned_ / settings_.max_factor_1);
-  factor_ = std::clamp(ratio, 1.0, settings_.max_factor_1);
+  if (weight_s_ < settings_.min_weight_s || !counts) return;
+  // planned over achieved as the plans were made: the car's shortfall. Against the factor the
+  // plans were made with, not the one in force: the window holds plans of earlier factors
+  const double shortfall = planned_ / std::max(achieved_, 1e-9 * planned_);
+  if (shortfall > 1.0 + settings_.dead_band_1)
+    factor_ = planned_model_ / std::max(achieved_, planned_model_ / settings_.max_factor_1);  // plan what it did
+  else
+    factor_ *= std::exp(-settings_.recovery_per_s * dt_s);  // following it: probe for more
+  factor_ = std::clamp(factor_, 1.0, settings_.max_factor_1);
 }
 
 }  // namespace codrive::planning

@@ -50,6 +50,18 @@ void MpcCurv::setGripFactors(double braking_1, double lateral_1) {
   vehicle_.ellipse_lambda = lambda_nominal_1_ / atLeastOne(lateral_1);
 }
 
+double MpcCurv::terminalSpeed_mps(double v_line_mps) const {
+  // The line was optimised with the nominal grip; with a share q of it, a corner taken at the
+  // limit, kappa v^2 = lambda D (g + c v^2) with c = C_l / m, is taken at
+  // v'^2 = q g v^2 / (g + (1 - q) c v^2). Where the line is not at the limit this is slower than
+  // needed: only while the observer finds the car short of grip.
+  const double q = (vehicle_.ellipse_lambda / lambda_nominal_1_) * (rho_long_nominal_1_ / vehicle_.ellipse_rho_long);
+  if (q >= 1.0) return v_line_mps;
+  const double g = model::VehicleParams::kGravity_mps2, c = vehicle_.lift_coeff_ns2pm2 / vehicle_.mass_kg;
+  const double v2 = v_line_mps * v_line_mps;
+  return std::sqrt(q * g * v2 / (g + (1.0 - q) * c * v2));
+}
+
 void MpcCurv::reset() {
   have_solution_ = false;
   rolling_ = false;
@@ -136,7 +148,7 @@ void MpcCurv::setPathData(const MpcEstimate& e) {
     s_pred_[k + 1] = s + sdot * dt;
   }
   const double s_end = s_pred_[n];
-  problem_.setTerminalSpeed(v_ref_.at(s_end));
+  problem_.setTerminalSpeed(terminalSpeed_mps(v_ref_.at(s_end)));
   problem_.setTerminalWidths(track_->widthLeft(s_end), track_->widthRight(s_end));
   problem_.setTerminalOffset(n_ref_.at(s_end));
 }

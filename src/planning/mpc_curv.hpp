@@ -57,6 +57,9 @@ class MpcCurv {
   /// (GripObserver): the friction ellipse's rho_long times `braking_1`, its lambda divided by
   /// `lateral_1`.
   void setGripFactors(double braking_1, double lateral_1);
+  /// The terminal speed for the line's v_line_mps with the grip factors in force (the line's own
+  /// at the model's grip).
+  double terminalSpeed_mps(double v_line_mps) const;
 
   const MpcPlan& plan() const { return plan_; }
   const track::ReferencePath& track() const { return *track_; }

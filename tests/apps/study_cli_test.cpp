@@ -141,7 +141,8 @@ TEST(StudyCli, TheLadderPairsEveryStackWithTheBaselineAndAblatesTheAids) {
   EXPECT_NE(r.out.find("ladder, paired against baseline"), std::string::npos) << r.out;
   const json s = readJson(out + "/study.json");
   const std::vector<std::string> stacks = {"baseline", "paper", "full", "full-grip_observer",
-                                           "full-adaptive_delay_shift", "full-yaw_gain_schedule"};
+                                           "full-adaptive_delay_shift", "full-yaw_gain_schedule",
+                                           "full-cautious_start"};
   EXPECT_EQ(s.at("settings").at("stacks").get<std::vector<std::string>>(), stacks);
   EXPECT_EQ(s.at("runs").size(), stacks.size()) << "one car, every stack";
   const json& specs = s.at("settings").at("stack_specs");

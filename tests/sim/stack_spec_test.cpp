@@ -81,7 +81,12 @@ TEST(StackSpec, AnAblationIsTheStackWithoutOneAid) {
   ASSERT_EQ(ablated.size(), std::size(kAidNames));
   for (std::size_t k = 0; k < ablated.size(); ++k) {
     EXPECT_EQ(ablated[k].name, std::string("full-") + kAidNames[k]);
-    for (const char* aid : kAidNames) EXPECT_EQ(aidOn(ablated[k].aids, aid), aid != std::string(kAidNames[k])) << aid;
+    const std::string off = kAidNames[k];
+    for (const std::string aid : kAidNames) {
+      // the cautious start rides on the grip observer: without it, it goes too
+      const bool needs_off = aid == off || (off == "grip_observer" && aid == "cautious_start");
+      EXPECT_EQ(aidOn(ablated[k].aids, aid), !needs_off) << off << ": " << aid;
+    }
     EXPECT_EQ(ablated[k].planning_grip_1, full.planning_grip_1) << "an ablation keeps the stack's tuning";
     EXPECT_TRUE(plansAlike(ablated[k], full));
   }
@@ -116,6 +121,11 @@ TEST(StackSpec, BadFilesNameTheirLine) {
   path = editedFile("{grip_observer: false, adaptive_delay_shift: false", "{grip_observer: false, adaptive_delay_shift: true",
                     line);
   expectRefused(path, line, "baseline LLC");
+  // a cautious start nothing would raise
+  path = editedFile("{grip_observer: false, adaptive_delay_shift: false, yaw_gain_schedule: false, cautious_start: false}",
+                    "{grip_observer: false, adaptive_delay_shift: false, yaw_gain_schedule: false, cautious_start: true}",
+                    line);
+  expectRefused(path, line, "cautious_start needs grip_observer");
   path = editedFile("  track_margin_m: 0.6\n", "", line);
   expectRefused(path, line - 3, "track_margin_m");  // a missing key: its section's first line
 }

@@ -82,6 +82,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   planning::GripCorrectionSettings grip = race.grip;
   grip.braking.enabled = grip.braking.enabled && stack.aids.grip_observer;
   grip.lateral.enabled = grip.lateral.enabled && stack.aids.grip_observer;
+  if (stack.aids.cautious_start) grip.lateral.start_factor_1 = grip.cautious_start_factor_1;
   MpcComponent mpc(p, mpc_settings, race.line, race.track, links.estimate, opt.faults.plan ? plan_raw : links.plan,
                    latency, grip);
   SafetyComponent safety(p, race.emergency, race.track, {race.track_margin_m, p.corner_length_m, p.corner_width_m},

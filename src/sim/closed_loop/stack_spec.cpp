@@ -16,6 +16,7 @@ bool& aidSwitch(StackAids& aids, const std::string& aid) {
   if (aid == "grip_observer") return aids.grip_observer;
   if (aid == "adaptive_delay_shift") return aids.adaptive_delay_shift;
   if (aid == "yaw_gain_schedule") return aids.yaw_gain_schedule;
+  if (aid == "cautious_start") return aids.cautious_start;
   throw std::invalid_argument("unknown aid '" + aid + "'");
 }
 
@@ -48,6 +49,9 @@ std::vector<StackSpec> loadStacks(const std::string& path) {
       throw InputError(path, st.lineOf("aids"),
                        "'" + s.name + "': the baseline LLC has no delay shift and a fixed yaw gain; "
                        "adaptive_delay_shift and yaw_gain_schedule need llc: paper");
+    if (s.aids.cautious_start && !s.aids.grip_observer)
+      throw InputError(path, st.lineOf("aids"),
+                       "'" + s.name + "': cautious_start needs grip_observer (nothing else raises the grip it starts with)");
     // above 1 would promise grip the identified model does not have
     s.planning_grip_1 = st.number("planning_grip_1", 0.5, 1.0);
     s.track_margin_m = st.number("track_margin_m", 0.0, 5.0);
@@ -76,6 +80,7 @@ StackSpec loadStack(const std::string& path, const std::string& name) {
 
 StackSpec withoutAid(StackSpec stack, const std::string& aid) {
   aidSwitch(stack.aids, aid) = false;
+  if (aid == "grip_observer") stack.aids.cautious_start = false;
   stack.name += "-" + aid;
   return stack;
 }

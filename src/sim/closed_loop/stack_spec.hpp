@@ -13,11 +13,15 @@ struct StackAids {
   bool grip_observer = false;         ///< MPC-Curv's online correction of the model's grip
   bool adaptive_delay_shift = false;  ///< the LLC's delay shift follows the measured delays
   bool yaw_gain_schedule = false;     ///< the LLC's yaw gain falls with latency and speed
-  bool any() const { return grip_observer || adaptive_delay_shift || yaw_gain_schedule; }
+  /// the first corners at a share of the model's grip, raised by the grip observer as the car
+  /// shows it follows (a surface nothing is known of); needs grip_observer
+  bool cautious_start = false;
+  bool any() const { return grip_observer || adaptive_delay_shift || yaw_gain_schedule || cautious_start; }
 };
 
 /// The aids' names as the configuration and `study --ablate` write them.
-inline constexpr const char* kAidNames[] = {"grip_observer", "adaptive_delay_shift", "yaw_gain_schedule"};
+inline constexpr const char* kAidNames[] = {"grip_observer", "adaptive_delay_shift", "yaw_gain_schedule",
+                                            "cautious_start"};
 
 struct StackSpec {
   std::string name;                ///< e.g. "full"; names a stack's outputs
@@ -44,7 +48,8 @@ bool aidOn(const StackAids& aids, const std::string& aid);
 std::vector<StackSpec> loadStacks(const std::string& path);
 /// The stack `name` of the file (InputError naming the file and its stacks when absent).
 StackSpec loadStack(const std::string& path, const std::string& name);
-/// `stack` without `aid`, named "<stack>-<aid>" (study --ablate).
+/// `stack` without `aid`, named "<stack>-<aid>" (study --ablate); without the grip observer also
+/// without the cautious start that it raises.
 StackSpec withoutAid(StackSpec stack, const std::string& aid);
 /// The stacks `stack` without each of its aids in turn (empty when it has none).
 std::vector<StackSpec> ablations(const StackSpec& stack);

@@ -22,14 +22,19 @@ MpcComponent::MpcComponent(const model::VehicleParams& vehicle, const planning::
       estimate_(estimate),
       plan_link_(plan),
       braking_grip_(grip.braking),
-      lateral_grip_(grip.lateral) {}
+      lateral_grip_(grip.lateral) {
+  // a cautious start plans the first corners with less grip already
+  mpc_.setGripFactors(braking_grip_.factor(), lateral_grip_.factor());
+}
 
 namespace {
 
-/// What a sent plan predicted for time t_s: its a_x and its v_x r (NaN outside it).
+/// What a sent plan predicted for time t_s: its a_x, its v_x r (the lateral acceleration of a
+/// steady corner) and its v_x (NaN outside it).
 struct PlannedAcceleration {
   double ax_mps2 = std::numeric_limits<double>::quiet_NaN();
   double vr_mps2 = std::numeric_limits<double>::quiet_NaN();
+  double vx_mps = std::numeric_limits<double>::quiet_NaN();
 };
 PlannedAcceleration plannedAt(const TargetTrajectory& t, double t_s) {
   const std::size_t n = t.t_s.size();
@@ -38,7 +43,7 @@ PlannedAcceleration plannedAt(const TargetTrajectory& t, double t_s) {
       static_cast<std::size_t>(std::upper_bound(t.t_s.begin(), t.t_s.end(), t_s) - t.t_s.begin()), n - 1);
   const double w = (t_s - t.t_s[i - 1]) / (t.t_s[i] - t.t_s[i - 1]);
   auto at = [&](const std::vector<double>& v) { return (1.0 - w) * v[i - 1] + w * v[i]; };
-  return {at(t.ax_mps2), at(t.vx_mps) * at(t.r_radps)};
+  return {at(t.ax_mps2), at(t.vx_mps) * at(t.r_radps), at(t.vx_mps)};
 }
 
 }  // namespace
@@ -84,8 +89,14 @@ void MpcComponent::step(double t_s) {
     // what the plan in force predicted for the estimate's time, against what the car did then
     const PlannedAcceleration planned = plannedAt(message_.targets, est->t_s);
     const double dt_s = t_s - t_last_s_;
-    braking_grip_.update(dt_s, -planned.ax_mps2, -est->ax_mps2);
-    lateral_grip_.update(dt_s, std::abs(planned.vr_mps2), std::abs(est->vx_mps * est->r_radps));
+    // the plans' limits at the speed, with the factors they were made with: lambda / the overall
+    // factor for the combined acceleration, and of it the braking factor's share for braking
+    const double overall_limit = planning::gripLimit_mps2(vehicle_, planned.vx_mps) / lateral_grip_.factor();
+    braking_grip_.update(dt_s, -planned.ax_mps2, -est->ax_mps2, overall_limit / braking_grip_.factor());
+    // the IMU's combined acceleration, not v_x r: the yaw loop holds r on the plan's while a car
+    // short of grip slides wide
+    lateral_grip_.update(dt_s, std::hypot(planned.ax_mps2, planned.vr_mps2), std::hypot(est->ax_mps2, est->ay_mps2),
+                         overall_limit);
     mpc_.setGripFactors(braking_grip_.factor(), lateral_grip_.factor());
   }
   t_last_s_ = t_s;
