@@ -113,6 +113,7 @@ struct SafetyAlone : ::testing::Test {
     const Eigen::Vector2d p = track->position(5.0);
     const double psi = track->heading(5.0);
     VehicleState x;
+    x.t_s = t;  // stamped now: the safety layer takes an estimate that stops coming over
     x.x_m = p.x() - std::sin(psi) * n_m;
     x.y_m = p.y() + std::cos(psi) * n_m;
     x.psi_rad = psi;
@@ -148,10 +149,17 @@ TEST_F(SafetyAlone, JudgesPlansAgainstTheRealEdgesOnlyFromAPoseInsideTheTrack) {
   const double w = track->widthLeft(5.0);
   // the body (0.7 m half width) 0.2 m past the edge: within the tolerance of 0.3 m
   EXPECT_EQ(tick(0.0, w - 0.5), TakeOver::kNone);
-  // from outside the track any plan back starts past the edge: not a reason to stop
-  EXPECT_EQ(tick(w + 1.0, w + 1.0), TakeOver::kNone);
   // from inside, a plan 0.5 m past the edge
   EXPECT_EQ(tick(0.0, w - 0.2), TakeOver::kPlanLeavesTrack);
+}
+
+// (its own run: a car moved from the centre line to outside the track from one tick to the next
+// is an estimate that jumped)
+TEST_F(SafetyAlone, DoesNotJudgePlansFromAPoseOutsideTheTrack) {
+  const double w = track->widthLeft(5.0);
+  // from outside the track any plan back starts past the edge: not a reason to stop
+  EXPECT_EQ(tick(w + 1.0, w + 1.0), TakeOver::kNone);
+  EXPECT_EQ(tick(w + 1.0 + 0.01, w + 1.0), TakeOver::kNone);
 }
 
 TEST(EmergencySettingsFile, ShippedTriggersAreFiniteAndConsistentWithTheMpc) {
