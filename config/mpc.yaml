@@ -81,16 +81,50 @@ solver:
 
 emergency:              # the safety layer: when it takes MPC-Curv's place, and the stop it then
                         # plans (along the centre line, braking within the grip, to standstill;
-                        # a take-over holds until the car stands: a safe stop ends the run)
+                        # a take-over holds until the car stands: a safe stop ends the run). It
+                        # judges from what the car's computer has: the estimate and its stamp, the
+                        # plans, its own track and the body's corners. Thresholds tuned on the
+                        # nominal car and the study's tuning seeds 1000-1019 (3 laps each on the
+                        # default circuit and FSG 2019: 126 laps, no take-over); the margins below
+                        # are against the largest value those runs reached
+  enabled: true             # false: the MPC's plans pass unjudged (a comparison run only)
   failed_ticks_1: 3         # consecutive failed solves -> take over. <= solver.reinit_after_failures_1:
                             # after 1-2 failures the shifted previous plan (1.5 s long) is still
                             # close to the line; at 3 MPC-Curv gives up its warm start and restarts
                             # from the TRO line (and its failure count from 0), so a 4th never comes
+  plan_max_age_s: 0.09      # no new plan for this long -> take over: three MPC ticks (25 ms) missed,
+                            # as failed_ticks_1 counts failed ones; a healthy MPC sends every tick
+                            # (age 0 in the tuning runs, a failed solve sends its fallback plan)
   predicted_excess_m: 0.3   # body beyond the real edge in the plan's first stages -> take over (only
                             # from an estimated pose inside the track); the plan keeps the track margin
-                            # (0.6 m by default) from the edges, so 0.9 m past its own bounds is no plan to keep
+                            # (0.6 m by default) from the edges, so 0.9 m past its own bounds is no plan
+                            # to keep. Also the excess the car's own motion must reach for a car off its
+                            # plan to be leaving the track (tracking_leaving_*)
   predicted_stages_1: 12    # judged stages: 12 x 37.5 ms = 0.45 s, the near future a stop can still
                             # change; later stages are re-planned many times before they are reached
+  estimate_max_age_s: 0.05  # estimate's stamp older than this on the safety's clock -> take over (its
+                            # estimator stopped): the sensors' latency is 5-25 ms, the stamp at most
+                            # 5 ms old in the tuning runs; 50 ms is two MPC ticks without news
+  estimate_jump_m: 0.3      # estimate this far from where the previous one's own motion (its velocities
+                            # and yaw rate) puts it -> take over (a localisation jump); the largest in
+                            # the tuning runs was 0.14 m (noise over 25 ms). The jump is taken out of
+                            # every later estimate the stop steers on
+  tracking_lag_s: 0.5       # the car is judged against the plan made this long ago: each plan starts
+                            # from the estimate, so a car that cannot follow its plans shows against an
+                            # older one; at 0.2 s a stuck rack or a patch of low grip stays within the
+                            # healthy spread, at 0.5 s it leaves it (the plans reach 1.5 s)
+  tracking_n_m: 0.7         # |n| off that plan beyond this -> take over (far off its plan); the tuning
+                            # runs reached 0.48 m
+  tracking_mu_rad: 0.25     # or |mu| off it beyond this; the tuning runs reached 0.19 rad, a steering
+                            # rack stuck at a corner's entry passes 0.25 rad about 1 s later
+  tracking_leaving_n_m: 0.6     # |n| off it beyond this while the car's own motion over continue_horizon_s
+  tracking_leaving_mu_rad: 0.13 # runs the body more than predicted_excess_m past the edge, and the stop
+                                # runs it less far -> take over. The tuning runs reached 0.44 m and
+                                # 0.10 rad while their own motion would leave (a corner's exit held
+                                # straight); a 40 % loss of grip at a braking zone passes 0.13 rad
+                                # about 0.9 s after it
+  continue_horizon_s: 0.5   # the car's own motion, speed and yaw rate held, for this long: where it goes
+                            # unless it is steered; as long as the stop needs to turn the car's heading
   decel_mps2: 8.0           # braking on a straight: two thirds of grip_mps2, firm and regenerative only
   grip_mps2: 12.0           # combined a_x, a_y budget, sqrt(a_x^2 + a_y^2) <= it: the planning model's
                             # usable grip without downforce (lambda D g = 0.75 * 1.6 * 9.81 = 11.8),

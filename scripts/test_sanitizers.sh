@@ -7,7 +7,7 @@
 # (FullStackOnCar.*, BaselineOnCar.*), the planning-model laps
 # (MpcDefaultTrack.FiveLaps*), the closed-loop CLI run (Cli.SimulateSummary*), the report's
 # browser test (ReportBrowser.*: a 2-lap compare of both stacks), the Monte Carlo studies (StudyCli.*, StudySlurm.*), and the safety layer's closed-loop stops
-# (EmergencyStop.*: 10 s drives whose outcome rests on the MPC's 1 s wall-clock limit, which the
+# (EmergencyStop.*, SafetyFaults.*, SafetyHealthy.*: 10-40 s drives whose outcome rests on the MPC's 1 s wall-clock limit, which the
 # sanitizers' slowdown on a loaded machine can trip), and the dense reference solves of the
 # recorded MPC QPs (Dumps/MpcQpDump.*: over two minutes each even without sanitizers; the
 # Riccati solver itself is covered by the other QP tests), and the cross-checks against Ipopt
@@ -21,7 +21,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-long_closed_loop='^(FullStackOnCar|Bundled/FullStackOnAMappingRunsMap|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|ReportBrowser|IdentifiedPlants)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree|^IdentifyWithEstimator\.(TripleNoise|IntervalsCover)|^Scoring\.(ACarOnItsOwnMap|AMapShifted)'
+long_closed_loop='^(FullStackOnCar|Bundled/FullStackOnAMappingRunsMap|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|SafetyFaults|SafetyHealthy|ReportBrowser|IdentifiedPlants)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree|^IdentifyWithEstimator\.(TripleNoise|IntervalsCover)|^Scoring\.(ACarOnItsOwnMap|AMapShifted)'
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${SANITIZE_CXXFLAGS:--O1}" \
   -DCODRIVE_SANITIZE=ON -DCODRIVE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"

@@ -1,6 +1,6 @@
 #pragma once
-// The safety layer's planner: when MPC-Curv fails, predicts leaving the track or gets no finite
-// estimate, a stop along the centre line replaces its trajectory, in the same TargetTrajectory
+// The safety layer's planner: when it takes MPC-Curv's place (sim::SafetyComponent says when),
+// a stop along the centre line replaces its trajectory, in the same TargetTrajectory
 // shape the LLC follows. Steering onto the centre line (curvature feed-forward, feedback on n
 // and mu); the yaw rate kept within a lateral acceleration, the braking firm on a straight and
 // harder where a corner within the stopping distance needs it (its speed at that lateral

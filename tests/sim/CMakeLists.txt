@@ -27,3 +27,6 @@ codrive_add_test(scoring_tests
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/scoring_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/mapping_run_test.cpp
   LIBS codrive_closed_loop)
+codrive_add_test(safety_faults_tests
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/safety_faults_test.cpp
+  LIBS codrive_closed_loop codrive_study)

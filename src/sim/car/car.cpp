@@ -83,12 +83,21 @@ void Car::updateWheelAngles(double delta_rad) {
   }
 }
 
+void Car::holdSteering(bool hold) {
+  if (hold != steering_held_) steering_.reset(steering_.angle_rad());  // the rack stops where it is
+  steering_held_ = hold;
+}
+
 void Car::step(const ActuatorCommand& cmd, double dt_s) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) return;
   const double steer_request = std::isfinite(cmd.steering_rad) ? cmd.steering_rad : 0.0;
-  steering_.step(steer_request, dt_s);
-  state_.delta_rad = steering_.angle_rad();
-  state_.ddelta_radps = steering_.rate_radps();
+  if (!steering_held_) {
+    steering_.step(steer_request, dt_s);
+    state_.delta_rad = steering_.angle_rad();
+    state_.ddelta_radps = steering_.rate_radps();
+  } else {
+    state_.ddelta_radps = 0.0;
+  }
   updateWheelAngles(state_.delta_rad);
 
   powertrain_.step(cmd, state_.omega_radps, dt_s);
@@ -139,7 +148,10 @@ void Car::substep(double h_s) {
     const double kappa_t_pred = kappa_t + gain_kappa * (kappa - kappa_t);
     const double kappa_force = kappa_t_pred + kinematic_share * (kappa - kappa_t_pred);
     const double alpha_force = alpha_t + kinematic_share * (alpha - alpha_t);
-    const TyreForces tf = tyre_.forces(kappa_force, alpha_force, s.fz_n[i]);
+    TyreForces tf = tyre_.forces(kappa_force, alpha_force, s.fz_n[i]);
+    tf.fx_n *= friction_scale_;
+    tf.fy_n *= friction_scale_;
+    tf.dfx_dkappa_n *= friction_scale_;
 
     // Wheel spin, linearly implicit in F_x(omega) through the force slip:
     // I dw = h (T - R F_x(w_new)) - friction.
@@ -151,7 +163,7 @@ void Car::substep(double h_s) {
     const double stop = (s.brake_torque_nm[i] + rolling_nm) / denom;
     const double omega_new =
         std::abs(omega_free) <= stop ? 0.0 : omega_free - std::copysign(stop, omega_free);
-    const double fx_cap = tyre_.loadScale(s.fz_n[i]) * s.fz_n[i] * tp.longitudinal.d_1;
+    const double fx_cap = friction_scale_ * tyre_.loadScale(s.fz_n[i]) * s.fz_n[i] * tp.longitudinal.d_1;
     const double fx = std::clamp(tf.fx_n + dfx_domega * (omega_new - omega), -fx_cap, fx_cap);
     s.omega_radps[i] = omega_new;
     kappa_t = kappa_t_pred + gain_kappa * (omega_new - omega) * radius_m / v_ref;

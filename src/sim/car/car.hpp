@@ -84,6 +84,15 @@ class Car {
   const Tyre& tyre() const { return tyre_; }
   const Suspension& suspension() const { return suspension_; }
 
+  /// Faults of the car at run time (tests of the safety layer; 1 and false after construction):
+  /// every tyre force times scale, as the road's friction changes (a wet or dusty patch: the
+  /// peak friction D of both directions scales, the peak slips stay) ...
+  void setFrictionScale(double scale) { friction_scale_ = scale; }
+  /// ... and a steering actuator that holds its angle whatever it is asked (a stuck rack).
+  /// Released, it moves on from that angle at rest.
+  void holdSteering(bool hold);
+  double frictionScale() const { return friction_scale_; }
+
   /// Kinetic energy of the chassis (translation and yaw) and the four wheels' spin.
   double kineticEnergy_j() const;
   /// Steady-state wheel loads (roll and pitch settled) for body speed vx and tyre force sums
@@ -109,6 +118,8 @@ class Car {
   /// What loads the suspension at body speed vx with these tyre force sums (aero from vx).
   SuspensionLoad suspensionLoad(double vx_mps, double tyre_fx_sum_n, double tyre_fy_sum_n) const;
 
+  double friction_scale_ = 1.0;
+  bool steering_held_ = false;
   double tyre_fx_sum_n_ = 0.0;  ///< body-frame sums of the tyre forces, drive the load transfer
   double tyre_fy_sum_n_ = 0.0;
 };

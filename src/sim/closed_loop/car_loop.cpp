@@ -70,19 +70,20 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   const track::ReferencePath& world = *race.world.track;
   const Eigen::Vector2d p0 = world.position(0.0);
   PlantComponent plant(car_params, p0.x(), p0.y(), world.heading(0.0), kPlantPeriod_s,
-                       {links.steering, links.torque_bus, links.sensors, links.truth});
+                       {links.steering, links.torque_bus, links.sensors, links.truth}, opt.faults.plant);
   // injected faults sit between a producer and its link (tests of the safety layer)
   Link<VehicleState> estimate_raw(0.0, 2);
   Link<PlanMessage> plan_raw(0.0, 2);
-  FaultInjector<VehicleState> estimate_fault(estimate_raw, links.estimate, opt.faults.estimate);
-  FaultInjector<PlanMessage> plan_fault(plan_raw, links.plan, opt.faults.plan);
+  FaultInjector<VehicleState> estimate_fault(estimate_raw, links.estimate, opt.faults.estimate,
+                                             opt.faults.estimate_lost);
+  FaultInjector<PlanMessage> plan_fault(plan_raw, links.plan, opt.faults.plan, opt.faults.plan_lost);
   EstimatorComponent estimator(car_params.sensors, opt.seed, car_params.delays.sensors_unstamped_s, links.sensors,
-                               opt.faults.estimate ? estimate_raw : links.estimate);
+                               opt.faults.onEstimate() ? estimate_raw : links.estimate);
   // the grip correction is an aid: the paper's stacks plan with the model as it is
   planning::GripCorrectionSettings grip = race.grip;
   grip.braking.enabled = grip.braking.enabled && stack.aids.grip_observer;
   grip.lateral.enabled = grip.lateral.enabled && stack.aids.grip_observer;
-  MpcComponent mpc(p, mpc_settings, race.line, race.track, links.estimate, opt.faults.plan ? plan_raw : links.plan,
+  MpcComponent mpc(p, mpc_settings, race.line, race.track, links.estimate, opt.faults.onPlan() ? plan_raw : links.plan,
                    latency, grip);
   SafetyComponent safety(p, race.emergency, race.track, {race.track_margin_m, p.corner_length_m, p.corner_width_m},
                          {links.estimate, links.plan, links.targets});
@@ -93,9 +94,9 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
 
   Executor executor(kPlantPeriod_s);
   executor.add(estimator, kPlantPeriod_s);
-  if (opt.faults.estimate) executor.add(estimate_fault, kPlantPeriod_s);
+  if (opt.faults.onEstimate()) executor.add(estimate_fault, kPlantPeriod_s);
   executor.add(mpc, mpc_period_s);
-  if (opt.faults.plan) executor.add(plan_fault, mpc_period_s);
+  if (opt.faults.onPlan()) executor.add(plan_fault, mpc_period_s);
   executor.add(safety, mpc_period_s);
   executor.add(llc_component, kLlcPeriod_s);
   executor.add(motors, kPlantPeriod_s);

@@ -2,7 +2,8 @@
 // The full closed loop on the four-wheel simulator, multi-rate as on the car:
 //   MPC-Curv 40 Hz -> LLC 200 Hz -> motor controller with traction control 1 kHz -> car 1 kHz,
 // the controllers seeing the estimator's delayed, noisy state; a safety layer hands the LLC a
-// stop when the MPC fails, plans to leave the track or the estimate is not finite. The race's
+// stop when the MPC fails or stops planning, a plan leaves the track, the car departs from its
+// plans or the estimate is not finite, stops coming or jumps. The race's
 // stack (RaceSetup::stack, config/stacks.yaml) chooses the LLC, torque vectoring and the aids:
 // the baseline LLC is the paper's baseline's (vazquez2020): the MPC starting from the state
 // predicted from the estimate's stamp over the stack's computation time, and the steering-based

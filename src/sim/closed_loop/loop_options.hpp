@@ -9,11 +9,21 @@
 
 namespace codrive::sim {
 
-/// Faults injected into the loop's messages, to test the safety layer (car plant); none by
-/// default. Each is called with every new message on its link and may change it.
+/// Faults injected into the loop, to test the safety layer (car plant); none by default. The
+/// message faults are called with every new message on its link and may change it; a `lost`
+/// one that answers true for a message's time drops it (the link's readers keep the newest
+/// one before). The plant fault is called before every plant step with the car, which it may
+/// change at run time (Car::setFrictionScale, holdSteering), and the commands as they reach the
+/// actuators (a motor that gives no torque).
 struct LoopFaults {
   std::function<void(double t_s, VehicleState&)> estimate;  ///< estimator -> MPC, safety, LLC, motors
   std::function<void(double t_s, PlanMessage&)> plan;       ///< MPC -> safety
+  std::function<bool(double t_s)> estimate_lost;            ///< an estimator that stops sending
+  std::function<bool(double t_s)> plan_lost;                ///< an MPC that sends no plan
+  std::function<void(double t_s, Car&, ActuatorCommand&)> plant;
+
+  bool onEstimate() const { return estimate || estimate_lost; }
+  bool onPlan() const { return plan || plan_lost; }
 };
 
 struct LoopOptions {

@@ -38,6 +38,10 @@ enum class TakeOver {
   kMpcFailures,        ///< the MPC failed emergency.failed_ticks_1 times in a row
   kPlanLeavesTrack,    ///< a plan from a pose inside the track runs the body past the edge
   kNonFiniteEstimate,  ///< the state estimate is not finite (NaN / inf)
+  kNoPlan,             ///< no new plan for emergency.plan_max_age_s
+  kStaleEstimate,      ///< the newest estimate's stamp is older than emergency.estimate_max_age_s
+  kEstimateJump,       ///< the estimate jumped away from its own motion (a localisation jump)
+  kDepartsFromPlan,    ///< the car is off its plan and its own motion leaves the track
 };
 inline const char* toString(TakeOver cause) {
   switch (cause) {
@@ -45,6 +49,10 @@ inline const char* toString(TakeOver cause) {
     case TakeOver::kMpcFailures: return "mpc_failures";
     case TakeOver::kPlanLeavesTrack: return "plan_leaves_track";
     case TakeOver::kNonFiniteEstimate: return "non_finite_estimate";
+    case TakeOver::kNoPlan: return "no_plan";
+    case TakeOver::kStaleEstimate: return "stale_estimate";
+    case TakeOver::kEstimateJump: return "estimate_jump";
+    case TakeOver::kDepartsFromPlan: return "departs_from_plan";
   }
   return "?";
 }

@@ -3,8 +3,8 @@
 namespace codrive::sim {
 
 PlantComponent::PlantComponent(const CarParams& params, double x_m, double y_m, double psi_rad, double period_s,
-                               Links links)
-    : car_(params), period_s_(period_s), links_(links) {
+                               Links links, Fault fault)
+    : car_(params), period_s_(period_s), links_(links), fault_(std::move(fault)) {
   car_.reset(x_m, y_m, psi_rad, 0.0);
   links_.steering.prime(SteeringMessage{});
   links_.torque.prime(TorqueMessage{});
@@ -18,6 +18,7 @@ void PlantComponent::step(double t_s) {
   ActuatorCommand cmd;
   cmd.steering_rad = links_.steering.receive(t_s)->steering_rad;
   cmd.torque_nm = links_.torque.receive(t_s)->torque_nm;
+  if (fault_) fault_(t_s, car_, cmd);
   car_.step(cmd, period_s_);
   const double t_next = t_s + period_s_;
   VehicleState truth = car_.truth();
