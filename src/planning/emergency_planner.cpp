@@ -27,8 +27,14 @@ EmergencyPlanner::EmergencyPlanner(const model::VehicleParams& vehicle, const Em
     : vehicle_(vehicle), settings_(settings) {}
 
 TargetTrajectory EmergencyPlanner::plan(double t_s, const track::ReferencePath& track, double s_m, double n_m,
-                                        double mu_rad, double vx_mps, std::vector<track::FrenetPose>* poses) const {
-  const EmergencySettings& c = settings_;
+                                        double mu_rad, double vx_mps, std::vector<track::FrenetPose>* poses,
+                                        double grip_share_1, double braking_share_1) const {
+  EmergencySettings c = settings_;
+  const double grip = std::isfinite(grip_share_1) ? std::clamp(grip_share_1, 0.1, 1.0) : 1.0;
+  const double braking = std::isfinite(braking_share_1) ? std::clamp(braking_share_1, 0.1, 1.0) : 1.0;
+  c.grip_mps2 *= grip;
+  c.lateral_accel_mps2 *= grip;
+  c.decel_mps2 *= braking;
   TargetTrajectory t;
   const int steps = static_cast<int>(std::ceil(c.horizon_s / c.dt_s));
   const double l = vehicle_.wheelbase_m();
@@ -52,14 +58,14 @@ TargetTrajectory EmergencyPlanner::plan(double t_s, const track::ReferencePath& 
     const double ax_room = std::sqrt(std::max(c.grip_mps2 * c.grip_mps2 - ay * ay, 0.0));
     const double reach_m = v * v / (2.0 * c.decel_mps2) + 1.0;  // the firm stop's distance
     const double wanted = std::max(c.decel_mps2, cornerDeceleration_mps2(track, s, v, c.lateral_accel_mps2, reach_m));
-    const double braking = std::min(wanted, ax_room) * std::clamp(v / c.stop_speed_mps, 0.0, 1.0);
+    const double brake = std::min(wanted, ax_room) * std::clamp(v / c.stop_speed_mps, 0.0, 1.0);
     t.t_s.push_back(t_s + k * c.dt_s);
-    t.ax_mps2.push_back(-braking);
+    t.ax_mps2.push_back(-brake);
     t.vx_mps.push_back(v);
     t.r_radps.push_back(r);
     t.delta_rad.push_back(delta_cmd);
     t.ddelta_radps.push_back(k == 0 ? 0.0 : (delta_cmd - delta_prev) / c.dt_s);
-    t.fm_n.push_back(-0.5 * vehicle_.mass_kg * braking);  // 2 F_M = m a_x; drag only helps
+    t.fm_n.push_back(-0.5 * vehicle_.mass_kg * brake);  // 2 F_M = m a_x; drag only helps
     t.mtv_nm.push_back(0.0);
     delta_prev = delta_cmd;
     if (poses) poses->push_back({s, n, mu});
@@ -68,7 +74,7 @@ TargetTrajectory EmergencyPlanner::plan(double t_s, const track::ReferencePath& 
     n += v * std::sin(mu) * c.dt_s;
     mu += (r - kappa * sdot) * c.dt_s;
     s += sdot * c.dt_s;
-    v = std::max(v - braking * c.dt_s, 0.0);
+    v = std::max(v - brake * c.dt_s, 0.0);
   }
   return t;
 }

@@ -21,9 +21,12 @@ class EmergencyPlanner {
   EmergencyPlanner(const model::VehicleParams& vehicle, const EmergencySettings& settings = {});
   /// A stop from the estimated curvilinear pose (s, n, mu) at speed vx, starting at t_s. The
   /// poses ahead are predicted with the kinematic model of the targets themselves; `poses`, when
-  /// given, receives them (one per target sample).
+  /// given, receives them (one per target sample). grip_share_1 scales the stop's friction
+  /// circle and lateral acceleration, braking_share_1 its braking (the grip the car has shown,
+  /// GripObserver: a stop on a wet track must not ask for dry grip).
   TargetTrajectory plan(double t_s, const track::ReferencePath& track, double s_m, double n_m, double mu_rad,
-                        double vx_mps, std::vector<track::FrenetPose>* poses = nullptr) const;
+                        double vx_mps, std::vector<track::FrenetPose>* poses = nullptr, double grip_share_1 = 1.0,
+                        double braking_share_1 = 1.0) const;
   const EmergencySettings& settings() const { return settings_; }
 
  private:

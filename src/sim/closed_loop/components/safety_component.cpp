@@ -84,7 +84,7 @@ TakeOver SafetyComponent::judge(double t_s, const VehicleState* est, bool fresh,
   if (new_plan && inside) {
     const double plan_excess_m = predictedExcess_m(*plan, c.predicted_stages);
     if (plan_excess_m > c.predicted_excess_m) {
-      emergency_.plan(t_s, *track_, s_m_, n_m_, mu_rad_, vx_mps_, &stop_poses_);
+      emergency_.plan(t_s, *track_, s_m_, n_m_, mu_rad_, vx_mps_, &stop_poses_, grip_share_1_, braking_share_1_);
       const auto& ts = plan->targets.t_s;
       const double judged_s = ts.size() > 1 ? (ts.back() - ts.front()) * c.predicted_stages / (ts.size() - 1) : 0.0;
       if (predictedExcess_m(stop_poses_, c.dt_s, judged_s) < plan_excess_m) return TakeOver::kPlanLeavesTrack;
@@ -102,7 +102,7 @@ TakeOver SafetyComponent::judge(double t_s, const VehicleState* est, bool fresh,
       if (off_plan) {
         const double continuing_m = continuingExcess_m(watch_.trusted(), c.continue_horizon_s);
         if (far_off || continuing_m > c.predicted_excess_m) {
-          emergency_.plan(t_s, *track_, s_m_, n_m_, mu_rad_, vx_mps_, &stop_poses_);
+          emergency_.plan(t_s, *track_, s_m_, n_m_, mu_rad_, vx_mps_, &stop_poses_, grip_share_1_, braking_share_1_);
           if (far_off || predictedExcess_m(stop_poses_, c.dt_s, c.horizon_s) < continuing_m)
             return TakeOver::kDepartsFromPlan;
         }
@@ -121,6 +121,11 @@ void SafetyComponent::step(double t_s) {
   const bool new_plan = plan && links_.plan.deliveredCount() != plans_seen_;
   if (new_plan) plans_seen_ = links_.plan.deliveredCount();
 
+  if (new_plan && cause_ == TakeOver::kNone) {
+    // the grip the car has shown MPC-Curv (1 where its stack has no grip observer), for the stop
+    grip_share_1_ = 1.0 / std::max(plan->lateral_grip_factor_1, 1.0);
+    braking_share_1_ = grip_share_1_ / std::max(plan->grip_factor_1, 1.0);
+  }
   if (c.enabled) {
     // where a stop would start: the newest trusted estimate while it is young; else, stopping,
     // along the stop's own predicted poses; else the estimate moved on from its stamp
@@ -147,7 +152,7 @@ void SafetyComponent::step(double t_s) {
     m.emergency = true;
     m.cause = cause_;
     m.computation_time_s = 0.0;  // a few microseconds beside the MPC's solve
-    m.targets = emergency_.plan(t_s, *track_, s_m_, n_m_, mu_rad_, vx_mps_, &stop_poses_);
+    m.targets = emergency_.plan(t_s, *track_, s_m_, n_m_, mu_rad_, vx_mps_, &stop_poses_, grip_share_1_, braking_share_1_);
     stop_t0_s_ = t_s;
     if (!young_ && watch_.has()) {
       // no estimate: the LLC's acceleration loop runs on the frozen a_x, and a target above it

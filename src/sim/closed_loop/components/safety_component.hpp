@@ -81,6 +81,7 @@ class SafetyComponent final : public Component {
   double stop_t0_s_ = 0.0;                     ///< its start
   std::uint64_t plans_seen_ = 0;
   TakeOver cause_ = TakeOver::kNone;
+  double grip_share_1_ = 1.0, braking_share_1_ = 1.0;  ///< of the stop's grip: what the car has shown
   bool have_pose_ = false;
   bool young_ = true;  ///< the newest trusted estimate is within estimate_max_age_s
   double s_m_ = 0.0, n_m_ = 0.0, mu_rad_ = 0.0, vx_mps_ = 0.0;  ///< where the stop starts from
