@@ -138,12 +138,23 @@ sim:
     torque_time_constant_s: 0.005 # inverter current loop
     battery_power_max_w: 80000.0  # Formula Student accumulator limit on drive power
     regen_fade_speed_radps: 2.0 # regenerative torque fades out below this
-    hydraulic_brakes: false     # autonomous mode: regenerative braking only
-  brakes:                       # hydraulic brakes (used only with hydraulic_brakes: true)
+    charge_power_max_w: 40000.0 # net power the accumulator accepts while braking, half the 80 kW
+                                # it may deliver: cells take far less charge than discharge
+                                # current; a ~7 kWh pack of high-power cells accepts ~5-6 C in
+                                # short charging pulses (35-42 kW), less when full or cold. The
+                                # motors' braking beyond it goes to the friction brakes (brakes:)
+    hydraulic_brakes: false     # autonomous mode: the stack asks torques only, no brake pressure
+                                # (the blend below still brakes beyond the charge limit)
+  brakes:                       # hydraulic brakes, by wire: each wheel's caliper takes the part of
+                                # its motor's braking torque the accumulator refuses (the blend:
+                                # the realised braking torque is the one requested); the pressure
+                                # request acts only with hydraulic_brakes: true
     pressure_max_pa: 1.0e7      # 100 bar
-    torque_per_pressure_nm_per_pa: 2.0e-4  # all four wheels: 2000 N m at 100 bar
+    torque_per_pressure_nm_per_pa: 2.0e-4  # all four wheels: 2000 N m at 100 bar (600 N m a
+                                # front wheel, 400 a rear one: above a motor's 375 N m)
     bias_front_1: 0.6
-    time_constant_s: 0.03
+    time_constant_s: 0.03       # first-order pressure build-up, of the blend's torque too: a
+                                # brake-by-wire unit's 30 ms against the inverters' 5 ms
   steering:                     # the actuator; its dead time is delays.steering_s
     rate_max_radps: 1.0         # FS steering rack at the road wheels
     angle_max_rad: 0.5          # road-wheel angle at the end stops
@@ -167,6 +178,9 @@ sim:
                                 # from a few tenths of a degree of sensor misalignment or IMU
                                 # bias integrated between corrections), so it drifts most
     bias_correlation_time_s: 8.0  # the biases wander on the scale of a lap segment (5-10 s)
+    yaw_rate_bias_radps: 0.0    # constant biases beside the drifting ones (gyro calibration,
+    vy_bias_mps: 0.0            # sensor misalignment, accelerometer offset and mounting pitch):
+    ax_bias_mps2: 0.0           # none on the bundled car; axes of codrive study
     noise_enabled: true
   delays:                       # every latency of the closed loop, one per link [s]
     sensors_s: 0.01             # plant -> estimate: sensor sampling, transport and fusion

@@ -16,6 +16,7 @@
 #include "control/wheel_geometry.hpp"
 #include "core/error.hpp"
 #include "report/log_writer.hpp"
+#include "sim/car/brake_blend.hpp"
 #include "sim/car/car.hpp"
 #include "sim/car/car_params.hpp"
 #include "sim/car/maneuvers.hpp"
@@ -105,7 +106,8 @@ class ManeuverLog {
     const VehicleState truth = car.truth();
     sim::LogTruth& q = r.truth;
     q.setState(truth);
-    q.torque_nm = car.state().motor_torque_nm;
+    q.torque_nm = sim::wheelTorque_nm(car.state().motor_torque_nm, car.state().brake_torque_nm,
+                                      car.state().omega_radps);
     q.slip_ratio_1 = car.outputs().slip_ratio_1;
     return r;
   }

@@ -1,5 +1,7 @@
 #include "identify/car_plant.hpp"
 
+#include "sim/car/brake_blend.hpp"
+
 namespace codrive::identify {
 namespace {
 
@@ -41,8 +43,11 @@ LogSample CarPlant::measured() const { return sampleOf(estimate_.estimate()); }
 
 LogSample CarPlant::truth() const {
   LogSample l = sampleOf(car_.truth());
-  l.fm_n = conversion_.motorForce_n(car_.state().motor_torque_nm);
-  l.mtv_nm = conversion_.yawMoment_nm(car_.state().motor_torque_nm);
+  // at the wheels: the friction brakes' part of a braking request included
+  const sim::CarState& c = car_.state();
+  const WheelArray torque_nm = sim::wheelTorque_nm(c.motor_torque_nm, c.brake_torque_nm, c.omega_radps);
+  l.fm_n = conversion_.motorForce_n(torque_nm);
+  l.mtv_nm = conversion_.yawMoment_nm(torque_nm);
   return l;
 }
 

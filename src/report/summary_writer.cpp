@@ -50,6 +50,7 @@ nlohmann::json carParamsJson(const sim::CarParams& p) {
                      {"torque_time_constant_s", p.powertrain.torque_time_constant_s},
                      {"battery_power_max_w", p.powertrain.battery_power_max_w},
                      {"regen_fade_speed_radps", p.powertrain.regen_fade_speed_radps},
+                     {"charge_power_max_w", p.powertrain.charge_power_max_w},
                      {"hydraulic_brakes", p.powertrain.hydraulic_brakes}};
   j["brakes"] = {{"pressure_max_pa", p.brakes.pressure_max_pa},
                  {"torque_per_pressure_nm_per_pa", p.brakes.torque_per_pressure_nm_per_pa},
@@ -73,6 +74,9 @@ nlohmann::json carParamsJson(const sim::CarParams& p) {
                   {"vx_bias_sigma_mps", s.vx_bias_sigma_mps},
                   {"vy_bias_sigma_mps", s.vy_bias_sigma_mps},
                   {"bias_correlation_time_s", s.bias_correlation_time_s},
+                  {"yaw_rate_bias_radps", s.yaw_rate_bias_radps},
+                  {"vy_bias_mps", s.vy_bias_mps},
+                  {"ax_bias_mps2", s.ax_bias_mps2},
                   {"noise_enabled", s.noise_enabled}};
   j["delays"] = {{"sensors_s", p.delays.sensors_s},
                  {"sensors_unstamped_s", p.delays.sensors_unstamped_s},
@@ -156,6 +160,11 @@ nlohmann::json summaryJson(const sim::RunSummary& s, const nlohmann::json& setti
   j["max_ay_mps2"] = s.max_ay_mps2;
   j["max_ax_mps2"] = s.max_ax_mps2;
   j["min_ax_mps2"] = s.min_ax_mps2;
+  if (s.plant == "car")
+    j["braking"] = {{"regen_energy_j", s.braking.regen_j},
+                    {"friction_brake_energy_j", s.braking.friction_j},
+                    {"regen_share_1", s.braking.regenShare_1()},
+                    {"peak_charge_power_w", s.braking.peak_charge_power_w}};
   j["settings"] = settings;
   return j;
 }

@@ -3,6 +3,7 @@ codrive_add_test(sim_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/tyre_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/car_params_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/actuators_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/brake_blend_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/car_physics_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/car_dynamics_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/estimator_test.cpp

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "sim/car/car_params.hpp"
@@ -86,6 +87,33 @@ TEST(CarParams, DefaultFileLoads) {
   EXPECT_DOUBLE_EQ(p.suspension.pitch_stiffness_nm_per_deg, 600.0);
   EXPECT_DOUBLE_EQ(p.suspension.roll_damping_ratio_1, 0.7);
   EXPECT_DOUBLE_EQ(p.suspension.pitch_centre_height_m, 0.04);
+  // the accumulator's charge limit (the brake blend); no constant estimator biases
+  EXPECT_DOUBLE_EQ(p.powertrain.charge_power_max_w, 40000.0);
+  EXPECT_EQ(p.sensors.yaw_rate_bias_radps, 0.0);
+  EXPECT_EQ(p.sensors.vy_bias_mps, 0.0);
+  EXPECT_EQ(p.sensors.ax_bias_mps2, 0.0);
+}
+
+TEST(CarParams, ChargePowerAndBiasesAreRequiredAndChecked) {
+  for (const auto& [from, to, key] :
+       {std::tuple<std::string, std::string, std::string>{"charge_power_max_w: 40000.0", "charge_power_max_w: -1.0",
+                                                          "sim.powertrain.charge_power_max_w"},
+        {"yaw_rate_bias_radps: 0.0", "yaw_rate_bias_radps: 0.7", "sim.sensors.yaw_rate_bias_radps"},
+        {"vy_bias_mps: 0.0", "vy_bias_mps: x", "sim.sensors.vy_bias_mps"},
+        {"ax_bias_mps2: 0.0", "ax_bias_mps2: -25.0", "sim.sensors.ax_bias_mps2"}}) {
+    const std::string text = replaceInSim(readDefault(), from, to);
+    const Failure f = loadText(text);
+    EXPECT_EQ(f.line, lineOf(text, to)) << to;
+    EXPECT_NE(f.message.find(key), std::string::npos) << f.message;
+  }
+  for (const std::string key : {"charge_power_max_w", "vy_bias_mps"}) {
+    std::string text = readDefault();
+    const std::size_t at = text.find("    " + key + ":", text.find("\nsim:"));
+    ASSERT_NE(at, std::string::npos) << key;
+    text.erase(at, text.find('\n', at) + 1 - at);
+    const Failure f = loadText(text);
+    EXPECT_NE(f.message.find(key), std::string::npos) << key << ": " << f.message;
+  }
 }
 
 TEST(CarParams, OldLoadTransferSectionIsUnknown) {

@@ -178,5 +178,35 @@ TEST(Estimator, ResetReplaysTheSameNoise) {
   }
 }
 
+TEST(Estimator, ConstantBiasesShiftYawRateLateralVelocityAndAx) {
+  SensorParams quiet = test::defaultCar().sensors;
+  EXPECT_EQ(quiet.yaw_rate_bias_radps, 0.0);  // none on the bundled car
+  EXPECT_EQ(quiet.vy_bias_mps, 0.0);
+  EXPECT_EQ(quiet.ax_bias_mps2, 0.0);
+  for (double* sigma : {&quiet.noise_pos_m, &quiet.noise_yaw_rad, &quiet.noise_vel_mps, &quiet.noise_yaw_rate_radps,
+                        &quiet.noise_acc_mps2, &quiet.noise_delta_rad, &quiet.noise_ddelta_radps,
+                        &quiet.noise_omega_radps, &quiet.vx_bias_sigma_mps, &quiet.vy_bias_sigma_mps})
+    *sigma = 0.0;
+  quiet.velocity_filter_time_s = 0.0;
+  SensorParams biased = quiet;
+  biased.yaw_rate_bias_radps = 0.004;
+  biased.vy_bias_mps = -0.05;
+  biased.ax_bias_mps2 = 0.12;
+  const Recording a = drive(quiet, 3, 500), b = drive(biased, 3, 500);
+  for (std::size_t k = 0; k < a.truth.size(); ++k) {
+    ASSERT_TRUE(same(a.estimate[k], a.truth[k])) << k;  // no noise, no bias: the truth
+    EXPECT_NEAR(b.estimate[k].r_radps, b.truth[k].r_radps + 0.004, 1e-12) << k;
+    EXPECT_NEAR(b.estimate[k].vy_mps, b.truth[k].vy_mps - 0.05, 1e-12) << k;
+    EXPECT_NEAR(b.estimate[k].ax_mps2, b.truth[k].ax_mps2 + 0.12, 1e-12) << k;
+    EXPECT_EQ(b.estimate[k].vx_mps, b.truth[k].vx_mps) << k;
+    EXPECT_EQ(b.estimate[k].ay_mps2, b.truth[k].ay_mps2) << k;
+    EXPECT_EQ(b.estimate[k].psi_rad, b.truth[k].psi_rad) << k;
+  }
+  // with the noise off the estimate is the truth: no bias either
+  biased.noise_enabled = false;
+  const Recording off = drive(biased, 3, 200);
+  for (std::size_t k = 0; k < off.truth.size(); ++k) ASSERT_TRUE(same(off.estimate[k], off.truth[k])) << k;
+}
+
 }  // namespace
 }  // namespace codrive::sim

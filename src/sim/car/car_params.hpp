@@ -79,9 +79,16 @@ struct PowertrainParams {
   double torque_time_constant_s = kUnsetParam;    ///< first-order torque response
   double battery_power_max_w = kUnsetParam;    ///< drive power of all four motors together
   double regen_fade_speed_radps = kUnsetParam;     ///< regenerative torque fades out below this speed
-  bool hydraulic_brakes = false;           ///< false: regenerative braking only (autonomous mode)
+  /// Net power the accumulator accepts while braking (regeneration less what the other motors
+  /// draw at the same time); the motors' braking torque beyond it goes to the friction brakes.
+  double charge_power_max_w = kUnsetParam;
+  bool hydraulic_brakes = false;           ///< true: the brake pressure request acts too (a driver's
+                                           ///< pedal); false: torque requests only (autonomous mode)
 };
 
+/// The hydraulic (friction) brakes: they take the part of the motors' braking torque the
+/// accumulator cannot accept (the brake-by-wire blend, every wheel) and, with hydraulic_brakes,
+/// the brake pressure request. Both build up with the same first-order lag.
 struct BrakeParams {
   double pressure_max_pa = kUnsetParam;
   double torque_per_pressure_nm_per_pa = kUnsetParam;  ///< all four wheels together
@@ -117,8 +124,13 @@ struct SensorParams {
   double vx_bias_sigma_mps = kUnsetParam;       ///< stationary 1-sigma of the v_x bias
   double vy_bias_sigma_mps = kUnsetParam;       ///< stationary 1-sigma of the v_y bias
   double bias_correlation_time_s = kUnsetParam;  ///< how slowly the biases drift
+  /// Constant biases (calibration, mounting misalignment), added to the measured yaw rate, v_y
+  /// and a_x beside the drifting ones; 0 in the bundled car.
+  double yaw_rate_bias_radps = kUnsetParam;
+  double vy_bias_mps = kUnsetParam;
+  double ax_bias_mps2 = kUnsetParam;
   bool noise_enabled = true;           ///< false: the estimate is the delayed truth (no noise,
-                                       ///< no bias, no filter lag)
+                                       ///< no bias of either kind, no filter lag)
 };
 
 /// Every latency of the closed loop, one per link (the `sim: delays:` section). The MPC's

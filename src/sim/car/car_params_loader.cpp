@@ -95,6 +95,7 @@ CarParams loadCarParams(const std::string& vehicle_yaml) {
     p.powertrain.torque_time_constant_s = s.number("torque_time_constant_s", 1e-4, 10.0);
     p.powertrain.battery_power_max_w = s.number("battery_power_max_w", 0.0, 4e7);
     p.powertrain.regen_fade_speed_radps = s.number("regen_fade_speed_radps", 0.01, 1e3);
+    p.powertrain.charge_power_max_w = s.number("charge_power_max_w", 0.0, 4e7);
     p.powertrain.hydraulic_brakes = s.flag("hydraulic_brakes");
     s.finish();
   }
@@ -129,6 +130,9 @@ CarParams loadCarParams(const std::string& vehicle_yaml) {
     p.sensors.vx_bias_sigma_mps = s.number("vx_bias_sigma_mps", 0.0, 10.0);
     p.sensors.vy_bias_sigma_mps = s.number("vy_bias_sigma_mps", 0.0, 10.0);
     p.sensors.bias_correlation_time_s = s.number("bias_correlation_time_s", 1e-3, 1e4);
+    p.sensors.yaw_rate_bias_radps = s.number("yaw_rate_bias_radps", -0.5, 0.5);
+    p.sensors.vy_bias_mps = s.number("vy_bias_mps", -5.0, 5.0);
+    p.sensors.ax_bias_mps2 = s.number("ax_bias_mps2", -20.0, 20.0);
     p.sensors.noise_enabled = s.flag("noise_enabled");
     s.finish();
   }

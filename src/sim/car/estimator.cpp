@@ -51,8 +51,8 @@ const VehicleState& Estimator::update(const VehicleState& truth) {
   m.psi_rad += gauss(p.noise_yaw_rad);
   const double vx_measured = m.vx_mps + gauss(p.noise_vel_mps);
   const double vy_measured = m.vy_mps + gauss(p.noise_vel_mps);
-  m.r_radps += gauss(p.noise_yaw_rate_radps);
-  m.ax_mps2 += gauss(p.noise_acc_mps2);
+  m.r_radps += gauss(p.noise_yaw_rate_radps) + p.yaw_rate_bias_radps;
+  m.ax_mps2 += gauss(p.noise_acc_mps2) + p.ax_bias_mps2;
   m.ay_mps2 += gauss(p.noise_acc_mps2);
   m.delta_rad += gauss(p.noise_delta_rad);
   m.ddelta_radps += gauss(p.noise_ddelta_radps);
@@ -71,7 +71,7 @@ const VehicleState& Estimator::update(const VehicleState& truth) {
     bias_vy_mps_ = drift(bias_vy_mps_, p.vy_bias_sigma_mps, dt_s);
   }
   m.vx_mps = vx_filtered_mps_ + bias_vx_mps_;
-  m.vy_mps = vy_filtered_mps_ + bias_vy_mps_;
+  m.vy_mps = vy_filtered_mps_ + bias_vy_mps_ + p.vy_bias_mps;
   started_ = true;
   estimate_ = m;
   return estimate_;

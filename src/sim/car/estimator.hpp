@@ -5,7 +5,8 @@
 //   v_x, v_y through a first-order low-pass (the lag of a fused velocity estimate),
 //   + a slowly drifting bias on v_x and v_y: an Ornstein-Uhlenbeck process with the stated
 //     stationary sigma and correlation time, started from its stationary distribution and
-//     clamped at 3 sigma (bounded).
+//     clamped at 3 sigma (bounded),
+//   + constant biases on the yaw rate, v_y and a_x (calibration, misalignment).
 // Its time stamp is the measured state's true time plus the latency it cannot see
 // (unstamped_latency_s: the sensors' own sampling and filtering, the fusion), i.e. the time of
 // its newest measurement as the estimator knows it; 0 stamps the true sample time.

@@ -6,9 +6,10 @@
 namespace codrive::sim {
 
 Powertrain::Powertrain(const PowertrainParams& motors, const BrakeParams& brakes)
-    : motors_(motors), brakes_(brakes) {}
+    : motors_(motors), brakes_(brakes), blend_(motors.charge_power_max_w, brakes.time_constant_s) {}
 
 void Powertrain::reset() {
+  blend_.reset();
   lagged_torque_nm_.fill(0.0);
   motor_torque_nm_.fill(0.0);
   brake_torque_nm_.fill(0.0);
@@ -51,6 +52,8 @@ void Powertrain::step(const ActuatorCommand& cmd, const WheelArray& omega_radps,
     // The limits hold for the response too (the wheel speed moved while the torque lagged).
     motor_torque_nm_[i] = limitTorque_nm(lagged_torque_nm_[i], omega_radps[i]);
   }
+  // what the accumulator cannot take goes to the friction brakes
+  motor_torque_nm_ = blend_.step(motor_torque_nm_, omega_radps, dt_s);
 
   double pressure_request = 0.0;
   if (motors_.hydraulic_brakes && std::isfinite(cmd.brake_pressure_pa))
@@ -60,7 +63,8 @@ void Powertrain::step(const ActuatorCommand& cmd, const WheelArray& omega_radps,
   const double total_nm = brake_pressure_pa_ * brakes_.torque_per_pressure_nm_per_pa;
   const double front_nm = 0.5 * brakes_.bias_front_1 * total_nm;
   const double rear_nm = 0.5 * (1.0 - brakes_.bias_front_1) * total_nm;
-  brake_torque_nm_ = {front_nm, front_nm, rear_nm, rear_nm};
+  const WheelArray& blend_nm = blend_.frictionTorque_nm();
+  brake_torque_nm_ = {front_nm + blend_nm[0], front_nm + blend_nm[1], rear_nm + blend_nm[2], rear_nm + blend_nm[3]};
 }
 
 }  // namespace codrive::sim

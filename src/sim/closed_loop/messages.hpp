@@ -99,6 +99,7 @@ struct PlantReport {
   CarOutputs outputs;
   ActuatorCommand applied;           ///< the commands as they reached the actuators
   WheelArray motor_torque_nm{};      ///< the torques the motors apply at the wheels
+  WheelArray brake_torque_nm{};      ///< the friction brakes' torque magnitudes (against the rotation)
 };
 
 }  // namespace codrive::sim

@@ -26,7 +26,7 @@ struct TimingStats {
 struct LogTruth {
   double x_m, y_m, psi_rad, vx_mps, vy_mps, r_radps, ax_mps2, ay_mps2, delta_rad;
   double s_m, n_m, mu_rad, excess_m;  ///< the lap monitor's, on the real track
-  WheelArray torque_nm;               ///< applied at the wheels (the motors' torque)
+  WheelArray torque_nm;               ///< applied at the wheels (the motors' less the friction brakes')
   WheelArray slip_ratio_1;            ///< the plant's kinematic slip ratios
   /// The pose, velocities, IMU and steering angle of the plant's state.
   void setState(const VehicleState& s) {
@@ -93,6 +93,15 @@ struct RunDelays {
   std::string mpc_mode = "fixed";  ///< "fixed", "measured" or "none" (model plant)
 };
 
+/// Where the braking energy went (summary.json `braking`): the motors' regeneration (at the
+/// shafts, before the inverters' losses) and the friction brakes' heat, over the whole run.
+struct BrakingEnergy {
+  double regen_j = 0.0;               ///< sum over the wheels of max(-T_motor w, 0) dt
+  double friction_j = 0.0;            ///< sum over the wheels of T_brake |w| dt
+  double peak_charge_power_w = 0.0;   ///< the largest net power into the accumulator
+  double regenShare_1() const { return regen_j + friction_j > 0.0 ? regen_j / (regen_j + friction_j) : 0.0; }
+};
+
 struct RunSummary {
   std::string stack;   ///< "full", "baseline" or "model"
   std::string track;
@@ -126,6 +135,7 @@ struct RunSummary {
   double final_speed_mps = 0.0;          ///< the car's true speed at the end of the run
   double sim_time_s = 0.0, wall_time_s = 0.0, realtime_factor = 0.0;
   double max_ay_mps2 = 0.0, max_ax_mps2 = 0.0, min_ax_mps2 = 0.0;
+  BrakingEnergy braking;                     ///< the four-wheel car's (plant "car")
   double yaw_rate_rms_error_radps = 0.0;     ///< |r_target - r| over the run
   double yaw_rate_rms_relative_1 = 0.0;      ///< relative to the RMS of the target
   double max_slip_ratio_1 = 0.0;             ///< above 3 m/s

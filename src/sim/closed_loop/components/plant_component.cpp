@@ -28,6 +28,7 @@ void PlantComponent::step(double t_s) {
   report_.outputs = car_.outputs();
   report_.applied = cmd;
   report_.motor_torque_nm = car_.state().motor_torque_nm;
+  report_.brake_torque_nm = car_.state().brake_torque_nm;
   links_.truth.send(t_next, report_);
 }
 

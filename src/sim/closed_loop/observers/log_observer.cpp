@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "sim/car/brake_blend.hpp"
+
 namespace codrive::sim {
 
 LogObserver::LogObserver(const LoopLinks& links, const LapMonitor& laps, const track::ReferencePath& track,
@@ -70,7 +72,7 @@ bool LogObserver::observe(double t_s) {
   q.n_m = laps_.n();
   q.mu_rad = laps_.mu();
   q.excess_m = laps_.excess();
-  q.torque_nm = plant->motor_torque_nm;
+  q.torque_nm = wheelTorque_nm(plant->motor_torque_nm, plant->brake_torque_nm, truth.omega_radps);
   q.slip_ratio_1 = plant->outputs.slip_ratio_1;
   rows_.push_back(r);
   return false;

@@ -47,6 +47,21 @@ bool MetricsObserver::observe(double) {
       ++yaw_samples_;
     }
   }
+  if (links_.truth.sentCount() != plant_reports_) {
+    // the torques acted over the step that ended at this report
+    plant_reports_ = links_.truth.sentCount();
+    const double dt_s = plant->t_s - last_plant_s_;
+    last_plant_s_ = plant->t_s;
+    double regen_w = 0.0, drive_w = 0.0, friction_w = 0.0;
+    for (int w = 0; w < 4; ++w) {
+      const double p_w = plant->motor_torque_nm[w] * plant->truth.omega_radps[w];
+      (p_w < 0.0 ? regen_w : drive_w) += std::abs(p_w);
+      friction_w += plant->brake_torque_nm[w] * std::abs(plant->truth.omega_radps[w]);
+    }
+    braking_.regen_j += regen_w * dt_s;
+    braking_.friction_j += friction_w * dt_s;
+    braking_.peak_charge_power_w = std::max(braking_.peak_charge_power_w, regen_w - drive_w);
+  }
   final_speed_mps_ = std::hypot(plant->truth.vx_mps, plant->truth.vy_mps);
   const CarOutputs& out = plant->outputs;
   if (plant->truth.vx_mps > 3.0) {
@@ -72,6 +87,7 @@ void MetricsObserver::writeTo(RunSummary& s) const {
   s.emergency_time_s = emergency_time_s_;
   s.emergency_cause = toString(first_cause_);
   s.final_speed_mps = final_speed_mps_;
+  s.braking = braking_;
   s.llc = TimingStats::of(llc_times_s_);
   s.max_ax_mps2 = max_ax_;
   s.min_ax_mps2 = min_ax_;

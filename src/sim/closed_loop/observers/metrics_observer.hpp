@@ -1,7 +1,8 @@
 #pragma once
 // The run's figures from the messages: accelerations and the traction-control slip band (plant
 // truth, above 3 m/s), yaw-rate tracking (LLC targets against the true yaw rate), MPC and LLC
-// timing, MPC failures, safety take-overs and their duration.
+// timing, MPC failures, safety take-overs and their duration, and the braking energy
+// (regeneration and friction brakes, from the plant's torques and wheel speeds).
 #include <vector>
 
 #include "sim/closed_loop/executor.hpp"
@@ -22,7 +23,9 @@ class MetricsObserver final : public Observer {
  private:
   const LoopLinks& links_;
   double slip_lo_, slip_hi_, dt_s_;
-  std::uint64_t plans_ = 0, targets_ = 0, llc_ticks_ = 0;
+  std::uint64_t plans_ = 0, targets_ = 0, llc_ticks_ = 0, plant_reports_ = 0;
+  double last_plant_s_ = 0.0;
+  BrakingEnergy braking_;
   std::vector<double> mpc_times_s_, llc_times_s_;
   std::vector<MpcStepRecord> mpc_steps_;
   int mpc_failures_ = 0, emergency_activations_ = 0;
