@@ -30,6 +30,7 @@ struct StudyCliOptions {
   bool ablate = false;
   std::string stacks_file;
   std::uint64_t seed = 1;
+  std::string mode = "random";
   int jobs = 0;
   std::string shard = "1/1";
   std::string noise = "on";
@@ -187,6 +188,7 @@ int runStudyCommand(const StudyCliOptions& o) {
   s.laps = o.laps;
   s.stacks = studyStacks(o);
   s.seed = o.seed;
+  s.mode = o.mode;
   s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   s.noise = o.noise == "on";
   parseShard(o.shard, s.shard_index, s.shard_count);
@@ -197,14 +199,16 @@ int runStudyCommand(const StudyCliOptions& o) {
       report::writeSummaryJson(run, run_dir + "/summary.json");
       report::writeLogCsv(run, run_dir + "/log.csv");
     };
-  study::loadStudyConfig(s.config_file);  // bad input before anything is printed
+  // bad input before anything is printed
+  study::checkStudyMode(study::loadStudyConfig(s.config_file), s.mode, s.runs);
   sim::loadCarParams(s.vehicle_file);
   report::ensureDirectory(o.out);
   std::cerr << "codrive: study of " << s.runs << " runs x " << s.laps << " laps on " << s.track_file << " (shard "
             << s.shard_index << "/" << s.shard_count << ", " << s.jobs << " jobs), ranges from " << s.config_file
             << "\n";
   const nlohmann::json result = study::runStudy(s, studyProgress());
-  std::printf("ranges (uniform):");
+  std::printf("ranges (%s, seed %s for %s):", o.mode == "corners" ? "at their ends, corners design" : "uniform",
+              std::to_string(o.seed).c_str(), result.at("settings").at("seed_purpose").get<std::string>().c_str());
   for (const auto& [name, r] : result.at("settings").at("ranges").items()) {
     if (r.is_object())
       std::printf(" %s [%g, %g]", name.c_str(), r.at("min").get<double>(), r.at("max").get<double>());
@@ -255,7 +259,15 @@ void addStudyCommand(CLI::App& root, Action& action) {
   sub->add_flag("--ablate", o->ablate, "also each listed stack without each of its aids in turn, named <stack>-<aid> (default: off)");
   sub->add_option("--stacks-config", o->stacks_file,
                   "the stacks: LLC, aids, grip share and margin of each (default: config/stacks.yaml)");
-  sub->add_option("--seed", o->seed, "study seed: run i's car and noise depend on (seed, i) only")->capture_default_str();
+  sub->add_option("--seed", o->seed,
+                  "study seed: run i's car and noise depend on (seed, i) only; the tuning_seeds of --config are "
+                  "for tuning (study.json settings.seed_purpose)")
+      ->capture_default_str();
+  sub->add_option("--mode", o->mode,
+                  "random: each range of --config drawn uniformly; corners: each varying range at its min or max "
+                  "by a resolution IV two-level design (--runs a power of two >= 2 x the ranges that vary)")
+      ->check(CLI::IsMember({"random", "corners"}))
+      ->capture_default_str();
   sub->add_option("--jobs", o->jobs, "runs in parallel (default: the number of cores)")->check(CLI::Range(1, 1024));
   sub->add_option("--shard", o->shard, "K/M: only the runs i with i % M == K - 1 (1-based K)")->capture_default_str();
   sub->add_option("--noise", o->noise, "sensor noise on|off")->check(CLI::IsMember({"on", "off"}))->capture_default_str();

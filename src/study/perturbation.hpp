@@ -1,7 +1,8 @@
 #pragma once
 // What run i of a study drives: a perturbed plant and a sensor-noise seed, both drawn from a
 // random stream that depends on (study seed, i) only, so run i is the same car whatever the
-// number of runs, the number of threads or the sharding.
+// number of runs, the number of threads or the sharding (the corners mode: the same for a given
+// number of runs).
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -22,6 +23,16 @@ struct RunDraw {
 
 /// The draw of run `id` of the study with `seed`: a splitmix64 stream keyed by (seed, id).
 RunDraw drawRun(const StudyConfig& config, std::uint64_t seed, int id);
+
+/// Run `id` of a corners study of `runs` runs (corner_design.hpp): each varying range, in draw
+/// order, is a factor of the design and sits at its min (level -1) or max (+1); a range with
+/// min == max stays there. The levels do not depend on the seed; the noise seed is drawRun's.
+/// Requires cornerRunsProblem(runs, varying ranges) to be empty.
+RunDraw cornerRun(const StudyConfig& config, std::uint64_t seed, int id, int runs);
+
+/// The value of range `name` that leaves the plant as `nominal` has it: 0 for a relative change,
+/// a shift or a map error, 1 for a scale, the vehicle file's value for a quantity set to u.
+double nominalValue(const std::string& name, const sim::CarParams& nominal);
 
 /// The mapping run's errors of a draw (map_ ranges; colour errors rounded to a count).
 track::MapErrors mapErrorsOf(const RunDraw& draw);

@@ -13,6 +13,7 @@
 #include "report/settings_json.hpp"
 #include "sim/car/car_params.hpp"
 #include "sim/closed_loop/car_loop.hpp"
+#include "study/corner_design.hpp"
 #include "study/ladder.hpp"
 #include "study/perturbation.hpp"
 
@@ -52,6 +53,8 @@ json runJson(const RunDraw& draw, const std::string& stack, const sim::RunSummar
   if (s.map)
     r["map"] = {{"merged", s.map->merged}, {"resided", s.map->resided}, {"skipped", s.map->skipped},
                 {"gaps", s.map->gaps}, {"largest_gap_m", s.map->largest_gap.length_m}};
+  r["regen_energy_j"] = s.braking.regen_j;
+  r["friction_brake_energy_j"] = s.braking.friction_j;
   r["emergency_activations"] = s.emergency_activations;
   r["mpc_failures"] = s.mpc_failures;
   r["mpc_max_ms"] = s.mpc.max_ms;        // wall-clock: depends on the machine and its load
@@ -156,7 +159,7 @@ json mergeStudies(const std::vector<std::pair<std::string, json>>& shards) {
     if (studyIdentity(s.at("settings")) != identity)
       throw InputError(file, 0,
                        "belongs to another study than " + file0 +
-                           " (track, laps, runs, seed, stacks or ranges differ)");
+                           " (track, laps, runs, seed, mode, stacks or ranges differ)");
     if (s.at("stacks") .size() != first.at("stacks").size())
       throw InputError(file, 0, "its stacks differ from " + file0);
     for (const auto& [name, st] : s.at("stacks").items())
@@ -186,12 +189,20 @@ json mergeStudies(const std::vector<std::pair<std::string, json>>& shards) {
   return assembleStudy(settings, runs, tro, timing);
 }
 
+void checkStudyMode(const StudyConfig& config, const std::string& mode, int runs) {
+  if (mode == "random") return;
+  if (mode != "corners") throw InputError("", 0, "--mode must be random or corners, not '" + mode + "'");
+  const std::string problem = cornerRunsProblem(runs, static_cast<int>(config.varyingRanges().size()));
+  if (!problem.empty()) throw InputError("", 0, "--mode corners: " + problem);
+}
+
 json runStudy(const StudyOptions& o, const StudyProgress& progress) {
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
   if (o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count)
     throw InputError("", 0, "--shard K/M needs 1 <= K <= M");
   const StudyConfig config = loadStudyConfig(o.config_file);
+  checkStudyMode(config, o.mode, o.runs);
   const sim::CarParams nominal = sim::loadCarParams(o.vehicle_file);
 
   // TRO once per stack (the baseline's line is without M_tv), shared read-only by every run (a
@@ -240,7 +251,7 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
   std::vector<Task> tasks;
   for (int i = 0; i < o.runs; ++i) {
     if (i % o.shard_count != o.shard_index - 1) continue;
-    const RunDraw d = drawRun(config, o.seed, i);
+    const RunDraw d = o.mode == "corners" ? cornerRun(config, o.seed, i, o.runs) : drawRun(config, o.seed, i);
     for (const sim::StackSpec& stack : o.stacks) tasks.push_back({d, &stack});
   }
 
@@ -304,6 +315,9 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
   settings["laps"] = o.laps;
   settings["runs"] = o.runs;
   settings["seed"] = o.seed;
+  settings["seed_purpose"] = config.seedPurpose(o.seed);  // tuning seeds are not evidence
+  settings["tuning_seeds"] = {{"min", config.tuning_seed_min}, {"max", config.tuning_seed_max}};
+  settings["mode"] = o.mode;
   json names = json::array(), specs = json::object();
   for (const sim::StackSpec& st : o.stacks) {
     names.push_back(st.name);

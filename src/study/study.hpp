@@ -28,6 +28,9 @@ struct StudyOptions {
   double vmax_mps = std::numeric_limits<double>::infinity();
   int runs = 1;
   int laps = 1;
+  /// "random": each range drawn uniformly; "corners": each varying range at its min or max by
+  /// the resolution IV design of corner_design.hpp (runs a power of two >= 2 x the varying ranges).
+  std::string mode = "random";
   std::vector<sim::StackSpec> stacks;  ///< the ladder's rungs, in order (names unique)
   std::uint64_t seed = 1;
   int jobs = 1;
@@ -41,6 +44,10 @@ struct StudyOptions {
 /// Called (serialised) after each finished run with its JSON, the runs done and the total.
 using StudyProgress = std::function<void(const nlohmann::json& run, int done, int total)>;
 
+/// A mode other than random or corners, or a corners study whose runs cannot hold its varying
+/// ranges -> InputError naming the runs needed.
+void checkStudyMode(const StudyConfig& config, const std::string& mode, int runs);
+
 /// Runs the study (its shard) and returns study.json. Bad input -> InputError.
 nlohmann::json runStudy(const StudyOptions& options, const StudyProgress& progress = {});
 
@@ -51,7 +58,7 @@ nlohmann::json assembleStudy(nlohmann::json settings, nlohmann::json runs, const
                              nlohmann::json timing);
 
 /// Merges shards (each a study.json with its file name for messages) into the unsharded result.
-/// Shards of different studies (track, laps, seed, runs, stacks, ranges), a shard given twice or
+/// Shards of different studies (track, laps, seed, runs, mode, stacks, ranges), a shard given twice or
 /// a missing shard -> InputError naming the file.
 nlohmann::json mergeStudies(const std::vector<std::pair<std::string, nlohmann::json>>& shards);
 

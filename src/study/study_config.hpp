@@ -1,27 +1,33 @@
 #pragma once
-// The ranges of a Monte Carlo study (config/study.yaml): what each run perturbs in the plant.
+// The ranges of a Monte Carlo study (config/study.yaml): what each run perturbs in the plant,
+// and which study seeds are for tuning (docs/study.md).
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace codrive::study {
 
-/// One perturbed quantity, drawn uniformly in [min, max].
+/// One perturbed quantity, drawn uniformly in [min, max] (or at its ends: the corners mode).
 struct Range {
   std::string name;  ///< key in study.yaml and in study.json (unit in the suffix)
   double min = 0.0, max = 0.0;
+  bool varies() const { return min < max; }
 };
 
 struct StudyConfig {
-  /// In the fixed order of the draws: mass_rel_1, yaw_inertia_rel_1, peak_friction_rel_1,
-  /// load_sensitivity_1, cog_shift_m, lift_rel_1, steering_dead_time_s, sensor_latency_s,
-  /// sensor_unstamped_latency_s, then the stack's map: map_noise_m, map_missing_share_1,
-  /// map_duplicate_share_1, map_colour_errors (a new range goes last, so the earlier draws of
-  /// run i stay).
+  /// In the fixed order of the draws, rangeNames() (a new range goes last, so the earlier
+  /// draws of run i stay).
   std::vector<Range> ranges;
-  std::string mpc_computation_delay = "fixed";  ///< "fixed" (the vehicle file's value) or "off"
+  std::string mpc_computation_delay = "fixed";  ///< "fixed" (the run's mpc_computation_time_s) or "off"
+  /// The seeds a tuning study may use: results on them are not reported as evidence.
+  std::uint64_t tuning_seed_min = 1000, tuning_seed_max = 1019;
   const Range& range(const std::string& name) const;
+  /// The ranges with min < max, in draw order: the corners mode's factors.
+  std::vector<Range> varyingRanges() const;
   /// Any of the map_ ranges reaches above 0: each run plans on its own map.
   bool perturbsMap() const;
+  /// "tuning" for a seed in tuning_seeds, else "reporting".
+  std::string seedPurpose(std::uint64_t seed) const;
 };
 
 /// The names of the ranges, in the order they are drawn.

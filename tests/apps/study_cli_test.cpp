@@ -16,6 +16,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 namespace {
 
@@ -109,17 +110,20 @@ TEST(StudyCli, ShardsMergeIntoTheUnshardedStudy) {
   for (const json& run : w.at("runs"))
     for (const char* key : {"id", "stack", "perturbation", "laps_completed", "left_track", "lap_times_s",
                             "best_lap_s", "max_excess_m", "emergency_activations", "mpc_max_ms", "mpc_failures",
-                            "cones_hit", "off_courses", "best_scored_lap_s"})
+                            "cones_hit", "off_courses", "best_scored_lap_s", "regen_energy_j",
+                            "friction_brake_energy_j"})
       EXPECT_TRUE(run.contains(key)) << key;
-  EXPECT_EQ(w.at("runs")[1].at("perturbation").size(), 13u);  // the plant's 9, the map's 4 (0 here)
+  EXPECT_EQ(w.at("runs")[1].at("perturbation").size(), 30u);  // the plant's 26, the map's 4 (0 here)
   EXPECT_EQ(w.at("runs")[1].at("perturbation").at("map_missing_share_1"), 0.0);
   EXPECT_TRUE(w.at("runs")[1].at("perturbation").contains("sensor_unstamped_latency_s"));
   EXPECT_TRUE(w.at("settings").at("ranges").contains("sensor_unstamped_latency_s"));
   for (const char* key : {"completion_rate", "best_lap_mean_s", "best_lap_std_s", "tro_lap_time_s", "cones_hit",
                           "off_courses", "clean_runs", "best_scored_lap_mean_s"})
     EXPECT_TRUE(w.at("stacks").at("full").contains(key)) << key;
-  for (const char* key : {"track", "laps", "runs", "seed", "ranges", "shard"})
+  for (const char* key : {"track", "laps", "runs", "seed", "ranges", "shard", "mode", "seed_purpose", "tuning_seeds"})
     EXPECT_TRUE(w.at("settings").contains(key)) << key;
+  EXPECT_EQ(w.at("settings").at("mode"), "random");
+  EXPECT_EQ(w.at("settings").at("seed_purpose"), "reporting");  // seed 3
   EXPECT_EQ(a.at("settings").at("shard").at("index"), 1);
   EXPECT_EQ(a.at("settings").at("shard").at("count"), 2);
   ASSERT_EQ(a.at("runs").size(), 2u);
@@ -189,6 +193,49 @@ TEST(StudyCli, BadInputIsExit2) {
   const Result r = codrive("study --runs 1 --laps 1 --config " + bad + out);
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err.rfind("codrive: error: " + bad + ":", 0), 0u) << r.err;
+}
+
+/// The bundled study.yaml with every range but `varying` held at its min.
+std::string studyConfigVarying(const std::vector<std::string>& varying) {
+  YAML::Node root = YAML::LoadFile(std::string(CODRIVE_SOURCE_DIR) + "/config/study.yaml");
+  for (auto range : root["perturbation"])
+    if (std::find(varying.begin(), varying.end(), range.first.as<std::string>()) == varying.end())
+      range.second["max"] = range.second["min"].as<double>();
+  YAML::Emitter out;
+  out << root;
+  const std::string path = ::testing::TempDir() + "/study_cli_config_" + testName() + ".yaml";
+  std::ofstream(path) << out.c_str() << "\n";
+  return path;
+}
+
+TEST(StudyCli, CornersModeSetsEachVaryingAxisAtItsEndsAndNamesTheRunsItNeeds) {
+  // the bundled ranges: 26 axes vary, which needs 64 runs
+  const std::string dir_corners = dir("corners"), out = " --out " + dir_corners;
+  Result r = codrive("study --mode corners --runs 50 --laps 1" + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("26 axes vary"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--runs 64"), std::string::npos) << r.err;
+  EXPECT_EQ(codrive("study --mode corners --runs 96 --laps 1" + out).status, 2) << "not a power of two";
+  EXPECT_EQ(codrive("study --mode sideways --runs 4 --laps 1" + out).status, 2);
+  // two axes vary: 4 runs, a full factorial of mass and friction; on a tuning seed
+  const std::string config = studyConfigVarying({"mass_rel_1", "peak_friction_rel_1"});
+  r = codrive("study --mode corners --runs 4 --laps 1 --stack full --noise off --seed 1005 --jobs 2 --config " + config +
+              " --mpc-config " + deterministicMpc() + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json s = readJson(dir_corners + "/study.json");
+  ASSERT_FALSE(s.is_discarded());
+  EXPECT_EQ(s.at("settings").at("mode"), "corners");
+  EXPECT_EQ(s.at("settings").at("seed_purpose"), "tuning");
+  ASSERT_EQ(s.at("runs").size(), 4u);
+  const double corners[4][2] = {{-0.10, -0.35}, {0.10, -0.35}, {-0.10, 0.10}, {0.10, 0.10}};
+  for (int i = 0; i < 4; ++i) {
+    const json& p = s.at("runs")[i].at("perturbation");
+    EXPECT_EQ(s.at("runs")[i].at("id"), i);
+    EXPECT_DOUBLE_EQ(p.at("mass_rel_1").get<double>(), corners[i][0]) << i;
+    EXPECT_DOUBLE_EQ(p.at("peak_friction_rel_1").get<double>(), corners[i][1]) << i;
+    EXPECT_DOUBLE_EQ(p.at("tyre_b_rel_1").get<double>(), -0.15) << "held at its min";
+    EXPECT_GT(s.at("runs")[i].at("regen_energy_j").get<double>(), 0.0);
+  }
 }
 
 /// A shard as the study writes it, with a chosen seed and runs (no car needed).

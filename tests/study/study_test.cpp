@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "report/summary_writer.hpp"
 #include "sim/car/car_params.hpp"
 #include "study/perturbation.hpp"
 #include "study/study.hpp"
@@ -61,7 +62,8 @@ TEST(StudyConfig, BundledRangesAreTheStudysRanges) {
   EXPECT_DOUBLE_EQ(c.range("mass_rel_1").min, -0.10);
   EXPECT_DOUBLE_EQ(c.range("mass_rel_1").max, 0.10);
   EXPECT_DOUBLE_EQ(c.range("yaw_inertia_rel_1").max, 0.15);
-  EXPECT_DOUBLE_EQ(c.range("peak_friction_rel_1").min, -0.10);
+  EXPECT_DOUBLE_EQ(c.range("peak_friction_rel_1").min, -0.35);
+  EXPECT_DOUBLE_EQ(c.range("peak_friction_rel_1").max, 0.10);
   EXPECT_DOUBLE_EQ(c.range("load_sensitivity_1").min, -0.25);
   EXPECT_DOUBLE_EQ(c.range("load_sensitivity_1").max, -0.05);
   EXPECT_DOUBLE_EQ(c.range("cog_shift_m").max, 0.05);
@@ -73,6 +75,64 @@ TEST(StudyConfig, BundledRangesAreTheStudysRanges) {
   EXPECT_DOUBLE_EQ(c.range("sensor_unstamped_latency_s").min, 0.0);
   EXPECT_DOUBLE_EQ(c.range("sensor_unstamped_latency_s").max, 0.010);
   EXPECT_EQ(c.mpc_computation_delay, "fixed");
+  // the wider study's axes (their reasons in study.yaml and docs/study.md)
+  const std::pair<const char*, std::pair<double, double>> wider[] = {
+      {"tyre_b_rel_1", {-0.15, 0.15}},          {"tyre_c_rel_1", {-0.08, 0.08}},
+      {"tyre_e_shift_1", {-0.30, 0.30}},        {"relaxation_length_long_rel_1", {-0.30, 0.50}},
+      {"relaxation_length_lat_rel_1", {-0.30, 0.50}}, {"steering_rate_rel_1", {-0.30, 0.10}},
+      {"steering_bandwidth_rel_1", {-0.30, 0.20}},    {"torque_bus_latency_s", {0.002, 0.006}},
+      {"motor_time_constant_rel_1", {-0.40, 1.00}},   {"mpc_computation_time_s", {0.002, 0.015}},
+      {"sensor_noise_scale_1", {0.5, 2.0}},      {"yaw_rate_bias_radps", {-0.005, 0.005}},
+      {"vy_bias_mps", {-0.07, 0.07}},            {"ax_bias_mps2", {-0.15, 0.15}},
+      {"aero_balance_shift_1", {-0.05, 0.05}},   {"drag_rel_1", {-0.15, 0.15}},
+      {"charge_power_rel_1", {-0.50, 0.25}}};
+  for (const auto& [name, range] : wider) {
+    EXPECT_DOUBLE_EQ(c.range(name).min, range.first) << name;
+    EXPECT_DOUBLE_EQ(c.range(name).max, range.second) << name;
+  }
+  // every plant axis varies, no map axis: the corners design's 26 factors
+  EXPECT_EQ(c.varyingRanges().size(), 26u);
+  EXPECT_FALSE(c.perturbsMap());
+  EXPECT_EQ(c.tuning_seed_min, 1000u);
+  EXPECT_EQ(c.tuning_seed_max, 1019u);
+}
+
+TEST(StudyConfig, TuningSeedsAreApartFromReportingSeeds) {
+  const StudyConfig c = loadStudyConfig(CODRIVE_STUDY_YAML);
+  EXPECT_EQ(c.seedPurpose(1), "reporting");  // the default seed
+  EXPECT_EQ(c.seedPurpose(999), "reporting");
+  EXPECT_EQ(c.seedPurpose(1000), "tuning");
+  EXPECT_EQ(c.seedPurpose(1019), "tuning");
+  EXPECT_EQ(c.seedPurpose(1020), "reporting");
+  // strict like the ranges: missing, unknown, not whole, negative, max below min
+  const std::string t = bundledText();
+  auto replaced = [&t](const std::string& from, const std::string& to) {
+    std::string s = t;
+    EXPECT_NE(s.find(from), std::string::npos) << from;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  expectError(t.substr(0, t.find("tuning_seeds:")), 0, "tuning_seeds");
+  {
+    const std::string s = replaced("  max: 1019\n", "  max: 1019\n  step: 1\n");
+    expectError(s, lineOf(s, "step: 1"), "step");
+  }
+  {
+    const std::string s = replaced("  min: 1000\n", "  min: 1000.5\n");
+    expectError(s, lineOf(s, "min: 1000.5"), "tuning_seeds.min");
+  }
+  {
+    const std::string s = replaced("  min: 1000\n", "  min: -3\n");
+    expectError(s, lineOf(s, "min: -3"), "tuning_seeds.min");
+  }
+  {
+    const std::string s = replaced("  max: 1019\n", "  max: 10\n");
+    expectError(s, lineOf(s, "max: 10\n"), "max is below min");
+  }
+  {
+    const std::string s = replaced("tuning_seeds:\n  min: 1000\n", "tuning_seeds:\n");
+    expectError(s, 0, "tuning_seeds.min");
+  }
 }
 
 TEST(StudyConfig, KeyThatIsNotANameIsBadInput) {
@@ -175,10 +235,12 @@ TEST(StudyDraw, TheUnstampedLatencyIsAtMostTheRunsSensorLatency) {
   }
   EXPECT_GT(clamped, 25) << "most draws above the run's sensor latency";
   // a new range is drawn last: the earlier ranges of run i are what they were (the map's ranges
-  // came after the unstamped latency)
-  ASSERT_EQ(rangeNames().size(), 13u);
+  // came after the unstamped latency, the wider study's after the map's)
+  ASSERT_EQ(rangeNames().size(), 30u);
   EXPECT_EQ(rangeNames()[8], "sensor_unstamped_latency_s");
-  EXPECT_EQ(rangeNames().back(), "map_colour_errors");
+  EXPECT_EQ(rangeNames()[12], "map_colour_errors");
+  EXPECT_EQ(rangeNames()[13], "tyre_b_rel_1");
+  EXPECT_EQ(rangeNames().back(), "charge_power_rel_1");
 }
 
 TEST(StudyDraw, PerturbsThePlantAsConfigured) {
@@ -198,10 +260,82 @@ TEST(StudyDraw, PerturbsThePlantAsConfigured) {
   EXPECT_DOUBLE_EQ(p.delays.steering_s, d.value("steering_dead_time_s"));
   EXPECT_DOUBLE_EQ(p.delays.sensors_s, d.value("sensor_latency_s"));
   EXPECT_DOUBLE_EQ(p.delays.sensors_unstamped_s, std::min(d.value("sensor_unstamped_latency_s"), p.delays.sensors_s));
-  EXPECT_DOUBLE_EQ(p.delays.mpc_computation_s, nominal.delays.mpc_computation_s);
+  // the wider study's axes, each where study.yaml says
+  const std::pair<const sim::MagicFormulaParams*, const sim::MagicFormulaParams*> directions[] = {
+      {&p.tyre.longitudinal, &nominal.tyre.longitudinal}, {&p.tyre.lateral, &nominal.tyre.lateral}};
+  for (const auto& [perturbed, unperturbed] : directions) {
+    const sim::MagicFormulaParams &a = *perturbed, &n = *unperturbed;
+    EXPECT_DOUBLE_EQ(a.b_1, n.b_1 * (1.0 + d.value("tyre_b_rel_1")));
+    EXPECT_DOUBLE_EQ(a.c_1, n.c_1 * (1.0 + d.value("tyre_c_rel_1")));
+    EXPECT_DOUBLE_EQ(a.e_1, n.e_1 + d.value("tyre_e_shift_1"));
+  }
+  EXPECT_DOUBLE_EQ(p.tyre.relaxation_length_long_m,
+                   nominal.tyre.relaxation_length_long_m * (1.0 + d.value("relaxation_length_long_rel_1")));
+  EXPECT_DOUBLE_EQ(p.tyre.relaxation_length_lat_m,
+                   nominal.tyre.relaxation_length_lat_m * (1.0 + d.value("relaxation_length_lat_rel_1")));
+  EXPECT_DOUBLE_EQ(p.steering.rate_max_radps, nominal.steering.rate_max_radps * (1.0 + d.value("steering_rate_rel_1")));
+  EXPECT_DOUBLE_EQ(p.steering.natural_frequency_radps,
+                   nominal.steering.natural_frequency_radps * (1.0 + d.value("steering_bandwidth_rel_1")));
+  EXPECT_DOUBLE_EQ(p.delays.torque_bus_s, d.value("torque_bus_latency_s"));
+  EXPECT_DOUBLE_EQ(p.powertrain.torque_time_constant_s,
+                   nominal.powertrain.torque_time_constant_s * (1.0 + d.value("motor_time_constant_rel_1")));
+  EXPECT_DOUBLE_EQ(p.delays.mpc_computation_s, d.value("mpc_computation_time_s"));  // fixed: the drawn value
+  const double noise = d.value("sensor_noise_scale_1");
+  EXPECT_DOUBLE_EQ(p.sensors.noise_pos_m, nominal.sensors.noise_pos_m * noise);
+  EXPECT_DOUBLE_EQ(p.sensors.noise_yaw_rate_radps, nominal.sensors.noise_yaw_rate_radps * noise);
+  EXPECT_DOUBLE_EQ(p.sensors.noise_omega_radps, nominal.sensors.noise_omega_radps * noise);
+  EXPECT_DOUBLE_EQ(p.sensors.vy_bias_sigma_mps, nominal.sensors.vy_bias_sigma_mps * noise);
+  EXPECT_DOUBLE_EQ(p.sensors.velocity_filter_time_s, nominal.sensors.velocity_filter_time_s);  // not a noise
+  EXPECT_DOUBLE_EQ(p.sensors.yaw_rate_bias_radps, d.value("yaw_rate_bias_radps"));
+  EXPECT_DOUBLE_EQ(p.sensors.vy_bias_mps, d.value("vy_bias_mps"));
+  EXPECT_DOUBLE_EQ(p.sensors.ax_bias_mps2, d.value("ax_bias_mps2"));
+  EXPECT_DOUBLE_EQ(p.aero.balance_front_1, nominal.aero.balance_front_1 + d.value("aero_balance_shift_1"));
+  EXPECT_DOUBLE_EQ(p.aero.drag_coeff_ns2pm2, nominal.aero.drag_coeff_ns2pm2 * (1.0 + d.value("drag_rel_1")));
+  EXPECT_DOUBLE_EQ(p.powertrain.charge_power_max_w,
+                   nominal.powertrain.charge_power_max_w * (1.0 + d.value("charge_power_rel_1")));
   StudyConfig off = c;
   off.mpc_computation_delay = "off";
   EXPECT_DOUBLE_EQ(perturbedPlant(nominal, d, off).delays.mpc_computation_s, 0.0);
+}
+
+TEST(StudyDraw, EveryAxisAtItsNominalValueLeavesThePlantAsItIs) {
+  const StudyConfig c = loadStudyConfig(CODRIVE_STUDY_YAML);
+  const sim::CarParams nominal = sim::loadCarParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
+  RunDraw d = drawRun(c, 1, 0);
+  for (auto& [name, value] : d.values) value = nominalValue(name, nominal);
+  EXPECT_EQ(report::carParamsJson(perturbedPlant(nominal, d, c)), report::carParamsJson(nominal));
+  // and each axis alone moves the plant
+  for (auto& [name, value] : d.values) {
+    if (name.rfind("map_", 0) == 0) continue;  // the map's, not the plant's
+    const double keep = value;
+    value = c.range(name).max != keep ? c.range(name).max : c.range(name).min;
+    EXPECT_NE(report::carParamsJson(perturbedPlant(nominal, d, c)), report::carParamsJson(nominal)) << name;
+    value = keep;
+  }
+}
+
+TEST(StudyDraw, ShapesAreKeptWhereTheTyreModelHoldsThem) {
+  StudyConfig c = loadStudyConfig(CODRIVE_STUDY_YAML);
+  const sim::CarParams nominal = sim::loadCarParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
+  RunDraw d = drawRun(c, 1, 0);
+  for (auto& [name, value] : d.values) {
+    if (name == "tyre_c_rel_1") value = 0.25;        // 1.38 x 1.25 = 1.725: inside (1, 2)
+    if (name == "tyre_e_shift_1") value = 1.0;       // -0.58 + 1 = 0.42
+    if (name == "aero_balance_shift_1") value = 0.3;  // 0.45 + 0.3 = 0.75
+  }
+  sim::CarParams p = perturbedPlant(nominal, d, c);
+  EXPECT_DOUBLE_EQ(p.tyre.lateral.c_1, 1.38 * 1.25);
+  EXPECT_DOUBLE_EQ(p.tyre.lateral.e_1, -0.58 + 1.0);
+  EXPECT_DOUBLE_EQ(p.aero.balance_front_1, 0.75);
+  // a car of its own whose C or E is near the model's bounds stays within them
+  sim::CarParams edge = nominal;
+  edge.tyre.lateral.c_1 = 1.9;
+  edge.tyre.lateral.e_1 = 0.9;
+  edge.aero.balance_front_1 = 0.9;
+  p = perturbedPlant(edge, d, c);
+  EXPECT_DOUBLE_EQ(p.tyre.lateral.c_1, 1.9999);
+  EXPECT_DOUBLE_EQ(p.tyre.lateral.e_1, 0.99);
+  EXPECT_DOUBLE_EQ(p.aero.balance_front_1, 1.0);
 }
 
 /// A synthetic study of `runs` runs (both stacks) as shard k of m.
