@@ -18,9 +18,19 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "support/temp_dir.hpp"
+
 namespace {
 
 using nlohmann::json;
+
+/// This process's own scratch directory, removed at its exit: the same test of another checkout
+/// running at the same time writes files of the same names.
+const std::string& scratch() {
+  static const codrive::test::TempDir dir("study_cli");
+  static const std::string path = dir.path();
+  return path;
+}
 
 struct Result {
   int status = -1;
@@ -31,8 +41,8 @@ struct Result {
 std::string testName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
 
 Result sh(const std::string& cmd, int timeout_s = 120) {
-  const std::string out_file = ::testing::TempDir() + "/study_cli_out_" + testName() + ".txt";
-  const std::string err_file = ::testing::TempDir() + "/study_cli_err_" + testName() + ".txt";
+  const std::string out_file = scratch() + "/study_cli_out_" + testName() + ".txt";
+  const std::string err_file = scratch() + "/study_cli_err_" + testName() + ".txt";
   const int raw = std::system(
       ("timeout " + std::to_string(timeout_s) + " " + cmd + " >" + out_file + " 2>" + err_file).c_str());
   Result r;
@@ -49,7 +59,7 @@ Result sh(const std::string& cmd, int timeout_s = 120) {
 Result codrive(const std::string& args) { return sh(std::string(CODRIVE_BINARY) + " " + args); }
 
 std::string dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/study_cli_" + testName() + "_" + name;
+  const std::string d = scratch() + "/study_cli_" + testName() + "_" + name;
   std::filesystem::remove_all(d);
   return d;
 }
@@ -62,7 +72,7 @@ json readJson(const std::string& path) {
 /// The bundled MPC tuning without its wall-clock limit: a run's result then does not depend on how
 /// loaded the machine is, and two runs of the same car can be compared exactly.
 std::string deterministicMpc() {
-  const std::string path = ::testing::TempDir() + "/study_cli_mpc_" + testName() + ".yaml";
+  const std::string path = scratch() + "/study_cli_mpc_" + testName() + ".yaml";
   std::ifstream in(std::string(CODRIVE_SOURCE_DIR) + "/config/mpc.yaml");
   std::stringstream s;
   s << in.rdbuf();
@@ -188,7 +198,7 @@ TEST(StudyCli, BadInputIsExit2) {
   EXPECT_EQ(codrive("study --runs 1 --laps 1 --shard 3/2" + out).status, 2);
   EXPECT_EQ(codrive("study --runs 1 --laps 1 --shard x" + out).status, 2);
   // a bad study.yaml: its file and line
-  const std::string bad = ::testing::TempDir() + "/study_cli_bad.yaml";
+  const std::string bad = scratch() + "/study_cli_bad.yaml";
   std::ofstream(bad) << "perturbation:\n  mass_rel_1:\n    min: 0.1\n    max: 0.1\n  wings: 1\n";
   const Result r = codrive("study --runs 1 --laps 1 --config " + bad + out);
   EXPECT_EQ(r.status, 2);
@@ -203,7 +213,7 @@ std::string studyConfigVarying(const std::vector<std::string>& varying) {
       range.second["max"] = range.second["min"].as<double>();
   YAML::Emitter out;
   out << root;
-  const std::string path = ::testing::TempDir() + "/study_cli_config_" + testName() + ".yaml";
+  const std::string path = scratch() + "/study_cli_config_" + testName() + ".yaml";
   std::ofstream(path) << out.c_str() << "\n";
   return path;
 }
@@ -292,7 +302,7 @@ TEST(StudySlurm, ScriptOnASingleNodeSlurmEqualsTheLocalStudy) {
   ASSERT_EQ(r.status, 0) << r.err;
   const json expected = withoutTiming(readJson(local + "/study.json"));
 
-  const std::string slurm_dir = ::testing::TempDir() + "/study_slurm_daemons";
+  const std::string slurm_dir = scratch() + "/study_slurm_daemons";
   std::filesystem::remove_all(slurm_dir);
   const std::string helper = src + "/tests/apps/slurm_local.sh";
   r = sh("bash " + helper + " start " + slurm_dir, 60);
@@ -324,7 +334,7 @@ TEST(StudyCli, TheStacksMapAsAMappingRunMakesItIsAStudyAxis) {
   yaml.insert(yaml.find("\nmpc_computation_delay:") + 1,
               "  map_noise_m: {min: 0.15, max: 0.15}\n  map_missing_share_1: {min: 0.15, max: 0.15}\n"
               "  map_duplicate_share_1: {min: 0.1, max: 0.1}\n  map_colour_errors: {min: 2, max: 2}\n");
-  const std::string config = ::testing::TempDir() + "/study_cli_map_" + testName() + ".yaml";
+  const std::string config = scratch() + "/study_cli_map_" + testName() + ".yaml";
   std::ofstream(config) << yaml;
   const std::string out = dir("map");
   const Result r = codrive("study --runs 2 --laps 2 --stack both --seed 5 --noise off --track fsg2019_cones --config " +

@@ -9,9 +9,18 @@
 #include "core/error.hpp"
 #include "sim/car/car_params.hpp"
 #include "sim_test_util.hpp"
+#include "support/temp_dir.hpp"
 
 namespace codrive::sim {
 namespace {
+
+/// This process's own scratch directory, removed at its exit: the same test of another checkout
+/// running at the same time writes files of the same names.
+const std::string& scratch() {
+  static const codrive::test::TempDir dir("sim_vehicle");
+  static const std::string path = dir.path();
+  return path;
+}
 
 std::string readDefault() {
   std::ifstream in(test::vehiclePath());
@@ -44,7 +53,7 @@ struct Failure {
 
 Failure loadText(const std::string& text) {
   // one file per test: ctest runs the cases of this suite in parallel
-  const std::string path = ::testing::TempDir() + "/sim_vehicle_" +
+  const std::string path = scratch() + "/sim_vehicle_" +
                            ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
   std::ofstream(path) << text;
   try {

@@ -13,11 +13,20 @@
 #include "study/perturbation.hpp"
 #include "study/study.hpp"
 #include "study/study_config.hpp"
+#include "support/temp_dir.hpp"
 
 namespace codrive::study {
 namespace {
 
 using nlohmann::json;
+
+/// This process's own scratch directory, removed at its exit: the same test of another checkout
+/// running at the same time writes files of the same names.
+const std::string& scratch() {
+  static const codrive::test::TempDir dir("study_config");
+  static const std::string path = dir.path();
+  return path;
+}
 
 std::string bundledText() {
   std::ifstream in(CODRIVE_STUDY_YAML);
@@ -27,7 +36,7 @@ std::string bundledText() {
 }
 
 std::string writeTemp(const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/study_" +
+  const std::string path = scratch() + "/study_" +
                            ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
   std::ofstream(path) << text;
   return path;
