@@ -146,10 +146,6 @@ grip_observer:          # online correction of the model's grip from the IMU (ai
   min_weight_s: 0.5         # counted time before the factor moves (one braking zone or corner)
   active_share_1: 0.8       # a tick counts where planned or measured exceeds 80 % of the plan's own
                             # limit at the speed (lambda D F_N / m): the plan uses its grip there
-  dead_band_1: 0.06         # short of the plan by more than 6 %: the factor rises to what the car
-                            # did. Below it lie the response's lag and the IMU's noise on a healthy
-                            # car (planned over measured on the nominal car: median 0.98, 95th
-                            # percentile 1.03 over 3 s windows)
   recovery_per_s: 0.08      # the car following its plan: the factor falls 8 % per counted second, so
                             # a cautious start is back at the model's grip within a dry lap (8-10 s
                             # near the limit on a 24 s lap); a plan probes a wet car's limit by up
@@ -160,8 +156,16 @@ grip_observer:          # online correction of the model's grip from the IMU (ai
                             # (a surface nothing is known of: 35 % less friction leaves the car about
                             # 0.8 of its own limit at this share)
   braking:                  # planned against measured deceleration -> rho_long x factor
+    dead_band_1: 0.12       # short of the plan by more than 12 %: the factor rises to what the car
+                            # did. Below it lie the friction brakes' lag (the accumulator takes
+                            # 40 kW of regeneration, the hydraulic brakes the rest 30 ms late) and
+                            # the traction control's slip below the peak on a healthy car
     max_factor_1: 2.0       # at most half the planned longitudinal force: braking on a track 35 %
                             # less grippy, where traction control holds the wheels off the peak
   lateral:                  # planned against measured combined acceleration -> lambda / factor
+    dead_band_1: 0.06       # short of the plan by more than 6 %: the factor rises to what the car
+                            # did. Below it lie the response's lag and the IMU's noise on a healthy
+                            # car (planned over measured on the nominal car: median 0.98, 95th
+                            # percentile 1.03 over 3 s windows)
     max_factor_1: 1.6       # at most 38 % less planned grip: a track 35 % less grippy than the
                             # model's, with the combined-slip loss that comes with it

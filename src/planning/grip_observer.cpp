@@ -16,11 +16,11 @@ GripCorrectionSettings loadGripObserverSettings(const std::string& path) {
   common.memory_s = g.number("memory_s", 0.01, 1000.0);
   common.min_weight_s = g.number("min_weight_s", 0.0, 100.0);
   common.active_share_1 = g.number("active_share_1", 0.1, 1.0);
-  common.dead_band_1 = g.number("dead_band_1", 0.0, 1.0);
   common.recovery_per_s = g.number("recovery_per_s", 0.0, 10.0);
   auto direction = [&](const char* key) {
     GripObserverSettings s = common;
     auto d = g.section(key);
+    s.dead_band_1 = d.number("dead_band_1", 0.0, 1.0);
     s.max_factor_1 = d.number("max_factor_1", 1.0, 10.0);
     d.finish();
     return s;
