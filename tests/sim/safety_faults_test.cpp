@@ -124,6 +124,13 @@ std::shared_ptr<Trigger> triggerAt(const std::string& track, double s_m) {
   return t;
 }
 
+/// Faults whose plant hook only watches for the trigger's place: a fault on a link keys on it.
+LoopFaults watching(const std::shared_ptr<Trigger>& trig) {
+  LoopFaults f;
+  f.plant = [trig](double t, Car& car, ActuatorCommand&) { trig->see(t, car); };
+  return f;
+}
+
 double firstTakeOver_s(const RunSummary& s) {
   const auto it = std::find_if(s.log.begin(), s.log.end(), [](const LogRow& r) { return r.emergency; });
   return it == s.log.end() ? -1.0 : it->t_s;
@@ -243,8 +250,7 @@ TEST(SafetyFaults, TheEstimateJumpsOneMetreSideways) {
   const double s = faultCornerEntry_m(kDefaultCircuit);
   auto trig = triggerAt(kDefaultCircuit, s);
   expectCaught("estimate jumps 1 m", kDefaultCircuit, trig, [trig] {
-    LoopFaults f;
-    f.plant = [trig](double t, Car& car, ActuatorCommand&) { trig->see(t, car); };
+    LoopFaults f = watching(trig);
     // once, at the trigger: 1 m to the car's right, kept from then on
     f.estimate = [trig, dx = 0.0, dy = 0.0, set = false](double t, VehicleState& x) mutable {
       if (!trig->after(t)) return;
@@ -264,8 +270,7 @@ TEST(SafetyFaults, TheEstimateStopsComing) {
   const double s = faultCornerEntry_m(kDefaultCircuit);
   auto trig = triggerAt(kDefaultCircuit, s);
   expectCaught("estimate lost", kDefaultCircuit, trig, [trig] {
-    LoopFaults f;
-    f.plant = [trig](double t, Car& car, ActuatorCommand&) { trig->see(t, car); };
+    LoopFaults f = watching(trig);
     f.estimate_lost = [trig](double t) { return trig->after(t); };
     return f;
   }, "stale_estimate");
@@ -275,8 +280,7 @@ TEST(SafetyFaults, NoPlanFor200ms) {
   const double s = faultCornerEntry_m(kDefaultCircuit);
   auto trig = triggerAt(kDefaultCircuit, s);
   expectCaught("no plan for 200 ms", kDefaultCircuit, trig, [trig] {
-    LoopFaults f;
-    f.plant = [trig](double t, Car& car, ActuatorCommand&) { trig->see(t, car); };
+    LoopFaults f = watching(trig);
     f.plan_lost = [trig](double t) { return trig->after(t) && t < trig->t_s + 0.2; };
     return f;
   }, "no_plan");

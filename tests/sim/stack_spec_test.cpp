@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "sim/closed_loop/stack_spec.hpp"
+#include "support/expect_input_error.hpp"
 #include "sim_test_util.hpp"
 
 namespace codrive::sim {
@@ -38,14 +39,7 @@ std::string editedFile(const std::string& from, const std::string& to, int& line
 }
 
 void expectRefused(const std::string& path, int line, const std::string& word) {
-  try {
-    loadStacks(path);
-    FAIL() << "accepted; expected an error about " << word;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
-  }
+  codrive::test::expectInputError([](const std::string& p) { return loadStacks(p); }, path, line, word);
   std::filesystem::remove_all(::testing::TempDir() + "/stack_spec_test");
 }
 

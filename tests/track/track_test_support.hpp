@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "support/expect_input_error.hpp"
 #include "track/reference_path.hpp"
 
 namespace codrive::track::testing {
@@ -48,14 +49,7 @@ class TempDir {
 
 /// loadTrack refuses `path` with an InputError naming the file, `line` and `what`.
 inline void expectInputError(const std::string& path, int line, const std::string& what) {
-  try {
-    loadTrack(path);
-    ADD_FAILURE() << "no error for " << what;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_NE(e.message().find(what), std::string::npos) << e.what();
-  }
+  codrive::test::expectInputError([](const std::string& p) { return loadTrack(p); }, path, line, what);
 }
 
 }  // namespace codrive::track::testing

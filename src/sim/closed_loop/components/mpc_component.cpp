@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/time_bracket.hpp"
 #include "planning/state_predictor.hpp"
 
 namespace codrive::sim {
@@ -37,13 +38,9 @@ struct PlannedAcceleration {
   double vx_mps = std::numeric_limits<double>::quiet_NaN();
 };
 PlannedAcceleration plannedAt(const TargetTrajectory& t, double t_s) {
-  const std::size_t n = t.t_s.size();
-  if (n < 2 || t_s < t.t_s.front() || t_s > t.t_s.back()) return {};
-  const std::size_t i = std::min<std::size_t>(
-      static_cast<std::size_t>(std::upper_bound(t.t_s.begin(), t.t_s.end(), t_s) - t.t_s.begin()), n - 1);
-  const double w = (t_s - t.t_s[i - 1]) / (t.t_s[i] - t.t_s[i - 1]);
-  auto at = [&](const std::vector<double>& v) { return (1.0 - w) * v[i - 1] + w * v[i]; };
-  return {at(t.ax_mps2), at(t.vx_mps) * at(t.r_radps), at(t.vx_mps)};
+  const core::TimeBracket b = core::bracket(t.t_s, t_s);
+  if (!b.valid) return {};
+  return {b.at(t.ax_mps2), b.at(t.vx_mps) * b.at(t.r_radps), b.at(t.vx_mps)};
 }
 
 }  // namespace

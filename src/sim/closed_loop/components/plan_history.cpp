@@ -1,7 +1,9 @@
 #include "sim/closed_loop/components/plan_history.hpp"
 
 #include <algorithm>
-#include <cmath>
+
+#include "core/angles.hpp"
+#include "core/time_bracket.hpp"
 
 namespace codrive::sim {
 
@@ -22,15 +24,12 @@ PlanOffset PlanHistory::offset(double made_by_s, double stamp_s, double n_m, dou
   for (std::size_t i = 1; i <= count_; ++i) {
     const Slot& s = slots_[(next_ + slots_.size() - i) % slots_.size()];
     if (s.made_s > made_by_s + 1e-9) continue;
-    if (stamp_s < s.t_s.front() || stamp_s > s.t_s.back()) return {};
-    const std::size_t k = std::min<std::size_t>(
-        static_cast<std::size_t>(std::upper_bound(s.t_s.begin(), s.t_s.end(), stamp_s) - s.t_s.begin()),
-        s.t_s.size() - 1);
-    const double w = (stamp_s - s.t_s[k - 1]) / (s.t_s[k] - s.t_s[k - 1]);
+    const core::TimeBracket b = core::bracket(s.t_s, stamp_s);
+    if (!b.valid) return {};
     PlanOffset o;
     o.valid = true;
-    o.n_m = n_m - ((1.0 - w) * s.n_m[k - 1] + w * s.n_m[k]);
-    o.mu_rad = std::remainder(mu_rad - ((1.0 - w) * s.mu_rad[k - 1] + w * s.mu_rad[k]), 2.0 * M_PI);
+    o.n_m = n_m - b.at(s.n_m);
+    o.mu_rad = core::wrapAngle(mu_rad - b.at(s.mu_rad));
     return o;
   }
   return {};
