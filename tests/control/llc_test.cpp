@@ -238,12 +238,17 @@ TEST(YawGainSchedule, AnOlderEstimateGivesASmallerYawMoment) {
   ASSERT_TRUE(stale.setTrajectory(constantTargets(0.0, 0.0, 8.0, 0.3, 0.0)));
   VehicleState est;
   est.vx_mps = 8.0;
-  est.t_s = 0.095;  // the nominal car's estimate by its stamp: the full gain
+  est.t_s = 0.095;  // 5 ms old
   fresh.step(0.1, est);
-  est.t_s = 0.075;
+  est.t_s = 0.075;  // 25 ms old
   stale.step(0.1, est);
+  // the gain scales with reference / (actuation + age), never above the tuned one
+  const auto gain = [&](double age_s) {
+    return std::min(1.0, g.yaw_schedule.reference_delay_s / (g.yaw_schedule.actuation_delay_s + age_s));
+  };
+  EXPECT_LT(stale.diagnostics().yaw_moment_demand_nm, fresh.diagnostics().yaw_moment_demand_nm);
   EXPECT_NEAR(stale.diagnostics().yaw_moment_demand_nm / fresh.diagnostics().yaw_moment_demand_nm,
-              g.yaw_schedule.reference_delay_s / (g.yaw_schedule.actuation_delay_s + 0.025), 1e-6);
+              gain(0.025) / gain(0.005), 1e-6);
 }
 
 }  // namespace
