@@ -152,6 +152,17 @@ grip_observer:          # online correction of the model's grip from the IMU (ai
                             # to about 14 % before the shortfall shows. Tuned on FSG 2019, FSG 2023
                             # and the default circuit at 0 %, -20 % and -35 % friction (slower
                             # recovery or a shorter memory: 0.1-0.5 s slower dry laps, no safer wet)
+  tyre:                     # the surface's grip from the tyres' curve: the IMU's a_y against the planning
+                            # model's at the estimated slip angles, before the car reaches its limit
+    memory_s: 5.0           # forgetting time: the last few corners
+    min_weight_s: 0.5       # counted time before the factor moves
+    active_share_1: 0.5     # a tick counts where the model's tyres carry half their peak (D F_N / m)
+    max_long_share_1: 0.3   # and |a_x| stays below 0.3 of it: combined slip lowers the lateral force
+                            # the model's pure-slip curve gives
+    min_speed_mps: 5.0      # and v_x above 5 m/s
+    threshold_ratio_1: 0.9  # measured over modelled below 0.9: overall factor 0.9 / ratio. The car the
+                            # model was identified on stays above it (3 laps of the default circuit:
+                            # median 0.97, 5th percentile 0.89); 25 % less friction reads 0.72
   cautious_start_share_1: 0.7  # aid cautious_start: the first corners at 70 % of the model's grip
                             # (a surface nothing is known of: 35 % less friction leaves the car about
                             # 0.8 of its own limit at this share)

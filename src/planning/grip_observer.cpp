@@ -28,6 +28,18 @@ GripCorrectionSettings loadGripObserverSettings(const std::string& path) {
   GripCorrectionSettings s;
   s.braking = direction("braking");
   s.lateral = direction("lateral");
+  {
+    auto t = g.section("tyre");
+    s.tyre.enabled = true;
+    s.tyre.memory_s = t.number("memory_s", 0.1, 1000.0);
+    s.tyre.min_weight_s = t.number("min_weight_s", 0.0, 100.0);
+    s.tyre.active_share_1 = t.number("active_share_1", 0.05, 1.0);
+    s.tyre.max_long_share_1 = t.number("max_long_share_1", 0.0, 1.0);
+    s.tyre.min_speed_mps = t.number("min_speed_mps", 1.0, 100.0);
+    s.tyre.threshold_ratio_1 = t.number("threshold_ratio_1", 0.1, 1.5);
+    s.tyre.max_factor_1 = s.lateral.max_factor_1;  // the same bound on the same lambda
+    t.finish();
+  }
   const double share = g.number("cautious_start_share_1", 0.1, 1.0);
   s.cautious_start_factor_1 = 1.0 / share;
   if (s.cautious_start_factor_1 > s.lateral.max_factor_1)
@@ -55,7 +67,8 @@ void GripObserver::reset() {
   factor_ = settings_.enabled ? std::clamp(settings_.start_factor_1, 1.0, settings_.max_factor_1) : 1.0;
 }
 
-void GripObserver::update(double dt_s, double planned_mps2, double measured_mps2, double plan_limit_mps2) {
+void GripObserver::update(double dt_s, double planned_mps2, double measured_mps2, double plan_limit_mps2,
+                          double plan_factor_1) {
   if (!settings_.enabled || !std::isfinite(dt_s) || dt_s <= 0.0 || !std::isfinite(planned_mps2) ||
       !std::isfinite(measured_mps2) || !std::isfinite(plan_limit_mps2))
     return;
@@ -72,7 +85,7 @@ void GripObserver::update(double dt_s, double planned_mps2, double measured_mps2
   const bool counts = planned > active_above || achieved > active_above;
   if (counts) {
     planned_ += planned * dt_s;
-    planned_model_ += planned * factor_ * dt_s;
+    planned_model_ += planned * (std::isfinite(plan_factor_1) ? plan_factor_1 : factor_) * dt_s;
     achieved_ += achieved * dt_s;
     weight_s_ += dt_s;
   }

@@ -16,9 +16,11 @@
 // A cautious start (an aid of its own) starts the overall factor above 1, for a surface nothing
 // is known of: the first corners are driven at a share of the model's grip, raised as the car
 // shows that it follows.
+#include <limits>
 #include <string>
 
 #include "model/vehicle_params.hpp"
+#include "planning/tyre_grip_observer.hpp"
 
 namespace codrive::planning {
 
@@ -38,6 +40,7 @@ struct GripObserverSettings {
 struct GripCorrectionSettings {
   GripObserverSettings braking;   ///< scales rho_long (planned against measured deceleration)
   GripObserverSettings lateral;   ///< divides lambda (planned against measured combined acceleration)
+  TyreGripSettings tyre;          ///< divides lambda too (the tyres' curve against the IMU's a_y)
   /// the cautious start: the overall factor's start, 1 / the share of the model's grip first planned with
   double cautious_start_factor_1 = 1.0;
 };
@@ -58,7 +61,10 @@ class GripObserver {
   /// One MPC tick dt_s after the last: the acceleration magnitude the plan in force predicted for
   /// the estimate's time, the one measured then, and the plan's own limit then (made with the
   /// factor in force). Non-finite inputs are skipped.
-  void update(double dt_s, double planned_mps2, double measured_mps2, double plan_limit_mps2);
+  /// plan_factor_1: the factor the plan in force was made with, where another observer's larger
+  /// one was applied (NaN: this observer's own).
+  void update(double dt_s, double planned_mps2, double measured_mps2, double plan_limit_mps2,
+              double plan_factor_1 = std::numeric_limits<double>::quiet_NaN());
   /// >= 1: divide the planned force capacity in this direction by it.
   double factor() const { return factor_; }
   void reset();

@@ -83,6 +83,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   planning::GripCorrectionSettings grip = race.grip;
   grip.braking.enabled = grip.braking.enabled && stack.aids.grip_observer;
   grip.lateral.enabled = grip.lateral.enabled && stack.aids.grip_observer;
+  grip.tyre.enabled = grip.tyre.enabled && stack.aids.grip_observer;
   if (stack.aids.cautious_start) grip.lateral.start_factor_1 = grip.cautious_start_factor_1;
   MpcComponent mpc(p, mpc_settings, race.line, race.track, links.estimate, opt.faults.onPlan() ? plan_raw : links.plan,
                    latency, grip);

@@ -23,9 +23,10 @@ MpcComponent::MpcComponent(const model::VehicleParams& vehicle, const planning::
       estimate_(estimate),
       plan_link_(plan),
       braking_grip_(grip.braking),
-      lateral_grip_(grip.lateral) {
+      lateral_grip_(grip.lateral),
+      tyre_grip_(grip.tyre) {
   // a cautious start plans the first corners with less grip already
-  mpc_.setGripFactors(braking_grip_.factor(), lateral_grip_.factor());
+  mpc_.setGripFactors(braking_grip_.factor(), overallGripFactor());
 }
 
 namespace {
@@ -88,13 +89,16 @@ void MpcComponent::step(double t_s) {
     const double dt_s = t_s - t_last_s_;
     // the plans' limits at the speed, with the factors they were made with: lambda / the overall
     // factor for the combined acceleration, and of it the braking factor's share for braking
-    const double overall_limit = planning::gripLimit_mps2(vehicle_, planned.vx_mps) / lateral_grip_.factor();
+    const double overall = overallGripFactor();
+    const double overall_limit = planning::gripLimit_mps2(vehicle_, planned.vx_mps) / overall;
     braking_grip_.update(dt_s, -planned.ax_mps2, -est->ax_mps2, overall_limit / braking_grip_.factor());
     // the IMU's combined acceleration, not v_x r: the yaw loop holds r on the plan's while a car
     // short of grip slides wide
     lateral_grip_.update(dt_s, std::hypot(planned.ax_mps2, planned.vr_mps2), std::hypot(est->ax_mps2, est->ay_mps2),
-                         overall_limit);
-    mpc_.setGripFactors(braking_grip_.factor(), lateral_grip_.factor());
+                         overall_limit, overall);
+    tyre_grip_.update(vehicle_, dt_s, est->vx_mps, est->vy_mps, est->r_radps, est->delta_rad, est->ax_mps2,
+                      est->ay_mps2);
+    mpc_.setGripFactors(braking_grip_.factor(), overallGripFactor());
   }
   t_last_s_ = t_s;
   const planning::MpcPlan& plan = mpc_.step(e);
@@ -111,7 +115,7 @@ void MpcComponent::step(double t_s) {
   m.mu_rad = f.mu_rad;
   m.vx_mps = est->vx_mps;
   m.grip_factor_1 = braking_grip_.factor();
-  m.lateral_grip_factor_1 = lateral_grip_.factor();
+  m.lateral_grip_factor_1 = overallGripFactor();
   m.plan_s_m.resize(plan.x.size());
   m.plan_n_m.resize(plan.x.size());
   m.plan_mu_rad.resize(plan.x.size());

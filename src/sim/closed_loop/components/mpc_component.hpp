@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 // MPC-Curv at its rate (40 Hz): the newest estimate in the centre-line frame becomes the MPC's
 // initial state; the plan, the LLC targets made from it and what the safety layer needs to
 // judge it (solve outcome, the predicted poses) go out as one PlanMessage.
@@ -39,7 +40,7 @@ class MpcComponent final : public Component {
                const planning::GripCorrectionSettings& grip = {});
   /// The grip observers' factors in force (1: the model's grip).
   double brakingGripFactor() const { return braking_grip_.factor(); }
-  double lateralGripFactor() const { return lateral_grip_.factor(); }
+  double lateralGripFactor() const { return overallGripFactor(); }
   void step(double t_s) override;
 
  private:
@@ -53,6 +54,9 @@ class MpcComponent final : public Component {
   PlanMessage message_;
   planning::GripObserver braking_grip_;
   planning::GripObserver lateral_grip_;
+  planning::TyreGripObserver tyre_grip_;
+  /// the overall factor in force: the larger of the two observers'
+  double overallGripFactor() const { return std::max(lateral_grip_.factor(), tyre_grip_.factor()); }
   double t_last_s_ = 0.0;
   double s_est_m_ = 0.0;
   bool have_plan_ = false;
