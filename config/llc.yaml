@@ -46,9 +46,13 @@ full:
   yaw_reference_delay_s: 0.018   # the yaw loop's delay that gain is for: 10 ms sensor latency,
                                  # 3 ms torque bus, 5 ms motor current loop. The gain scales with
                                  # reference / (actuation + measured estimate age), never above
-                                 # itself: at 25 ms latency 2700 N m s, where 5000 limit-cycles
-  yaw_actuation_delay_s: 0.013   # what the estimate's age does not show: torque bus and motor
-                                 # response (8 ms) and the nominal 5 ms of sensing before the stamp
+                                 # itself
+  yaw_actuation_delay_s: 0.026   # what the estimate's age does not show, at its worst: torque bus
+                                 # (6 ms), motor response (10 ms) and sensing before the stamp
+                                 # (10 ms). At the nominal 10 ms age the gain is 2500 N m s, 30
+                                 # degrees of phase margin at the 45 ms loop delay a slow car can
+                                 # have; with the nominal 13 ms here, cars in the study's ranges
+                                 # limit-cycled at 6 Hz (+-1800 N m) on the wet
   yaw_full_gain_below_mps: 17.0  # above this speed the gain falls as 1 / v_x (2500 N m s at 34 m/s):
                                  # the tyres' yaw damping falls as 1 / v_x, and at the full gain a
                                  # car 10 % lighter in yaw than its model limit-cycled at 4 Hz on the
