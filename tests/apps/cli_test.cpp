@@ -11,14 +11,15 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "control/llc_config.hpp"
 #include "model/vehicle_params.hpp"
 #include "sim/car/car_params.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -33,11 +34,17 @@ std::string readText(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+/// This process's own temporary directory: every file and --out of the tests below is in it.
+const codrive::test::TempDir& scratch() {
+  static const codrive::test::TempDir dir("cli");
+  return dir;
+}
+
+std::string testName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
+
 /// Runs the codrive binary with arguments (stderr and stdout captured), 120 s limit.
 Result run(const std::string& args) {
-  // one file per test: ctest runs the cases in parallel
-  const std::string base = ::testing::TempDir() + "/codrive_cli_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string base = scratch().path(testName());
   const std::string cmd = "timeout 120 " + std::string(CODRIVE_BINARY) + " " + args + " >" + base + "_out.txt 2>" +
                           base + "_err.txt";
   const int raw = std::system(cmd.c_str());
@@ -48,11 +55,9 @@ Result run(const std::string& args) {
   return r;
 }
 
+/// Writes `text` to the temporary directory as this test's file `name`; returns its path.
 std::string temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
+  return scratch().write(testName() + "_" + name, text);
 }
 
 std::string bundled(const std::string& rel) { return std::string(CODRIVE_DATA_DIR) + "/data/" + rel; }
@@ -71,7 +76,8 @@ void expectBadInput(const std::string& args, const std::string& file, int line =
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
-const std::string kOut = " --out " + ::testing::TempDir() + "/cli_out";
+/// The --out of runs whose output is not looked at.
+std::string outOption() { return " --out " + scratch().path("cli_out"); }
 
 TEST(Cli, HelpAndBadOptions) {
   EXPECT_EQ(run("--help").status, 0);
@@ -79,39 +85,39 @@ TEST(Cli, HelpAndBadOptions) {
   EXPECT_EQ(run("simulate --help").status, 0);
   EXPECT_EQ(run("").status, 2);
   EXPECT_EQ(run("fly").status, 2);
-  EXPECT_EQ(run("optimize --ds -1" + kOut).status, 2);
-  EXPECT_EQ(run("optimize --ds abc" + kOut).status, 2);
+  EXPECT_EQ(run("optimize --ds -1" + outOption()).status, 2);
+  EXPECT_EQ(run("optimize --ds abc" + outOption()).status, 2);
   EXPECT_EQ(run("optimize").status, 2) << "missing --out";
-  EXPECT_EQ(run("simulate --stack fast" + kOut).status, 2);
-  EXPECT_EQ(run("simulate --plant bike" + kOut).status, 2);
-  EXPECT_EQ(run("simulate --mpc-delay sometimes" + kOut).status, 2);
-  EXPECT_EQ(run("maneuver --type wheelie" + kOut).status, 2);
+  EXPECT_EQ(run("simulate --stack fast" + outOption()).status, 2);
+  EXPECT_EQ(run("simulate --plant bike" + outOption()).status, 2);
+  EXPECT_EQ(run("simulate --mpc-delay sometimes" + outOption()).status, 2);
+  EXPECT_EQ(run("maneuver --type wheelie" + outOption()).status, 2);
 }
 
 TEST(Cli, BadTrackFiles) {
-  expectBadInput("optimize --track /nonexistent/track.csv" + kOut, "/nonexistent/track.csv");
-  expectBadInput("optimize --track " + ::testing::TempDir() + kOut, "");
+  expectBadInput("optimize --track /nonexistent/track.csv" + outOption(), "/nonexistent/track.csv");
+  expectBadInput("optimize --track " + scratch().path() + outOption(), "");
   const std::string header = "# x_m,y_m,w_tr_right_m,w_tr_left_m\n";
-  expectBadInput("optimize --track " + temp("empty.csv", "") + kOut, "empty.csv");
-  expectBadInput("optimize --track " + temp("junk.csv", std::string("\x7f" "ELF\x02\x01\x00\x00\xff\xfe", 10)) + kOut, "junk.csv");
+  expectBadInput("optimize --track " + temp("empty.csv", "") + outOption(), "empty.csv");
+  expectBadInput("optimize --track " + temp("junk.csv", std::string("\x7f" "ELF\x02\x01\x00\x00\xff\xfe", 10)) + outOption(), "junk.csv");
   std::string square = header;
   for (int i = 0; i < 40; ++i) square += std::to_string(10.0 * std::cos(i * 0.157)) + "," + std::to_string(10.0 * std::sin(i * 0.157)) + ",2,2\n";
-  expectBadInput("optimize --track " + temp("nonnum.csv", header + "0,0,2,2\n1,abc,2,2\n2,0,2,2\n3,1,2,2\n") + kOut, "nonnum.csv", 3);
-  expectBadInput("optimize --track " + temp("nan.csv", square + "0,nan,2,2\n") + kOut, "nan.csv", 42);
-  expectBadInput("optimize --track " + temp("huge.csv", square + "1e300,0,2,2\n") + kOut, "huge.csv", 42);
-  expectBadInput("optimize --track " + temp("short.csv", square + "1,2\n") + kOut, "short.csv", 42);
-  expectBadInput("optimize --track " + temp("negw.csv", square + "9,1,-2,2\n") + kOut, "negw.csv", 42);
-  expectBadInput("optimize --track " + temp("zerow.csv", square + "9,1,0,2\n") + kOut, "zerow.csv", 42);
-  expectBadInput("optimize --track " + temp("three.csv", header + "0,0,2,2\n10,0,2,2\n5,8,2,2\n") + kOut, "three.csv");
+  expectBadInput("optimize --track " + temp("nonnum.csv", header + "0,0,2,2\n1,abc,2,2\n2,0,2,2\n3,1,2,2\n") + outOption(), "nonnum.csv", 3);
+  expectBadInput("optimize --track " + temp("nan.csv", square + "0,nan,2,2\n") + outOption(), "nan.csv", 42);
+  expectBadInput("optimize --track " + temp("huge.csv", square + "1e300,0,2,2\n") + outOption(), "huge.csv", 42);
+  expectBadInput("optimize --track " + temp("short.csv", square + "1,2\n") + outOption(), "short.csv", 42);
+  expectBadInput("optimize --track " + temp("negw.csv", square + "9,1,-2,2\n") + outOption(), "negw.csv", 42);
+  expectBadInput("optimize --track " + temp("zerow.csv", square + "9,1,0,2\n") + outOption(), "zerow.csv", 42);
+  expectBadInput("optimize --track " + temp("three.csv", header + "0,0,2,2\n10,0,2,2\n5,8,2,2\n") + outOption(), "three.csv");
   std::string eight = header;  // a figure eight crosses itself
   for (int i = 0; i < 80; ++i) {
     const double t = i * 2.0 * M_PI / 80;
     eight += std::to_string(30.0 * std::sin(t)) + "," + std::to_string(15.0 * std::sin(2.0 * t)) + ",1.5,1.5\n";
   }
-  expectBadInput("optimize --track " + temp("eight.csv", eight) + kOut, "eight.csv");
+  expectBadInput("optimize --track " + temp("eight.csv", eight) + outOption(), "eight.csv");
   std::string blue = "tag,x,y\n";
   for (int i = 0; i < 30; ++i) blue += "blue," + std::to_string(10.0 * std::cos(i * 0.21)) + "," + std::to_string(10.0 * std::sin(i * 0.21)) + "\n";
-  expectBadInput("optimize --track " + temp("blue.csv", blue) + kOut, "blue.csv");
+  expectBadInput("optimize --track " + temp("blue.csv", blue) + outOption(), "blue.csv");
 }
 
 TEST(Cli, BadVehicleFiles) {
@@ -123,15 +129,15 @@ TEST(Cli, BadVehicleFiles) {
     return t;
   };
   const std::string unknown = with("  mass_kg: 190.0", "  mass_kg: 190.0\n  masss_kg: 1.0");
-  expectBadInput("optimize --vehicle " + temp("unknown.yaml", unknown) + kOut, "unknown.yaml");
+  expectBadInput("optimize --vehicle " + temp("unknown.yaml", unknown) + outOption(), "unknown.yaml");
   const std::string impossible = with("  mass_kg: 190.0", "  mass_kg: -190.0");
-  expectBadInput("optimize --vehicle " + temp("neg.yaml", impossible) + kOut, "neg.yaml");
-  expectBadInput("maneuver --type launch --vehicle " + temp("neg2.yaml", with("    mass_kg: 190.0", "    mass_kg: 0")) + kOut,
+  expectBadInput("optimize --vehicle " + temp("neg.yaml", impossible) + outOption(), "neg.yaml");
+  expectBadInput("maneuver --type launch --vehicle " + temp("neg2.yaml", with("    mass_kg: 190.0", "    mass_kg: 0")) + outOption(),
                  "neg2.yaml");
 }
 
 TEST(Cli, OptimizeWritesTheContractOutputs) {
-  const std::string dir = ::testing::TempDir() + "/cli_optimize";
+  const std::string dir = scratch().path("cli_optimize");
   const Result r = run("optimize --track " + bundled("tracks/fsg2019_cones.csv") + " --out " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f : {"raceline.csv", "raceline_tum.csv", "tro.json"}) EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
@@ -191,9 +197,9 @@ TEST(Cli, TroConfigChoosesTheSolverAndABadOneNamesItsLine) {
   const std::string key = "  name: codrive";
   const std::size_t at = text.find(key);
   ASSERT_NE(at, std::string::npos);
-  const std::string ipopt_file = ::testing::TempDir() + "/cli_tro_ipopt.yaml";
+  const std::string ipopt_file = scratch().path("cli_tro_ipopt.yaml");
   std::ofstream(ipopt_file) << text.substr(0, at) + "  name: ipopt" + text.substr(at + key.size());
-  const std::string dir = ::testing::TempDir() + "/cli_tro_config";
+  const std::string dir = scratch().path("cli_tro_config");
   const std::string circle = " --track circle_r15 --ds 1.0 --out " + dir;
   Result r = run("optimize --tro-config " + ipopt_file + circle);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -201,25 +207,25 @@ TEST(Cli, TroConfigChoosesTheSolverAndABadOneNamesItsLine) {
   r = run("optimize --tro-config " + ipopt_file + " --solver codrive" + circle);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(readJson(dir + "/tro.json")["solver"], "codrive") << "--solver overrides the file";
-  const std::string bad_file = ::testing::TempDir() + "/cli_tro_bad.yaml";
+  const std::string bad_file = scratch().path("cli_tro_bad.yaml");
   std::ofstream(bad_file) << text.substr(0, at) + "  name: snopt" + text.substr(at + key.size());
   r = run("optimize --tro-config " + bad_file + circle);
   EXPECT_EQ(r.status, 2);
   const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
   EXPECT_NE(r.err.find(bad_file + ":" + std::to_string(line) + ":"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("snopt"), std::string::npos) << r.err;
-  EXPECT_EQ(run("simulate --tro-config /nonexistent/tro.yaml" + kOut).status, 2);
+  EXPECT_EQ(run("simulate --tro-config /nonexistent/tro.yaml" + outOption()).status, 2);
 }
 
 TEST(Cli, OptimizeWithIpoptRecordsTheSolver) {
-  const std::string dir = ::testing::TempDir() + "/cli_optimize_ipopt";
+  const std::string dir = scratch().path("cli_optimize_ipopt");
   const Result r = run("optimize --track " + bundled("tracks/fsg2019_cones.csv") + " --solver ipopt --out " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json tro = readJson(dir + "/tro.json");
   EXPECT_EQ(tro["solver"], "ipopt");
   EXPECT_EQ(tro["status"], "optimal");
   EXPECT_EQ(tro["settings"]["tro"]["solver"], "ipopt");
-  EXPECT_EQ(run("optimize --solver snopt" + kOut).status, 2) << "an unknown solver is a usage error";
+  EXPECT_EQ(run("optimize --solver snopt" + outOption()).status, 2) << "an unknown solver is a usage error";
 }
 
 /// summary.json records the plant in effect and every link's latency.
@@ -272,7 +278,7 @@ void expectLogAsRecorded(const std::string& path);
 
 TEST(Cli, SimulateSummaryHasThePlantAndTheDelays) {
   for (const std::string mode : {"fixed", "measured"}) {
-    const std::string dir = ::testing::TempDir() + "/cli_simulate_" + mode;
+    const std::string dir = scratch().path("cli_simulate_") + mode;
     const std::string ds = mode == "fixed" ? "0.5" : "0.75";  // --ds as optimize takes it
     const Result r = run("simulate --laps 1 --ds " + ds + " --mpc-delay " + mode + " --out " + dir);
     ASSERT_EQ(r.status, 0) << r.err;
@@ -317,9 +323,9 @@ void expectLogAsRecorded(const std::string& path) {
 
 TEST(Cli, IdentifyWritesVehicleAndReport) {
   EXPECT_EQ(run("identify --help").status, 0);
-  EXPECT_EQ(run("identify" + kOut).status, 2) << "--vehicle is required";
-  EXPECT_EQ(run("identify --noise loud" + kOut).status, 2);
-  const std::string dir = ::testing::TempDir() + "/cli_identify";
+  EXPECT_EQ(run("identify" + outOption()).status, 2) << "--vehicle is required";
+  EXPECT_EQ(run("identify --noise loud" + outOption()).status, 2);
+  const std::string dir = scratch().path("cli_identify");
   const std::string vehicle = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
   const Result r = run("identify --vehicle " + vehicle + " --out " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -356,14 +362,14 @@ TEST(Cli, IdentifyRefusesAFitThatValidatesWorse) {
   const std::string vehicle = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
   std::string wet = readText(vehicle);
   for (std::size_t at; (at = wet.find("d_1: 1.6\n")) != std::string::npos;) wet.replace(at, 9, "d_1: 1.1\n");
-  const std::string wet_dir = ::testing::TempDir() + "/cli_identify_wet", dry_dir = ::testing::TempDir() + "/cli_identify_dry";
+  const std::string wet_dir = scratch().path("cli_identify_wet"), dry_dir = scratch().path("cli_identify_dry");
   run("identify --vehicle " + temp("wet.yaml", wet) + " --out " + wet_dir);
   ASSERT_EQ(run("identify --vehicle " + vehicle + " --out " + dry_dir).status, 0);
   std::string logs;
   for (const char* name : {"ramp_steer_10mps", "ramp_steer_14mps", "ramp_steer_18mps", "ramp_steer_22mps",
                            "yaw_moment_ramp_steer_14mps", "sine_steer_14mps", "coast_down"})
     logs += " --log " + wet_dir + "/logs/" + name + ".csv";
-  const std::string out = ::testing::TempDir() + "/cli_identify_refused";
+  const std::string out = scratch().path("cli_identify_refused");
   const Result r = run("identify --vehicle " + vehicle + logs + " --log " + dry_dir + "/logs/slalom_15mps.csv --out " + out);
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_NE(r.err.find("refused"), std::string::npos) << r.err;
@@ -376,7 +382,7 @@ TEST(Cli, IdentifyRefusesAFitThatValidatesWorse) {
 TEST(Cli, IdentifyFromLogsAndBadLogs) {
   const std::string vehicle = " --vehicle " + std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
   // codrive maneuver's log: a coast-down never steers, so it cannot identify the tyres
-  const std::string coast = ::testing::TempDir() + "/cli_identify_coast";
+  const std::string coast = scratch().path("cli_identify_coast");
   ASSERT_EQ(run("maneuver --type coastdown --out " + coast).status, 0);
   int rows = 0;
   {
@@ -406,7 +412,7 @@ TEST(Cli, IdentifyFromLogsAndBadLogs) {
     }
     EXPECT_GT(noisy, rows / 2) << "the vehicle file's sensors, noise on";
   }
-  expectBadInput("identify" + vehicle + " --log " + coast + "/log.csv" + kOut, coast + "/log.csv", rows);
+  expectBadInput("identify" + vehicle + " --log " + coast + "/log.csv" + outOption(), coast + "/log.csv", rows);
   // a good log: a slalom while slowing down, in the fm_n convention; a single log has no validation
   std::string good = "t_s,vx_mps,vy_mps,r_radps,ax_mps2,ay_mps2,delta_rad,fm_n\n";
   for (int k = 0; k < 400; ++k) {
@@ -414,7 +420,7 @@ TEST(Cli, IdentifyFromLogsAndBadLogs) {
     good += std::to_string(t) + "," + std::to_string(20.0 - 2.0 * t) + ",0," + std::to_string(0.3 * std::sin(t)) +
             ",-1," + std::to_string(3.0 * std::sin(t)) + "," + std::to_string(0.03 * std::sin(t)) + ",0\n";
   }
-  const std::string dir = ::testing::TempDir() + "/cli_identify_log";
+  const std::string dir = scratch().path("cli_identify_log");
   const Result ok = run("identify" + vehicle + " --log " + temp("good.csv", good) + " --out " + dir);
   EXPECT_NE(ok.status, 2) << ok.err;
   if (std::filesystem::exists(dir + "/identify.json")) {
@@ -423,14 +429,14 @@ TEST(Cli, IdentifyFromLogsAndBadLogs) {
   }
   std::string nan_log = good;
   nan_log.replace(nan_log.find("\n0.005") + 1, 5, "nan");
-  expectBadInput("identify" + vehicle + " --log " + temp("nan.csv", nan_log) + kOut, "nan.csv", 3);
+  expectBadInput("identify" + vehicle + " --log " + temp("nan.csv", nan_log) + outOption(), "nan.csv", 3);
   std::string word_log = good;
   word_log.replace(word_log.find(",-1,"), 4, ",x,");
-  expectBadInput("identify" + vehicle + " --log " + temp("word.csv", word_log) + kOut, "word.csv", 2);
-  expectBadInput("identify" + vehicle + " --log " + temp("short.csv", good.substr(0, 2000)) + kOut, "short.csv");
+  expectBadInput("identify" + vehicle + " --log " + temp("word.csv", word_log) + outOption(), "word.csv", 2);
+  expectBadInput("identify" + vehicle + " --log " + temp("short.csv", good.substr(0, 2000)) + outOption(), "short.csv");
   std::string no_delta = good;
   no_delta.replace(no_delta.find("delta_rad"), 9, "steer_rad");
-  expectBadInput("identify" + vehicle + " --log " + temp("column.csv", no_delta) + kOut, "column.csv", 1);
+  expectBadInput("identify" + vehicle + " --log " + temp("column.csv", no_delta) + outOption(), "column.csv", 1);
 }
 
 
@@ -516,8 +522,8 @@ TEST(Cli, EveryOptionShowsItsDefaultAndIsInTheReadme) {
   const Result maneuver = run("maneuver --help");
   EXPECT_NE(helpLine(maneuver.out, "--traction-control").find("=on"), std::string::npos) << maneuver.out;
   // --ds is checked like optimize's
-  EXPECT_EQ(run("simulate --ds 0" + kOut).status, 2);
-  EXPECT_EQ(run("compare --ds -1" + kOut).status, 2);
+  EXPECT_EQ(run("simulate --ds 0" + outOption()).status, 2);
+  EXPECT_EQ(run("compare --ds -1" + outOption()).status, 2);
 }
 
 TEST(Cli, TracksListsEveryBundledTrackWithKindLengthAndSource) {
@@ -548,7 +554,7 @@ TEST(Cli, TracksListsEveryBundledTrackWithKindLengthAndSource) {
 }
 
 TEST(Cli, TrackByBundledNameAndUnknownNames) {
-  const std::string dir = ::testing::TempDir() + "/cli_by_name";
+  const std::string dir = scratch().path("cli_by_name");
   const Result r = run("optimize --track fse2023_cones --ds 1.0 --out " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
   // the simulator's own file, its timing gate said once
@@ -559,14 +565,14 @@ TEST(Cli, TrackByBundledNameAndUnknownNames) {
   EXPECT_EQ(r.err.find(note), r.err.rfind(note)) << "said once:\n" << r.err;
   EXPECT_NE(r.err.find("skipped 2 timekeeping"), std::string::npos) << r.err;
   // an unknown name: one line naming it and the names there are
-  const Result bad = run("optimize --track fsg2099" + kOut);
-  expectBadInput("optimize --track fsg2099" + kOut, "fsg2099");
+  const Result bad = run("optimize --track fsg2099" + outOption());
+  expectBadInput("optimize --track fsg2099" + outOption(), "fsg2099");
   EXPECT_NE(bad.err.find("fsg2019_cones"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("codrive tracks"), std::string::npos) << bad.err;
   // the same for every command that takes --track
-  expectBadInput("simulate --track fsg2099" + kOut, "fsg2099");
-  expectBadInput("compare --track fsg2099" + kOut, "fsg2099");
-  expectBadInput("study --track fsg2099 --runs 1 --laps 1" + kOut, "fsg2099");
+  expectBadInput("simulate --track fsg2099" + outOption(), "fsg2099");
+  expectBadInput("compare --track fsg2099" + outOption(), "fsg2099");
+  expectBadInput("study --track fsg2099 --runs 1 --laps 1" + outOption(), "fsg2099");
 }
 
 /// A PacSim ring as PacSim writes a competition track: start cones (big-orange) inside the right
@@ -589,7 +595,7 @@ std::string pacsimRing(const std::string& left_class = "blue") {
 }
 
 TEST(Cli, RealPacsimFilesAreReadAsTheyAre) {
-  const std::string dir = ::testing::TempDir() + "/cli_pacsim";
+  const std::string dir = scratch().path("cli_pacsim");
   const Result r = run("optimize --track " + temp("ring.yaml", pacsimRing()) + " --out " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("codrive: note: "), std::string::npos) << r.err;
@@ -598,11 +604,11 @@ TEST(Cli, RealPacsimFilesAreReadAsTheyAre) {
   // bad input names file and line, exit 2
   std::string purple = pacsimRing();
   purple.replace(purple.find("class: blue"), 11, "class: purple");
-  expectBadInput("optimize --track " + temp("purple.yaml", purple) + kOut, "purple.yaml", 9);
+  expectBadInput("optimize --track " + temp("purple.yaml", purple) + outOption(), "purple.yaml", 9);
   std::string open = pacsimRing();
   open.replace(open.find("true"), 4, "false");
-  expectBadInput("optimize --track " + temp("open.yaml", open) + kOut, "open.yaml", 3);
-  expectBadInput("optimize --track " + temp("green.csv", "tag,x,y\nblue,1,2\ngreen,3,4\n") + kOut, "green.csv", 3);
+  expectBadInput("optimize --track " + temp("open.yaml", open) + outOption(), "open.yaml", 3);
+  expectBadInput("optimize --track " + temp("green.csv", "tag,x,y\nblue,1,2\ngreen,3,4\n") + outOption(), "green.csv", 3);
 }
 
 }  // namespace

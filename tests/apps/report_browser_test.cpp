@@ -2,11 +2,11 @@
 // opened in headless Chromium (Debian's chromium, installed by scripts/install_deps.sh). The page's
 // self-check (report.html?selftest) counts the coloured pixels each chart drew in its plot area,
 // plays the replay for a second and lists every error the page raised; the test reads it from
-// the DOM Chromium dumps, and leaves a screenshot beside the report (report.png).
+// the DOM Chromium dumps, and takes a screenshot beside the report (report.png; the test's
+// directory, removed at its end, is kept with CODRIVE_KEEP_TEST_TMP=1).
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/temp_dir.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -26,14 +28,10 @@ struct Result {
   std::string out, err;
 };
 
-/// A path in this process's own scratch folder: checkouts that test at once share /tmp.
+/// A path in this process's own temporary directory.
 std::string scratch(const std::string& name) {
-  static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "/codrive_report_browser_" + std::to_string(::getpid());
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir + "/" + name;
+  static const codrive::test::TempDir dir("report_browser");
+  return dir.path(name);
 }
 
 std::string readText(const std::string& path) {
@@ -63,11 +61,15 @@ std::string chromium() {
   return "";
 }
 
-/// Headless Chromium on a file, its own profile (tests run in parallel), root's sandbox off.
+/// Headless Chromium on a file, root's sandbox off, with its own profile (tests run in parallel)
+/// that is also its home (crash reports, dconf: not in ~). Its temporary files (the singleton's
+/// socket, shared memory) go to the test root, not /tmp: not to the profile, as a socket's path
+/// must stay below 108 characters, and Chromium aborts when the profile's would be longer.
 std::string chromiumCommand(const std::string& profile) {
-  return chromium() + " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --hide-scrollbars "
-                      "--no-first-run --user-data-dir=" + profile + " --enable-logging=stderr --v=0 "
-                      "--virtual-time-budget=15000";
+  fs::create_directories(profile);
+  return "env HOME=" + profile + " TMPDIR=" CODRIVE_TEST_TMP_ROOT " " + chromium() +
+         " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --hide-scrollbars --no-first-run"
+         " --user-data-dir=" + profile + " --enable-logging=stderr --v=0 --virtual-time-budget=15000";
 }
 
 /// The bundled MPC tuning without its wall-clock limit: what the runs drive does not depend on

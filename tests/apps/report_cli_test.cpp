@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/temp_dir.hpp"
 #include "synthetic_run.hpp"
 
 namespace {
@@ -24,9 +24,14 @@ struct Result {
   std::string err;
 };
 
+/// This process's own temporary directory.
+const codrive::test::TempDir& scratch() {
+  static const codrive::test::TempDir dir("report_cli");
+  return dir;
+}
+
 Result report(const std::string& dir, const std::string& env = "") {
-  const std::string err_file = ::testing::TempDir() + "/codrive_report_err_" + std::to_string(::getpid()) + "_" +
-                               ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
+  const std::string err_file = scratch().path("report_err.txt");
   const std::string cmd =
       env + " timeout 120 " + std::string(CODRIVE_BINARY) + " report '" + dir + "' >/dev/null 2>" + err_file;
   const int raw = std::system(cmd.c_str());
@@ -38,7 +43,7 @@ Result report(const std::string& dir, const std::string& env = "") {
 }
 
 std::string freshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/report_cli_" + std::to_string(::getpid()) + "_" + name;
+  const std::string dir = scratch().path(name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A single-node Slurm on localhost for the tests: munged, slurmctld and slurmd with a minimal
-# slurm.conf, everything (key, sockets, state, logs) inside DIR.
+# slurm.conf, everything (key, sockets, state, logs, the daemons' temporary files) inside DIR.
 #   slurm_local.sh start DIR   -> prints the SLURM_CONF to export; exit 0 once the node is idle
 #   slurm_local.sh stop DIR
 set -euo pipefail
@@ -19,6 +19,7 @@ if [ "$cmd" = stop ]; then stop; exit 0; fi
 
 mkdir -p "$dir/munge" "$dir/state" "$dir/spool"
 chmod 700 "$dir" "$dir/munge"
+export TMPDIR=$dir
 [ -f "$dir/munge/munge.key" ] || { dd if=/dev/urandom of="$dir/munge/munge.key" bs=1024 count=1 2>/dev/null; chmod 400 "$dir/munge/munge.key"; }
 munged --force --key-file="$dir/munge/munge.key" --socket="$dir/munge/munge.socket" \
   --log-file="$dir/munged.log" --pid-file="$dir/munged.pid" --seed-file="$dir/munge/seed"

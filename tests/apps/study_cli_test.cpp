@@ -40,11 +40,15 @@ struct Result {
 
 std::string testName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
 
+/// Runs `cmd` under sh, its output captured. The tools it starts (GNU parallel, Slurm's daemons and
+/// jobs) have the scratch directory as TMPDIR and HOME: their temporary files and ~/.parallel stay
+/// in it.
 Result sh(const std::string& cmd, int timeout_s = 120) {
   const std::string out_file = scratch() + "/study_cli_out_" + testName() + ".txt";
   const std::string err_file = scratch() + "/study_cli_err_" + testName() + ".txt";
+  const std::string env = "env TMPDIR=" + scratch() + " HOME=" + scratch() + " ";
   const int raw = std::system(
-      ("timeout " + std::to_string(timeout_s) + " " + cmd + " >" + out_file + " 2>" + err_file).c_str());
+      (env + "timeout " + std::to_string(timeout_s) + " " + cmd + " >" + out_file + " 2>" + err_file).c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   const auto slurp = [](const std::string& path) {
@@ -303,7 +307,8 @@ TEST(StudySlurm, ScriptOnASingleNodeSlurmEqualsTheLocalStudy) {
   ASSERT_EQ(r.status, 0) << r.err;
   const json expected = withoutTiming(readJson(local + "/study.json"));
 
-  const std::string slurm_dir = scratch() + "/study_slurm_daemons";
+  // munged's socket is in here: a short name keeps its path below a socket's 108 characters
+  const std::string slurm_dir = scratch() + "/slurm";
   std::filesystem::remove_all(slurm_dir);
   const std::string helper = src + "/tests/apps/slurm_local.sh";
   r = sh("bash " + helper + " start " + slurm_dir, 60);

@@ -5,20 +5,16 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-
 #include "core/error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace codrive::core {
 namespace {
 
+/// Writes `text` to `name` in this process's own temporary directory; returns its path.
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "codrive_yaml_strict_test";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::ofstream(path) << text;
-  return path;
+  static const test::TempDir dir("yaml_strict");
+  return dir.write(name, text);
 }
 
 /// Reads `text` as a file with a section `a` holding `b` and `c`; returns the error's line.

@@ -116,7 +116,7 @@ TEST(LogCsv, BadLogsNameFileLineAndColumn) {
       s << 0.005 * k << ',' << 0.005 * k << ",15,0,0.1,0,1," << 0.05 * std::sin(0.01 * k) << ",10,10,10,10,0\n";
     expectError(dir.write("constant.csv", s.str()), "speed never varies", 301);
   }
-  const std::string gone = dir / "gone.csv";
+  const std::string gone = dir.path("gone.csv");
   try {
     readDriveLogCsv(gone, {});
     FAIL();
@@ -191,7 +191,7 @@ TEST(LogCsv, RestartsAndGaps) {
   two += second.substr(second.find('\n') + 1);  // the recording starts again at t = 0
   expectError(dir.write("restart.csv", two), "time goes back", 302);
   const ColumnMap split = readColumnMap(dir.write("split.yaml", "columns: {}\ntime_restarts: split\n"));
-  const std::vector<DriveLog> logs = readDriveLogCsv(dir / "restart.csv", {}, split);
+  const std::vector<DriveLog> logs = readDriveLogCsv(dir.path("restart.csv"), {}, split);
   ASSERT_EQ(logs.size(), 2u);
   EXPECT_EQ(logs[0].rows.size(), 300u);
   EXPECT_EQ(logs[1].rows.size(), 200u);

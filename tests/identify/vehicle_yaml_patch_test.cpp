@@ -2,7 +2,6 @@
 // included, and never touches the plant's keys of the same name.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -10,6 +9,7 @@
 #include "identify/vehicle_yaml_patch.hpp"
 #include "model/vehicle_params.hpp"
 #include "sim/car/car_params.hpp"
+#include "support/temp_dir.hpp"
 
 namespace codrive::identify {
 namespace {
@@ -38,8 +38,8 @@ TEST(VehicleYamlPatch, BundledFileStillLoadsWithNewValues) {
                        {{"tyre.front.pacejka_b_1", 11.25}, {"tyre.rear.pacejka_d_1", 1.4321},
                         {"aero.drag_coeff_ns2pm2", 0.61234}, {"chassis.yaw_inertia_kgm2", 117.5}},
                        "identified", kVehicleYaml);
-  const std::string path = (std::filesystem::temp_directory_path() / "codrive_patched_vehicle.yaml").string();
-  std::ofstream(path) << out;
+  const test::TempDir dir;
+  const std::string path = dir.write("patched_vehicle.yaml", out);
   const model::VehicleParams p = model::loadVehicleParams(path);
   EXPECT_DOUBLE_EQ(p.tyre_front.b_1, 11.25);
   EXPECT_DOUBLE_EQ(p.tyre_rear.d_1, 1.4321);

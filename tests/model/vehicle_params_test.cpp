@@ -2,11 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 
 #include "core/error.hpp"
 #include "model/vehicle_params.hpp"
+#include "support/temp_dir.hpp"
 
 namespace codrive::model {
 namespace {
@@ -18,13 +18,13 @@ std::string readAll(const std::string& p) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "codrive_vehicle_test";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::ofstream(path) << text;
-  return path;
+/// This process's own temporary directory.
+const test::TempDir& scratch() {
+  static const test::TempDir dir("vehicle_params");
+  return dir;
 }
+
+std::string writeTemp(const std::string& name, const std::string& text) { return scratch().write(name, text); }
 
 /// Expects an InputError for `path` mentioning `needle` and, when line > 0, that line.
 void expectError(const std::string& path, const std::string& needle, int line = 0) {
@@ -111,7 +111,7 @@ TEST(VehicleParams, KeyThatIsNotANameIsBadInput) {
 TEST(VehicleParams, BadInputsNameFileLineAndKey) {
   const std::string base = readAll(kDefault);
   expectError("/nonexistent/vehicle.yaml", "cannot open");
-  expectError(std::filesystem::temp_directory_path().string(), "directory");
+  expectError(scratch().path(), "directory");
   expectError(writeTemp("empty.yaml", ""), "empty");
   expectError(writeTemp("junk.yaml", std::string("\x01\x02\x7f\xfe junk", 9)), "binary");
   {

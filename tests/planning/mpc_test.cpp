@@ -12,6 +12,7 @@
 #include "planning/mpc_curv.hpp"
 #include "sim/closed_loop/model_loop.hpp"
 #include "solver/nlp/ipopt_ocp_solver.hpp"
+#include "support/temp_dir.hpp"
 
 namespace codrive::planning {
 namespace {
@@ -362,8 +363,8 @@ TEST(MpcSettingsFile, BadKeysNameFileAndLine) {
   const std::string key = "  stages_1: 40";
   text.replace(text.find(key), key.size(), key + "\n  bogus: 1");
   const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find("bogus"), '\n'));
-  const std::string path = ::testing::TempDir() + "/mpc_bad.yaml";
-  std::ofstream(path) << text;
+  const test::TempDir dir;
+  const std::string path = dir.write("mpc_bad.yaml", text);
   try {
     loadMpcSettings(path);
     FAIL() << "accepted an unknown key";
@@ -379,8 +380,8 @@ TEST(MpcSettingsFile, KeyThatIsNotANameIsBadInput) {
   std::ifstream in(std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text = "? [horizon]\n: 1\n" + text;
-  const std::string path = ::testing::TempDir() + "/mpc_list_key.yaml";
-  std::ofstream(path) << text;
+  const test::TempDir dir;
+  const std::string path = dir.write("mpc_list_key.yaml", text);
   for (int loader = 0; loader < 2; ++loader) {
     try {
       if (loader == 0) loadMpcSettings(path);

@@ -13,6 +13,7 @@
 #include "planning/mpc_settings.hpp"
 #include "planning/tro_settings.hpp"
 #include "support/bundled_tro.hpp"
+#include "support/temp_dir.hpp"
 
 namespace codrive::planning {
 namespace {
@@ -31,8 +32,8 @@ void expectTroFileRefused(const std::string& key_line, const std::string& replac
   ASSERT_NE(at, std::string::npos) << key_line;
   const std::string edited = text.substr(0, at) + (replacement.empty() ? "" : replacement + "\n") +
                              text.substr(text.find('\n', at) + 1);
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << edited;
+  const test::TempDir dir;
+  const std::string path = dir.write(name, edited);
   try {
     loadTroSettings(path);
     ADD_FAILURE() << "accepted: " << (replacement.empty() ? "no " + key_line : replacement);

@@ -3,8 +3,6 @@
 // written with the real writers, and the page itself (everything inline, the data intact).
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +14,7 @@
 #include "report/downsample.hpp"
 #include "report/html_report.hpp"
 #include "report/report_data.hpp"
+#include "support/temp_dir.hpp"
 #include "synthetic_run.hpp"
 
 namespace codrive::report {
@@ -23,10 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// A fresh folder `name` in this process's own temporary directory.
 std::string tempDir(const std::string& name) {
-  // one folder per process: checkouts that test at once share /tmp
-  const std::string dir = ::testing::TempDir() + "/report_" + std::to_string(::getpid()) + "_" +
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
+  static const test::TempDir scratch("report");
+  const std::string dir = scratch.path(name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -17,6 +17,7 @@
 #include "sim/closed_loop/car_loop.hpp"
 #include "sim/closed_loop/components/safety_component.hpp"
 #include "support/bundled_vehicle.hpp"
+#include "support/temp_dir.hpp"
 
 namespace codrive::sim {
 namespace {
@@ -170,16 +171,16 @@ TEST(EmergencySettingsFile, ShippedTriggersAreFiniteAndConsistentWithTheMpc) {
   EXPECT_GT(e.predicted_stages, 0);
 }
 
-/// The bundled file with one edit, written to a temporary file.
+/// The bundled file with one edit, written to this process's temporary directory (each call over
+/// the last).
 std::string editedMpcFile(const std::string& from, const std::string& to) {
   std::ifstream in(kMpcFile);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
-  const std::string path = ::testing::TempDir() + "/mpc_emergency.yaml";
-  std::ofstream(path) << text;
-  return path;
+  static const codrive::test::TempDir dir("emergency_settings");
+  return dir.write("mpc_emergency.yaml", text);
 }
 
 void expectInputError(const std::string& path, const std::string& word, const std::string& line_of) {

@@ -6,13 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "sim/closed_loop/car_loop.hpp"
 #include "sim/closed_loop/components/mpc_component.hpp"
 #include "support/bundled_llc.hpp"
+#include "support/temp_dir.hpp"
 
 namespace codrive::sim {
 namespace {
@@ -148,9 +148,8 @@ std::string vehicleFileWithOtherDelays(const std::string& dir) {
 }
 
 TEST(EstimateStamp, NeitherStackReadsTheVehicleFilesSimSection) {
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "codrive_estimate_stamp_sim_section";
-  std::filesystem::create_directories(dir);
-  const std::string other = vehicleFileWithOtherDelays(dir.string());
+  const codrive::test::TempDir dir;
+  const std::string other = vehicleFileWithOtherDelays(dir.path());
   const CarParams car = loadCarParams(kVehicleFile);
   for (const std::string stack : {"full", "baseline"}) {
     // the same plant; the file the stack is given says other latencies
@@ -168,7 +167,6 @@ TEST(EstimateStamp, NeitherStackReadsTheVehicleFilesSimSection) {
     EXPECT_EQ(differ, 0) << stack << ": the stack read the vehicle file's sim: section";
     EXPECT_GT(a.log.back().truth.vx_mps, 8.0) << stack << ": the car is racing";
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

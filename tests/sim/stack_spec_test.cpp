@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -11,6 +10,7 @@
 #include "core/error.hpp"
 #include "sim/closed_loop/stack_spec.hpp"
 #include "support/expect_input_error.hpp"
+#include "support/temp_dir.hpp"
 #include "sim_test_util.hpp"
 
 namespace codrive::sim {
@@ -23,24 +23,21 @@ std::string shippedText() {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-/// The shipped file with `from` replaced by `to` (the first match), written to a temporary file;
-/// returns its path and sets `line` to the 1-based line of the change.
+/// The shipped file with `from` replaced by `to` (the first match), written to this process's
+/// temporary directory (each call over the last); returns its path and sets `line` to the
+/// 1-based line of the change.
 std::string editedFile(const std::string& from, const std::string& to, int& line) {
   std::string text = shippedText();
   const std::size_t at = text.find(from);
   if (at == std::string::npos) throw std::logic_error("not in the shipped file: " + from);
   text.replace(at, from.size(), to);
   line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-  const std::string dir = ::testing::TempDir() + "/stack_spec_test";
-  std::filesystem::create_directories(dir);
-  const std::string path = dir + "/stacks.yaml";
-  std::ofstream(path) << text;
-  return path;
+  static const codrive::test::TempDir dir("stack_spec");
+  return dir.write("stacks.yaml", text);
 }
 
 void expectRefused(const std::string& path, int line, const std::string& word) {
   codrive::test::expectInputError([](const std::string& p) { return loadStacks(p); }, path, line, word);
-  std::filesystem::remove_all(::testing::TempDir() + "/stack_spec_test");
 }
 
 TEST(StackSpec, TheShippedLadderIsThePapersTwoStacksAndCodrivesAids) {

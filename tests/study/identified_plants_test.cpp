@@ -47,7 +47,7 @@ std::string identifiedVehicle(const sim::CarParams& plant, std::uint64_t seed, c
   std::map<std::string, double> values = {
       {"chassis.mass_kg", base.mass_kg}, {"chassis.lf_m", base.lf_m}, {"chassis.lr_m", base.lr_m}};
   for (const identify::ParameterEstimate& e : result.fit.parameters) values[e.name] = e.value;
-  const std::string path = dir / ("vehicle_" + std::to_string(id) + ".yaml");
+  const std::string path = dir.path("vehicle_" + std::to_string(id) + ".yaml");
   std::ofstream(path) << identify::patchVehicleYaml(readText(kVehicle), values, "identified plant", kVehicle);
   return path;
 }

@@ -70,7 +70,7 @@ class BadInput : public ::testing::Test {
       EXPECT_NE(e.message().find(what), std::string::npos) << e.what();
     }
   }
-  testing::TempDir dir_;
+  test::TempDir dir_;
 };
 
 TEST_F(BadInput, SanityTheGoodFilesLoad) {

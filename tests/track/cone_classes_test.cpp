@@ -55,11 +55,11 @@ std::string pacsimRing(const std::string& extra_left = "", const std::string& ex
   return o.str();
 }
 
-ConeMap readYaml(const testing::TempDir& dir, const std::string& name, const std::string& text) {
+ConeMap readYaml(const test::TempDir& dir, const std::string& name, const std::string& text) {
   return readConeYaml(readTextFile(dir.write(name, text)));
 }
 
-ConeMap readCsv(const testing::TempDir& dir, const std::string& name, const std::string& text) {
+ConeMap readCsv(const test::TempDir& dir, const std::string& name, const std::string& text) {
   return readConeCsv(readTextFile(dir.write(name, text)));
 }
 
@@ -86,7 +86,7 @@ TEST(ConeClass, NamesAsTheSimulatorsSpellThem) {
 }
 
 TEST(PacsimCones, StartAndOrangeConesOfASideListBoundThatSide) {
-  testing::TempDir dir;
+  test::TempDir dir;
   const ConeMap map = readYaml(dir, "ring.yaml", pacsimRing());
   EXPECT_EQ(map.left.size(), static_cast<std::size_t>(kCones));
   EXPECT_EQ(map.right.size(), static_cast<std::size_t>(kCones));
@@ -112,7 +112,7 @@ TEST(PacsimCones, StartAndOrangeConesOfASideListBoundThatSide) {
 
 TEST(PacsimCones, TheListDecidesTheSideAsPacsimDoes) {
   // PacSim's skidpad puts yellow cones in left:; the list is the lane
-  testing::TempDir dir;
+  test::TempDir dir;
   std::string text = pacsimRing();
   const std::string blue = "class: blue\n";
   text.replace(text.find(blue), blue.size(), "class: yellow\n");
@@ -123,7 +123,7 @@ TEST(PacsimCones, TheListDecidesTheSideAsPacsimDoes) {
 }
 
 TEST(PacsimCones, ConesThatMarkNoBoundaryAreSkippedAndCounted) {
-  testing::TempDir dir;
+  test::TempDir dir;
   const std::string gate = pacsimCone({0.0, 17.0}, "timekeeping") + pacsimCone({0.0, 23.0}, "timekeeping");
   const std::string invisible = pacsimCone({5.0, 5.0}, "invisible");  // far off the ring
   const std::string unknown = pacsimCone({60.0, 0.0}, "unknown") + pacsimCone({61.0, 0.0}, "unknown") +
@@ -161,7 +161,7 @@ TEST(PacsimCones, BundledFilesLoadWithTheirGateCounted) {
 }
 
 TEST(PacsimCones, BadClassOpenLayoutAndBadEntriesNameFileAndLine) {
-  testing::TempDir dir;
+  test::TempDir dir;
   std::string text = pacsimRing();
   // line 9 is the first left cone's class
   const std::string blue = "class: blue\n";
@@ -182,7 +182,7 @@ TEST(PacsimCones, BadClassOpenLayoutAndBadEntriesNameFileAndLine) {
 }
 
 TEST(FlatConeLists, CsvWithEveryClass) {
-  testing::TempDir dir;
+  test::TempDir dir;
   std::ostringstream o;
   o.precision(12);
   o << "tag,x,y\n";
@@ -202,7 +202,7 @@ TEST(FlatConeLists, CsvWithEveryClass) {
 }
 
 TEST(FlatConeLists, FssimOrangeAndTimekeepingListsAreCounted) {
-  testing::TempDir dir;
+  test::TempDir dir;
   std::ostringstream o;
   o << "cones_left:\n";
   for (int i = 0; i < kCones; ++i) o << "- [" << onCircle(kInner_m, i).x() << ", " << onCircle(kInner_m, i).y() << "]\n";
@@ -217,7 +217,7 @@ TEST(FlatConeLists, FssimOrangeAndTimekeepingListsAreCounted) {
 }
 
 TEST(FlatConeLists, UnknownTagNamesFileAndLine) {
-  testing::TempDir dir;
+  test::TempDir dir;
   std::ostringstream o;
   o << "tag,x,y\n";
   for (int i = 0; i < kCones; ++i) o << "blue," << onCircle(kInner_m, i).x() << ',' << onCircle(kInner_m, i).y() << '\n';

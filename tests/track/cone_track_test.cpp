@@ -163,25 +163,25 @@ class ConeTrack : public ::testing::TestWithParam<bool> {};
 
 TEST_P(ConeTrack, CsvWithHeaderMatchesTruth) {
   const SyntheticConeTrack truth(GetParam());
-  testing::TempDir dir;
+  test::TempDir dir;
   expectMatchesTruth(loadTrack(dir.write("cones.csv", truth.csv(true, false))), truth, GetParam());
 }
 
 TEST_P(ConeTrack, ShuffledCsvWithoutHeaderMatchesTruth) {
   const SyntheticConeTrack truth(GetParam());
-  testing::TempDir dir;
+  test::TempDir dir;
   expectMatchesTruth(loadTrack(dir.write("cones.txt", truth.csv(false, true))), truth, GetParam());
 }
 
 TEST_P(ConeTrack, FssimYamlMatchesTruth) {
   const SyntheticConeTrack truth(GetParam());
-  testing::TempDir dir;
+  test::TempDir dir;
   expectMatchesTruth(loadTrack(dir.write("cones.yaml", truth.fssimYaml())), truth, GetParam());
 }
 
 TEST_P(ConeTrack, PacsimYamlMatchesTruth) {
   const SyntheticConeTrack truth(GetParam());
-  testing::TempDir dir;
+  test::TempDir dir;
   // Content decides the format, not the name.
   expectMatchesTruth(loadTrack(dir.write("cones.csv", truth.pacsimYaml())), truth, GetParam());
 }
@@ -191,7 +191,7 @@ INSTANTIATE_TEST_SUITE_P(Direction, ConeTrack, ::testing::Values(false, true),
 
 TEST(ConeTrack, SafetyMarginIsSubtractedFromConeWidths) {
   const SyntheticConeTrack truth(false);
-  testing::TempDir dir;
+  test::TempDir dir;
   const std::string file = dir.write("cones.csv", truth.csv(true, false));
   const ReferencePath a = loadTrack(file);
   TrackOptions o;
@@ -205,7 +205,7 @@ TEST(ConeTrack, SafetyMarginIsSubtractedFromConeWidths) {
 
 TEST(ConeTrack, WithoutBigOrangeConesTheFirstConePairStarts) {
   const SyntheticConeTrack truth(false);
-  testing::TempDir dir;
+  test::TempDir dir;
   std::string text = truth.csv(true, false);
   std::string kept;
   std::istringstream in(text);

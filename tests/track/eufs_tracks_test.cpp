@@ -222,7 +222,7 @@ std::string eufsRing(const std::string& extra = "", const std::string& header = 
 }
 
 TEST(EufsRows, CarStartIsTheStartWithoutBigOrangeCones) {
-  testing::TempDir dir;
+  test::TempDir dir;
   const std::string path = dir.write("ring.csv", eufsRing("car_start,0.0,20.0,3.14159265,0.0,0.0,0.0\n"));
   const ConeMap map = readConeCsv(readTextFile(path));
   ASSERT_TRUE(map.car_start);
@@ -239,7 +239,7 @@ TEST(EufsRows, CarStartIsTheStartWithoutBigOrangeCones) {
 }
 
 TEST(EufsRows, CarStartHeadingAgainstTheColoursIsRefused) {
-  testing::TempDir dir;
+  test::TempDir dir;
   // at (0, 20) the counter-clockwise ring runs towards -x; a car heading +x drives it clockwise
   testing::expectInputError(dir.write("against.csv", eufsRing("car_start,0.0,20.0,0.0,0,0,0\n")), 74,
                    "car_start heading 0 rad (0 deg) points against the driving direction blue-left implies");
@@ -248,7 +248,7 @@ TEST(EufsRows, CarStartHeadingAgainstTheColoursIsRefused) {
 }
 
 TEST(EufsRows, BadCarStartRowsNameTheirLine) {
-  testing::TempDir dir;
+  test::TempDir dir;
   testing::expectInputError(dir.write("two.csv", eufsRing("car_start,0,20,3.1,0,0,0\ncar_start,0,20,3.1,0,0,0\n")), 75,
                    "a second car_start row (the first is on line 74)");
   testing::expectInputError(dir.write("nan.csv", eufsRing("car_start,0,20,nan,0,0,0\n")), 74,
@@ -269,7 +269,7 @@ TEST(EufsRows, BadCarStartRowsNameTheirLine) {
 }
 
 TEST(EufsRows, CovarianceColumnsByTheHeadersNames) {
-  testing::TempDir dir;
+  test::TempDir dir;
   // the columns in another order
   const std::string path = dir.write("order.csv", "tag,xy_covariance,x,y_variance,y,x_variance\n"
                                                   "blue,0.02,1.0,0.09,2.0,0.04\n");
@@ -287,7 +287,7 @@ TEST(EufsRows, CovarianceColumnsByTheHeadersNames) {
 }
 
 TEST(EufsRows, BadVariancesNameLineAndColumn) {
-  testing::TempDir dir;
+  test::TempDir dir;
   const std::string ring = eufsRing();
   auto withRow = [&](const std::string& name, const std::string& row) {  // replaces line 5 (a blue cone)
     std::istringstream in(ring);
@@ -309,7 +309,7 @@ TEST(EufsRows, BadVariancesNameLineAndColumn) {
 }
 
 TEST(EufsRows, RepeatedHeaderIsSkippedADifferentOneIsAnError) {
-  testing::TempDir dir;
+  test::TempDir dir;
   // as the EUFS track editor writes it: the header again before the yellow cones
   std::string ring = eufsRing();
   const std::size_t yellow = ring.find("yellow");
@@ -329,7 +329,7 @@ TEST(EufsRows, RepeatedHeaderIsSkippedADifferentOneIsAnError) {
 }
 
 TEST(EufsRows, MidpointsAreCountedAndBoundNothing) {
-  testing::TempDir dir;
+  test::TempDir dir;
   const std::string path = dir.write("mid.csv", eufsRing("midpoint,20,0,0,0,0,0\nmidpoint,0,20,0,0,0,0\n"));
   const TrackFileInfo info = inspectTrackFile(path);
   EXPECT_EQ(describeSkipped(info.skipped_cones), "2 midpoint");
@@ -348,7 +348,7 @@ TEST(EufsRows, LegacyTagsAreTheOlderNamesOfTheSides) {
   EXPECT_EQ(parseConeClass("left"), ConeClass::kBlue);
   EXPECT_EQ(parseConeClass("Right"), ConeClass::kYellow);
   EXPECT_EQ(parseConeClass("big"), ConeClass::kBigOrange);
-  testing::TempDir dir;
+  test::TempDir dir;
   std::ostringstream o;
   o << "tag,x,y\n";
   for (int i = 0; i < 36; ++i) o << "left," << 18 * std::cos(kTwoPi * i / 36) << ',' << 18 * std::sin(kTwoPi * i / 36) << '\n';

@@ -34,7 +34,7 @@ class FuzzFinding : public ::testing::Test {
       EXPECT_NE(e.message().find(what), std::string::npos) << e.what();
     }
   }
-  testing::TempDir dir_;
+  test::TempDir dir_;
 };
 
 TEST_F(FuzzFinding, ConeYamlWithBothBoundariesTheSameCones) {

@@ -40,7 +40,7 @@ TEST(ReferencePath, CircleFileIsReproduced) {
 }
 
 TEST(ReferencePath, FormatIsChosenByContentNotName) {
-  testing::TempDir dir;
+  test::TempDir dir;
   std::ifstream in(testing::bundledTrack("circle_r15.csv"));
   std::stringstream text;
   text << in.rdbuf();
@@ -146,7 +146,7 @@ TEST(ReferencePath, ToCartesianOffsetsAlongTheLeftNormal) {
 }
 
 TEST(ReferencePath, WriterRoundTrip) {
-  testing::TempDir dir;
+  test::TempDir dir;
   const ReferencePath a = loadTrack(testing::bundledTrack("fss2019_cones.csv"));
   const std::string out = dir.path("fss2019_written.csv");
   writeCentreLineCsv(out, a, 1.0);

@@ -1,17 +1,13 @@
 #pragma once
-// Helpers for the track tests: files in a private temporary directory, bundled track paths, the
-// check that a track file is refused where it should be.
-#include <unistd.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
+// Helpers for the track tests: bundled track paths, the check that a track file is refused where
+// it should be (their files go to a codrive::test::TempDir).
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
 #include "support/expect_input_error.hpp"
+#include "support/temp_dir.hpp"
 #include "track/reference_path.hpp"
 
 namespace codrive::track::testing {
@@ -19,33 +15,6 @@ namespace codrive::track::testing {
 inline std::string bundledTrack(const std::string& file) {
   return std::string(CODRIVE_DATA_DIR) + "/data/tracks/" + file;
 }
-
-/// A fresh directory under the system temp dir, removed with the object.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "codrive_track_XXXXXX").string();
-    if (!mkdtemp(pattern.data())) std::abort();
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  /// Writes `content` to a file of that name and returns its path.
-  std::string write(const std::string& name, const std::string& content) const {
-    const std::string p = path(name);
-    std::ofstream(p, std::ios::binary) << content;
-    return p;
-  }
-  std::string path(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 /// loadTrack refuses `path` with an InputError naming the file, `line` and `what`.
 inline void expectInputError(const std::string& path, int line, const std::string& what) {
