@@ -1,11 +1,14 @@
 // The stage-parallel pool: every item runs exactly once, on a valid thread, loop after loop,
-// and a loop with a busy or absent helper still completes.
+// a loop with a busy or absent helper still completes, and destruction stops the helpers.
 #include "core/worker_pool.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
+#include <iterator>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -62,10 +65,37 @@ TEST(WorkerPool, ASingleThreadRunsInOrderOnTheCaller) {
   pool.forEach(0, [&](int, int) { ADD_FAILURE() << "no item to run"; });
 }
 
+/// This process's threads (Linux: one entry each in /proc/self/task).
+int threadCount() {
+  const std::filesystem::directory_iterator tasks("/proc/self/task");
+  return static_cast<int>(std::distance(begin(tasks), end(tasks)));
+}
+
+/// The thread count once it is `n`, or after 1 s: a joined thread leaves /proc a moment after
+/// its join returned.
+int threadCountSettledAt(int n) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  int now = threadCount();
+  for (; now != n && std::chrono::steady_clock::now() < until; now = threadCount())
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return now;
+}
+
 TEST(WorkerPool, DestroysCleanlyWithIdleHelpers) {
+  const int before = threadCount();
   for (int i = 0; i < 50; ++i) {
-    WorkerPool pool(3);
-    if (i % 2) pool.forEach(10, [](int, int) {});
+    const bool used = i % 2;  // else destroyed with helpers that never ran, some perhaps not yet asleep
+    std::vector<int> runs(10, 0);
+    auto pool = std::make_unique<WorkerPool>(3);
+    ASSERT_EQ(threadCount(), before + 2) << "two helpers";
+    if (used) pool->forEach(10, [&](int item, int) { ++runs[item]; });
+    const auto start = std::chrono::steady_clock::now();
+    pool.reset();
+    // the sleeping helpers are woken to stop, not found by a timed poll (a lost wake-up hangs here)
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1)) << "pool " << i;
+    EXPECT_EQ(threadCountSettledAt(before), before) << "pool " << i << " left a helper running";
+    for (int item = 0; item < 10; ++item)
+      EXPECT_EQ(runs[item], used ? 1 : 0) << "pool " << i << ", item " << item << ": once before, never after";
   }
 }
 
