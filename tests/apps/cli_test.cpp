@@ -179,7 +179,9 @@ TEST(Cli, OptimizeWritesTheContractOutputs) {
   EXPECT_NEAR(accuracy["lap_time_fine_s"].get<double>(), lap_s, 0.005 * lap_s);
   EXPECT_GT(accuracy["max_stage_defect"]["n_m"].get<double>(), 0.0);
   EXPECT_LT(accuracy["max_stage_defect"]["n_m"].get<double>(), 0.1);
-  EXPECT_GE(accuracy["euler_unstable_stages"].get<int>(), 0);
+  // stages whose Euler step amplifies the lateral modes: none on FSG 2019 at 0.5 m (its slowest
+  // stage, about 7 m/s, takes the shipped substeps; without them it is also 0, measured)
+  EXPECT_EQ(accuracy["euler_unstable_stages"].get<int>(), 0);
   EXPECT_EQ(settings["tro"]["solver"], "codrive");
   EXPECT_EQ(nlohmann::json::parse(body)["solver"], "codrive");
   EXPECT_NE(settings["tro"]["file"].get<std::string>().find("config/tro.yaml"), std::string::npos);
