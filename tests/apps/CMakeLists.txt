@@ -16,3 +16,5 @@ codrive_add_test(report_browser_tests
   SOURCES report_browser_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(report_browser_tests codrive)
+codrive_add_test(readme_tests
+  SOURCES readme_test.cpp)

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "control/llc_config.hpp"
 #include "model/vehicle_params.hpp"
 #include "sim/car/car_params.hpp"
+#include "support/markdown.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
@@ -487,12 +489,18 @@ std::string helpLine(const std::string& help, const std::string& option) {
 TEST(Cli, EveryOptionShowsItsDefaultAndIsInTheReadme) {
   const std::string readme = readText(std::string(CODRIVE_DATA_DIR) + "/README.md");
   ASSERT_FALSE(readme.empty());
+  // the README's usage: a code-block line `codrive COMMAND ...` for each command
+  const std::vector<std::string> code = codrive::test::splitMarkdown(readme).code;
+  const auto usage = [&](const std::string& command) {
+    const std::regex line(" *codrive " + command + "( .*)?");
+    return std::any_of(code.begin(), code.end(), [&](const std::string& l) { return std::regex_match(l, line); });
+  };
   for (const std::string command : {"optimize", "simulate", "maneuver", "compare", "report", "identify", "study",
                                     "study merge", "tracks"}) {
     const Result r = run(command + " --help");
     ASSERT_EQ(r.status, 0) << command << "\n" << r.err;
     ASSERT_FALSE(r.out.empty()) << command;
-    EXPECT_NE(readme.find("codrive " + command), std::string::npos) << command << " is not in the README";
+    EXPECT_TRUE(usage(command)) << "codrive " << command << " has no usage line in the README's code blocks";
     for (const std::string& option : helpOptions(r.out)) {
       if (option == "--help") continue;
       // the README's option table lists each option in backticks
