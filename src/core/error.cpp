@@ -1,5 +1,7 @@
 #include "core/error.hpp"
 
+#include <utility>
+
 namespace codrive {
 
 std::string formatLocation(const std::string& file, int line, const std::string& what) {
@@ -13,5 +15,8 @@ InputError::InputError(std::string file, int line, const std::string& what)
       file_(std::move(file)),
       line_(line),
       message_(what) {}
+
+SolverError::SolverError(std::string solver, std::string status, const std::string& what)
+    : std::runtime_error(what), solver_(std::move(solver)), status_(std::move(status)) {}
 
 }  // namespace codrive

@@ -1,6 +1,7 @@
 #pragma once
-// Errors raised for bad user input (files, options). The command line turns an InputError into
-// `codrive: error: FILE:LINE: what` and exit status 2.
+// Errors raised for bad user input (files, options) and for a solver that found no solution.
+// The command line turns an InputError into `codrive: error: FILE:LINE: what` and exit status 2,
+// any other error (a SolverError among them) into exit status 3.
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +20,19 @@ class InputError : public std::runtime_error {
   std::string file_;
   int line_;
   std::string message_;
+};
+
+/// A solver that did not converge where a solution is needed (e.g. the TRO a closed-loop run
+/// tracks): which solver it was and the status it reported.
+class SolverError : public std::runtime_error {
+ public:
+  SolverError(std::string solver, std::string status, const std::string& what);
+  const std::string& solver() const { return solver_; }
+  const std::string& status() const { return status_; }
+
+ private:
+  std::string solver_;
+  std::string status_;
 };
 
 /// Formats "FILE:LINE: what", "FILE: what" or "what".

@@ -43,7 +43,8 @@ RaceSetup prepareRace(const RaceInputs& in) {
   if (!in.tro_solver.empty()) tro.solver = in.tro_solver;
   r.tro_settings = tro;
   r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
-  if (!r.tro.optimal) throw std::runtime_error("trajectory optimisation failed: " + planning::troFailureText(r.tro));
+  if (!r.tro.optimal)
+    throw SolverError(r.tro.solver, r.tro.status, "trajectory optimisation failed: " + planning::troFailureText(r.tro));
   r.line = planning::makeRaceline(r.tro, *r.track);
   return r;
 }

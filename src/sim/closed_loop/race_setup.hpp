@@ -60,7 +60,7 @@ struct RaceSetup {
                                           ///< stack with that aid
 };
 
-/// Loads and solves TRO. Bad input -> InputError; a failed TRO -> std::runtime_error.
+/// Loads and solves TRO. Bad input -> InputError; a failed TRO -> SolverError.
 RaceSetup prepareRace(const RaceInputs& in);
 
 }  // namespace codrive::sim
