@@ -7,19 +7,48 @@
 
 namespace codrive::report {
 
+namespace {
+
+using Line = planning::Raceline;
+namespace X = model::X;
+namespace U = model::U;
+
+std::vector<RacelineColumn> makeRacelineColumns() {
+  return {
+      {"s_m", [](const Line& l, int k) { return l.s_m[k]; }},
+      {"x_m", [](const Line& l, int k) { return l.x_m[k]; }},
+      {"y_m", [](const Line& l, int k) { return l.y_m[k]; }},
+      {"psi_rad", [](const Line& l, int k) { return l.psi_rad[k]; }},
+      {"kappa_radpm", [](const Line& l, int k) { return l.kappa_radpm[k]; }},
+      {"n_m", [](const Line& l, int k) { return l.x[k](X::kN); }},
+      {"mu_rad", [](const Line& l, int k) { return l.x[k](X::kMu); }},
+      {"vx_mps", [](const Line& l, int k) { return l.x[k](X::kVx); }},
+      {"vy_mps", [](const Line& l, int k) { return l.x[k](X::kVy); }},
+      {"r_radps", [](const Line& l, int k) { return l.x[k](X::kR); }},
+      {"fm_n", [](const Line& l, int k) { return l.x[k](X::kFm); }},
+      {"delta_rad", [](const Line& l, int k) { return l.x[k](X::kDelta); }},
+      {"dfm_nps", [](const Line& l, int k) { return l.u[k](U::kDFm); }},
+      {"ddelta_radps", [](const Line& l, int k) { return l.u[k](U::kDDelta); }},
+      {"mtv_nm", [](const Line& l, int k) { return l.u[k](U::kMtv); }},
+      {"t_s", [](const Line& l, int k) { return l.t_s[k]; }},
+  };
+}
+
+}  // namespace
+
+const std::vector<RacelineColumn>& racelineColumns() {
+  static const std::vector<RacelineColumn> columns = makeRacelineColumns();
+  return columns;
+}
+
 void writeRacelineCsv(const planning::Raceline& line, const std::string& path) {
-  namespace X = model::X;
-  namespace U = model::U;
+  const std::vector<RacelineColumn>& columns = racelineColumns();
   std::ofstream out = openOutput(path);
-  out << "s_m,x_m,y_m,psi_rad,kappa_radpm,n_m,mu_rad,vx_mps,vy_mps,r_radps,fm_n,delta_rad,dfm_nps,ddelta_radps,"
-         "mtv_nm,t_s\n";
+  for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c].name;
+  out << '\n';
   for (int k = 0; k < line.size(); ++k) {
-    const model::State& x = line.x[k];
-    const model::Input& u = line.u[k];
-    out << line.s_m[k] << ',' << line.x_m[k] << ',' << line.y_m[k] << ',' << line.psi_rad[k] << ','
-        << line.kappa_radpm[k] << ',' << x(X::kN) << ',' << x(X::kMu) << ',' << x(X::kVx) << ',' << x(X::kVy) << ','
-        << x(X::kR) << ',' << x(X::kFm) << ',' << x(X::kDelta) << ',' << u(U::kDFm) << ',' << u(U::kDDelta) << ','
-        << u(U::kMtv) << ',' << line.t_s[k] << '\n';
+    for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c].value(line, k);
+    out << '\n';
   }
 }
 
@@ -34,9 +63,8 @@ void writeRacelineTum(const planning::Raceline& line, const std::string& path) {
   }
 }
 
-void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line, const std::string& path,
-                  const nlohmann::json& settings, const planning::TroAccuracy* accuracy,
-                  const nlohmann::json& sections) {
+nlohmann::json troJson(const planning::TroResult& tro, const planning::Raceline& line, const nlohmann::json& settings,
+                       const planning::TroAccuracy* accuracy, const nlohmann::json& sections) {
   nlohmann::json j;
   j["status"] = tro.status;
   j["solver"] = tro.solver;
@@ -69,7 +97,13 @@ void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line
                      {"slowest_vx_mps", accuracy->slowest_vx_mps}};
   }
   for (const auto& [key, value] : sections.items()) j[key] = value;
-  openOutput(path) << j.dump(2) << '\n';
+  return j;
+}
+
+void writeTroJson(const planning::TroResult& tro, const planning::Raceline& line, const std::string& path,
+                  const nlohmann::json& settings, const planning::TroAccuracy* accuracy,
+                  const nlohmann::json& sections) {
+  openOutput(path) << troJson(tro, line, settings, accuracy, sections).dump(2) << '\n';
 }
 
 }  // namespace codrive::report
