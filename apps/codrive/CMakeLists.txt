@@ -1,12 +1,25 @@
-file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(codrive ${app_sources})
-target_link_libraries(codrive PRIVATE codrive_core CLI11::CLI11)
+# What each command does, as a library: the command line below and the Python module (python/)
+# call the same functions with the same options.
+# The executable is main.cpp, version.cpp and the sub-commands' registrations (cmd_*.cpp).
+file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+list(APPEND cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/version.cpp)
+list(REMOVE_ITEM command_sources ${cli_sources})
+add_library(codrive_commands STATIC ${command_sources})
+target_include_directories(codrive_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(codrive_commands PUBLIC codrive_core CLI11::CLI11)
 foreach(lib codrive_track codrive_model codrive_solver codrive_planning codrive_control codrive_sim
             codrive_closed_loop codrive_identify codrive_report codrive_study)
   if(TARGET ${lib})
-    target_link_libraries(codrive PRIVATE ${lib})
+    target_link_libraries(codrive_commands PUBLIC ${lib})
   endif()
 endforeach()
+# The report's plotting library, inlined into each page (Debian: libjs-chart.js).
+set(CODRIVE_CHARTJS "/usr/share/javascript/chart.js/chart.min.js" CACHE FILEPATH "Chart.js browser bundle for codrive report")
+target_compile_definitions(codrive_commands PRIVATE CODRIVE_CHARTJS="${CODRIVE_CHARTJS}")
+
+add_executable(codrive ${cli_sources})
+target_link_libraries(codrive PRIVATE codrive_commands)
 
 # codrive --version: the project version, and git describe of the sources at configure time
 # (empty outside a git checkout; nothing is fetched).
@@ -24,6 +37,3 @@ if(GIT_FOUND)
 endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/version.cpp PROPERTIES COMPILE_DEFINITIONS
   "CODRIVE_VERSION=\"${PROJECT_VERSION}\";CODRIVE_GIT_DESCRIBE=\"${CODRIVE_GIT_DESCRIBE}\"")
-# The report's plotting library, inlined into each page (Debian: libjs-chart.js).
-set(CODRIVE_CHARTJS "/usr/share/javascript/chart.js/chart.min.js" CACHE FILEPATH "Chart.js browser bundle for codrive report")
-target_compile_definitions(codrive PRIVATE CODRIVE_CHARTJS="${CODRIVE_CHARTJS}")

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <map>
 
-#include "command.hpp"
+#include "data_paths.hpp"
 #include "core/error.hpp"
 
 namespace codrive::app {

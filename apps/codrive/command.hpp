@@ -6,20 +6,11 @@
 #include <functional>
 #include <string>
 
-#include "report/html_report.hpp"
+#include "data_paths.hpp"
 
 namespace codrive::app {
 
 using Action = std::function<int()>;
-
-/// Paths of the bundled default data (resolved relative to the source tree at build time,
-/// overridable with the CODRIVE_DATA_DIR environment variable).
-std::string dataPath(const std::string& relative);
-std::string defaultTrackPath();
-std::string defaultVehiclePath();
-/// The report's page template (data/report) and Chart.js (CODRIVE_CHARTJS overrides the path
-/// configured at build time, by default Debian's libjs-chart.js).
-report::ReportAssets reportAssets();
 
 void addOptimizeCommand(CLI::App& root, Action& action);
 void addSimulateCommand(CLI::App& root, Action& action);

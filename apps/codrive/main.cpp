@@ -1,26 +1,10 @@
 // codrive: command line entry point. Turns errors into the exit-status contract:
 // 0 success, 2 bad input (one line "codrive: error: FILE:LINE: what"), 3 failed run.
-#include <cstdlib>
 #include <iostream>
 
 #include "command.hpp"
 #include "core/error.hpp"
 #include "version.hpp"
-
-namespace codrive::app {
-
-std::string dataPath(const std::string& relative) {
-  const char* env = std::getenv("CODRIVE_DATA_DIR");
-  return std::string(env ? env : CODRIVE_DATA_DIR) + "/" + relative;
-}
-std::string defaultTrackPath() { return dataPath("data/tracks/default_circuit.csv"); }
-std::string defaultVehiclePath() { return dataPath("config/vehicle.yaml"); }
-report::ReportAssets reportAssets() {
-  const char* env = std::getenv("CODRIVE_CHARTJS");
-  return {dataPath("data/report"), env ? env : CODRIVE_CHARTJS};
-}
-
-}  // namespace codrive::app
 
 int main(int argc, char** argv) {
   using namespace codrive;

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "bundled_tracks.hpp"
-#include "command.hpp"
+#include "data_paths.hpp"
 #include "core/error.hpp"
 #include "progress.hpp"
 #include "report/html_report.hpp"
@@ -75,14 +75,14 @@ sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack) {
 sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant,
                             const std::string& dir) {
   const std::string& stack = race.stack.name;
-  report::ensureDirectory(dir);
+  if (!dir.empty()) report::ensureDirectory(dir);
   sim::LoopOptions lo;
   lo.laps = o.laps;
   lo.noise = o.noise == "on";
   lo.seed = o.seed;
   lo.mpc_delay = o.mpc_delay;
   lo.scoring = sim::loadScoringSettings(scoringConfigPath(o));
-  lo.progress = progressPrinter(stack + "/" + plant);
+  if (o.progress) lo.progress = progressPrinter(stack + "/" + plant);
   sim::RunSummary s;
   if (plant == "model") {
     s = sim::runOnModel(race, lo);
@@ -90,7 +90,8 @@ sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, con
     sim::CarLoopFiles files{vehiclePath(o.tv), llcConfigPath(o)};
     s = sim::runOnCar(race, files, lo);
   }
-  progressDone();
+  if (o.progress) progressDone();
+  if (dir.empty()) return s;
   report::writeSummaryJson(s, dir + "/summary.json", runSettingsJson(race, o, plant));
   report::writeLogCsv(s, dir + "/log.csv");
   report::writeMpcStepsCsv(s, dir + "/mpc_steps.csv");
@@ -98,6 +99,11 @@ sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, con
   report::writeRacelineCsv(race.line, dir + "/raceline.csv");
   report::writeTrackFiles(*race.track, race.track_margin_m, trackPath(o.tv), dir);
   return s;
+}
+
+nlohmann::json runSummaryJson(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant,
+                              const sim::RunSummary& s) {
+  return report::summaryJson(s, runSettingsJson(race, o, plant));
 }
 
 void writeReportOf(const std::string& dir) {

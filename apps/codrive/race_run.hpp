@@ -1,8 +1,11 @@
 #pragma once
-// Shared by `simulate` and `compare`: options of a closed-loop run and running one.
+// Shared by `simulate` and `compare` (the command line's and the Python module's): options of a
+// closed-loop run and running one.
 #include <CLI/CLI.hpp>
 
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "sim/closed_loop/car_loop.hpp"
 #include "sim/closed_loop/model_loop.hpp"
@@ -23,6 +26,13 @@ struct RunOptions {
   std::string stacks_file;   ///< --stacks-config ("": config/stacks.yaml)
   std::string map_file;      ///< --map: what the stack plans on ("": the --track file)
   std::string scoring_file;  ///< --scoring-config ("": config/scoring.yaml)
+  bool progress = true;      ///< each run's progress on stderr (no option: on for the command line, off in Python)
+};
+
+/// One stack's run: what it raced with and what it did.
+struct StackRun {
+  sim::RaceSetup race;
+  sim::RunSummary summary;
 };
 
 void addRunOptions(CLI::App* sub, RunOptions& o);
@@ -35,10 +45,14 @@ std::string mapPath(const RunOptions& o);
 /// TRO and everything the runs need for the stack of that name (config/stacks.yaml, or an
 /// ablation "<stack>-<aid>"); an unknown name is an InputError naming the file's stacks.
 sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack = "full");
-/// Runs one stack on one plant and writes DIR/summary.json, log.csv, mpc_steps.csv, and for the
-/// report raceline.csv (the line it tracked), track.csv and cones.csv.
+/// Runs one stack on one plant and, given a DIR ("": nothing written), writes DIR/summary.json,
+/// log.csv, mpc_steps.csv, and for the report raceline.csv (the line it tracked), track.csv and
+/// cones.csv.
 sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant,
                             const std::string& dir);
+/// summary.json's content: the run and what it was made with (runSettingsJson).
+nlohmann::json runSummaryJson(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant,
+                              const sim::RunSummary& s);
 /// DIR/report.html; a missing asset is a warning on stderr (the run's outputs stand).
 void writeReportOf(const std::string& dir);
 /// 0 when the run completed on track, 3 otherwise (with a line on stderr saying why).

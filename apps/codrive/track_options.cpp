@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "bundled_tracks.hpp"
-#include "command.hpp"
+#include "data_paths.hpp"
 #include "track/track_file_info.hpp"
 
 namespace codrive::app {

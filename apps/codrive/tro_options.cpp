@@ -1,6 +1,6 @@
 #include "tro_options.hpp"
 
-#include "command.hpp"
+#include "data_paths.hpp"
 
 namespace codrive::app {
 

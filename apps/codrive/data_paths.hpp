@@ -1,0 +1,19 @@
+#pragma once
+// Where the commands find the bundled data (default track and car, config/, data/tracks/) and
+// the report's assets.
+#include <string>
+
+#include "report/html_report.hpp"
+
+namespace codrive::app {
+
+/// Paths of the bundled default data (resolved relative to the source tree at build time,
+/// overridable with the CODRIVE_DATA_DIR environment variable).
+std::string dataPath(const std::string& relative);
+std::string defaultTrackPath();
+std::string defaultVehiclePath();
+/// The report's page template (data/report) and Chart.js (CODRIVE_CHARTJS overrides the path
+/// configured at build time, by default Debian's libjs-chart.js).
+report::ReportAssets reportAssets();
+
+}  // namespace codrive::app
