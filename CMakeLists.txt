@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Position-independent code everywhere, so the static libraries can be linked into a shared
-# object (a language binding's module).
+# object (the Python module, python/).
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -71,6 +71,33 @@ if(CODRIVE_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+
+# The Python module (python/, docs/python.md): on where Debian's pybind11-dev and python3-dev are
+# installed, built for Debian's interpreter (not another python3 on PATH). Off in the sanitizer
+# and fuzz builds: an instrumented module loads only into an instrumented interpreter.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for and tested with")
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+set(codrive_python_default OFF)
+if(pybind11_FOUND AND NOT (CODRIVE_SANITIZE OR CODRIVE_BUILD_FUZZ))
+  set(codrive_python_default ON)
+endif()
+option(CODRIVE_BUILD_PYTHON "Build the Python module codrive (needs pybind11-dev, python3-dev)" ${codrive_python_default})
+if(CODRIVE_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "CODRIVE_BUILD_PYTHON needs pybind11 and the Python headers for ${Python3_EXECUTABLE} "
+                        "(Debian: pybind11-dev python3-dev; scripts/install_deps.sh)")
+  endif()
+  add_subdirectory(python)
+elseif(NOT pybind11_FOUND)
+  message(STATUS "codrive: the Python module is not built: no pybind11 or Python headers for ${Python3_EXECUTABLE} "
+                 "(Debian: pybind11-dev python3-dev; scripts/install_deps.sh)")
+else()
+  message(STATUS "codrive: the Python module is not built (CODRIVE_BUILD_PYTHON=OFF, the default of sanitizer and fuzz builds)")
+endif()
+
 if(CODRIVE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
