@@ -4,8 +4,8 @@
 For every stack named, each candidate (share, margin) becomes a stack of its own in a temporary
 stacks file (the stack's LLC and aids, that tuning), and one `codrive study` runs them all on the
 same perturbed cars of a tuning seed (config/study.yaml `tuning_seeds`; never a reporting seed).
-Per stack the candidate chosen is the one with the fastest mean best lap among those that keep
-every car on track (the highest completion where none does). It prints the table and the
+Per stack the candidate chosen is the one with the most cars on track, then the fastest mean
+best lap. It prints the table and the
 chosen values; --write records them in the stacks file.
 
     python3 scripts/tune_stacks.py --stacks paper,baseline --runs 10 --laps 3 --seed 1000 \
@@ -19,6 +19,9 @@ import re
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import doc_block  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHARES = (0.90, 0.94, 0.97, 1.0)
@@ -85,8 +88,9 @@ def main():
         if r["completed"] and not r["left_track"]:
             row["on_track"] += 1
             row["best"].append(r["best_lap_s"])
-    print(f"{os.cpu_count()} cores, {datetime.date.today().isoformat()}, {os.path.basename(args.track)}, "
-          f"seed {args.seed}, {args.runs} cars x {args.laps} laps")
+    print(doc_block.stamp(datetime.date.today().isoformat(),
+                          extra=f"{os.path.basename(args.track)}, seed {args.seed}, {args.runs} cars x {args.laps} laps"))
+    print()
     print("| candidate | on track | best lap mean |")
     print("| --- | --- | --- |")
     chosen = {}
