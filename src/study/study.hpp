@@ -2,7 +2,7 @@
 // codrive study: a Monte Carlo study of the closed loop under model mismatch. Run i drives the
 // four-wheel plant perturbed by draw i (perturbation.hpp) with each requested stack; TRO is
 // solved once per stack and shared read-only by all runs, which go in parallel on a small pool
-// of threads. The result is study.json (README: "codrive study"); shards of one study merge into
+// of threads. The result is study.json (docs/file-formats.md); shards of one study merge into
 // exactly the result of the unsharded study.
 #include <cstdint>
 #include <functional>

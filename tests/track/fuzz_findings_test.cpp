@@ -1,4 +1,4 @@
-// Inputs found by fuzzing the track readers (fuzz/, README "Bad input and fuzzing"), or by
+// Inputs found by fuzzing the track readers (fuzz/, docs/testing.md), or by
 // hand while reviewing what the fuzzers reach: each was a crash, a hang or an exception other
 // than InputError before its fix, and must stay an InputError naming the file (and the line
 // where one is at fault).
