@@ -4,8 +4,8 @@
 # block in place (docs/results.md, docs/performance.md); the runs' stderr goes to OUT/stderr.log.
 # Needs a build with the benchmarks (bash scripts/build.sh -DCODRIVE_BUILD_BENCH=ON).
 #   bash scripts/docs_tables.sh [PART...]    PART: laps tro maneuver bench study (default: all)
-# About 15 minutes on 2 cores: laps 3 min, tro and maneuver under 1 min, bench 3 min, study
-# 9 min. Run it on a quiet machine: the timings and, through MPC-Curv's time budget, the
+# On 2 cores: laps 2 min, tro and maneuver under 1 min, bench a few minutes, study 10 min
+# quiet (20 min under load). Run it on a quiet machine: the timings and, through MPC-Curv's time budget, the
 # closed-loop results depend on the load.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -54,7 +54,7 @@ for part in "${parts[@]}"; do
       allow3 "$codrive" maneuver --type coastdown --out "$out/maneuver_coastdown" 2>>"$out/stderr.log"
       python3 scripts/run_table.py maneuver "$out"/maneuver_{launch,launch_no_tc,skidpad,coastdown} --write docs/results.md
       ;;
-    bench)  # solver benchmarks (Google Benchmark JSON)
+    bench)  # solver benchmarks (Google Benchmark JSON; their stamp has the load average)
       mkdir -p "$out/bench"
       "$bench/bench_tro" --benchmark_filter='BM_TroSolvers|BM_TroLongCircuit' --benchmark_format=json \
         > "$out/bench/tro.json"
@@ -66,6 +66,7 @@ for part in "${parts[@]}"; do
       python3 scripts/bench_table.py generic "$out/bench/qp.json" --block qp --write docs/performance.md
       ;;
     study)  # the ladder on the shipped ranges, the same cars without the safety layer, a corners study
+      note=$(load)
       sed '/^emergency:/,/^[a-z]/ s/^  enabled: true/  enabled: false/' config/mpc.yaml > "$out/mpc_no_safety.yaml"
       for t in default_circuit fsg2019_cones.csv; do
         "$codrive" study --track "$t" --runs 20 --laps 3 --seed 1 --out "$out/study_${t%.*}" 2>>"$out/stderr.log"
@@ -74,10 +75,10 @@ for part in "${parts[@]}"; do
       done
       "$codrive" study --track fsg2019_cones.csv --mode corners --runs 64 --laps 3 --stack paper,full --seed 1 \
         --out "$out/study_corners_fsg2019_cones" 2>>"$out/stderr.log"
-      python3 scripts/study_table.py --table ladder "$out"/study_{default_circuit,fsg2019_cones} --write docs/results.md
-      python3 scripts/study_table.py --table safety "$out"/study_default_circuit{,_no_safety} \
+      python3 scripts/study_table.py --note "$note" --table ladder "$out"/study_{default_circuit,fsg2019_cones} --write docs/results.md
+      python3 scripts/study_table.py --note "$note" --table safety "$out"/study_default_circuit{,_no_safety} \
         "$out"/study_fsg2019_cones{,_no_safety} --write docs/results.md
-      python3 scripts/study_table.py --table effects "$out/study_corners_fsg2019_cones" --write docs/results.md
+      python3 scripts/study_table.py --note "$note" --table effects "$out/study_corners_fsg2019_cones" --write docs/results.md
       ;;
     *) echo "docs_tables.sh: unknown part '$part' (laps tro maneuver bench study)" >&2; exit 2 ;;
   esac

@@ -106,9 +106,10 @@ def ladder_table(studies):
                           interval(v.get("gap_share_closed_1"), 100.0, " %")]
             else:
                 cells += ["reference", "", ""]
+            cells.append(sum(r["mpc_failures"] for r in j["runs"] if r["stack"] == rung["stack"]))
             rows.append(cells)
         header = ["stack", "on track", "best lap mean", "TRO", "on track vs reference", "best lap vs reference (cars)",
-                  "gap to TRO closed"]
+                  "gap to TRO closed", "MPC failures"]
         out.append(f"{j['settings']['track']}, against {ladder['reference']}:\n\n" + doc_block.table(header, rows))
     return "\n".join(out)
 
