@@ -31,8 +31,8 @@ for part in "${parts[@]}"; do
         allow3 "$codrive" compare --track "$t" --laps 10 --out "$out/compare_${t%.*}" 2>>"$out/stderr.log"
         dirs+=("$out/compare_${t%.*}")
       done
-      python3 scripts/run_table.py laps "${dirs[@]}" --write docs/results.md
-      python3 scripts/run_table.py braking "${dirs[@]}" --write docs/results.md
+      python3 scripts/run_table.py laps "${dirs[@]}" --note "$note" --write docs/results.md
+      python3 scripts/run_table.py braking "${dirs[@]}" --note "$note" --write docs/results.md
       python3 scripts/run_table.py mpc "${dirs[@]}" --note "$note" --write docs/performance.md
       ;;
     tro)  # TRO's solve and its accuracy, with and without the low-speed substeps
