@@ -96,6 +96,13 @@ double YamlSection::number(const std::string& key, double lo, double hi) {
   return value;
 }
 
+int YamlSection::integer(const std::string& key, int lo, int hi) {
+  const double value = number(key, lo, hi);
+  if (value != std::floor(value))
+    throw InputError(file_, lineOf(key), "'" + path_ + "." + key + "' must be a whole number, not " + lookup(key).as<std::string>());
+  return static_cast<int>(value);
+}
+
 double YamlSection::numberOr(const std::string& key, double fallback, double lo, double hi) {
   return has(key) ? number(key, lo, hi) : fallback;
 }

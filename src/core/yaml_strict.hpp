@@ -17,6 +17,8 @@ class YamlSection {
   YamlSection(const YAML::Node& node, std::string file, std::string path);
   /// A required finite number in [lo, hi].
   double number(const std::string& key, double lo, double hi);
+  /// A required whole number in [lo, hi]: 40.9 is refused, not read as 40.
+  int integer(const std::string& key, int lo, int hi);
   /// An optional number: `fallback` when the key is absent.
   double numberOr(const std::string& key, double fallback, double lo, double hi);
   bool flag(const std::string& key);

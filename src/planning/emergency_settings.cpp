@@ -16,7 +16,7 @@ EmergencySettings loadEmergencySettings(const std::string& path, int reinit_afte
                           "stop_speed_mps", "horizon_s", "dt_s", "gain_n_radpm", "gain_mu_1"})
     if (!e.has(key)) throw InputError(path, root.lineOf("emergency"), std::string("missing key 'emergency.") + key + "'");
   s.enabled = e.flag("enabled");
-  s.failed_ticks = static_cast<int>(e.number("failed_ticks_1", 1, 1000));
+  s.failed_ticks = e.integer("failed_ticks_1", 1, 1000);
   if (s.failed_ticks > reinit_after_failures) {
     throw InputError(path, e.lineOf("failed_ticks_1"),
                      "emergency.failed_ticks_1 must not exceed solver.reinit_after_failures_1 (" +
@@ -24,7 +24,7 @@ EmergencySettings loadEmergencySettings(const std::string& path, int reinit_afte
   }
   s.plan_max_age_s = e.number("plan_max_age_s", 0.001, 10.0);
   s.predicted_excess_m = e.number("predicted_excess_m", 0.0, 10.0);
-  s.predicted_stages = static_cast<int>(e.number("predicted_stages_1", 1, 400));
+  s.predicted_stages = e.integer("predicted_stages_1", 1, 400);
   s.estimate_max_age_s = e.number("estimate_max_age_s", 0.001, 10.0);
   s.estimate_jump_m = e.number("estimate_jump_m", 0.01, 100.0);
   s.tracking_lag_s = e.number("tracking_lag_s", 0.0, 1.5);

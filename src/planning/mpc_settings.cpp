@@ -11,10 +11,10 @@ MpcSettings loadMpcSettings(const std::string& path) {
   MpcSettings s;
   {
     auto h = root.section("horizon");
-    s.horizon = static_cast<int>(h.number("stages_1", 2, 400));
+    s.horizon = h.integer("stages_1", 2, 400);
     s.rate_hz = h.number("rate_hz", 1.0, 1000.0);
     s.time_scaling = h.number("time_scaling_1", 0.1, 10.0);
-    s.rk2_substeps = static_cast<int>(h.number("rk2_substeps_1", 1, 20));
+    s.rk2_substeps = h.integer("rk2_substeps_1", 1, 20);
     s.rk2_substeps_below_mps = h.number("rk2_substeps_below_mps", 0.0, 1e3);
     s.terminal_n_band_m = h.number("terminal_n_band_m", 0.0, 100.0);
     h.finish();
@@ -36,8 +36,8 @@ MpcSettings loadMpcSettings(const std::string& path) {
     s.soft_ellipse_quad = c.number("ellipse_quad_1", 0.0, 1e9);
     s.soft_terminal_lin = c.number("terminal_speed_lin_spm", 0.0, 1e9);
     s.soft_terminal_quad = c.number("terminal_speed_quad_s2pm2", 0.0, 1e9);
-    s.relax_stages = static_cast<int>(c.number("initial_relaxation_stages_1", 0, 400));
-    s.relax_track_stages = static_cast<int>(c.number("initial_relaxation_track_stages_1", 0, 400));
+    s.relax_stages = c.integer("initial_relaxation_stages_1", 0, 400);
+    s.relax_track_stages = c.integer("initial_relaxation_track_stages_1", 0, 400);
     c.finish();
   }
   {
@@ -51,20 +51,20 @@ MpcSettings loadMpcSettings(const std::string& path) {
   {
     auto c = root.section("solver");
     s.sqp.qp = solver::realTimeQpSettings();
-    s.sqp.max_iterations = static_cast<int>(c.number("sqp_iterations_1", 1, 100));
-    s.sqp_iterations_low_speed = static_cast<int>(c.number("sqp_iterations_low_speed_1", 1, 100));
+    s.sqp.max_iterations = c.integer("sqp_iterations_1", 1, 100);
+    s.sqp_iterations_low_speed = c.integer("sqp_iterations_low_speed_1", 1, 100);
     s.sqp.time_limit_s = c.number("time_limit_s", 1e-4, 1.0);
     s.computation_delay_s = c.number("computation_delay_s", 0.0, 1.0);
     s.sqp.hessian_floor = c.number("hessian_floor_1", 0.0, 1e6);
-    s.sqp.qp.max_iterations = static_cast<int>(c.number("qp_iterations_1", 1, 1000));
+    s.sqp.qp.max_iterations = c.integer("qp_iterations_1", 1, 1000);
     s.sqp.qp.warm_start = c.flag("qp_warm_start");
     s.sqp.step_tolerance = c.number("step_tolerance_1", 0.0, 1.0);
     s.sqp.constraint_curvature = c.flag("constraint_curvature");
-    s.sqp.linearization_threads = static_cast<int>(c.number("linearization_threads_1", 1, 16));
+    s.sqp.linearization_threads = c.integer("linearization_threads_1", 1, 16);
     s.sqp.qp.tol_stationarity = s.sqp.qp.tol_equality = s.sqp.qp.tol_inequality =
         c.number("qp_tolerance_1", 1e-14, 1e-1);
     s.sqp.qp.tol_complementarity = c.number("qp_complementarity_tolerance_1", 1e-14, 1e-1);
-    s.reinit_after_failures = static_cast<int>(c.number("reinit_after_failures_1", 1, 1000));
+    s.reinit_after_failures = c.integer("reinit_after_failures_1", 1, 1000);
     c.finish();
   }
   root.skip("emergency");      // the safety layer's (loadEmergencySettings)

@@ -32,7 +32,7 @@ TroSettings loadTroSettings(const std::string& path) {
   {
     auto c = root.section("integration");
     s.substeps_below_mps = c.number("substeps_below_mps", 0.0, 100.0);
-    s.max_substeps = static_cast<int>(c.number("max_substeps_1", 1, 64));
+    s.max_substeps = c.integer("max_substeps_1", 1, 64);
     c.finish();
   }
   {
@@ -55,14 +55,14 @@ TroSettings loadTroSettings(const std::string& path) {
       ipm.tolerance = o.number("tolerance_1", 1e-14, 1.0);
       ipm.constraint_tolerance = o.number("constraint_tolerance_1", 1e-14, 1.0);
       ipm.acceptable_tolerance = o.number("acceptable_tolerance_1", 1e-14, 1.0);
-      ipm.acceptable_iterations = static_cast<int>(o.number("acceptable_iterations_1", 1, 1000));
-      ipm.max_iterations = static_cast<int>(o.number("max_iterations_1", 1, 100000));
+      ipm.acceptable_iterations = o.integer("acceptable_iterations_1", 1, 1000);
+      ipm.max_iterations = o.integer("max_iterations_1", 1, 100000);
       ipm.max_time_s = o.number("max_time_s", 0.01, 1e6);
       ipm.mu_init = o.number("mu_init_1", 1e-12, 1e3);
       ipm.bound_push = o.number("bound_push_1", 1e-12, 0.5);
       ipm.bound_relax = o.number("bound_relax_1", 0.0, 1e-2);
-      ipm.threads = static_cast<int>(o.number("threads_1", 1, 256));
-      ipm.print_level = static_cast<int>(o.number("print_level_1", 0, 1));
+      ipm.threads = o.integer("threads_1", 1, 256);
+      ipm.print_level = o.integer("print_level_1", 0, 1);
       o.finish();
     }
     {
@@ -70,10 +70,10 @@ TroSettings loadTroSettings(const std::string& path) {
       solver::IpoptSettings& ip = s.ipopt;
       ip.tolerance = o.number("tolerance_1", 1e-14, 1.0);
       ip.constraint_tolerance = o.number("constraint_tolerance_1", 1e-14, 1.0);
-      ip.max_iterations = static_cast<int>(o.number("max_iterations_1", 1, 100000));
+      ip.max_iterations = o.integer("max_iterations_1", 1, 100000);
       ip.max_cpu_time_s = o.number("max_cpu_time_s", 0.01, 1e6);
-      ip.threads = static_cast<int>(o.number("threads_1", 1, 256));
-      ip.print_level = static_cast<int>(o.number("print_level_1", 0, 12));
+      ip.threads = o.integer("threads_1", 1, 256);
+      ip.print_level = o.integer("print_level_1", 0, 12);
       o.finish();
     }
     c.finish();

@@ -52,5 +52,20 @@ TEST(YamlStrict, WellFormedFileReadsAndUnknownKeysStillFail) {
   EXPECT_EQ(errorLine("unknown.yaml", "a:\n  b: 1\n  c: 2\n", "unknown key 'a.c'"), 3);
 }
 
+TEST(YamlStrict, AWholeNumberKeyRefusesAFraction) {
+  const std::string path = writeTemp("integer.yaml", "horizon:\n  stages_1: 40.9\n  substeps_1: 3\n  big_1: 1e3\n");
+  YamlSection root(loadYamlFile(path), path, "");
+  YamlSection h = root.section("horizon");
+  EXPECT_EQ(h.integer("substeps_1", 1, 10), 3);
+  EXPECT_EQ(h.integer("big_1", 1, 1000), 1000);
+  try {
+    h.integer("stages_1", 2, 400);
+    ADD_FAILURE() << "40.9 read as a whole number";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(e.message().find("'horizon.stages_1' must be a whole number, not 40.9"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace codrive::core

@@ -151,11 +151,7 @@ CarParams loadCarParams(const std::string& vehicle_yaml) {
   }
   {
     auto s = sim.section("integration");
-    const double substeps = s.number("substeps_1", 1.0, 100.0);
-    if (substeps != std::floor(substeps))
-      throw InputError(vehicle_yaml, s.lineOf("substeps_1"),
-                       "'sim.integration.substeps_1' must be a whole number");
-    p.integration.substeps_1 = static_cast<int>(substeps);
+    p.integration.substeps_1 = s.integer("substeps_1", 1, 100);
     s.finish();
   }
   sim.finish();
