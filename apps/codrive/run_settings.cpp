@@ -10,7 +10,13 @@ nlohmann::json troSettingsJson(const std::string& track_file, const track::Refer
                                const planning::TroSettings& tro, double ds_m, double planning_grip_1) {
   nlohmann::json j;
   j["track"] = report::trackSettingsJson(track_file, track, track_options);
-  j["vehicle"] = {{"file", vehicle_file}, {"planning", report::vehicleParamsJson(vehicle)}};
+  // the file's planning model under its own keys; the ellipse's share the stack plans with
+  // (lambda_1 x planning_grip_1) under its own name
+  model::VehicleParams as_in_file = vehicle;
+  as_in_file.ellipse_lambda = vehicle.ellipse_lambda / planning_grip_1;
+  j["vehicle"] = {{"file", vehicle_file},
+                  {"planning", report::vehicleParamsJson(as_in_file)},
+                  {"planned_lambda_1", vehicle.ellipse_lambda}};
   j["tro"] = {{"file", tro_file},
               {"values", report::yamlFileJson(tro_file)},
               {"ds_m", ds_m},

@@ -267,6 +267,11 @@ void expectRunSettings(const nlohmann::json& j, double ds_m) {
   EXPECT_DOUBLE_EQ(s["track"]["margin_m"].get<double>(), 0.6);
   EXPECT_NE(s["track"]["file"].get<std::string>().find("default_circuit.csv"), std::string::npos);
   EXPECT_TRUE(s["vehicle"]["planning"]["chassis"].contains("mass_kg"));
+  // the file's lambda under its key, the share the stack plans with under its own name
+  const codrive::model::VehicleParams car = codrive::model::loadVehicleParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
+  const double lambda = s["vehicle"]["planning"]["friction_ellipse"]["lambda_1"].get<double>();
+  EXPECT_NEAR(lambda, car.ellipse_lambda, 1e-12);
+  EXPECT_NEAR(s["vehicle"]["planned_lambda_1"].get<double>(), lambda * s["stack"]["planning_grip_1"].get<double>(), 1e-12);
   EXPECT_NE(s["mpc"]["file"].get<std::string>().find("config/mpc.yaml"), std::string::npos);
   EXPECT_EQ(s["mpc"]["values"]["horizon"]["stages_1"].get<double>(), 40.0);
   EXPECT_TRUE(s["mpc"]["torque_vectoring"].get<bool>());
