@@ -12,13 +12,17 @@ namespace U = model::U;
 using model::kNu;
 using model::kNx;
 
-namespace {
-std::string constraintLabel(int row) {
+std::string statusText(const MpcPlan& plan) {
+  return std::string(solver::toString(plan.outcome)) + "/" + solver::toString(plan.qp_status);
+}
+
+std::string violationName(const MpcPlan& plan) {
+  if (plan.violation_stage < 0) return "";
+  const int row = plan.violation_row;
   if (row >= 0) return model::constraintName(row);
   const int i = -2 - row;
   return std::string("bound ") + (i < kNx ? model::stateName(i) : model::inputName(i - kNx));
 }
-}  // namespace
 
 MpcCurv::MpcCurv(const model::VehicleParams& vehicle, const MpcSettings& settings, const Raceline& line,
                  std::shared_ptr<const track::ReferencePath> track)
@@ -101,36 +105,39 @@ void MpcCurv::initialiseFromLine(const MpcEstimate& e) {
 }
 
 void MpcCurv::shiftWarmStart(double dt_shift_s, const MpcEstimate& e) {
-  // New stage k sits at fractional index k + dt_shift / dt of the previous solution.
+  // New stage k sits at fractional index k + dt_shift / dt of the previous solution. Fixed-size
+  // vectors: the interpolation takes no heap.
   const int n = settings_.horizon;
   const double f = std::max(0.0, dt_shift_s / settings_.stageTime_s());
   sqp_.shiftDuals(f);  // the multipliers follow the trajectory
-  auto prevState = [&](int k) -> Eigen::VectorXd { return k < n ? Eigen::VectorXd(z_prev_[k].head(kNx)) : xt_prev_; };
+  using StateVector = Eigen::Matrix<double, kNx, 1>;
+  using InputVector = Eigen::Matrix<double, kNu, 1>;
+  auto prevState = [&](int k) -> StateVector { return k < n ? StateVector(z_prev_[k].head<kNx>()) : StateVector(xt_prev_); };
   for (int k = 0; k <= n; ++k) {
     const double q = k + f;
     const int i = std::min(static_cast<int>(std::floor(q)), n);
     const double w = std::min(q - i, 1.0);
-    Eigen::VectorXd x;
+    StateVector x;
     if (i >= n) {
       x = xt_prev_;
     } else {
       x = (1.0 - w) * prevState(i) + w * prevState(i + 1);
     }
     if (k < n) {
-      Eigen::VectorXd u;
+      InputVector u;
       if (i >= n - 1) {
-        u = z_prev_[n - 1].tail(kNu);
+        u = z_prev_[n - 1].tail<kNu>();
         u(U::kDFm) = u(U::kDDelta) = 0.0;  // hold the lifted states at the end
       } else {
-        u = (1.0 - w) * z_prev_[i].tail(kNu) + w * z_prev_[i + 1].tail(kNu);
+        u = (1.0 - w) * z_prev_[i].tail<kNu>() + w * z_prev_[i + 1].tail<kNu>();
       }
-      z_[k].head(kNx) = x;
-      z_[k].tail(kNu) = u;
+      z_[k].head<kNx>() = x;
+      z_[k].tail<kNu>() = u;
     } else {
       xt_ = x;
     }
   }
-  z_[0].head(kNx) = MpcProblem::scaleState(e.x);
+  z_[0].head<kNx>() = MpcProblem::scaleState(e.x);
 }
 
 void MpcCurv::setPathData(const MpcEstimate& e) {
@@ -199,14 +206,14 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
 
   const solver::SqpStatus status = sqp_.solve(problem_, z_, xt_);
   const solver::SqpStats& st = sqp_.stats();
-  plan_.status = std::string(solver::toString(status)) + "/" + solver::toString(st.qp_status);
   plan_.outcome = status;
+  plan_.qp_status = st.qp_status;
   plan_.solve_time_s = st.solve_time_s;
   plan_.sqp_iterations = st.iterations;
   plan_.qp_iterations = st.qp_iterations;
   plan_.max_violation = st.max_violation;
   plan_.violation_stage = st.violated_stage;
-  plan_.violation = st.violated_stage >= 0 ? constraintLabel(st.violated_row) : "";
+  plan_.violation_row = st.violated_row;
 
   bool finite = true;
   for (const auto& zk : z_) finite = finite && zk.allFinite();
@@ -234,23 +241,31 @@ const MpcPlan& MpcCurv::step(const MpcEstimate& measured) {
   return plan_;
 }
 
-TargetTrajectory MpcCurv::targets(const model::VehicleParams& vehicle, const MpcSettings& settings, const MpcPlan& plan) {
-  TargetTrajectory t;
+void MpcCurv::targets(const model::VehicleParams& vehicle, const MpcSettings& settings, const MpcPlan& plan,
+                      TargetTrajectory& t) {
   const int n = static_cast<int>(plan.u.size());
+  for (std::vector<double>* v : {&t.t_s, &t.ax_mps2, &t.vx_mps, &t.r_radps, &t.delta_rad, &t.ddelta_radps, &t.fm_n,
+                                 &t.mtv_nm})
+    v->resize(n + 1);
   for (int k = 0; k <= n; ++k) {
     const model::State& x = plan.x[k];
     const model::Input u = k < n ? plan.u[k] : plan.u[n - 1];
     const model::State dx = model::timeDerivative<double>(vehicle, x, u, 0.0, settings.low_speed);
-    t.t_s.push_back(plan.t0_s + k * plan.dt_s);
+    t.t_s[k] = plan.t0_s + k * plan.dt_s;
     // accelerometer reading in the body frame: v_x_dot - r v_y
-    t.ax_mps2.push_back(dx(X::kVx) - x(X::kR) * x(X::kVy));
-    t.vx_mps.push_back(x(X::kVx));
-    t.r_radps.push_back(x(X::kR));
-    t.delta_rad.push_back(x(X::kDelta));
-    t.ddelta_radps.push_back(u(U::kDDelta));
-    t.fm_n.push_back(x(X::kFm));
-    t.mtv_nm.push_back(u(U::kMtv));
+    t.ax_mps2[k] = dx(X::kVx) - x(X::kR) * x(X::kVy);
+    t.vx_mps[k] = x(X::kVx);
+    t.r_radps[k] = x(X::kR);
+    t.delta_rad[k] = x(X::kDelta);
+    t.ddelta_radps[k] = u(U::kDDelta);
+    t.fm_n[k] = x(X::kFm);
+    t.mtv_nm[k] = u(U::kMtv);
   }
+}
+
+TargetTrajectory MpcCurv::targets(const model::VehicleParams& vehicle, const MpcSettings& settings, const MpcPlan& plan) {
+  TargetTrajectory t;
+  targets(vehicle, settings, plan, t);
   return t;
 }
 

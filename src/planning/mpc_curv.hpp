@@ -33,16 +33,23 @@ struct MpcPlan {
   bool ok = false;                 ///< this tick's solve succeeded
   bool fallback = false;           ///< the plan is the shifted previous one
   bool reinitialised = false;      ///< the warm start came from the TRO line
-  std::string status;              ///< SQP / QP outcome
   solver::SqpStatus outcome = solver::SqpStatus::NonFinite;  ///< this tick's SQP outcome
-  std::string violation;           ///< worst constraint after the solve (to first order: the QP's
-                                   ///< largest soft slack, solver::SqpStats), "" if none
+  solver::QpStatus qp_status = solver::QpStatus::NumericalFailure;  ///< its last QP's outcome
+  /// Worst constraint after the solve (to first order: the QP's largest soft slack,
+  /// solver::SqpStats): its stage (-1 if none) and row (violationName names it).
   int violation_stage = -1;
+  int violation_row = -1;
   double max_violation = 0.0;
   double solve_time_s = 0.0;
   int sqp_iterations = 0, qp_iterations = 0;
   int consecutive_failures = 0;
 };
+
+/// "sqp_outcome/qp_outcome", e.g. "iteration_limit/solved" (for messages; the plan holds enums
+/// so that a tick builds no string).
+std::string statusText(const MpcPlan& plan);
+/// The plan's worst constraint, e.g. "track_left(+mu)" or "bound v_x" ("" if none).
+std::string violationName(const MpcPlan& plan);
 
 class MpcCurv {
  public:
@@ -71,7 +78,10 @@ class MpcCurv {
   const Eigen::VectorXd& warmStartTerminal() const { return xt_; }
   solver::SqpSolver& sqp() { return sqp_; }
 
-  /// The LLC's targets from a plan (a_x, r, delta, delta_dot, ... at the stage times).
+  /// The LLC's targets from a plan (a_x, r, delta, delta_dot, ... at the stage times), written
+  /// into `out` in place: with out's capacity from an earlier plan of the horizon, no allocation.
+  static void targets(const model::VehicleParams& vehicle, const MpcSettings& settings, const MpcPlan& plan,
+                      TargetTrajectory& out);
   static TargetTrajectory targets(const model::VehicleParams& vehicle, const MpcSettings& settings, const MpcPlan& plan);
 
  private:

@@ -48,9 +48,9 @@ MpcProblem::MpcProblem(const model::VehicleParams& vehicle, const MpcSettings& s
   for (int i : {int(X::kN), int(X::kVy), int(X::kR)}) bounds_.x_lo(i) = -kInf, bounds_.x_hi(i) = kInf;
 }
 
-Eigen::VectorXd MpcProblem::scaleState(const model::State& x) { return x.cwiseQuotient(stateScale()); }
-Eigen::VectorXd MpcProblem::scaleStage(const model::State& x, const model::Input& u) {
-  Eigen::VectorXd z(kNz);
+model::State MpcProblem::scaleState(const model::State& x) { return x.cwiseQuotient(stateScale()); }
+Eigen::Matrix<double, kNz, 1> MpcProblem::scaleStage(const model::State& x, const model::Input& u) {
+  Eigen::Matrix<double, kNz, 1> z;
   z.head<kNx>() = x.cwiseQuotient(stateScale());
   z.tail<kNu>() = u.cwiseQuotient(inputScale());
   return z;
@@ -132,7 +132,8 @@ void MpcProblem::initialGuess(int k, Eigen::Ref<Eigen::VectorXd> z) const {
   if (k == 0) z.head<kNx>() = scaleState(x0_);
 }
 void MpcProblem::initialTerminalGuess(Eigen::Ref<Eigen::VectorXd> x) const {
-  x = guess_terminal_ ? *guess_terminal_ : scaleState(x0_);
+  if (guess_terminal_) x = *guess_terminal_;
+  else x = scaleState(x0_);
 }
 
 void MpcProblem::evalStageCurvature(int k, const Eigen::VectorXd& zv, const Eigen::VectorXd& lam_g,

@@ -52,11 +52,12 @@ class MpcProblem : public AdStageNlp<MpcProblem> {
   void softPenalty(int k, Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const override;
   void terminalSoftPenalty(Eigen::Ref<Eigen::VectorXd> lin, Eigen::Ref<Eigen::VectorXd> quad) const override;
 
-  /// Physical <-> scaled variables (the solvers see z = [x / sx; u / su]).
-  static Eigen::VectorXd scaleStage(const model::State& x, const model::Input& u);
+  /// Physical <-> scaled variables (the solvers see z = [x / sx; u / su]); fixed sizes, so that
+  /// a tick's conversions take no heap.
+  static Eigen::Matrix<double, model::kNz, 1> scaleStage(const model::State& x, const model::Input& u);
   static model::State stateOf(const Eigen::VectorXd& z);
   static model::Input inputOf(const Eigen::VectorXd& z);
-  static Eigen::VectorXd scaleState(const model::State& x);
+  static model::State scaleState(const model::State& x);
 
   template <class T>
   Eigen::Matrix<T, model::kNx + model::kNg, 1> stageFunctions(int k, const Eigen::Matrix<T, model::kNz, 1>& z) const;

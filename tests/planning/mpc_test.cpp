@@ -96,7 +96,7 @@ TEST_F(MpcDefaultTrack, ConvergedSqpEqualsIpopt) {
     // hard-constrained Ipopt problem must be feasible)
     const double dn = race_->line.x[k](X::kN) > 0.0 ? -0.2 : 0.2;
     const MpcPlan& plan = mpc.step(onLine(k, dn, 0.0));
-    ASSERT_TRUE(plan.ok) << plan.status;
+    ASSERT_TRUE(plan.ok) << statusText(plan);
     ASSERT_EQ(mpc.sqp().stats().status, solver::SqpStatus::Converged) << "step " << mpc.sqp().stats().step_norm;
     // Ipopt on the identical problem (same path data), from the SQP's point
     MpcProblem problem = mpc.problem();
@@ -128,7 +128,7 @@ TEST_F(MpcDefaultTrack, RecoversFromAZeroWarmStart) {
     const MpcPlan& p = mpc.step(e);
     EXPECT_TRUE(finitePlan(p)) << "tick " << i;
   }
-  EXPECT_TRUE(mpc.plan().ok) << mpc.plan().status;
+  EXPECT_TRUE(mpc.plan().ok) << statusText(mpc.plan());
 }
 
 TEST_F(MpcDefaultTrack, TheLinearisationThreadsGiveTheSamePlanBitForBit) {
@@ -158,7 +158,7 @@ TEST_F(MpcDefaultTrack, StartsOffTheLineByAMetreAndThreeTenthsOfARadian) {
   for (int i = 0; i < 5; ++i, e.t_s += 0.025) {
     const MpcPlan& p = mpc.step(e);
     ASSERT_TRUE(finitePlan(p));
-    EXPECT_TRUE(p.ok) << p.status;
+    EXPECT_TRUE(p.ok) << statusText(p);
   }
   // the plan steers back onto the racing line within its horizon: in its second half it
   // passes within 0.3 m and 0.15 rad of the line (it may weave on: in this slow corner the
@@ -183,10 +183,10 @@ TEST_F(MpcDefaultTrack, InfeasibleInitialStateOutsideTheTrackGivesAFinitePlan) {
   e.x(X::kN) = race_->track->widthLeft(e.s_m) + 1.0;  // the whole car beyond the left edge
   for (int i = 0; i < 5; ++i, e.t_s += 0.025) {
     const MpcPlan& p = mpc.step(e);
-    ASSERT_TRUE(finitePlan(p)) << "tick " << i << ": " << p.status;
+    ASSERT_TRUE(finitePlan(p)) << "tick " << i << ": " << statusText(p);
   }
   EXPECT_GT(mpc.plan().max_violation, 0.0) << "the violated track row is reported";
-  EXPECT_NE(mpc.plan().violation.find("track"), std::string::npos) << mpc.plan().violation;
+  EXPECT_NE(violationName(mpc.plan()).find("track"), std::string::npos) << violationName(mpc.plan());
 }
 
 TEST_F(MpcDefaultTrack, InitialViolationIsRelaxedAndFadesOverTheConfiguredStages) {
@@ -222,7 +222,7 @@ TEST_F(MpcDefaultTrack, StandingStartMovesOff) {
   e.x.setZero();
   const MpcPlan& p = mpc.step(e);
   ASSERT_TRUE(finitePlan(p));
-  EXPECT_TRUE(p.ok) << p.status;
+  EXPECT_TRUE(p.ok) << statusText(p);
   EXPECT_GT(p.x.back()(X::kVx), 3.0) << "the plan accelerates from standstill";
   const TargetTrajectory t = MpcCurv::targets(race_->vehicle, race_->mpc, p);
   EXPECT_EQ(t.size(), p.x.size());
@@ -245,7 +245,7 @@ TEST_F(MpcDefaultTrack, NoisyLowSpeedEstimatesGiveOneLaunchPlan) {
     e.x(X::kR) = nz[1];
     const MpcPlan& p = mpc.step(e);
     ASSERT_TRUE(finitePlan(p));
-    EXPECT_TRUE(p.ok) << p.status;
+    EXPECT_TRUE(p.ok) << statusText(p);
     EXPECT_GT(p.x[4](X::kVx), 2.5) << "the plan accelerates";
     EXPECT_GT(p.x.back()(X::kVx), 8.0) << "and keeps accelerating over the horizon";
     const TargetTrajectory t = MpcCurv::targets(race_->vehicle, race_->mpc, p);

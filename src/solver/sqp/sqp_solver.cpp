@@ -61,7 +61,8 @@ SqpSolver::SqpSolver(const OcpNlp& shape, const SqpSettings& settings)
       sol_(dimsOf(shape)),
       qp_solver_(dimsOf(shape), settings.qp),
       pool_(std::make_unique<core::WorkerPool>(settings.linearization_threads)),
-      lam_g_(shape.stages(), Eigen::VectorXd::Zero(shape.ng())) {
+      lam_g_(shape.stages(), Eigen::VectorXd::Zero(shape.ng())),
+      terminal_ws_(shape.nx()) {
   // built in place: a copy of an unused eigen-solver reads its uninitialised status (UBSan)
   ws_.reserve(pool_->threads());
   for (int t = 0; t < pool_->threads(); ++t) ws_.emplace_back(nx_, nu_, ng_);
@@ -142,19 +143,20 @@ void SqpSolver::linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorX
 void SqpSolver::linearize(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt) {
   pool_->forEach(N_, [&](int k, int thread) { linearizeStage(p, z, xt, k, ws_[thread]); });
   // terminal stage: bounds on x_N, a small curvature keeps its Riccati block positive
-  Eigen::VectorXd xlo = Eigen::VectorXd::Constant(nx_, -1e20), xhi = Eigen::VectorXd::Constant(nx_, 1e20);
-  p.terminalBounds(xlo, xhi);
+  TerminalWorkspace& w = terminal_ws_;
+  w.xlo.setConstant(-1e20);
+  w.xhi.setConstant(1e20);
+  p.terminalBounds(w.xlo, w.xhi);
   qp_.Q[N_].setIdentity();
   qp_.Q[N_] *= settings_.hessian_floor;
   qp_.q[N_].setZero();
-  qp_.lbx[N_] = xlo - xt;
-  qp_.ubx[N_] = xhi - xt;
-  Eigen::VectorXd lin(nx_), quad(nx_);
-  p.terminalSoftPenalty(lin, quad);
-  qp_.soft_x[N_].lin_lower = lin;
-  qp_.soft_x[N_].lin_upper = lin;
-  qp_.soft_x[N_].quad_lower = quad;
-  qp_.soft_x[N_].quad_upper = quad;
+  qp_.lbx[N_] = w.xlo - xt;
+  qp_.ubx[N_] = w.xhi - xt;
+  p.terminalSoftPenalty(w.lin, w.quad);
+  qp_.soft_x[N_].lin_lower = w.lin;
+  qp_.soft_x[N_].lin_upper = w.lin;
+  qp_.soft_x[N_].quad_lower = w.quad;
+  qp_.soft_x[N_].quad_upper = w.quad;
 }
 
 void SqpSolver::recordViolation() {

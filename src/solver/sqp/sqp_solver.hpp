@@ -108,8 +108,14 @@ class SqpSolver {
   void linearizeStage(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt, int k,
                       StageWorkspace& w);
   std::vector<StageWorkspace> ws_;      ///< one per linearisation thread
+  /// Scratch of the terminal stage's linearisation.
+  struct TerminalWorkspace {
+    explicit TerminalWorkspace(int nx) : xlo(nx), xhi(nx), lin(nx), quad(nx) {}
+    Eigen::VectorXd xlo, xhi, lin, quad;
+  };
   std::unique_ptr<core::WorkerPool> pool_;
   std::vector<Eigen::VectorXd> lam_g_;  ///< path-constraint multipliers of the last QP
+  TerminalWorkspace terminal_ws_;
   std::string dump_dir_;                ///< CODRIVE_DUMP_QP: write QPs there (diagnostics)
   long qp_calls_ = 0;
 };

@@ -124,7 +124,7 @@ void MpcComponent::step(double t_s) {
     m.plan_n_m[k] = plan.x[k](X::kN);
     m.plan_mu_rad[k] = plan.x[k](X::kMu);
   }
-  m.targets = planning::MpcCurv::targets(vehicle_, settings_, plan);
+  planning::MpcCurv::targets(vehicle_, settings_, plan, m.targets);  // in place: no allocation per tick
   plan_link_.send(t_s, m);
 }
 
