@@ -6,3 +6,8 @@ codrive_add_test(planning_tests
 codrive_add_test(mpc_tests
   SOURCES mpc_test.cpp
   LIBS codrive_closed_loop)
+# It replaces malloc to count allocations: an executable of its own, so that no other test runs
+# (or is inlined) against the replacement.
+codrive_add_test(mpc_allocation_tests
+  SOURCES mpc_allocation_test.cpp
+  LIBS codrive_closed_loop)
