@@ -19,6 +19,9 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// glibc's own allocator under its exported names; the sanitizers replace malloc themselves
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#define CODRIVE_COUNTS_MALLOC 1
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t n, std::size_t size);
@@ -39,6 +42,7 @@ void* realloc(void* p, std::size_t size) {
 }
 void free(void* p) { __libc_free(p); }
 }
+#endif
 
 namespace codrive::planning {
 namespace {
@@ -49,6 +53,11 @@ constexpr int kWarmUpTicks = 3;  // the first ticks may size buffers
 
 class MpcAllocation : public ::testing::Test {
  public:
+  void SetUp() override {
+#ifndef CODRIVE_COUNTS_MALLOC
+    GTEST_SKIP() << "counts calls of glibc's malloc (not under a sanitizer)";
+#endif
+  }
   static void SetUpTestSuite() {
     sim::RaceInputs in;
     in.track_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
