@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "model/bicycle_model.hpp"
+#include "model/rk4.hpp"
 
 namespace codrive::identify {
 namespace {
@@ -186,14 +187,15 @@ void predictWindow(const model::VehicleParams& p, const Segment& s, const Window
       u(U::kDFm) = (s.fm_n[i] - s.fm_n[a]) / dt;
       u(U::kDDelta) = (s.delta_rad[i] - s.delta_rad[a]) / dt;
       for (int m = 0; m < steps; ++m) {
-        const double t0 = static_cast<double>(m) / steps, th = (m + 0.5) / steps, t1 = (m + 1.0) / steps;
-        double k1v, k1r, k2v, k2r, k3v, k3r, k4v, k4r;
-        derivative(a, t0, vy, r, k1v, k1r);
-        derivative(a, th, vy + 0.5 * h * k1v, r + 0.5 * h * k1r, k2v, k2r);
-        derivative(a, th, vy + 0.5 * h * k2v, r + 0.5 * h * k2r, k3v, k3r);
-        derivative(a, t1, vy + h * k3v, r + h * k3r, k4v, k4r);
-        vy += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-        r += h / 6.0 * (k1r + 2.0 * k2r + 2.0 * k3r + k4r);
+        // the rows' v_x, F_M and delta interpolated to each stage's place in the interval
+        const auto rate = [&](double c, const Eigen::Vector2d& y) {
+          Eigen::Vector2d d;
+          derivative(a, (m + c) / steps, y(0), y(1), d(0), d(1));
+          return d;
+        };
+        const Eigen::Vector2d y = model::rk4Stages(rate, Eigen::Vector2d(vy, r), h);
+        vy = y(0);
+        r = y(1);
       }
     }
     if (!std::isfinite(vy) || !std::isfinite(r) || std::abs(vy) > 1e3 || std::abs(r) > 1e3) {

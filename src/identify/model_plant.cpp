@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/rk4.hpp"
+
 namespace codrive::identify {
 
 namespace X = model::X;
@@ -14,11 +16,7 @@ model::State stepPlanningModel(const model::VehicleParams& p, const model::State
     d(X::kN) = d(X::kMu) = 0.0;  // path states unused (flat plane, zero curvature)
     return d;
   };
-  const model::State k1 = f(x);
-  const model::State k2 = f(x + 0.5 * h_s * k1);
-  const model::State k3 = f(x + 0.5 * h_s * k2);
-  const model::State k4 = f(x + h_s * k3);
-  return x + h_s / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  return model::rk4(f, x, h_s);
 }
 
 ModelPlant::ModelPlant(const model::VehicleParams& params) : p_(params) {

@@ -8,6 +8,7 @@
 
 #include "model/autodiff.hpp"
 #include "model/bicycle_model.hpp"
+#include "model/rk4.hpp"
 
 namespace codrive::planning {
 
@@ -16,14 +17,14 @@ namespace {
 using model::kNx;
 namespace X = model::X;
 
-/// d[x; t]/ds: the spatial dynamics and the time per metre.
-struct SpatialRate {
-  model::State dx_ds;
-  double dt_ds;
-};
-SpatialRate spatialRate(const model::VehicleParams& p, const model::State& x, const model::Input& u, double kappa) {
+/// [x; t] along the path, and its rate d[x; t]/ds: the spatial dynamics and the time per metre.
+using StateTime = Eigen::Matrix<double, kNx + 1, 1>;
+StateTime spatialRate(const model::VehicleParams& p, const StateTime& xt, const model::Input& u, double kappa) {
+  const model::State x = xt.head<kNx>();
   const double s_dot = model::progressRate(x, kappa);
-  return {model::timeDerivative(p, x, u, kappa) / s_dot, 1.0 / s_dot};
+  StateTime r;
+  r << model::timeDerivative(p, x, u, kappa) / s_dot, 1.0 / s_dot;
+  return r;
 }
 
 /// Eigenvalues of the (v_y, r) block of d(dx/ds)/dx: the lateral modes per metre.
@@ -63,17 +64,12 @@ TroAccuracy troAccuracy(const model::VehicleParams& p, const TroResult& r, doubl
     // RK4 in s with steps of about fine_step_s of driving
     const int m = std::max(1, static_cast<int>(std::ceil(ds / (std::max(s_dot, 0.1) * fine_step_s))));
     const double h = ds / m;
-    model::State x = xk;
-    double t = 0.0;
-    for (int i = 0; i < m; ++i) {
-      const SpatialRate k1 = spatialRate(p, x, uk, kappa);
-      const SpatialRate k2 = spatialRate(p, x + 0.5 * h * k1.dx_ds, uk, kappa);
-      const SpatialRate k3 = spatialRate(p, x + 0.5 * h * k2.dx_ds, uk, kappa);
-      const SpatialRate k4 = spatialRate(p, x + h * k3.dx_ds, uk, kappa);
-      x += h / 6.0 * (k1.dx_ds + 2.0 * k2.dx_ds + 2.0 * k3.dx_ds + k4.dx_ds);
-      t += h / 6.0 * (k1.dt_ds + 2.0 * k2.dt_ds + 2.0 * k3.dt_ds + k4.dt_ds);
-    }
-    a.lap_time_fine_s += t;
+    StateTime xt;
+    xt << xk, 0.0;
+    const auto rate = [&](const StateTime& y) { return spatialRate(p, y, uk, kappa); };
+    for (int i = 0; i < m; ++i) xt = model::rk4(rate, xt, h);
+    const model::State x = xt.head<kNx>();
+    a.lap_time_fine_s += xt(kNx);
     const model::State defect = x - r.x[(k + 1) % n];
     for (int i = 0; i < kNx; ++i) {
       const double d = std::abs(defect(i));

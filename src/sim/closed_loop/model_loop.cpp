@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "model/rk4.hpp"
 #include "planning/mpc_curv.hpp"
 
 namespace codrive::sim {
@@ -29,20 +30,18 @@ PlanarState derivative(const model::VehicleParams& p, const model::LowSpeedBlend
 
 PlanarState rk4(const model::VehicleParams& p, const model::LowSpeedBlend& blend, const PlanarState& s,
                 const model::Input& u, double h) {
-  auto add = [](const PlanarState& a, const PlanarState& b, double w) {
-    PlanarState r;
-    r.x_m = a.x_m + w * b.x_m;
-    r.q = a.q + w * b.q;
+  // [q; X] as one vector for the shared step
+  using Planar = Eigen::Matrix<double, model::kNx + 1, 1>;
+  const auto rate = [&](const Planar& y) {
+    const PlanarState d = derivative(p, blend, {y(model::kNx), y.head<model::kNx>()}, u);
+    Planar r;
+    r << d.q, d.x_m;
     return r;
   };
-  const PlanarState k1 = derivative(p, blend, s, u);
-  const PlanarState k2 = derivative(p, blend, add(s, k1, 0.5 * h), u);
-  const PlanarState k3 = derivative(p, blend, add(s, k2, 0.5 * h), u);
-  const PlanarState k4 = derivative(p, blend, add(s, k3, h), u);
-  PlanarState r;
-  r.x_m = s.x_m + h / 6.0 * (k1.x_m + 2.0 * k2.x_m + 2.0 * k3.x_m + k4.x_m);
-  r.q = s.q + h / 6.0 * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
-  return r;
+  Planar y;
+  y << s.q, s.x_m;
+  y = model::rk4(rate, y, h);
+  return {y(model::kNx), y.head<model::kNx>()};
 }
 
 }  // namespace
