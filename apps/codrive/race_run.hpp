@@ -7,8 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/closed_loop/car_loop.hpp"
-#include "sim/closed_loop/model_loop.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 #include "track_options.hpp"
 #include "tro_options.hpp"
 

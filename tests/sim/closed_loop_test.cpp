@@ -6,7 +6,7 @@
 // tracks; the paper's baseline (no M_tv, steering-based LLC) laps them more slowly.
 #include <gtest/gtest.h>
 
-#include "sim/closed_loop/car_loop.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 
 namespace codrive::sim {
 namespace {

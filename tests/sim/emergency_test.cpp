@@ -14,7 +14,7 @@
 
 #include "core/error.hpp"
 #include "planning/emergency_planner.hpp"
-#include "sim/closed_loop/car_loop.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 #include "sim/closed_loop/components/safety_component.hpp"
 #include "support/bundled_vehicle.hpp"
 #include "support/temp_dir.hpp"

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/closed_loop/car_loop.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 #include "sim/closed_loop/components/mpc_component.hpp"
 #include "support/bundled_llc.hpp"
 #include "support/temp_dir.hpp"

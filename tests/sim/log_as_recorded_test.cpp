@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/closed_loop/car_loop.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 
 namespace codrive::sim {
 namespace {

@@ -2,7 +2,7 @@
 // noise, missed cones, cones seen twice, colour errors), driving and scored in the true world.
 #include <gtest/gtest.h>
 
-#include "sim/closed_loop/car_loop.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 #include "sim/closed_loop/race_setup.hpp"
 #include "sim_test_util.hpp"
 

@@ -18,7 +18,7 @@
 #include <optional>
 
 #include "sim/car/car_params.hpp"
-#include "sim/closed_loop/car_loop.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 #include "study/perturbation.hpp"
 #include "study/study_config.hpp"
 

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
-#include "sim/closed_loop/car_loop.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 #include "sim/closed_loop/observers/scoring_observer.hpp"
 #include "sim/closed_loop/race_setup.hpp"
 #include "sim_test_util.hpp"

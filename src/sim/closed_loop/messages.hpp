@@ -9,6 +9,7 @@
 
 #include "control/low_level_controller.hpp"
 #include "core/signals.hpp"
+#include "model/state_layout.hpp"
 #include "sim/car/car.hpp"
 #include "solver/sqp/sqp_solver.hpp"
 
@@ -30,6 +31,8 @@ struct PlanMessage {
   double grip_factor_1 = 1.0;        ///< the grip observer's braking correction in force
   double lateral_grip_factor_1 = 1.0;  ///< and its cornering correction
   TargetTrajectory targets;          ///< the LLC's targets from the plan
+  /// the plan's first input (dF_M, ddelta, M_tv): what the planning model as the plant applies
+  model::Input first_input = model::Input::Zero();
 };
 
 /// Why the safety layer took over.

@@ -125,6 +125,7 @@ void MpcComponent::step(double t_s) {
     m.plan_mu_rad[k] = plan.x[k](X::kMu);
   }
   m.targets = planning::MpcCurv::targets(vehicle_, settings_, plan);
+  m.first_input = plan.u.front();
   plan_link_.send(t_s, m);
 }
 

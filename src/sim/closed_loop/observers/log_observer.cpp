@@ -18,8 +18,8 @@ bool LogObserver::observe(double t_s) {
   const TorqueMessage* torque = links_.torque_bus.lastSent();
   const TargetsMessage* targets = links_.targets.lastSent();
   const MotorReport* motors = links_.motor_report.lastSent();
-  if (!plant || !est || !llc || !torque) return false;
-  const control::LlcDiagnostics& d = llc->diagnostics;
+  if (!plant || !est) return false;
+  const PlanMessage* plan = links_.plan.lastSent();
   LogRow r{};
   // what the car's computer has
   r.t_s = t_s;
@@ -42,21 +42,34 @@ bool LogObserver::observe(double t_s) {
   } else {  // a non-finite estimate has no place on the track (and must not spoil the warm start)
     r.s_m = r.n_m = r.mu_rad = std::numeric_limits<double>::quiet_NaN();
   }
-  r.target_ax_mps2 = d.targets.ax_mps2;
-  r.target_r_radps = d.targets.r_radps;
-  r.target_delta_rad = d.targets.delta_rad;
-  r.delta_cmd_rad = llc->command.steering_rad;
-  r.torque_fl_nm = torque->torque_nm[kFL];
-  r.torque_fr_nm = torque->torque_nm[kFR];
-  r.torque_rl_nm = torque->torque_nm[kRL];
-  r.torque_rr_nm = torque->torque_nm[kRR];
-  r.yaw_moment_nm = d.yaw_moment_nm;
-  r.mtv_plan_nm = d.targets.mtv_nm;
-  r.delay_shift_s = d.delay_shift_s;
-  const PlanMessage* plan = links_.plan.lastSent();
+  if (llc) {
+    const control::LlcDiagnostics& d = llc->diagnostics;
+    r.target_ax_mps2 = d.targets.ax_mps2;
+    r.target_r_radps = d.targets.r_radps;
+    r.target_delta_rad = d.targets.delta_rad;
+    r.delta_cmd_rad = llc->command.steering_rad;
+    r.yaw_moment_nm = d.yaw_moment_nm;
+    r.mtv_plan_nm = d.targets.mtv_nm;
+    r.delay_shift_s = d.delay_shift_s;
+    r.fm_plan_n = d.targets.fm_n;
+  } else if (plan && !plan->targets.empty()) {
+    // no LLC (the model plant): the plan's first stage is the target, its input acts as it is
+    const TargetTrajectory& t = plan->targets;
+    r.target_ax_mps2 = t.ax_mps2.front();
+    r.target_r_radps = t.r_radps.front();
+    r.target_delta_rad = t.delta_rad.front();
+    r.delta_cmd_rad = plant->truth.delta_rad;
+    r.yaw_moment_nm = r.mtv_plan_nm = plan->first_input(model::U::kMtv);
+    r.fm_plan_n = t.fm_n.front();
+  }
+  if (torque) {
+    r.torque_fl_nm = torque->torque_nm[kFL];
+    r.torque_fr_nm = torque->torque_nm[kFR];
+    r.torque_rl_nm = torque->torque_nm[kRL];
+    r.torque_rr_nm = torque->torque_nm[kRR];
+  }
   r.grip_factor_1 = plan ? plan->grip_factor_1 : 1.0;
   r.lateral_grip_factor_1 = plan ? plan->lateral_grip_factor_1 : 1.0;
-  r.fm_plan_n = d.targets.fm_n;
   const WheelArray slip = motors ? motors->slip_ratio_1 : WheelArray{};
   r.slip_fl_1 = slip[kFL];
   r.slip_fr_1 = slip[kFR];

@@ -1,7 +1,5 @@
-#include "sim/closed_loop/car_loop.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <memory>
 
@@ -11,15 +9,14 @@
 #include "sim/closed_loop/components/estimator_component.hpp"
 #include "sim/closed_loop/components/fault_injector.hpp"
 #include "sim/closed_loop/components/llc_component.hpp"
+#include "sim/closed_loop/components/model_plant_component.hpp"
 #include "sim/closed_loop/components/motor_component.hpp"
 #include "sim/closed_loop/components/mpc_component.hpp"
 #include "sim/closed_loop/components/plant_component.hpp"
 #include "sim/closed_loop/components/safety_component.hpp"
 #include "sim/closed_loop/executor.hpp"
 #include "sim/closed_loop/loop_links.hpp"
-#include "sim/closed_loop/observers/lap_observer.hpp"
-#include "sim/closed_loop/observers/log_observer.hpp"
-#include "sim/closed_loop/observers/metrics_observer.hpp"
+#include "sim/closed_loop/observers/run_observers.hpp"
 #include "sim/closed_loop/observers/safe_stop_observer.hpp"
 #include "sim/closed_loop/observers/scoring_observer.hpp"
 
@@ -29,12 +26,11 @@ namespace {
 
 constexpr double kPlantPeriod_s = 1e-3;  // plant, estimator and motor controller: 1 kHz
 constexpr double kLlcPeriod_s = 5e-3;    // LLC: 200 Hz
+const int kLogEveryTicks = static_cast<int>(std::lround(kLlcPeriod_s / kPlantPeriod_s));  // a row per LLC tick
 
 }  // namespace
 
 RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const LoopOptions& opt) {
-  using Clock = std::chrono::steady_clock;
-  const auto wall0 = Clock::now();
   const model::VehicleParams& p = race.vehicle;
   const StackSpec& stack = race.stack;
   const bool baseline = stack.baseline_llc;
@@ -104,41 +100,25 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   executor.add(motors, kPlantPeriod_s);
   executor.add(plant, kPlantPeriod_s);
 
-  // observers: laps and the end of the run, figures, log, progress
+  // observers: laps and the end of the run, figures, log, progress; the referee; a safe stop
   RunSummary sum;
-  const double t_max =
-      opt.max_time_s > 0.0 ? opt.max_time_s : 60.0 + 4.0 * opt.laps * std::max(race.tro.lap_time_s, 5.0);
-  // laps, edges and cones are judged on the world, the real track (its edges, no margin)
-  LapObserver laps(world, 0.0, p.corner_length_m, p.corner_width_m, links.truth, opt.laps, opt.abort_excess_m, t_max);
-  ScoringObserver scoring(race.world, {p.corner_length_m, p.corner_width_m}, car_params.chassis, laps.monitor(),
-                          links.truth);
-  MetricsObserver metrics(links, llc_config.motor.slip_ratio_min_1, llc_config.motor.slip_ratio_max_1,
-                          kPlantPeriod_s);
-  LogObserver log(links, laps.monitor(), *race.track, static_cast<int>(std::lround(kLlcPeriod_s / kPlantPeriod_s)),
-                  sum.log);
-  ProgressObserver progress(opt.progress, [&laps] { return laps.fraction(); });
+  RunObservers observers(race, opt, links, {llc_config.motor.slip_ratio_min_1, llc_config.motor.slip_ratio_max_1},
+                         kPlantPeriod_s, kLogEveryTicks, sum);
+  ScoringObserver scoring(race.world, {p.corner_length_m, p.corner_width_m}, car_params.chassis,
+                          observers.laps().monitor(), links.truth);
   SafeStopObserver safe_stop(links.targets, links.truth);
-  executor.observe(laps);
+  observers.attachTo(executor);
   executor.observe(scoring);
   executor.observe(safe_stop);
-  executor.observe(metrics);
-  if (opt.keep_log) executor.observe(log);
-  executor.observe(progress);
 
-  const double t_end = executor.run(t_max + 1.0);
+  const double t_end = executor.run(runTimeLimit_s(race, opt) + 1.0);
 
-  sum.stack = stack.name;
-  sum.track = race.track_name;
-  sum.map = race.track->mapReport();
   sum.plant = "car";
   sum.plant_params = car_params;
-  sum.tro_lap_time_s = race.tro.lap_time_s;
-  sum.completed = laps.completed();
-  sum.failure = safe_stop.stopped() && !laps.completed() ? safe_stop.failure() : laps.failure();
-  metrics.writeTo(sum);
+  if (safe_stop.stopped() && !observers.laps().completed()) sum.failure = safe_stop.failure();
   sum.scoring = opt.scoring;
   scoring.writeTo(sum);
-  sum.close(laps.monitor(), metrics.mpcSolveTimes_s(), t_end, std::chrono::duration<double>(Clock::now() - wall0).count());
+  observers.writeTo(sum, t_end);
   sum.delays.steering_s = car_params.delays.steering_s;
   sum.delays.torque_bus_s = car_params.delays.torque_bus_s;
   sum.delays.sensors_s = car_params.delays.sensors_s;
@@ -146,6 +126,37 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   sum.delays.mpc_mode = mpc_mode == MpcDelayMode::kMeasured ? "measured" : "fixed";
   sum.delays.mpc_computation_s =
       mpc_mode == MpcDelayMode::kMeasured ? 1e-3 * sum.mpc.median_ms : car_params.delays.mpc_computation_s;
+  return sum;
+}
+
+RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
+  planning::MpcSettings mpc_settings = race.mpc;
+  mpc_settings.torque_vectoring = race.stack.torque_vectoring;
+  // no latency anywhere: the MPC's inputs act at once on its own model, which it sees exactly
+  LinkDelays none;
+  none.sensors_s = none.sensors_unstamped_s = none.steering_s = none.torque_bus_s = none.mpc_computation_s = 0.0;
+  LoopLinks links(none, MpcDelayMode::kFixed);
+  const track::ReferencePath& world = *race.world.track;
+  const Eigen::Vector2d p0 = world.position(0.0);
+  ModelPlantComponent plant(race.vehicle, mpc_settings.low_speed, p0.x(), p0.y(), world.heading(0.0),
+                            kPlantPeriod_s, {links.plan, links.estimate, links.truth});
+  // the model as it is: no grip correction, no latency prediction
+  planning::GripCorrectionSettings grip = race.grip;
+  grip.braking.enabled = grip.lateral.enabled = grip.tyre.enabled = false;
+  MpcComponent mpc(race.vehicle, mpc_settings, race.line, race.track, links.estimate, links.plan, {}, grip);
+
+  Executor executor(kPlantPeriod_s);
+  executor.add(mpc, 1.0 / mpc_settings.rate_hz);
+  executor.add(plant, kPlantPeriod_s);
+  RunSummary sum;
+  RunObservers observers(race, opt, links, {}, kPlantPeriod_s, kLogEveryTicks, sum);
+  observers.attachTo(executor);
+
+  const double t_end = executor.run(runTimeLimit_s(race, opt) + 1.0);
+
+  sum.plant = "model";
+  sum.delays.mpc_mode = "none";
+  observers.writeTo(sum, t_end);
   return sum;
 }
 

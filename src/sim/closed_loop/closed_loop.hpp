@@ -1,5 +1,7 @@
 #pragma once
-// The full closed loop on the four-wheel simulator, multi-rate as on the car:
+// The closed loop, on one executor whatever the plant (components/, observers/).
+//
+// runOnCar: the full closed loop on the four-wheel simulator, multi-rate as on the car:
 //   MPC-Curv 40 Hz -> LLC 200 Hz -> motor controller with traction control 1 kHz -> car 1 kHz,
 // the controllers seeing the estimator's delayed, noisy state; a safety layer hands the LLC a
 // stop when the MPC fails or stops planning, a plan leaves the track, the car departs from its
@@ -31,5 +33,10 @@ struct CarLoopFiles {
 };
 
 RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const LoopOptions& options);
+
+/// The idealised closed loop (--plant model): MPC-Curv drives its own planning model
+/// (ModelPlantComponent), its inputs applied at once, no LLC, no estimator (the MPC sees the
+/// model's exact state), no delays; the same observers and summary as on the car.
+RunSummary runOnModel(const RaceSetup& race, const LoopOptions& options);
 
 }  // namespace codrive::sim
