@@ -13,9 +13,11 @@ if(CODRIVE_BUILD_TESTS)
   foreach(test_file ${python_tests})
     get_filename_component(name ${test_file} NAME_WE)
     string(REGEX REPLACE "^test_" "" name ${name})
+    # the test's temporary directory is removed after it, whatever the outcome
+    set(basetemp ${CMAKE_CURRENT_BINARY_DIR}/pytest-${name})
     add_test(NAME Python.${name}
-             COMMAND ${Python3_EXECUTABLE} -B -m pytest -q -p no:cacheprovider
-                     --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${name} ${test_file})
+             COMMAND /bin/sh -c "\"$0\" -B -m pytest -q -p no:cacheprovider --basetemp=\"$1\" \"$2\"; rc=$?; rm -rf \"$1\"; exit $rc"
+                     ${Python3_EXECUTABLE} ${basetemp} ${test_file})
     set_tests_properties(Python.${name} PROPERTIES TIMEOUT 600
                          ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;CODRIVE_BINARY=$<TARGET_FILE:codrive>")
   endforeach()
