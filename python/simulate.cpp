@@ -12,7 +12,7 @@ namespace codrive::python {
 
 namespace {
 
-py::dict runDict(const app::StackRun& r, const app::RunOptions& o, const std::string& plant) {
+py::dict runDict(const app::StackRun& r, const app::RunOptions& o, sim::PlantKind plant) {
   return py::dict(py::arg("summary") = toPython(app::runSummaryJson(r.race, o, plant, r.summary)),
                   py::arg("log") = logArrays(r.summary.log));
 }
@@ -31,9 +31,9 @@ py::dict compare(const py::object& track, py::kwargs kwargs) {
   o.run.progress = false;
   const app::Comparison c = withoutGil([&] { return app::compare(o); });
   return py::dict(py::arg("compare") = toPython(c.table), py::arg("tro") = toPython(c.tro),
-                  py::arg("raceline") = racelineArrays(c.full.race.line), py::arg("full") = runDict(c.full, o.run, "car"),
-                  py::arg("paper") = runDict(c.paper, o.run, "car"),
-                  py::arg("baseline") = runDict(c.baseline, o.run, "car"));
+                  py::arg("raceline") = racelineArrays(c.full.race.line), py::arg("full") = runDict(c.full, o.run, sim::PlantKind::kCar),
+                  py::arg("paper") = runDict(c.paper, o.run, sim::PlantKind::kCar),
+                  py::arg("baseline") = runDict(c.baseline, o.run, sim::PlantKind::kCar));
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ int runSimulate(const SimulateOptions& o) {
   const StackRun r = simulate(o);
   const sim::RunSummary& s = r.summary;
   std::printf("%s stack on the %s, %s: best flying lap %.3f s, mean %.3f s (TRO %.3f s), left track: %s\n",
-              o.stack.c_str(), o.plant == "car" ? "four-wheel car" : "planning model", r.race.track_name.c_str(),
+              o.stack.c_str(), o.plant == sim::PlantKind::kCar ? "four-wheel car" : "planning model", r.race.track_name.c_str(),
               s.best_lap_s, s.mean_lap_s, s.tro_lap_time_s, s.left_track ? "yes" : "no");
   std::printf("MPC step: median %.2f ms, p99 %.2f ms, max %.2f ms, %d failures; %.1fx real time\n", s.mpc.median_ms,
               s.mpc.p99_ms, s.mpc.max_ms, s.mpc_failures, s.realtime_factor);

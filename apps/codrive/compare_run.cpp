@@ -42,15 +42,15 @@ Comparison compare(const CompareOptions& o) {
     report::openOutput(o.out + "/tro/tro.json") << c.tro.dump(2) << '\n';
     report::writeTrackFiles(*race.track, race.track_margin_m, trackPath(o.run.tv), o.out + "/tro");
   }
-  c.full.summary = runAndWrite(race, o.run, "car", under(o.out, "full"));
+  c.full.summary = runAndWrite(race, o.run, sim::PlantKind::kCar, under(o.out, "full"));
   // the paper's stack plans as the full one unless its tuning says otherwise: one TRO then
   c.paper.race = race;
   c.paper.race.stack = sim::loadStack(stacksConfigPath(o.run), "paper");
   if (!sim::plansAlike(c.paper.race.stack, race.stack)) c.paper.race = prepareRaceFrom(o.run, "paper");
-  c.paper.summary = runAndWrite(c.paper.race, o.run, "car", under(o.out, "paper"));
+  c.paper.summary = runAndWrite(c.paper.race, o.run, sim::PlantKind::kCar, under(o.out, "paper"));
   // the baseline cannot optimise torque vectoring: its line comes from TRO without M_tv
   c.baseline.race = prepareRaceFrom(o.run, "baseline");
-  c.baseline.summary = runAndWrite(c.baseline.race, o.run, "car", under(o.out, "baseline"));
+  c.baseline.summary = runAndWrite(c.baseline.race, o.run, sim::PlantKind::kCar, under(o.out, "baseline"));
 
   nlohmann::json& j = c.table;
   j["track"] = race.track_name;

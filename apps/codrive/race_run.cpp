@@ -72,7 +72,7 @@ sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack) {
   return race;
 }
 
-sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant,
+sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, sim::PlantKind plant,
                             const std::string& dir) {
   const std::string& stack = race.stack.name;
   if (!dir.empty()) report::ensureDirectory(dir);
@@ -82,9 +82,9 @@ sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, con
   lo.seed = o.seed;
   lo.mpc_delay = o.mpc_delay;
   lo.scoring = sim::loadScoringSettings(scoringConfigPath(o));
-  if (o.progress) lo.progress = progressPrinter(stack + "/" + plant);
+  if (o.progress) lo.progress = progressPrinter(stack + "/" + sim::toString(plant));
   sim::RunSummary s;
-  if (plant == "model") {
+  if (plant == sim::PlantKind::kModel) {
     s = sim::runOnModel(race, lo);
   } else {
     sim::CarLoopFiles files{vehiclePath(o.tv), llcConfigPath(o)};
@@ -101,7 +101,7 @@ sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, con
   return s;
 }
 
-nlohmann::json runSummaryJson(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant,
+nlohmann::json runSummaryJson(const sim::RaceSetup& race, const RunOptions& o, sim::PlantKind plant,
                               const sim::RunSummary& s) {
   return report::summaryJson(s, runSettingsJson(race, o, plant));
 }

@@ -47,10 +47,10 @@ sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack = "
 /// Runs one stack on one plant and, given a DIR ("": nothing written), writes DIR/summary.json,
 /// log.csv, mpc_steps.csv, and for the report raceline.csv (the line it tracked), track.csv and
 /// cones.csv.
-sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant,
+sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, sim::PlantKind plant,
                             const std::string& dir);
 /// summary.json's content: the run and what it was made with (runSettingsJson).
-nlohmann::json runSummaryJson(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant,
+nlohmann::json runSummaryJson(const sim::RaceSetup& race, const RunOptions& o, sim::PlantKind plant,
                               const sim::RunSummary& s);
 /// DIR/report.html; a missing asset is a warning on stderr (the run's outputs stand).
 void writeReportOf(const std::string& dir);

@@ -28,7 +28,7 @@ nlohmann::json troSettingsJson(const std::string& track_file, const track::Refer
   return j;
 }
 
-nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant) {
+nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunOptions& o, sim::PlantKind plant) {
   const std::string& stack = race.stack.name;
   nlohmann::json j = troSettingsJson(trackPath(o.tv), *race.track, race.track_options, vehiclePath(o.tv), race.vehicle,
                                      troConfigPath(o.tro), race.tro_settings, o.ds_m, race.planning_grip_1);
@@ -37,7 +37,7 @@ nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunOptions& o, 
               {"values", report::yamlFileJson(mpc_file)},
               {"vmax_mps", report::finiteOrNull(o.tv.vmax_mps)},
               {"torque_vectoring", race.stack.torque_vectoring}};
-  if (plant == "car") {
+  if (plant == sim::PlantKind::kCar) {
     const std::string llc_file = llcConfigPath(o);
     j["llc"] = {{"file", llc_file},
                 {"values", report::yamlFileJson(llc_file)},

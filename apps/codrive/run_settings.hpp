@@ -19,6 +19,6 @@ nlohmann::json troSettingsJson(const std::string& track_file, const track::Refer
 
 /// summary.json: troSettingsJson of the run's line, plus the MPC and LLC files with their values as
 /// run, and the run's own options.
-nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunOptions& o, const std::string& plant);
+nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunOptions& o, sim::PlantKind plant);
 
 }  // namespace codrive::app

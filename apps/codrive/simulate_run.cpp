@@ -9,7 +9,8 @@ void addSimulateOptions(CLI::App* sub, SimulateOptions& o) {
                   "full (paper with codrive's aids), baseline+aids; or <stack>-<aid> (that stack without one aid)")
       ->capture_default_str();
   sub->add_option("--plant", o.plant, "car (four-wheel simulator) or model (the planning model itself)")
-      ->check(CLI::IsMember({"car", "model"}))
+      ->transform(CLI::CheckedTransformer(std::map<std::string, sim::PlantKind>{{"car", sim::PlantKind::kCar},
+                                                                               {"model", sim::PlantKind::kModel}}))
       ->capture_default_str();
   sub->add_option("--out", o.out, "output directory (created if missing)");
 }

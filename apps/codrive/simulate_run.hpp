@@ -12,7 +12,7 @@ namespace codrive::app {
 struct SimulateOptions {
   RunOptions run;
   std::string stack = "full";
-  std::string plant = "car";
+  sim::PlantKind plant = sim::PlantKind::kCar;
   std::string out;  ///< "": nothing written
 };
 

@@ -114,8 +114,8 @@ nlohmann::json summaryJson(const sim::RunSummary& s, const nlohmann::json& setti
   j["track"] = s.track;
   if (s.map) j["map"] = mapReportJson(*s.map);
   // plant: the kind and, for the four-wheel car, the parameters in effect
-  nlohmann::json plant = s.plant == "car" ? carParamsJson(s.plant_params) : nlohmann::json::object();
-  plant["kind"] = s.plant;
+  nlohmann::json plant = s.plant == sim::PlantKind::kCar ? carParamsJson(s.plant_params) : nlohmann::json::object();
+  plant["kind"] = sim::toString(s.plant);
   j["plant"] = plant;
   j["delays_s"] = {{"steering", s.delays.steering_s},
                    {"torque_bus", s.delays.torque_bus_s},
@@ -160,7 +160,7 @@ nlohmann::json summaryJson(const sim::RunSummary& s, const nlohmann::json& setti
   j["max_ay_mps2"] = s.max_ay_mps2;
   j["max_ax_mps2"] = s.max_ax_mps2;
   j["min_ax_mps2"] = s.min_ax_mps2;
-  if (s.plant == "car")
+  if (s.plant == sim::PlantKind::kCar)
     j["braking"] = {{"regen_energy_j", s.braking.regen_j},
                     {"friction_brake_energy_j", s.braking.friction_j},
                     {"regen_share_1", s.braking.regenShare_1()},

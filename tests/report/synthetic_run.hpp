@@ -29,7 +29,7 @@ inline void writeSyntheticRun(const std::string& dir, const SyntheticRun& o) {
   sim::RunSummary s;
   s.stack = o.stack;
   s.track = "synthetic_circle";
-  s.plant = "car";
+  s.plant = sim::PlantKind::kCar;
   s.plant_params = sim::loadCarParams(std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml");
   s.tro_lap_time_s = lap_s - 1.0;
   s.completed = true;

@@ -113,7 +113,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
 
   const double t_end = executor.run(runTimeLimit_s(race, opt) + 1.0);
 
-  sum.plant = "car";
+  sum.plant = PlantKind::kCar;
   sum.plant_params = car_params;
   if (safe_stop.stopped() && !observers.laps().completed()) sum.failure = safe_stop.failure();
   sum.scoring = opt.scoring;
@@ -154,7 +154,7 @@ RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
 
   const double t_end = executor.run(runTimeLimit_s(race, opt) + 1.0);
 
-  sum.plant = "model";
+  sum.plant = PlantKind::kModel;
   sum.delays.mpc_mode = "none";
   observers.writeTo(sum, t_end);
   return sum;

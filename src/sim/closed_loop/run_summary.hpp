@@ -1,5 +1,6 @@
 #pragma once
 // What a closed-loop run reports (summary.json of the design contract) and logs (log.csv).
+#include "sim/closed_loop/plant_kind.hpp"
 #include <array>
 #include <optional>
 #include <string>
@@ -106,8 +107,8 @@ struct RunSummary {
   std::string stack;   ///< "full", "baseline" or "model"
   std::string track;
   std::optional<track::MapReport> map;  ///< the stack's map, when its track is made from cones
-  std::string plant;   ///< plant kind: "car" or "model" (summary.json plant.kind)
-  CarParams plant_params;  ///< the four-wheel car's parameters in effect (plant "car")
+  PlantKind plant = PlantKind::kCar;  ///< summary.json plant.kind
+  CarParams plant_params;  ///< the four-wheel car's parameters in effect (plant kCar)
   RunDelays delays;
   std::vector<LapRecord> laps;
   double best_lap_s = 0.0, mean_lap_s = 0.0;
