@@ -14,6 +14,7 @@
 #include "planning/mpc_curv.hpp"
 #include "sim/closed_loop/components/mpc_component.hpp"
 #include "sim/closed_loop/race_setup.hpp"
+#include "support/bundled_race.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -59,15 +60,7 @@ class MpcAllocation : public ::testing::Test {
 #endif
   }
   static void SetUpTestSuite() {
-    sim::RaceInputs in;
-    in.track_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
-    in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
-    in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
-    in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
-    in.stack = sim::loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", "full");
-    race_ = new sim::RaceSetup(sim::prepareRace(in));
-    // no wall-clock cut-offs: the ticks must not depend on the machine's load
-    race_->mpc.sqp.time_limit_s = 1.0;
+    race_ = new sim::RaceSetup(testing::preparedWithoutDeadline(testing::bundledRaceInputs()));
   }
   static void TearDownTestSuite() { delete race_; }
 

@@ -12,6 +12,7 @@
 #include "planning/mpc_curv.hpp"
 #include "sim/closed_loop/closed_loop.hpp"
 #include "solver/nlp/ipopt_ocp_solver.hpp"
+#include "support/bundled_race.hpp"
 #include "support/temp_dir.hpp"
 
 namespace codrive::planning {
@@ -22,16 +23,7 @@ namespace X = model::X;
 class MpcDefaultTrack : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    sim::RaceInputs in;
-    in.track_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
-    in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
-    in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
-    in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
-    in.stack = sim::loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", "full");
-    race_ = new sim::RaceSetup(sim::prepareRace(in));
-    // No wall-clock cut-offs in tests: results must not depend on the machine's load (the
-    // real-time behaviour is measured by bench_mpc).
-    race_->mpc.sqp.time_limit_s = 1.0;
+    race_ = new sim::RaceSetup(testing::preparedWithoutDeadline(testing::bundledRaceInputs()));
   }
   static void TearDownTestSuite() { delete race_; }
 

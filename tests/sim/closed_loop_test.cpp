@@ -6,21 +6,15 @@
 // tracks; the paper's baseline (no M_tv, steering-based LLC) laps them more slowly.
 #include <gtest/gtest.h>
 
+#include "support/bundled_race.hpp"
 #include "sim/closed_loop/closed_loop.hpp"
 
 namespace codrive::sim {
 namespace {
 
 RunSummary drive(const std::string& track_file, int laps, const std::string& stack = "full") {
-  RaceInputs in;
-  in.track_file = track_file;
-  in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
-  in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
-  in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
-  in.stack = loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", stack);
-  RaceSetup race = prepareRace(in);
-  // no wall-clock cut-offs: the outcome must not depend on the machine's load
-  race.mpc.sqp.time_limit_s = 1.0;
+  const RaceInputs in = testing::bundledRaceInputs(stack, track_file);
+  RaceSetup race = testing::preparedWithoutDeadline(in);
   LoopOptions opt;
   opt.laps = laps;
   opt.keep_log = false;

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <limits>
 
+#include "support/bundled_race.hpp"
 #include "core/error.hpp"
 #include "planning/emergency_planner.hpp"
 #include "sim/closed_loop/closed_loop.hpp"
@@ -32,14 +33,9 @@ planning::EmergencySettings bundledEmergency() {
 }
 
 RunSummary driveWith(const LoopFaults& faults) {
-  RaceInputs in;
-  in.track_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
-  in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
+  RaceInputs in = testing::bundledRaceInputs();
   in.mpc_file = kMpcFile;
-  in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
-  in.stack = loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", "full");
-  RaceSetup race = prepareRace(in);
-  race.mpc.sqp.time_limit_s = 1.0;  // no wall-clock cut-offs: the outcome must not depend on the load
+  RaceSetup race = testing::preparedWithoutDeadline(in);
   LoopOptions opt;
   opt.laps = 1;
   opt.keep_log = true;

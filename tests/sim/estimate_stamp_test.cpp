@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/bundled_race.hpp"
 #include "sim/closed_loop/closed_loop.hpp"
 #include "sim/closed_loop/components/mpc_component.hpp"
 #include "support/bundled_llc.hpp"
@@ -21,15 +22,9 @@ const std::string kVehicleFile = std::string(CODRIVE_DATA_DIR) + "/config/vehicl
 const std::string kLlcFile = std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml";
 
 RaceSetup race(const std::string& stack) {
-  RaceInputs in;
-  in.track_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
+  RaceInputs in = testing::bundledRaceInputs(stack);
   in.vehicle_file = kVehicleFile;
-  in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
-  in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
-  in.stack = loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", stack);
-  RaceSetup r = prepareRace(in);
-  r.mpc.sqp.time_limit_s = 1.0;  // no wall-clock cut-offs: runs compare bit for bit
-  return r;
+  return testing::preparedWithoutDeadline(in);  // runs compare bit for bit
 }
 
 const RaceSetup& preparedRace(const std::string& stack) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "support/bundled_race.hpp"
 #include "sim/closed_loop/closed_loop.hpp"
 
 namespace codrive::sim {
@@ -22,14 +23,9 @@ constexpr double kUnstamped_s = 0.004;
 constexpr int kRowsBack = 2;
 
 RunSummary driveRecorded(bool noise) {
-  RaceInputs in;
-  in.track_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
+  RaceInputs in = testing::bundledRaceInputs();
   in.vehicle_file = kRecordedVehicleFile;
-  in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
-  in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
-  in.stack = loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", "full");
-  RaceSetup race = prepareRace(in);
-  race.mpc.sqp.time_limit_s = 1.0;  // no wall-clock cut-offs
+  RaceSetup race = testing::preparedWithoutDeadline(in);
   CarParams car = loadCarParams(kRecordedVehicleFile);
   car.delays.sensors_s = kSensors_s;
   car.delays.sensors_unstamped_s = kUnstamped_s;
