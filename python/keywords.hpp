@@ -23,10 +23,11 @@ std::string keywordDoc(const std::string& summary, const CLI::App& app);
 
 namespace codrive::python {
 
-/// A command's options from keyword arguments: add(app, options) is the command's registration
-/// (e.g. app::addSimulateOptions).
+/// A command's options from its track (None: the command's default) and keyword arguments:
+/// add(app, options) is the command's registration (e.g. app::addSimulateOptions).
 template <class Options, class Add>
-Options parseOptions(Add add, const pybind11::kwargs& kwargs, const std::string& function) {
+Options parseOptions(Add add, const pybind11::object& track, pybind11::kwargs kwargs, const std::string& function) {
+  if (!track.is_none()) kwargs["track"] = track;
   Options options;
   CLI::App app;
   app.set_help_flag();

@@ -12,8 +12,7 @@ namespace codrive::python {
 namespace {
 
 py::dict optimize(const py::object& track, py::kwargs kwargs) {
-  if (!track.is_none()) kwargs["track"] = track;
-  const auto o = parseOptions<app::OptimizeOptions>(app::addOptimizeOptions, kwargs, "optimize");
+  const auto o = parseOptions<app::OptimizeOptions>(app::addOptimizeOptions, track, kwargs, "optimize");
   const app::Optimization r = withoutGil([&] { return app::optimize(o); });
   // as the command's exit status 3, after the same files (given out) are written
   if (!r.line) throw SolverError(r.tro.solver, r.tro.status, "trajectory optimisation returned no solution (" + r.tro.status + ")");

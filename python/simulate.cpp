@@ -18,16 +18,14 @@ py::dict runDict(const app::StackRun& r, const app::RunOptions& o, sim::PlantKin
 }
 
 py::dict simulate(const py::object& track, py::kwargs kwargs) {
-  if (!track.is_none()) kwargs["track"] = track;
-  auto o = parseOptions<app::SimulateOptions>(app::addSimulateOptions, kwargs, "simulate");
+  auto o = parseOptions<app::SimulateOptions>(app::addSimulateOptions, track, kwargs, "simulate");
   o.run.progress = false;
   const app::StackRun r = withoutGil([&] { return app::simulate(o); });
   return runDict(r, o.run, o.plant);
 }
 
 py::dict compare(const py::object& track, py::kwargs kwargs) {
-  if (!track.is_none()) kwargs["track"] = track;
-  auto o = parseOptions<app::CompareOptions>(app::addCompareOptions, kwargs, "compare");
+  auto o = parseOptions<app::CompareOptions>(app::addCompareOptions, track, kwargs, "compare");
   o.run.progress = false;
   const app::Comparison c = withoutGil([&] { return app::compare(o); });
   return py::dict(py::arg("compare") = toPython(c.table), py::arg("tro") = toPython(c.tro),

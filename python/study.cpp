@@ -14,8 +14,7 @@ namespace codrive::python {
 namespace {
 
 py::object study(const py::object& track, py::kwargs kwargs) {
-  if (!track.is_none()) kwargs["track"] = track;
-  const auto o = parseOptions<app::StudyRunOptions>(app::addStudyOptions, kwargs, "study");
+  const auto o = parseOptions<app::StudyRunOptions>(app::addStudyOptions, track, kwargs, "study");
   return toPython(withoutGil([&] { return app::runStudyFrom(o); }));
 }
 
