@@ -28,6 +28,19 @@ def load(path):
         return json.load(f)
 
 
+def required(d, name, table, kind):
+    """DIR/NAME's path and content; a clear exit where the directory is not what TABLE needs."""
+    path = os.path.join(d, name)
+    if not os.path.exists(path):
+        raise SystemExit(f"run_table.py: {d}: no {name} ({table} needs {kind} directories)")
+    return path, load(path)
+
+
+def laps_of(files):
+    """The runs' lap counts as they were asked, for a table's stamp."""
+    return sorted({str(load(f).get("settings", {}).get("run", {}).get("laps", "?")) for f in files})
+
+
 def lap_cell(summary):
     """'best / mean s', or why there is none."""
     if summary is None:
@@ -72,10 +85,7 @@ def run_line(summary):
 def laps_table(dirs):
     rows, files, how = [], [], set()
     for d in dirs:
-        path = os.path.join(d, "compare.json")
-        if not os.path.exists(path):
-            raise SystemExit(f"run_table.py: {d}: no compare.json (laps needs compare directories)")
-        c = load(path)
+        path, c = required(d, "compare.json", "laps", "compare")
         stacks, stack_files = stack_summaries(d)
         files += [path] + stack_files
         how.add(run_line(next(iter(stacks.values()))))
@@ -100,7 +110,7 @@ def mpc_table(dirs):
                          f"{m['max_ms']:.2f} ms", m["failures"], o.get("deadline", 0),
                          f"{m.get('qp_iterations_mean', 0):.1f} / {m.get('qp_iterations_max', 0)}",
                          s.get("emergency", {}).get("activations", 0)])
-    laps = sorted({str(load(f).get("settings", {}).get("run", {}).get("laps", "?")) for f in files})
+    laps = laps_of(files)
     header = ["track", "stack", "MPC steps", "median", "p99", "max", "failed steps", "cut by the budget",
               "QP iterations mean / max", "take-overs"]
     extra = f"{', '.join(laps)} laps on the car, each step's solve on the wall clock"
@@ -110,10 +120,7 @@ def mpc_table(dirs):
 def tro_table(dirs):
     rows, files = [], []
     for d in dirs:
-        path = os.path.join(d, "tro.json")
-        if not os.path.exists(path):
-            raise SystemExit(f"run_table.py: {d}: no tro.json (tro needs optimize directories)")
-        t = load(path)
+        path, t = required(d, "tro.json", "tro", "optimize")
         files.append(path)
         a = t.get("accuracy")
         if a is None:
@@ -141,7 +148,7 @@ def braking_table(dirs):
                 continue
             rows.append([s["track"], name, f"{1e-3 * b['regen_energy_j']:.0f} kJ", f"{1e-3 * b['friction_brake_energy_j']:.0f} kJ",
                          f"{100.0 * b['regen_share_1']:.0f} %", f"{1e-3 * b['peak_charge_power_w']:.1f} kW", lap_cell(s)])
-    laps = sorted({str(load(f).get("settings", {}).get("run", {}).get("laps", "?")) for f in files})
+    laps = laps_of(files)
     header = ["track", "stack", "regenerated", "friction brakes", "regenerated share", "peak charge power",
               "best / mean lap"]
     return doc_block.stamp(doc_block.file_date(files), extra=f"{', '.join(laps)} laps on the car") + "\n\n" + \
@@ -151,10 +158,7 @@ def braking_table(dirs):
 def maneuver_table(dirs):
     rows, files = [], []
     for d in dirs:
-        path = os.path.join(d, "maneuver.json")
-        if not os.path.exists(path):
-            raise SystemExit(f"run_table.py: {d}: no maneuver.json (maneuver needs maneuver directories)")
-        m = load(path)
+        path, m = required(d, "maneuver.json", "maneuver", "maneuver")
         files.append(path)
         kind = m["type"]
         if kind == "launch":
