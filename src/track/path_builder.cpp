@@ -69,7 +69,41 @@ struct Samples {
   std::vector<Eigen::Vector2d> p;
   std::vector<double> wl, wr;
   std::vector<std::size_t> source;  // index into the raw samples
+  std::vector<std::string> notes;   // where the safety margin gave way
 };
+
+/// The safety margin at a sample of track width width_m: the full margin, or where the track is
+/// narrower than the rules' (TrackOptions::narrow_track_width_m) what leaves the room of a track
+/// that wide, never below half the margin.
+double marginAt(double width_m, const TrackOptions& o) {
+  const double m = o.safety_margin_m;
+  if (!(width_m < o.narrow_track_width_m)) return m;
+  return std::max(0.5 * m, m - 0.5 * (o.narrow_track_width_m - width_m));
+}
+
+/// One note per stretch of samples where the margin gave way, at its narrowest sample.
+void noteNarrowStretches(const RawTrack& raw, const TrackOptions& o, const Locator& at, std::vector<std::string>& notes) {
+  const std::size_t n = raw.centre.size();
+  std::vector<bool> narrow(n);
+  for (std::size_t i = 0; i < n; ++i) narrow[i] = marginAt(raw.width_left_m[i] + raw.width_right_m[i], o) < o.safety_margin_m;
+  if (std::all_of(narrow.begin(), narrow.end(), [](bool b) { return b; })) {
+    notes.push_back("the whole track is narrower than " + fmt(o.narrow_track_width_m) + " m: the safety margin gives way");
+    return;
+  }
+  std::size_t first = 0;  // start the walk after a wide sample so that no stretch wraps
+  while (narrow[first]) ++first;
+  for (std::size_t k = 1; k <= n; ++k) {
+    std::size_t i = (first + k) % n;
+    if (!narrow[i]) continue;
+    std::size_t worst = i, count = 0;
+    for (; narrow[i]; i = (i + 1) % n, ++k, ++count)
+      if (raw.width_left_m[i] + raw.width_right_m[i] < raw.width_left_m[worst] + raw.width_right_m[worst]) worst = i;
+    const double w = raw.width_left_m[worst] + raw.width_right_m[worst];
+    notes.push_back("the track is " + fixed(w, 2) + " m wide near the " + at.point(worst) + ", narrower than " +
+                    fmt(o.narrow_track_width_m) + " m: the safety margin gives way to " + fixed(marginAt(w, o), 2) +
+                    " m there (" + std::to_string(count) + " samples)");
+  }
+}
 
 Samples checkedSamples(const RawTrack& raw, const TrackOptions& options, const Locator& at) {
   const std::size_t n_raw = raw.centre.size();
@@ -99,13 +133,13 @@ Samples checkedSamples(const RawTrack& raw, const TrackOptions& options, const L
 
   Samples s;
   for (std::size_t i = 0; i < n; ++i) {
+    const double margin_m = marginAt(raw.width_left_m[i] + raw.width_right_m[i], options);
     s.p.push_back(raw.centre[i]);
-    s.wl.push_back(raw.width_left_m[i] - options.safety_margin_m);
-    s.wr.push_back(raw.width_right_m[i] - options.safety_margin_m);
+    s.wl.push_back(raw.width_left_m[i] - margin_m);
+    s.wr.push_back(raw.width_right_m[i] - margin_m);
     s.source.push_back(i);
     if (s.wl.back() <= 0.0 || s.wr.back() <= 0.0)
-      at.fail(i, at.point(i) + ": width minus the safety margin of " +
-                     fmt(options.safety_margin_m) + " m is not positive");
+      at.fail(i, at.point(i) + ": width minus the safety margin of " + fmt(margin_m) + " m is not positive");
   }
   // Closed loop: the last point must join the first about as closely as neighbours do.
   std::vector<double> gaps;
@@ -128,6 +162,7 @@ Samples checkedSamples(const RawTrack& raw, const TrackOptions& options, const L
     at.fail(hit->second, "centre line crosses itself: the segment after the " +
                              at.point(hit->second) + " crosses the one after the " +
                              at.point(hit->first));
+  noteNarrowStretches(raw, options, at, s.notes);
   return s;
 }
 
@@ -173,6 +208,8 @@ PlanarSpline arcLengthSpline(const std::vector<Eigen::Vector2d>& points, double 
 void checkOptions(const TrackOptions& o) {
   if (!std::isfinite(o.safety_margin_m) || o.safety_margin_m < 0.0 || o.safety_margin_m > 100.0)
     throw InputError("", 0, "safety_margin_m must be in [0, 100] m, got " + fmt(o.safety_margin_m));
+  if (!std::isfinite(o.narrow_track_width_m) || o.narrow_track_width_m < 0.0 || o.narrow_track_width_m > 100.0)
+    throw InputError("", 0, "narrow_track_width_m must be in [0, 100] m, got " + fmt(o.narrow_track_width_m));
   if (!std::isfinite(o.smoothing) || o.smoothing < 0.0 || o.smoothing > 1000.0)
     throw InputError("", 0, "smoothing must be in [0, 1000] m, got " + fmt(o.smoothing));
   if (!std::isfinite(o.resample_spacing_m) || o.resample_spacing_m < 0.01 ||
@@ -252,6 +289,7 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
                      core::PeriodicSpline::smooth(ws_s, ws_r, final_length, lambda));
 
   path.map_report_ = raw.map;
+  path.notes_ = samples.notes;
 
   // 5. Geometry checks on the result, located by s (and the nearest input line).
   auto nearestSource = [&](double s) {
@@ -312,7 +350,9 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
     ReferencePath clipped(raw.name, centre.x, centre.y,
                           left ? core::PeriodicSpline::interpolate(grid, profile.left_m, final_length) : path.width_left_,
                           right ? core::PeriodicSpline::interpolate(grid, profile.right_m, final_length) : path.width_right_);
-    clipped.notes_ = std::move(notes);
+    clipped.map_report_ = raw.map;
+    clipped.notes_ = samples.notes;
+    clipped.notes_.insert(clipped.notes_.end(), notes.begin(), notes.end());
     path = std::move(clipped);
   }
   for (double s : grid) {

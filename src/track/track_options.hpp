@@ -13,6 +13,11 @@ struct TrackOptions {
   /// Subtracted from both widths [m] (e.g. kStackTrackMargin_m). >= 0; 0 keeps the file's
   /// geometry.
   double safety_margin_m = 0.0;
+  /// Where the track is narrower than this [m] (the rules' narrowest track, Formula Student:
+  /// 3 m), the safety margin gives way so that the room left is what it is on a track this wide,
+  /// down to half the margin (a mapping run's noise narrows a 3 m track by tenths of a metre, and
+  /// the car would not fit its own margins). 0: the margin holds everywhere.
+  double narrow_track_width_m = 3.0;
   /// Smoothing of the centre line and widths: a cut-off wavelength [m]. A ripple of this
   /// wavelength is halved, shorter ripples (survey noise, the kinks between cones) are removed,
   /// longer shapes are kept. A circle of radius R gains a curvature bias of

@@ -22,9 +22,11 @@ const model::VehicleParams& vehicle() {
   return p;
 }
 
-track::ReferencePath eufsTrack(const std::string& name, double margin_m = track::kStackTrackMargin_m) {
+track::ReferencePath eufsTrack(const std::string& name, double margin_m = track::kStackTrackMargin_m,
+                               double narrow_track_width_m = track::TrackOptions{}.narrow_track_width_m) {
   track::TrackOptions opt;
   opt.safety_margin_m = margin_m;
+  opt.narrow_track_width_m = narrow_track_width_m;
   return track::loadTrack(std::string(CODRIVE_DATA_DIR) + "/data/tracks/" + name + ".csv", opt);
 }
 
@@ -77,12 +79,18 @@ INSTANTIATE_TEST_SUITE_P(Closed, TroEufsTrack,
                                            "eufs_small_oval", "eufs_small_track", "eufs_legacy_small_track"));
 
 // small_track with the cones of its last corners moved: 2.55 m between its boundaries at the
-// narrowest, where the car's body (2 W_c = 1.4 m) and the margins at both edges need 2.6 m.
-TEST(TroEufsNarrowTracks, SmallTrack2IsNarrowerThanTheCarWithItsMargins) {
+// narrowest, where the car's body (2 W_c = 1.4 m) and the margins at both edges need 2.6 m. Below
+// the rules' 3 m the margin gives way (leaving the room of a 3 m track) and says where; held
+// everywhere, it leaves the car no room.
+TEST(TroEufsNarrowTracks, SmallTrack2IsNarrowerThanTheCarWithItsFullMargins) {
+  const track::ReferencePath held = eufsTrack("eufs_small_track_2", track::kStackTrackMargin_m, 0.0);
+  EXPECT_LT(narrowestLane(held), 2.0 * vehicle().corner_width_m);
+  EXPECT_FALSE(solve(held).optimal);
   const track::ReferencePath at_stack = eufsTrack("eufs_small_track_2");
-  EXPECT_LT(narrowestLane(at_stack), 2.0 * vehicle().corner_width_m);
-  EXPECT_FALSE(solve(at_stack).optimal);
-  const TroResult r = solve(eufsTrack("eufs_small_track_2", 0.5));
+  ASSERT_FALSE(at_stack.notes().empty());
+  EXPECT_NE(at_stack.notes().front().find("the safety margin gives way"), std::string::npos) << at_stack.notes().front();
+  EXPECT_GT(narrowestLane(at_stack), 2.0 * vehicle().corner_width_m);
+  const TroResult r = solve(at_stack);
   ASSERT_TRUE(r.optimal) << r.status << " (" << r.worst_violation << ")";
   EXPECT_LT(r.lap_time_s, r.centre_line_lap_time_s);
 }

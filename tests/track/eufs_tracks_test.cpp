@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/angles.hpp"
 #include "core/error.hpp"
@@ -111,12 +113,13 @@ TEST_P(EufsTrack, ClosedOnesBuildAtTheStackMarginOpenOnesAreRefused) {
   EXPECT_NEAR(as_is.length(), f.length_m, 0.1);
   EXPECT_EQ(as_is.clockwise(), f.clockwise);
   if (std::string(f.file) == "eufs_track_created.csv") {
-    // 0.5 m between its blue and yellow cones: narrower than the stack's margins
+    // 0.5 m between its blue and yellow cones: narrower than the stack's margins, even where
+    // they give way to half
     try {
       loadTrack(path, stackMargin());
       ADD_FAILURE() << "a track 0.5 m wide accepted at the stack's margin";
     } catch (const InputError& e) {
-      EXPECT_NE(e.message().find("width minus the safety margin of 0.6 m is not positive"), std::string::npos) << e.what();
+      EXPECT_NE(e.message().find("width minus the safety margin of 0.3 m is not positive"), std::string::npos) << e.what();
     }
     return;
   }
@@ -138,8 +141,16 @@ TEST_P(EufsTrack, ClosedOnesBuildAtTheStackMarginOpenOnesAreRefused) {
     const double inner = p.curvature(s) > 0.0 ? p.widthLeft(s) : p.widthRight(s);
     ASSERT_LT(inner * std::abs(p.curvature(s)), 1.0) << f.file << " s = " << s;
   }
+  // what building it changed: the hairpin's inner widths clipped; on the narrow ones (the
+  // simulator's tracks are narrower than the rules' 3 m) the margin giving way
   const bool hairpin = std::string(f.file) == "eufs_hairpin_02_03_2023.csv";
-  EXPECT_EQ(p.notes().empty(), !hairpin) << f.file << (p.notes().empty() ? "" : ": " + p.notes().front());
+  bool clipped = false;
+  for (const std::string& note : p.notes()) {
+    const bool clip = note.rfind("right width clipped from ", 0) == 0;
+    clipped = clipped || clip;
+    EXPECT_TRUE(clip || note.find("the safety margin gives way") != std::string::npos) << f.file << ": " << note;
+  }
+  EXPECT_EQ(clipped, hairpin) << f.file;
 }
 
 INSTANTIATE_TEST_SUITE_P(Bundled, EufsTrack, ::testing::ValuesIn(kFiles));
@@ -147,14 +158,17 @@ INSTANTIATE_TEST_SUITE_P(Bundled, EufsTrack, ::testing::ValuesIn(kFiles));
 TEST(EufsHairpin, InnerWidthsAreClippedToTheRadiusOfCurvatureAndSaidWhere) {
   for (const TrackOptions& o : {TrackOptions{}, stackMargin()}) {
     const ReferencePath p = loadTrack(testing::bundledTrack("eufs_hairpin_02_03_2023.csv"), o);
-    ASSERT_FALSE(p.notes().empty());
-    for (const std::string& note : p.notes()) {
+    std::vector<std::string> clips;
+    for (const std::string& note : p.notes())
+      if (note.find("the safety margin gives way") == std::string::npos) clips.push_back(note);
+    ASSERT_FALSE(clips.empty());
+    for (const std::string& note : clips) {
       EXPECT_EQ(note.rfind("right width clipped from ", 0), 0u) << note;
       EXPECT_NE(note.find(" m at s = "), std::string::npos) << note;
       EXPECT_NE(note.find("the radius of curvature there is"), std::string::npos) << note;
     }
     // the tightest bend of the smoothed centre line, at the east end of the island (s = 13 m)
-    EXPECT_NE(p.notes().front().find("at s = 13.0 m"), std::string::npos) << p.notes().front();
+    EXPECT_NE(clips.front().find("at s = 13.0 m"), std::string::npos) << clips.front();
     // the clipped width keeps to the allowed share of the radius, between the grid points too;
     // elsewhere the widths are as they were, below the radius
     double worst = 0.0, worst_clipped = 0.0;

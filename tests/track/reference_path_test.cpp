@@ -136,6 +136,44 @@ TEST(ReferencePath, SafetyMarginNarrowsBothSides) {
   }
 }
 
+// Below the rules' 3 m the margin gives way, leaving the room of a 3 m track, never below half
+// the margin; wider tracks keep it whole. Each stretch where it gave way is said.
+TEST(ReferencePath, SafetyMarginGivesWayWhereTheTrackIsNarrowerThanTheRules) {
+  auto circle = [](double half_width_m) {
+    std::vector<Eigen::Vector2d> c;
+    for (int i = 0; i < 72; ++i) c.emplace_back(15.0 * std::cos(kTwoPi * i / 72), 15.0 * std::sin(kTwoPi * i / 72));
+    TrackOptions o;
+    o.safety_margin_m = 0.6;
+    return makeReferencePath(c, std::vector<double>(72, half_width_m), std::vector<double>(72, half_width_m), "c", o);
+  };
+  struct Case {
+    double track_m, lane_m;
+  };
+  for (const Case k : {Case{3.2, 2.0}, Case{3.0, 1.8}, Case{2.8, 1.8}, Case{2.6, 1.8}, Case{2.0, 1.4}}) {
+    const ReferencePath p = circle(0.5 * k.track_m);
+    for (double s = 0.0; s < p.length(); s += 1.0)
+      ASSERT_NEAR(p.widthLeft(s) + p.widthRight(s), k.lane_m, 1e-3) << k.track_m << " m, s = " << s;
+    const bool gave_way = k.track_m < 3.0;
+    ASSERT_EQ(p.notes().size(), gave_way ? 1u : 0u) << k.track_m << " m";
+    if (gave_way) EXPECT_NE(p.notes().front().find("the safety margin gives way"), std::string::npos) << p.notes().front();
+  }
+  // narrower than the rules along part of a lap: said once, where it is narrowest
+  std::vector<Eigen::Vector2d> c;
+  std::vector<double> w;
+  for (int i = 0; i < 72; ++i) {
+    c.emplace_back(15.0 * std::cos(kTwoPi * i / 72), 15.0 * std::sin(kTwoPi * i / 72));
+    w.push_back(i >= 20 && i < 30 ? 1.35 + 0.01 * std::abs(i - 25) : 2.0);
+  }
+  TrackOptions o;
+  o.safety_margin_m = 0.6;
+  const ReferencePath p = makeReferencePath(c, w, w, "c", o);
+  ASSERT_EQ(p.notes().size(), 1u);
+  EXPECT_NE(p.notes().front().find("2.70 m wide"), std::string::npos) << p.notes().front();
+  EXPECT_NE(p.notes().front().find("gives way to 0.45 m"), std::string::npos) << p.notes().front();
+  o.narrow_track_width_m = 0.0;  // the margin held everywhere
+  EXPECT_TRUE(makeReferencePath(c, w, w, "c", o).notes().empty());
+}
+
 TEST(ReferencePath, ToCartesianOffsetsAlongTheLeftNormal) {
   const ReferencePath p = loadTrack(testing::bundledTrack("default_circuit.csv"));
   for (double s = 0.0; s < p.length(); s += 7.3) {
