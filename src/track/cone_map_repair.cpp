@@ -35,12 +35,6 @@ std::string where(const Eigen::Vector2d& p) {
 
 std::string lineOf(const Cone& c) { return c.line > 0 ? " (line " + std::to_string(c.line) + ")" : ""; }
 
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
 
 /// Centripetal Catmull-Rom point between p1 (u = 0) and p2 (u = 1): it follows the boundary's
 /// curvature through a gap and never loops or cusps within a segment.
@@ -249,10 +243,16 @@ void fixSides(std::vector<Cone>& left, std::vector<Cone>& right, const std::stri
       MapReport scratch;
       const Loop other_curve = bridged(*side.other, "", kBridgeSpacing_m, settings, scratch).points;
       for (std::size_t i = 0; i < n; ++i) {
-        const double d_own =
-            distanceToSegment(own[i].position, own[(i + n - 1) % n].position, own[(i + 1) % n].position);
-        if (d_own <= kMisplacedMin_m) continue;
+        auto at = [&](long k) -> const Eigen::Vector2d& {
+          return own[static_cast<std::size_t>((static_cast<long>(i + n) + k) % static_cast<long>(n))].position;
+        };
+        double d_own = distanceToSegment(at(0), at(-1), at(1));
         PolylinePoint q = closestPoint(other_curve, own[i].position);
+        // two colour errors side by side hide each other from their neighbours' chord: a cone
+        // on the other boundary (no real track is that narrow) is judged past its neighbour
+        if (d_own <= kMisplacedMin_m && q.distance <= kOnBoundaryMin_m && n >= 6)
+          d_own = std::max(distanceToSegment(at(0), at(-2), at(1)), distanceToSegment(at(0), at(-1), at(2)));
+        if (d_own <= kMisplacedMin_m) continue;
         if (q.distance >= d_own) continue;
         q.segment = closestPoint(other, own[i].position).segment;  // where it would join the cones
         if (q.distance <= std::max(kOnBoundaryMin_m, kOnBoundaryShare * d_own)) {
@@ -355,8 +355,10 @@ void checkGaps(const std::vector<Cone>& loop, const std::string& side, const std
 /// half this one's), a gap's bridging points lie beside it at the track's width at the gap's two
 /// cones, interpolated between them: the two edges of a track run side by side. Elsewhere the
 /// spline through the cones stays, the shift blended towards it. No point is nearer the other
-/// side than the gap's cones are, and each keeps clear of what no cone shows in proportion to
-/// its distance from the nearest seen cone (an unseen apex narrows the track).
+/// side than the gap's cones are, nor farther than they are (interpolated between them: where
+/// both sides miss cones, neither side's spline shows the bend), and each keeps clear of what no
+/// cone shows in proportion to its distance from the nearest seen cone (an unseen apex narrows
+/// the track).
 Loop followingTheOtherSide(const Bridged& side, const std::vector<Cone>& cones, const Loop& other_points,
                            const Bridged& other, const std::vector<Cone>& other_cones) {
   const std::size_t m = other.points.size();
@@ -418,14 +420,18 @@ Loop followingTheOtherSide(const Bridged& side, const std::vector<Cone>& cones, 
     // and what no cone shows is kept clear of in proportion to how far it is from one seen
     const Eigen::Vector2d& p1 = cones[static_cast<std::size_t>(i)].position;
     const Eigen::Vector2d& p2 = cones[static_cast<std::size_t>(i + 1) % cones.size()].position;
-    // the track is never narrower there than it is seen at the gap's cones
-    const double floor_m = std::min(closestPoint(other_points, p1).distance, closestPoint(other_points, p2).distance);
+    // the track is never narrower there than it is seen at the gap's cones, nor wider than
+    // there (interpolated between them): what no cone shows is not counted on
+    const double across_m[2] = {closestPoint(other_points, p1).distance, closestPoint(other_points, p2).distance};
+    const double floor_m = std::min(across_m[0], across_m[1]);
     for (std::size_t j = 0; j < count; ++j) {
       Eigen::Vector2d& q = out[k + j];
       q += shift[j + 1];
       const PolylinePoint across = closestPoint(other_points, q);
-      if (across.distance > 1e-9 && across.distance < floor_m)
-        q = across.point + (q - across.point) * (floor_m / across.distance);
+      const double u = static_cast<double>(j + 1) / static_cast<double>(count + 1);
+      const double ceiling_m = std::max(floor_m, (1.0 - u) * across_m[0] + u * across_m[1]);
+      if (across.distance > 1e-9 && (across.distance < floor_m || across.distance > ceiling_m))
+        q = across.point + (q - across.point) * (std::clamp(across.distance, floor_m, ceiling_m) / across.distance);
       const Eigen::Vector2d inward = closestPoint(other_points, q).point - q;
       const double unseen_m = std::min((q - p1).norm(), (q - p2).norm());
       if (inward.norm() > 1e-9) q += std::min(kUnseenMargin * unseen_m, 0.25 * inward.norm()) * inward.normalized();

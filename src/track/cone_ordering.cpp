@@ -16,6 +16,7 @@ constexpr double kOutlierLinkFloor_m = 100.0;  // ... when also longer than this
 
 constexpr double kLongLink = 3.0;  // a link this many median links long is out of the ordinary
 
+
 std::vector<double> linksOf(const std::vector<Cone>& loop) {
   std::vector<double> links(loop.size());
   for (std::size_t i = 0; i < loop.size(); ++i) links[i] = (loop[(i + 1) % loop.size()].position - loop[i].position).norm();
@@ -28,18 +29,56 @@ std::vector<double> linksOf(const std::vector<Cone>& loop) {
 std::optional<std::vector<Cone>> fileOrder(const std::vector<Cone>& cones) {
   const std::size_t n = cones.size();
   const std::size_t few = std::max<std::size_t>(3, n / 10);
-  const std::vector<double> links = linksOf(cones);
-  const double median_link = median(links);
+  const double median_link = median(linksOf(cones));
   const double long_link = kLongLink * median_link;
-  std::vector<Cone> rest, strays;
-  for (std::size_t i = 0; i < n; ++i) {
-    // out of place: far from both list neighbours and a detour between them (a cone between
-    // two gaps lies on the way)
-    const Eigen::Vector2d& prev = cones[(i + n - 1) % n].position;
-    const Eigen::Vector2d& next = cones[(i + 1) % n].position;
-    const double detour = links[(i + n - 1) % n] + links[i] - (next - prev).norm();
-    const bool stray = links[(i + n - 1) % n] > long_link && links[i] > long_link && detour > 2.0 * median_link;
-    (stray ? strays : rest).push_back(cones[i]);
+  // out of place: far from both list neighbours and a detour between them (a cone between two
+  // gaps lies on the way). Two strays near each other may hide each other (the second on the
+  // way from the first back to the loop): the test is repeated on what is left.
+  std::vector<Cone> rest = cones, strays;
+  for (bool found = true; found && strays.size() <= few && rest.size() >= 3;) {
+    found = false;
+    const std::size_t m = rest.size();
+    const std::vector<double> links = linksOf(rest);
+    // one cone, or up to three listed together (colour errors of one place)
+    std::vector<bool> stray(m, false);
+    for (std::size_t run = 1; run <= 3 && m > run + 3; ++run)
+      for (std::size_t i = 0; i < m; ++i) {
+        const std::size_t last = (i + run - 1) % m;
+        if (!(links[(i + m - 1) % m] > long_link && links[last] > long_link)) continue;
+        double detour = links[(i + m - 1) % m] -
+                        (rest[(last + 1) % m].position - rest[(i + m - 1) % m].position).norm();
+        for (std::size_t k = 0; k < run; ++k) detour += links[(i + k) % m];
+        if (detour > 2.0 * median_link)
+          for (std::size_t k = 0; k < run; ++k) stray[(i + k) % m] = true;
+      }
+    std::vector<Cone> kept;
+    for (std::size_t i = 0; i < m; ++i) {
+      (stray[i] ? strays : kept).push_back(rest[i]);
+      found = found || stray[i];
+    }
+    rest = std::move(kept);
+  }
+  // a stray near one of its list's neighbours (a colour error appended next to a gap) makes the
+  // loop cross itself: of the cones ending the two crossing links, the one whose removal
+  // shortens the loop most is out of place
+  while (strays.size() <= few && rest.size() > 3) {
+    const auto hit = findSelfIntersection(positions(rest));
+    if (!hit) break;
+    const std::size_t m = rest.size();
+    auto detour = [&](std::size_t i) {
+      const Eigen::Vector2d& prev = rest[(i + m - 1) % m].position;
+      const Eigen::Vector2d& next = rest[(i + 1) % m].position;
+      return (rest[i].position - prev).norm() + (next - rest[i].position).norm() - (next - prev).norm();
+    };
+    std::size_t worst = hit->first;
+    for (std::size_t i : {hit->first, (hit->first + 1) % m, hit->second, (hit->second + 1) % m})
+      if (detour(i) > detour(worst)) worst = i;
+    // only a cone off the way and far from a list neighbour; else the order is no loop
+    const double far_m = std::max((rest[worst].position - rest[(worst + m - 1) % m].position).norm(),
+                                  (rest[(worst + 1) % m].position - rest[worst].position).norm());
+    if (!(detour(worst) > 2.0 * median_link && far_m > long_link)) break;
+    strays.push_back(rest[worst]);
+    rest.erase(rest.begin() + static_cast<long>(worst));
   }
   if (strays.size() > few || rest.size() < 3) return std::nullopt;
   const std::vector<double> rest_links = linksOf(rest);

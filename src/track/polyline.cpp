@@ -18,6 +18,13 @@ int orientation(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen:
   return v > 0.0 ? 1 : -1;
 }
 
+Eigen::Vector2d nearestOnSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return a + t * ab;
+}
+
 bool onSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
   return p.x() <= std::max(a.x(), b.x()) && p.x() >= std::min(a.x(), b.x()) &&
          p.y() <= std::max(a.y(), b.y()) && p.y() >= std::min(a.y(), b.y());
@@ -122,16 +129,16 @@ std::optional<std::pair<std::size_t, std::size_t>> findCrossing(const Loop& a, c
   return best;
 }
 
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (p - nearestOnSegment(p, a, b)).norm();
+}
+
 PolylinePoint closestPoint(const Loop& loop, const Eigen::Vector2d& p) {
   PolylinePoint best;
   best.distance = INFINITY;
   const std::size_t n = loop.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d& a = loop[i];
-    const Eigen::Vector2d ab = loop[(i + 1) % n] - a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    const Eigen::Vector2d q = a + t * ab;
+    const Eigen::Vector2d q = nearestOnSegment(p, loop[i], loop[(i + 1) % n]);
     const double d = (p - q).norm();
     if (d < best.distance) best = {q, d, i};
   }

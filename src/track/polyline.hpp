@@ -38,6 +38,9 @@ struct PolylinePoint {
 };
 PolylinePoint closestPoint(const Loop& loop, const Eigen::Vector2d& p);
 
+/// Distance from p to the segment a-b [m].
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
 /// Smallest t > 0 with origin + t * dir on the loop, if the ray hits it.
 std::optional<double> rayHit(const Loop& loop, const Eigen::Vector2d& origin,
                              const Eigen::Vector2d& dir);

@@ -2,6 +2,7 @@
 // is refused naming where.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -81,6 +82,54 @@ TEST(MapRepair, AConeOfTheWrongColourBoundsTheSideItStandsOn) {
   EXPECT_EQ(named.size(), 2u);
   for (double s = 0.0; s < path.length(); s += 1.0) {
     EXPECT_NEAR(path.widthLeft(s), exact.widthLeft(exact.project(path.position(s).x(), path.position(s).y()).s_m), 0.05);
+  }
+}
+
+TEST(MapRepair, TwoConesOfTheWrongColourListedTogetherAreBothFound) {
+  ConeMap m = ring();
+  const ReferencePath exact = trackFromCones(m, noMargin());
+  // two neighbouring blue cones appended to the yellow list, each the other's list neighbour
+  const Cone a = m.left[5], b = m.left[6];
+  m.left.erase(m.left.begin() + 5, m.left.begin() + 7);
+  m.right.push_back(a);
+  m.right.push_back(b);
+  const ReferencePath path = trackFromCones(m, noMargin());
+  const MapReport& r = *path.mapReport();
+  EXPECT_EQ(r.resided, 2);
+  EXPECT_EQ(r.skipped, 0);
+  for (double s = 0.0; s < path.length(); s += 1.0)
+    EXPECT_NEAR(path.widthLeft(s), exact.widthLeft(exact.project(path.position(s).x(), path.position(s).y()).s_m), 0.05);
+}
+
+TEST(MapRepair, AGapWhereBothSidesMissConesIsNoWiderThanAtItsCones) {
+  // a 4 m track that swings 2 m outwards over a sixth of the ring; at the apex of the swing the
+  // map misses two blue cones and one yellow one: neither side is seen well enough to guide the
+  // other, and the blue spline through the cones before and after cuts the swing
+  ConeMap m = ring(12.0, 16.0, 3.0);
+  auto swing = [](std::vector<Cone>& side) {
+    for (Cone& c : side) {
+      const double a = std::atan2(c.position.y(), c.position.x());
+      const double r = c.position.norm() + (a > 1.0 && a < 2.0 ? 2.0 * std::pow(std::sin((a - 1.0) * 3.141592653589793), 2) : 0.0);
+      c.position = r * c.position.normalized();
+    }
+  };
+  swing(m.left);
+  swing(m.right);
+  const Eigen::Vector2d apex = 15.0 * Eigen::Vector2d(std::cos(1.5), std::sin(1.5));
+  auto miss_nearest = [&](std::vector<Cone>& side, std::size_t count) {
+    std::sort(side.begin(), side.end(), [&](const Cone& x, const Cone& y) { return (x.position - apex).norm() < (y.position - apex).norm(); });
+    side.erase(side.begin(), side.begin() + static_cast<long>(count));
+    std::sort(side.begin(), side.end(), [](const Cone& x, const Cone& y) { return x.line < y.line; });
+  };
+  miss_nearest(m.left, 2);
+  miss_nearest(m.right, 1);
+  const ReferencePath path = trackFromCones(m, noMargin());
+  EXPECT_EQ(path.mapReport()->gaps, 2);
+  // the track there no wider than it is seen at the gaps' cones (4 m)
+  for (double da = -0.1; da <= 0.1; da += 0.05) {
+    const Eigen::Vector2d p = 15.0 * Eigen::Vector2d(std::cos(1.5 + da), std::sin(1.5 + da));
+    const double s = path.project(p.x(), p.y()).s_m;
+    EXPECT_LT(path.widthLeft(s) + path.widthRight(s), 4.0) << "at " << 1.5 + da << " rad";
   }
 }
 
