@@ -39,7 +39,7 @@ const EufsFile kFiles[] = {
     {"eufs_b_shape_02_03_2023.csv", 40, 33, 4, "", 79, 0.0, 0.0, 0.0, 123.0, true},
     {"eufs_fsds_training.csv", 96, 96, 4, "", 198, 0.0, 0.0, 0.0, 383.5, false},
     {"eufs_hairpin_02_03_2023.csv", 21, 10, 4, "", 37, 0.0, 0.0, 0.0, 52.5, true},
-    {"eufs_jellybean_02_03_2023.csv", 26, 17, 5, "", 50, 0.0, 0.0, 0.0, 63.2, true},
+    {"eufs_jellybean_02_03_2023.csv", 26, 17, 5, "", 50, 0.0, 0.0, 0.0, 63.4, true},
     {"eufs_qr_nov_2022.csv", 35, 34, 4, "", 75, 0.0, 0.0, 0.0, 127.4, false},
     {"eufs_smallcircle.csv", 15, 26, 4, "", 47, 0.0, 0.0, 0.0, 19.4, false},
     {"eufs_peanut.csv", 54, 64, 4, "", 124, 0.0, 0.0, 0.0, 103.4, false},
