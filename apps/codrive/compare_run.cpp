@@ -40,7 +40,7 @@ Comparison compare(const CompareOptions& o) {
     report::writeRacelineCsv(race.line, o.out + "/tro/raceline.csv");
     report::writeRacelineTum(race.line, o.out + "/tro/raceline_tum.csv");
     report::openOutput(o.out + "/tro/tro.json") << c.tro.dump(2) << '\n';
-    report::writeTrackFiles(*race.track, race.track_margin_m, trackPath(o.run.tv), o.out + "/tro");
+    report::writeTrackFiles(*race.track, trackPath(o.run.tv), o.out + "/tro");
   }
   c.full.summary = runAndWrite(race, o.run, sim::PlantKind::kCar, under(o.out, "full"));
   // the paper's stack plans as the full one unless its tuning says otherwise: one TRO then

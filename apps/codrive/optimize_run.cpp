@@ -64,7 +64,7 @@ Optimization optimize(const OptimizeOptions& o) {
                                &*r.accuracy, sections);
   if (write) {
     report::openOutput(o.out + "/tro.json") << r.tro_json.dump(2) << '\n';
-    report::writeTrackFiles(track, o.tv.track_margin_m, trackPath(o.tv), o.out);
+    report::writeTrackFiles(track, trackPath(o.tv), o.out);
   }
   return r;
 }

@@ -97,7 +97,7 @@ sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, sim
   report::writeMpcStepsCsv(s, dir + "/mpc_steps.csv");
   // what the report draws the run against: the line it tracked and the track's real edges
   report::writeRacelineCsv(race.line, dir + "/raceline.csv");
-  report::writeTrackFiles(*race.track, race.track_margin_m, trackPath(o.tv), dir);
+  report::writeTrackFiles(*race.track, trackPath(o.tv), dir);
   return s;
 }
 

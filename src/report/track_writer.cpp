@@ -9,7 +9,7 @@
 
 namespace codrive::report {
 
-void writeTrackCsv(const track::ReferencePath& track, double edge_margin_m, const std::string& path) {
+void writeTrackCsv(const track::ReferencePath& track, const std::string& path) {
   std::ofstream out = openOutput(path);
   out.precision(6);
   out << "s_m,x_m,y_m,left_x_m,left_y_m,right_x_m,right_y_m\n";
@@ -18,8 +18,8 @@ void writeTrackCsv(const track::ReferencePath& track, double edge_margin_m, cons
   for (int i = 0; i <= n; ++i) {
     const double s = length_m * i / n;
     const Eigen::Vector2d c = track.position(s);
-    const Eigen::Vector2d l = track.toCartesian(s, track.widthLeft(s) + edge_margin_m);
-    const Eigen::Vector2d r = track.toCartesian(s, -(track.widthRight(s) + edge_margin_m));
+    const Eigen::Vector2d l = track.toCartesian(s, track.widthLeft(s) + track.marginAt(s));
+    const Eigen::Vector2d r = track.toCartesian(s, -(track.widthRight(s) + track.marginAt(s)));
     out << s << ',' << c.x() << ',' << c.y() << ',' << l.x() << ',' << l.y() << ',' << r.x() << ',' << r.y() << '\n';
   }
 }
@@ -42,9 +42,8 @@ bool writeConesCsv(const std::string& track_file, const std::string& path) {
   return true;
 }
 
-void writeTrackFiles(const track::ReferencePath& track, double edge_margin_m, const std::string& track_file,
-                     const std::string& dir) {
-  writeTrackCsv(track, edge_margin_m, dir + "/track.csv");
+void writeTrackFiles(const track::ReferencePath& track, const std::string& track_file, const std::string& dir) {
+  writeTrackCsv(track, dir + "/track.csv");
   // a stale cones.csv from an earlier run on a cone map would draw the wrong cones
   if (!writeConesCsv(track_file, dir + "/cones.csv")) std::filesystem::remove(dir + "/cones.csv");
 }

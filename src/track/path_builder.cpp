@@ -67,7 +67,7 @@ class Locator {
 
 struct Samples {
   std::vector<Eigen::Vector2d> p;
-  std::vector<double> wl, wr;
+  std::vector<double> wl, wr, margin;
   std::vector<std::size_t> source;  // index into the raw samples
   std::vector<std::string> notes;   // where the safety margin gave way
 };
@@ -137,6 +137,7 @@ Samples checkedSamples(const RawTrack& raw, const TrackOptions& options, const L
     s.p.push_back(raw.centre[i]);
     s.wl.push_back(raw.width_left_m[i] - margin_m);
     s.wr.push_back(raw.width_right_m[i] - margin_m);
+    s.margin.push_back(margin_m);
     s.source.push_back(i);
     if (s.wl.back() <= 0.0 || s.wr.back() <= 0.0)
       at.fail(i, at.point(i) + ": width minus the safety margin of " + fmt(margin_m) + " m is not positive");
@@ -259,7 +260,7 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
   // 4. Widths at each sample's arc length, corrected for how far smoothing moved the centre
   //    sideways so that the edges stay where the file puts them.
   struct WidthSample {
-    double s, wl, wr;
+    double s, wl, wr, margin;
     std::size_t index;
   };
   std::vector<WidthSample> ws;
@@ -268,18 +269,19 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
     const Eigen::Vector2d tangent = smooth.derivative(t[i]).normalized();
     const double offset = (samples.p[i] - c).dot(Eigen::Vector2d(-tangent.y(), tangent.x()));
     const double s = core::wrapPeriodic((cum[i] - s0) * scale, final_length);
-    ws.push_back({s, samples.wl[i] + offset, samples.wr[i] - offset, samples.source[i]});
+    ws.push_back({s, samples.wl[i] + offset, samples.wr[i] - offset, samples.margin[i], samples.source[i]});
     if (ws.back().wl <= 0.0 || ws.back().wr <= 0.0)
       at.fail(samples.source[i], at.point(samples.source[i]) + " (s = " + fmt(s) +
                                      " m): smoothing moves the centre line beyond the track edge");
   }
   std::sort(ws.begin(), ws.end(), [](const WidthSample& a, const WidthSample& b) { return a.s < b.s; });
-  std::vector<double> ws_s, ws_l, ws_r;
+  std::vector<double> ws_s, ws_l, ws_r, ws_m;
   for (const auto& w : ws) {
     if (!ws_s.empty() && w.s - ws_s.back() < 1e-9) continue;
     ws_s.push_back(w.s);
     ws_l.push_back(w.wl);
     ws_r.push_back(w.wr);
+    ws_m.push_back(w.margin);
   }
   if (ws_s.size() < 4 || !(ws_s.back() < final_length))
     at.fail("too few distinct centre-line points for the widths");
@@ -290,6 +292,9 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
 
   path.map_report_ = raw.map;
   path.notes_ = samples.notes;
+  const bool margin_varies = std::any_of(ws_m.begin(), ws_m.end(), [&](double m) { return m != options.safety_margin_m; });
+  path.constant_margin_m_ = options.safety_margin_m;
+  if (margin_varies) path.margin_ = core::PeriodicSpline::smooth(ws_s, ws_m, final_length, lambda);
 
   // 5. Geometry checks on the result, located by s (and the nearest input line).
   auto nearestSource = [&](double s) {
@@ -351,6 +356,8 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
                           left ? core::PeriodicSpline::interpolate(grid, profile.left_m, final_length) : path.width_left_,
                           right ? core::PeriodicSpline::interpolate(grid, profile.right_m, final_length) : path.width_right_);
     clipped.map_report_ = raw.map;
+    clipped.constant_margin_m_ = path.constant_margin_m_;
+    clipped.margin_ = path.margin_;
     clipped.notes_ = samples.notes;
     clipped.notes_.insert(clipped.notes_.end(), notes.begin(), notes.end());
     path = std::move(clipped);

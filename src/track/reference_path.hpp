@@ -31,6 +31,9 @@ class ReferencePath {
   double curvatureDerivative(double s) const;  ///< dkappa/ds [1/m^2]
   double widthLeft(double s) const;            ///< N_L [m] > 0
   double widthRight(double s) const;           ///< N_R [m] > 0
+  /// The safety margin taken off both widths at s [m] (TrackOptions::safety_margin_m, less
+  /// where a narrow track made it give way): the real edges are the widths plus this.
+  double marginAt(double s) const { return margin_ ? margin_->value(s) : constant_margin_m_; }
 
   /// Point at arc length s, offset n to the left.
   Eigen::Vector2d toCartesian(double s, double n) const;
@@ -67,6 +70,8 @@ class ReferencePath {
   double max_knot_gap_m_ = 0.0;
   std::optional<MapReport> map_report_;
   std::vector<std::string> notes_;
+  double constant_margin_m_ = 0.0;                // the margin where it is the same everywhere,
+  std::optional<core::PeriodicSpline> margin_;    // else as smoothed as the widths
 };
 
 /// Reads a track file of any supported format (chosen by content): centre-line CSV, cone CSV or

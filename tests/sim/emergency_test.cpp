@@ -102,7 +102,7 @@ struct SafetyAlone : ::testing::Test {
   Link<VehicleState> estimate{0.0, 2};
   Link<PlanMessage> plan{0.0, 2};
   Link<TargetsMessage> targets{0.0, 2};
-  SafetyComponent safety{vehicle, bundledEmergency(), track, {0.0, 1.0, 0.7}, {estimate, plan, targets}};
+  SafetyComponent safety{vehicle, bundledEmergency(), track, {1.0, 0.7}, {estimate, plan, targets}};
   double t = 0.0;
 
   /// One tick: the car at lateral offset n_m, a plan along the centre line at offset plan_n_m.

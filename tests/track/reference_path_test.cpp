@@ -151,11 +151,16 @@ TEST(ReferencePath, SafetyMarginGivesWayWhereTheTrackIsNarrowerThanTheRules) {
   };
   for (const Case k : {Case{3.2, 2.0}, Case{3.0, 1.8}, Case{2.8, 1.8}, Case{2.6, 1.8}, Case{2.0, 1.4}}) {
     const ReferencePath p = circle(0.5 * k.track_m);
-    for (double s = 0.0; s < p.length(); s += 1.0)
+    for (double s = 0.0; s < p.length(); s += 1.0) {
       ASSERT_NEAR(p.widthLeft(s) + p.widthRight(s), k.lane_m, 1e-3) << k.track_m << " m, s = " << s;
+      // the real edges: the widths and the margin in effect
+      ASSERT_NEAR(p.widthLeft(s) + p.marginAt(s), 0.5 * k.track_m, 1e-3) << k.track_m << " m, s = " << s;
+    }
     const bool gave_way = k.track_m < 3.0;
     ASSERT_EQ(p.notes().size(), gave_way ? 1u : 0u) << k.track_m << " m";
-    if (gave_way) EXPECT_NE(p.notes().front().find("the safety margin gives way"), std::string::npos) << p.notes().front();
+    if (gave_way) {
+      EXPECT_NE(p.notes().front().find("the safety margin gives way"), std::string::npos) << p.notes().front();
+    }
   }
   // narrower than the rules along part of a lap: said once, where it is narrowest
   std::vector<Eigen::Vector2d> c;
@@ -169,6 +174,11 @@ TEST(ReferencePath, SafetyMarginGivesWayWhereTheTrackIsNarrowerThanTheRules) {
   const ReferencePath p = makeReferencePath(c, w, w, "c", o);
   ASSERT_EQ(p.notes().size(), 1u);
   EXPECT_NE(p.notes().front().find("2.70 m wide"), std::string::npos) << p.notes().front();
+  // the real edges as the file has them: 2 m each side, 1.35 m at the narrowest (smoothed as
+  // the widths are, which rings by a few centimetres at the steps; s = 32.7 m)
+  for (double s = 0.0; s < p.length(); s += 0.5) EXPECT_LT(p.widthLeft(s) + p.marginAt(s), 2.0 + 0.03) << "s = " << s;
+  const double narrowest_s = kTwoPi * 15.0 * 25.0 / 72.0;
+  EXPECT_LT(p.widthLeft(narrowest_s) + p.marginAt(narrowest_s), 1.5);
   EXPECT_NE(p.notes().front().find("gives way to 0.45 m"), std::string::npos) << p.notes().front();
   o.narrow_track_width_m = 0.0;  // the margin held everywhere
   EXPECT_TRUE(makeReferencePath(c, w, w, "c", o).notes().empty());

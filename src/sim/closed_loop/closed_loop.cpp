@@ -83,7 +83,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   if (stack.aids.cautious_start) grip.lateral.start_factor_1 = grip.cautious_start_factor_1;
   MpcComponent mpc(p, mpc_settings, race.line, race.track, links.estimate, opt.faults.onPlan() ? plan_raw : links.plan,
                    latency, grip);
-  SafetyComponent safety(p, race.emergency, race.track, {race.track_margin_m, p.corner_length_m, p.corner_width_m},
+  SafetyComponent safety(p, race.emergency, race.track, {p.corner_length_m, p.corner_width_m},
                          {links.estimate, links.plan, links.targets});
   LlcComponent llc_component(std::move(llc),
                              {links.targets, links.estimate, links.steering, links.torque_request, links.llc_report});

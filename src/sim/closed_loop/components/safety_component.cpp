@@ -23,7 +23,7 @@ SafetyComponent::SafetyComponent(const model::VehicleParams& vehicle, const plan
       watch_(settings.estimate_jump_m) {}
 
 double SafetyComponent::excessAt_m(const track::FrenetPose& f) const {
-  const double e = bodyExcess_m(*track_, f.s_m, f.n_m, f.mu_rad, body_.edge_margin_m, body_.corner_length_m,
+  const double e = bodyExcess_m(*track_, f.s_m, f.n_m, f.mu_rad, track_->marginAt(f.s_m), body_.corner_length_m,
                                 body_.corner_width_m);
   return std::isfinite(e) ? e : 1e9;  // a non-finite pose leaves nothing safe
 }

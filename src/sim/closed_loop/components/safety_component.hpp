@@ -40,7 +40,6 @@
 namespace codrive::sim {
 
 struct BodyGeometry {
-  double edge_margin_m = 0.0;   ///< added back to the path's widths: the real edges
   double corner_length_m = 0.0;
   double corner_width_m = 0.0;
 };
