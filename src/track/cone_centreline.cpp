@@ -55,54 +55,36 @@ Loop thinned(const Loop& pts, double min_gap) {
   return out;
 }
 
-}  // namespace
-
-// A function-try-block: a spline refusing degenerate geometry becomes an InputError too.
-RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) try {
-  const std::string& file = cones.file;
-  const BoundaryLoops boundaries = repairConeMap(cones, options.map_repair);
-
-  // Start: the big orange cones' midpoint, else where the file puts the car, else the first
-  // point from the file order.
+/// Where the lap starts: the big orange cones' midpoint, else where the file puts the car, else
+/// between the first blue cone and its nearest yellow one.
+Eigen::Vector2d startOf(const ConeMap& cones) {
+  if (!cones.big_orange.empty()) {
+    Eigen::Vector2d start = Eigen::Vector2d::Zero();
+    for (const auto& c : cones.big_orange) start += c.position;
+    return start / static_cast<double>(cones.big_orange.size());
+  }
+  if (cones.car_start) return cones.car_start->position;
   const Eigen::Vector2d first_left = cones.left.front().position;
   Eigen::Vector2d start = first_left;
-  {
-    double best = INFINITY;
-    for (const auto& c : cones.right) {
-      const double d = (c.position - first_left).norm();
-      if (d < best) {
-        best = d;
-        start = 0.5 * (first_left + c.position);
-      }
+  double best = INFINITY;
+  for (const auto& c : cones.right) {
+    const double d = (c.position - first_left).norm();
+    if (d < best) {
+      best = d;
+      start = 0.5 * (first_left + c.position);
     }
   }
-  if (!cones.big_orange.empty()) {
-    start.setZero();
-    for (const auto& c : cones.big_orange) start += c.position;
-    start /= static_cast<double>(cones.big_orange.size());
-  } else if (cones.car_start) {
-    start = cones.car_start->position;
-  }
+  return start;
+}
 
-  const Loop& boundary_left = boundaries.left;
-  const Loop& boundary_right = boundaries.right;
-  // Bounds the work below (a centre sample every metre) by what a real track needs.
-  for (const Loop* boundary : {&boundary_left, &boundary_right})
-    if (perimeter(*boundary) > kMaxLapLength_m) {
-      std::ostringstream msg;
-      msg << "the " << (boundary == &boundary_left ? "blue" : "yellow") << " boundary is "
-          << perimeter(*boundary) << " m long, longer than any track (at most " << kMaxLapLength_m << " m)";
-      throw InputError(file, 0, msg.str());
-    }
-
-  // Initial centre: midpoints between the left boundary and its nearest right point.
+/// The centre between the boundaries: from the midpoints between the left boundary and its
+/// nearest right points, moved to the middle of each normal's chord until it settles.
+Loop centreBetween(const Loop& boundary_left, const Loop& boundary_right, double lambda, const std::string& file) {
   Loop centre;
   for (const auto& p : densify(boundary_left, std::max(0.5, perimeter(boundary_left) / kMaxBoundarySamples)))
     centre.push_back(0.5 * (p + closestPoint(boundary_right, p).point));
   centre = thinned(centre, 0.25);
   if (centre.size() < 4) throw InputError(file, 0, "cone map too small for a centre line");
-
-  const double lambda = core::PeriodicSpline::lambdaForWavelength(options.smoothing);
   // Between two boundaries the centre is about as long as they are. Where they cross, the
   // midpoints fold back and forth and the centre grows by half each iteration: stop there
   // rather than spend 30 times the work on a map that will be refused.
@@ -143,20 +125,11 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
     if (centre.size() < 4) throw InputError(file, 0, "the blue and yellow boundaries leave no room for a centre line");
     if (moved < kCentreTolerance_m) break;
   }
+  return centre;
+}
 
-  RawTrack raw;
-  raw.file = file;
-  raw.name = fileStem(file);
-  raw.start = start;
-  raw.map = boundaries.report;
-  for (const auto& c : centre) {
-    const PolylinePoint l = closestPoint(boundary_left, c), r = closestPoint(boundary_right, c);
-    raw.centre.push_back(c);
-    // the boundary is as uncertain as its cones scatter: the width keeps clear of that too
-    raw.width_left_m.push_back(l.distance - boundaries.report.scatter_margin_left_m);
-    raw.width_right_m.push_back(r.distance - boundaries.report.scatter_margin_right_m);
-  }
-  // Each sample must lie between the boundaries: left edge on its left, right edge on its right.
+/// Each centre sample between the boundaries: left edge on its left, right edge on its right.
+void checkBetween(const RawTrack& raw, const Loop& boundary_left, const Loop& boundary_right) {
   const std::size_t n = raw.centre.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d tangent = raw.centre[(i + 1) % n] - raw.centre[(i + n - 1) % n];
@@ -165,11 +138,45 @@ RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) 
     const Eigen::Vector2d to_r = closestPoint(boundary_right, raw.centre[i]).point - raw.centre[i];
     if (to_l.dot(normal) < -1e-6 || to_r.dot(normal) > 1e-6) {
       std::ostringstream msg;
-      msg << "the blue and yellow boundaries cross or swap sides near (" << raw.centre[i].x()
-          << ", " << raw.centre[i].y() << ")";
-      throw InputError(file, 0, msg.str());
+      msg << "the blue and yellow boundaries cross or swap sides near (" << raw.centre[i].x() << ", "
+          << raw.centre[i].y() << ")";
+      throw InputError(raw.file, 0, msg.str());
     }
   }
+}
+
+}  // namespace
+
+// A function-try-block: a spline refusing degenerate geometry becomes an InputError too.
+RawTrack centreLineFromCones(const ConeMap& cones, const TrackOptions& options) try {
+  const std::string& file = cones.file;
+  const BoundaryLoops boundaries = repairConeMap(cones, options.map_repair);
+  const Loop& boundary_left = boundaries.left;
+  const Loop& boundary_right = boundaries.right;
+  // Bounds the work below (a centre sample every metre) by what a real track needs.
+  for (const Loop* boundary : {&boundary_left, &boundary_right})
+    if (perimeter(*boundary) > kMaxLapLength_m) {
+      std::ostringstream msg;
+      msg << "the " << (boundary == &boundary_left ? "blue" : "yellow") << " boundary is "
+          << perimeter(*boundary) << " m long, longer than any track (at most " << kMaxLapLength_m << " m)";
+      throw InputError(file, 0, msg.str());
+    }
+  const Loop centre = centreBetween(boundary_left, boundary_right,
+                                    core::PeriodicSpline::lambdaForWavelength(options.smoothing), file);
+
+  RawTrack raw;
+  raw.file = file;
+  raw.name = fileStem(file);
+  raw.start = startOf(cones);
+  raw.map = boundaries.report;
+  for (const auto& c : centre) {
+    const PolylinePoint l = closestPoint(boundary_left, c), r = closestPoint(boundary_right, c);
+    raw.centre.push_back(c);
+    // the boundary is as uncertain as its cones scatter: the width keeps clear of that too
+    raw.width_left_m.push_back(l.distance - boundaries.report.scatter_margin_left_m);
+    raw.width_right_m.push_back(r.distance - boundaries.report.scatter_margin_right_m);
+  }
+  checkBetween(raw, boundary_left, boundary_right);
   checkStartHeading(cones, raw);
   return raw;
 } catch (const std::invalid_argument& e) {

@@ -441,6 +441,30 @@ Loop followingTheOtherSide(const Bridged& side, const std::vector<Cone>& cones, 
   return out;
 }
 
+void checkEnoughCones(std::size_t left, std::size_t right, const std::string& file) {
+  if (left < 3 || right < 3)
+    throw InputError(file, 0, "at least 3 blue and 3 yellow cones are needed (found " + std::to_string(left) +
+                                  " and " + std::to_string(right) + ")");
+}
+
+/// What no repair mends in the cones as read: one colour only, too few, a cone of both colours.
+void checkBothSides(const ConeMap& map) {
+  if (map.left.empty() || map.right.empty()) {
+    std::ostringstream msg;
+    msg << "cones of only one colour (" << map.left.size() << " blue/left, " << map.right.size()
+        << " yellow/right): both boundaries are needed";
+    throw InputError(map.file, 0, msg.str());
+  }
+  checkEnoughCones(map.left.size(), map.right.size(), map.file);
+  // A cone of both colours at one place is a broken file, not a mapping error.
+  for (const auto& b : map.left)
+    for (const auto& y : map.right)
+      if ((b.position - y.position).norm() < kCoincident_m)
+        throw InputError(map.file, y.line,
+                         describe("yellow", y) + " is also a blue cone" +
+                             (b.line > 0 ? " (line " + std::to_string(b.line) + ")" : "") + ": the boundaries touch");
+}
+
 }  // namespace
 
 BoundaryLoops repairConeMap(const ConeMap& map, const MapRepairSettings& settings) {
@@ -448,33 +472,14 @@ BoundaryLoops repairConeMap(const ConeMap& map, const MapRepairSettings& setting
   BoundaryLoops result;
   MapReport& report = result.report;
   report.cones_read = static_cast<int>(map.left.size() + map.right.size());
-  if (map.left.empty() || map.right.empty()) {
-    std::ostringstream msg;
-    msg << "cones of only one colour (" << map.left.size() << " blue/left, " << map.right.size()
-        << " yellow/right): both boundaries are needed";
-    throw InputError(file, 0, msg.str());
-  }
-  auto tooFew = [&](std::size_t l, std::size_t r) {
-    if (l < 3 || r < 3)
-      throw InputError(file, 0, "at least 3 blue and 3 yellow cones are needed (found " + std::to_string(l) +
-                                    " and " + std::to_string(r) + ")");
-  };
-  tooFew(map.left.size(), map.right.size());
-
-  // A cone of both colours at one place is a broken file, not a mapping error.
-  for (const auto& b : map.left)
-    for (const auto& y : map.right)
-      if ((b.position - y.position).norm() < kCoincident_m)
-        throw InputError(file, y.line,
-                         describe("yellow", y) + " is also a blue cone" +
-                             (b.line > 0 ? " (line " + std::to_string(b.line) + ")" : "") + ": the boundaries touch");
+  checkBothSides(map);
 
   // 1. Second sightings merged, then each side in driving order.
   const double merge_left_m = std::min(settings.merge_radius_m, 0.3 * medianNearest(map.left));
   const double merge_right_m = std::min(settings.merge_radius_m, 0.3 * medianNearest(map.right));
   std::vector<Cone> left = mergeNear(map.left, merge_left_m, "blue", report);
   std::vector<Cone> right = mergeNear(map.right, merge_right_m, "yellow", report);
-  tooFew(left.size(), right.size());
+  checkEnoughCones(left.size(), right.size(), file);
   left = orderedLoop(left, file, "blue");
   right = orderedLoop(right, file, "yellow");
   // Bounds the work below by what a real track needs.
@@ -494,7 +499,7 @@ BoundaryLoops repairConeMap(const ConeMap& map, const MapRepairSettings& setting
 
   // 3. Colour errors.
   fixSides(left, right, file, merge_left_m, merge_right_m, settings, report);
-  tooFew(left.size(), right.size());
+  checkEnoughCones(left.size(), right.size(), file);
 
   // 4. What no repair can mend: a boundary missing over a long stretch (boundaries that cross:
   // below, once the gaps are bridged).

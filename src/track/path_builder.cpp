@@ -219,139 +219,224 @@ void checkOptions(const TrackOptions& o) {
                      "resample_spacing_m must be in [0.01, 100] m, got " + fmt(o.resample_spacing_m));
 }
 
-// A function-try-block: a spline refusing degenerate geometry becomes an InputError too.
-ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& options) try {
-  checkOptions(options);
-  const Locator at(raw);
-  const Samples samples = checkedSamples(raw, options, at);
+namespace {
+
+/// The samples' smoothing spline over their chord-length parameter, its arc lengths and where
+/// the lap starts on it.
+struct SmoothCentre {
+  std::vector<double> t;    // each sample's chord-length parameter
+  PlanarSpline curve;
+  std::vector<double> cum;  // arc length at each sample's parameter, the lap at the end
+  double length = 0.0;
+  double s0 = 0.0;          // arc length of the start/finish
+};
+
+SmoothCentre smoothCentre(const Samples& samples, const RawTrack& raw, const TrackOptions& options, double lambda,
+                          const Locator& at) {
   const std::size_t n = samples.p.size();
-  const double lambda = core::PeriodicSpline::lambdaForWavelength(options.smoothing);
-
-  // 1. Smoothing spline over the chord-length parameter.
-  std::vector<double> t(n, 0.0);
-  for (std::size_t i = 1; i < n; ++i) t[i] = t[i - 1] + (samples.p[i] - samples.p[i - 1]).norm();
-  const double chord_period = t[n - 1] + (samples.p[0] - samples.p[n - 1]).norm();
-  const PlanarSpline smooth = fit(t, samples.p, chord_period, lambda);
-  const std::vector<double> cum = smooth.cumulativeLengths();
-  const double length = cum.back();
-  if (!(length > 0.25 * chord_period))
+  SmoothCentre c;
+  c.t.assign(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) c.t[i] = c.t[i - 1] + (samples.p[i] - samples.p[i - 1]).norm();
+  const double chord_period = c.t[n - 1] + (samples.p[0] - samples.p[n - 1]).norm();
+  c.curve = fit(c.t, samples.p, chord_period, lambda);
+  c.cum = c.curve.cumulativeLengths();
+  c.length = c.cum.back();
+  if (!(c.length > 0.25 * chord_period))
     at.fail("smoothing of " + fmt(options.smoothing) + " m collapses the centre line");
-  if (length > kMaxLapLength_m)
-    at.fail("lap of " + fmt(length) + " m is longer than any track (at most " + fmt(kMaxLapLength_m) + " m)");
+  if (c.length > kMaxLapLength_m)
+    at.fail("lap of " + fmt(c.length) + " m is longer than any track (at most " + fmt(kMaxLapLength_m) + " m)");
+  c.s0 = raw.start ? c.curve.arcLengthAt(c.curve.closestParameter(*raw.start), c.cum) : 0.0;
+  return c;
+}
 
-  // 2. Start/finish and equal-arc-length samples from it.
-  const double s0 = raw.start ? smooth.arcLengthAt(smooth.closestParameter(*raw.start), cum) : 0.0;
-  if (length / options.resample_spacing_m > kMaxKnots)
-    at.fail("lap of " + fmt(length) + " m is too long for a resample spacing of " +
+/// Equal-arc-length points of the smooth centre, from its start/finish.
+std::vector<Eigen::Vector2d> resampledFromStart(const SmoothCentre& c, const TrackOptions& options, const Locator& at) {
+  if (c.length / options.resample_spacing_m > kMaxKnots)
+    at.fail("lap of " + fmt(c.length) + " m is too long for a resample spacing of " +
             fmt(options.resample_spacing_m) + " m");
-  const auto count = static_cast<std::size_t>(
-      std::max(8.0, std::round(length / options.resample_spacing_m)));
+  const auto count = static_cast<std::size_t>(std::max(8.0, std::round(c.length / options.resample_spacing_m)));
   std::vector<Eigen::Vector2d> resampled(count);
   for (std::size_t j = 0; j < count; ++j) {
-    const double sigma = core::wrapPeriodic(s0 + length * static_cast<double>(j) / count, length);
-    resampled[j] = smooth.position(smooth.parameterAtArcLength(sigma, cum));
+    const double sigma = core::wrapPeriodic(c.s0 + c.length * static_cast<double>(j) / count, c.length);
+    resampled[j] = c.curve.position(c.curve.parameterAtArcLength(sigma, c.cum));
   }
+  return resampled;
+}
 
-  // 3. Interpolating spline, parameter = arc length.
-  const PlanarSpline centre = arcLengthSpline(resampled, length, at);
-  const double final_length = centre.period();
-  const double scale = final_length / length;
+struct WidthSample {
+  double s, wl, wr, margin;
+  std::size_t index;  // the raw sample it came from
+};
 
-  // 4. Widths at each sample's arc length, corrected for how far smoothing moved the centre
-  //    sideways so that the edges stay where the file puts them.
-  struct WidthSample {
-    double s, wl, wr, margin;
-    std::size_t index;
-  };
+/// Widths at each sample's arc length on the final centre, corrected for how far smoothing
+/// moved the centre sideways so that the edges stay where the file puts them; sorted by s.
+std::vector<WidthSample> widthSamples(const Samples& samples, const SmoothCentre& c, double final_length,
+                                      const Locator& at) {
+  const double scale = final_length / c.length;
   std::vector<WidthSample> ws;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d c = smooth.position(t[i]);
-    const Eigen::Vector2d tangent = smooth.derivative(t[i]).normalized();
-    const double offset = (samples.p[i] - c).dot(Eigen::Vector2d(-tangent.y(), tangent.x()));
-    const double s = core::wrapPeriodic((cum[i] - s0) * scale, final_length);
+  for (std::size_t i = 0; i < samples.p.size(); ++i) {
+    const Eigen::Vector2d on = c.curve.position(c.t[i]);
+    const Eigen::Vector2d tangent = c.curve.derivative(c.t[i]).normalized();
+    const double offset = (samples.p[i] - on).dot(Eigen::Vector2d(-tangent.y(), tangent.x()));
+    const double s = core::wrapPeriodic((c.cum[i] - c.s0) * scale, final_length);
     ws.push_back({s, samples.wl[i] + offset, samples.wr[i] - offset, samples.margin[i], samples.source[i]});
     if (ws.back().wl <= 0.0 || ws.back().wr <= 0.0)
       at.fail(samples.source[i], at.point(samples.source[i]) + " (s = " + fmt(s) +
                                      " m): smoothing moves the centre line beyond the track edge");
   }
   std::sort(ws.begin(), ws.end(), [](const WidthSample& a, const WidthSample& b) { return a.s < b.s; });
-  std::vector<double> ws_s, ws_l, ws_r, ws_m;
-  for (const auto& w : ws) {
-    if (!ws_s.empty() && w.s - ws_s.back() < 1e-9) continue;
-    ws_s.push_back(w.s);
-    ws_l.push_back(w.wl);
-    ws_r.push_back(w.wr);
-    ws_m.push_back(w.margin);
+  return ws;
+}
+
+/// The distinct width samples as columns for the splines.
+struct WidthColumns {
+  std::vector<double> s, left, right, margin;
+};
+WidthColumns widthColumns(const std::vector<WidthSample>& ws, double final_length, const Locator& at) {
+  WidthColumns w;
+  for (const auto& x : ws) {
+    if (!w.s.empty() && x.s - w.s.back() < 1e-9) continue;
+    w.s.push_back(x.s);
+    w.left.push_back(x.wl);
+    w.right.push_back(x.wr);
+    w.margin.push_back(x.margin);
   }
-  if (ws_s.size() < 4 || !(ws_s.back() < final_length))
-    at.fail("too few distinct centre-line points for the widths");
+  if (w.s.size() < 4 || !(w.s.back() < final_length)) at.fail("too few distinct centre-line points for the widths");
+  return w;
+}
 
-  ReferencePath path(raw.name, centre.x, centre.y,
-                     core::PeriodicSpline::smooth(ws_s, ws_l, final_length, lambda),
-                     core::PeriodicSpline::smooth(ws_s, ws_r, final_length, lambda));
-
-  path.map_report_ = raw.map;
-  path.notes_ = samples.notes;
-  const bool margin_varies = std::any_of(ws_m.begin(), ws_m.end(), [&](double m) { return m != options.safety_margin_m; });
-  path.constant_margin_m_ = options.safety_margin_m;
-  if (margin_varies) path.margin_ = core::PeriodicSpline::smooth(ws_s, ws_m, final_length, lambda);
-
-  // 5. Geometry checks on the result, located by s (and the nearest input line).
-  auto nearestSource = [&](double s) {
-    std::size_t best = ws.front().index;
+/// A place on the built path, named by s and the nearest input sample.
+class PathLocator {
+ public:
+  PathLocator(const Locator& at, const std::vector<WidthSample>& ws, const ReferencePath& path)
+      : at_(at), ws_(ws), path_(path) {}
+  std::size_t nearestSource(double s) const {
+    std::size_t best = ws_.front().index;
     double best_d = INFINITY;
-    for (const auto& w : ws) {
-      const double d = std::abs(path.deltaS(s, w.s));
+    for (const auto& w : ws_) {
+      const double d = std::abs(path_.deltaS(s, w.s));
       if (d < best_d) {
         best_d = d;
         best = w.index;
       }
     }
     return best;
-  };
-  auto failAt = [&](double s, const std::string& what) {
+  }
+  [[noreturn]] void fail(double s, const std::string& what) const {
     const std::size_t i = nearestSource(s);
-    at.fail(i, "at s = " + fmt(s) + " m (near the " + at.point(i) + "): " + what);
-  };
-  const auto& knots = path.knots();
-  std::vector<double> grid;  // the knots and the midpoints between them
+    at_.fail(i, "at s = " + fmt(s) + " m (near the " + at_.point(i) + "): " + what);
+  }
+
+ private:
+  const Locator& at_;
+  const std::vector<WidthSample>& ws_;
+  const ReferencePath& path_;  // the path being built (its widths may be clipped later)
+};
+
+/// The knots and the midpoints between them: where the geometry is checked.
+std::vector<double> checkGrid(const std::vector<double>& knots, double final_length) {
+  std::vector<double> grid;
   for (std::size_t j = 0; j < knots.size(); ++j)
     for (double s : {knots[j], 0.5 * (knots[j] + (j + 1 < knots.size() ? knots[j + 1] : final_length))})
       grid.push_back(s);
+  return grid;
+}
+
+/// Curvature and widths on the grid, each finite and positive.
+WidthProfile profileOn(const ReferencePath& path, const std::vector<double>& grid, double length_m,
+                       const PathLocator& where) {
   WidthProfile profile;
-  profile.length_m = final_length;
+  profile.length_m = length_m;
   for (double s : grid) {
     const double kappa = path.curvature(s), wl = path.widthLeft(s), wr = path.widthRight(s);
-    if (!std::isfinite(kappa)) failAt(s, "curvature is not finite");
-    if (!(wl > 0.0) || !(wr > 0.0)) failAt(s, "width is not positive after smoothing");
+    if (!std::isfinite(kappa)) where.fail(s, "curvature is not finite");
+    if (!(wl > 0.0) || !(wr > 0.0)) where.fail(s, "width is not positive after smoothing");
     profile.s_m.push_back(s);
     profile.kappa_radpm.push_back(kappa);
     profile.left_m.push_back(wl);
     profile.right_m.push_back(wr);
   }
+  return profile;
+}
+
+/// One note per clipped inner width; a clip along more than a hairpin's turn is refused.
+std::vector<std::string> clipNotes(const std::vector<InnerWidthClip>& clips, const std::vector<double>& grid,
+                                   const TrackOptions& options, const Locator& at, const PathLocator& where) {
+  std::vector<std::string> notes;
+  for (const InnerWidthClip& c : clips) {
+    const double s = grid[c.worst];
+    const std::string side = c.left ? "left" : "right";
+    if (c.violating_turn_rad > kMaxClippedTurn_rad)
+      where.fail(s, side + " width " + fmt(c.width_m) + " m exceeds the radius of curvature " + fmt(c.radius_m) +
+                        " m on the inner side (the normals cross) for " + fmt(c.violating_m) + " m, along which the "
+                        "centre line turns by " + fmt(c.violating_turn_rad) + " rad, more than a hairpin: the widths do not "
+                        "fit the line");
+    notes.push_back(side + " width clipped from " + fixed(c.width_m, 2) + " m to " + fixed(c.clipped_m, 2) +
+                    " m at s = " + fixed(s, 1) + " m (near the " + at.point(where.nearestSource(s)) +
+                    "): the radius of curvature there is " + fixed(c.radius_m, 2) + " m" +
+                    (options.safety_margin_m > 0.0
+                         ? " (widths less the safety margin of " + fmt(options.safety_margin_m) + " m)"
+                         : ""));
+  }
+  return notes;
+}
+
+/// The last checks on the finished path: no inner width reaches the radius of curvature, and the
+/// centre line does not cross itself.
+void checkFinished(const ReferencePath& path, const std::vector<double>& grid, const PathLocator& where) {
+  for (double s : grid) {
+    const double kappa = path.curvature(s), wl = path.widthLeft(s), wr = path.widthRight(s);
+    const double inner = kappa > 0.0 ? wl : wr;
+    if (inner * std::abs(kappa) >= 1.0)
+      where.fail(s, std::string(kappa > 0.0 ? "left" : "right") + " width " + fmt(inner) +
+                        " m exceeds the radius of curvature " + fmt(1.0 / std::abs(kappa)) +
+                        " m on the inner side (the normals cross)");
+  }
+  const auto& knots = path.knots();
+  std::vector<Eigen::Vector2d> polygon;
+  for (double s : knots) polygon.push_back(path.position(s));
+  if (const auto hit = findSelfIntersection(polygon))
+    where.fail(knots[hit->second], "centre line crosses itself (again at s = " + fmt(knots[hit->first]) + " m)");
+}
+
+}  // namespace
+
+// A function-try-block: a spline refusing degenerate geometry becomes an InputError too.
+ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& options) try {
+  checkOptions(options);
+  const Locator at(raw);
+  const Samples samples = checkedSamples(raw, options, at);
+  const double lambda = core::PeriodicSpline::lambdaForWavelength(options.smoothing);
+
+  // 1. Smoothing spline over the chord-length parameter; 2. equal-arc-length samples from the
+  //    start/finish; 3. the interpolating spline through them, parameter = arc length.
+  const SmoothCentre smooth = smoothCentre(samples, raw, options, lambda, at);
+  const PlanarSpline centre = arcLengthSpline(resampledFromStart(smooth, options, at), smooth.length, at);
+  const double final_length = centre.period();
+
+  // 4. Widths and the margin in effect, smoothed alike.
+  const std::vector<WidthSample> ws = widthSamples(samples, smooth, final_length, at);
+  const WidthColumns w = widthColumns(ws, final_length, at);
+  ReferencePath path(raw.name, centre.x, centre.y, core::PeriodicSpline::smooth(w.s, w.left, final_length, lambda),
+                     core::PeriodicSpline::smooth(w.s, w.right, final_length, lambda));
+  path.map_report_ = raw.map;
+  path.notes_ = samples.notes;
+  path.constant_margin_m_ = options.safety_margin_m;
+  if (std::any_of(w.margin.begin(), w.margin.end(), [&](double m) { return m != options.safety_margin_m; }))
+    path.margin_ = core::PeriodicSpline::smooth(w.s, w.margin, final_length, lambda);
+
+  // 5. Geometry checks on the result, located by s (and the nearest input line).
+  const PathLocator where(at, ws, path);
+  const std::vector<double> grid = checkGrid(path.knots(), final_length);
+  WidthProfile profile = profileOn(path, grid, final_length, where);
   // 6. An inner width reaching the radius of curvature in a bend (a hairpin's cones closer to
-  //    its apex than the smoothed centre line's radius) is clipped to a share of the radius.
+  //    its apex than the smoothed centre line's radius) is clipped to a share of the radius,
+  //    interpolated on the check grid so that the clipped widths hold wherever it is checked.
   const std::vector<InnerWidthClip> clips = clipInnerWidths(profile);
   if (!clips.empty()) {
-    std::vector<std::string> notes;
-    bool left = false, right = false;
-    for (const InnerWidthClip& c : clips) {
-      const double s = grid[c.worst];
-      const std::string side = c.left ? "left" : "right";
-      if (c.violating_turn_rad > kMaxClippedTurn_rad)
-        failAt(s, side + " width " + fmt(c.width_m) + " m exceeds the radius of curvature " + fmt(c.radius_m) +
-                      " m on the inner side (the normals cross) for " + fmt(c.violating_m) + " m, along which the "
-                      "centre line turns by " + fmt(c.violating_turn_rad) + " rad, more than a hairpin: the widths do not "
-                      "fit the line");
-      notes.push_back(side + " width clipped from " + fixed(c.width_m, 2) + " m to " + fixed(c.clipped_m, 2) +
-                      " m at s = " + fixed(s, 1) + " m (near the " + at.point(nearestSource(s)) +
-                      "): the radius of curvature there is " + fixed(c.radius_m, 2) + " m" +
-                      (options.safety_margin_m > 0.0
-                           ? " (widths less the safety margin of " + fmt(options.safety_margin_m) + " m)"
-                           : ""));
-      (c.left ? left : right) = true;
-    }
-    // Interpolated on the check grid: the clipped widths hold wherever the geometry is checked.
+    const std::vector<std::string> notes = clipNotes(clips, grid, options, at, where);
+    const bool left = std::any_of(clips.begin(), clips.end(), [](const InnerWidthClip& c) { return c.left; });
+    const bool right = std::any_of(clips.begin(), clips.end(), [](const InnerWidthClip& c) { return !c.left; });
     ReferencePath clipped(raw.name, centre.x, centre.y,
                           left ? core::PeriodicSpline::interpolate(grid, profile.left_m, final_length) : path.width_left_,
                           right ? core::PeriodicSpline::interpolate(grid, profile.right_m, final_length) : path.width_right_);
@@ -362,19 +447,7 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
     clipped.notes_.insert(clipped.notes_.end(), notes.begin(), notes.end());
     path = std::move(clipped);
   }
-  for (double s : grid) {
-    const double kappa = path.curvature(s), wl = path.widthLeft(s), wr = path.widthRight(s);
-    const double inner = kappa > 0.0 ? wl : wr;
-    if (inner * std::abs(kappa) >= 1.0)
-      failAt(s, std::string(kappa > 0.0 ? "left" : "right") + " width " + fmt(inner) +
-                    " m exceeds the radius of curvature " + fmt(1.0 / std::abs(kappa)) +
-                    " m on the inner side (the normals cross)");
-  }
-  std::vector<Eigen::Vector2d> polygon;
-  for (double s : knots) polygon.push_back(path.position(s));
-  if (const auto hit = findSelfIntersection(polygon))
-    failAt(knots[hit->second], "centre line crosses itself (again at s = " +
-                                   fmt(knots[hit->first]) + " m)");
+  checkFinished(path, grid, where);
   return path;
 } catch (const std::invalid_argument& e) {
   throw InputError(raw.file, 0, std::string("degenerate centre line (") + e.what() + ")");
