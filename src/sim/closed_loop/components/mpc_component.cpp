@@ -1,12 +1,5 @@
 #include "sim/closed_loop/components/mpc_component.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-
-#include "core/time_bracket.hpp"
-#include "planning/state_predictor.hpp"
-
 namespace codrive::sim {
 
 namespace X = model::X;
@@ -22,29 +15,10 @@ MpcComponent::MpcComponent(const model::VehicleParams& vehicle, const planning::
       latency_(latency),
       estimate_(estimate),
       plan_link_(plan),
-      braking_grip_(grip.braking),
-      lateral_grip_(grip.lateral),
-      tyre_grip_(grip.tyre) {
+      grip_(grip) {
   // a cautious start plans the first corners with less grip already
-  mpc_.setGripFactors(braking_grip_.factor(), overallGripFactor());
+  mpc_.setGripFactors(grip_.braking(), grip_.overall());
 }
-
-namespace {
-
-/// What a sent plan predicted for time t_s: its a_x, its v_x r (the lateral acceleration of a
-/// steady corner) and its v_x (NaN outside it).
-struct PlannedAcceleration {
-  double ax_mps2 = std::numeric_limits<double>::quiet_NaN();
-  double vr_mps2 = std::numeric_limits<double>::quiet_NaN();
-  double vx_mps = std::numeric_limits<double>::quiet_NaN();
-};
-PlannedAcceleration plannedAt(const TargetTrajectory& t, double t_s) {
-  const core::TimeBracket b = core::bracket(t.t_s, t_s);
-  if (!b.valid) return {};
-  return {b.at(t.ax_mps2), b.at(t.vx_mps) * b.at(t.r_radps), b.at(t.vx_mps)};
-}
-
-}  // namespace
 
 void MpcComponent::step(double t_s) {
   const VehicleState* est = estimate_.receive(t_s);
@@ -53,52 +27,17 @@ void MpcComponent::step(double t_s) {
   if (!est || !finiteEstimate(*est)) return;
   const track::FrenetPose f = track_->project(est->x_m, est->y_m, est->psi_rad, s_est_m_);
   s_est_m_ = f.s_m;
-  planning::MpcEstimate e;
-  e.t_s = t_s;
-  e.s_m = f.s_m;
-  e.x << f.n_m, f.mu_rad, est->vx_mps, est->vy_mps, est->r_radps, 0.0, est->delta_rad;
-  // F_M is the planner's virtual input: continue it from the previous plan
-  const planning::MpcPlan& prev = mpc_.plan();
-  e.x(X::kFm) = have_plan_ ? prev.x[1](X::kFm) * (1.0 / settings_.time_scaling) +
-                                 prev.x[0](X::kFm) * (1.0 - 1.0 / settings_.time_scaling)
-                           : 0.0;
-  if (latency_.predict) {
-    // measured at its stamp, acted on computation_s from now: start from the model's state then.
-    // F_M and delta are the planner's own commands (held by the LLC): continued from the
-    // previous plan, so the new plan starts from the command in force when it acts, not from
-    // a steering angle that lags it by the actuator's dead time and response
-    planning::PredictedState from;
-    from.t_s = est->t_s;
-    from.s_m = e.s_m;
-    from.x = e.x;
-    from.x(X::kFm) = planning::planLiftedStateAt(prev, from.t_s, X::kFm, e.x(X::kFm));  // prev: empty at first
-    from.x(X::kDelta) = planning::planLiftedStateAt(prev, from.t_s, X::kDelta, e.x(X::kDelta));
-    planning::PredictorSettings ps;
-    ps.low_speed = settings_.low_speed;
-    const track::ReferencePath& track = *track_;
-    const planning::PredictedState to = planning::predictState(
-        vehicle_, ps, [&track](double s) { return track.curvature(s); }, prev, from,
-        t_s + latency_.computation_s);
-    e.t_s = to.t_s;
-    e.s_m = to.s_m;
-    e.x = to.x;
-  }
+  planning::MeasuredState measured;
+  measured.t_s = est->t_s;
+  measured.s_m = f.s_m;
+  measured.x << f.n_m, f.mu_rad, est->vx_mps, est->vy_mps, est->r_radps, 0.0, est->delta_rad;
+  const planning::MpcEstimate e =
+      planning::mpcStart(vehicle_, settings_, *track_, mpc_.plan(), have_plan_, t_s, measured, latency_);
   if (have_plan_) {
     // what the plan in force predicted for the estimate's time, against what the car did then
-    const PlannedAcceleration planned = plannedAt(message_.targets, est->t_s);
-    const double dt_s = t_s - t_last_s_;
-    // the plans' limits at the speed, with the factors they were made with: lambda / the overall
-    // factor for the combined acceleration, and of it the braking factor's share for braking
-    const double overall = overallGripFactor();
-    const double overall_limit = planning::gripLimit_mps2(vehicle_, planned.vx_mps) / overall;
-    braking_grip_.update(dt_s, -planned.ax_mps2, -est->ax_mps2, overall_limit / braking_grip_.factor());
-    // the IMU's combined acceleration, not v_x r: the yaw loop holds r on the plan's while a car
-    // short of grip slides wide
-    lateral_grip_.update(dt_s, std::hypot(planned.ax_mps2, planned.vr_mps2), std::hypot(est->ax_mps2, est->ay_mps2),
-                         overall_limit, overall);
-    tyre_grip_.update(vehicle_, dt_s, est->vx_mps, est->vy_mps, est->r_radps, est->delta_rad, est->ax_mps2,
-                      est->ay_mps2);
-    mpc_.setGripFactors(braking_grip_.factor(), overallGripFactor());
+    grip_.update(vehicle_, t_s - t_last_s_, message_.targets, est->t_s,
+                 {est->vx_mps, est->vy_mps, est->r_radps, est->delta_rad, est->ax_mps2, est->ay_mps2});
+    mpc_.setGripFactors(grip_.braking(), grip_.overall());
   }
   t_last_s_ = t_s;
   const planning::MpcPlan& plan = mpc_.step(e);
@@ -114,8 +53,8 @@ void MpcComponent::step(double t_s) {
   m.n_m = f.n_m;
   m.mu_rad = f.mu_rad;
   m.vx_mps = est->vx_mps;
-  m.grip_factor_1 = braking_grip_.factor();
-  m.lateral_grip_factor_1 = overallGripFactor();
+  m.grip_factor_1 = grip_.braking();
+  m.lateral_grip_factor_1 = grip_.overall();
   m.plan_s_m.resize(plan.x.size());
   m.plan_n_m.resize(plan.x.size());
   m.plan_mu_rad.resize(plan.x.size());
