@@ -52,6 +52,7 @@ void MpcCurv::setGripFactors(double braking_1, double lateral_1) {
   auto atLeastOne = [](double f) { return std::isfinite(f) ? std::max(f, 1.0) : 1.0; };
   vehicle_.ellipse_rho_long = rho_long_nominal_1_ * atLeastOne(braking_1);
   vehicle_.ellipse_lambda = lambda_nominal_1_ / atLeastOne(lateral_1);
+  problem_.setGrip(vehicle_.ellipse_lambda, vehicle_.ellipse_rho_long);
 }
 
 double MpcCurv::terminalSpeed_mps(double v_line_mps) const {

@@ -38,6 +38,11 @@ class MpcProblem : public AdStageNlp<MpcProblem> {
   double dt() const { return dt_; }
   const model::PathPoint& path(int k) const { return path_[k]; }
   const model::VehicleParams& vehicle() const { return p_; }
+  /// The friction ellipse the plan may use (the grip observers' correction of the model's).
+  void setGrip(double ellipse_lambda_1, double ellipse_rho_long_1) {
+    p_.ellipse_lambda = ellipse_lambda_1;
+    p_.ellipse_rho_long = ellipse_rho_long_1;
+  }
 
   // -- OcpNlp --
   int stages() const override { return settings_.horizon; }
@@ -68,7 +73,7 @@ class MpcProblem : public AdStageNlp<MpcProblem> {
   /// How far x0 already violates each row (>= 0): the relaxed bounds of the first stages.
   void updateInitialExcess();
 
-  const model::VehicleParams& p_;
+  model::VehicleParams p_;  // its own: the grip changes between ticks (setGrip)
   const MpcSettings& settings_;
   double dt_;
   model::Bounds bounds_;
