@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "planning/mpc_curv.hpp"
-#include "sim/closed_loop/closed_loop.hpp"
+#include "loop/closed_loop.hpp"
 #include "solver/nlp/ipopt_ocp_solver.hpp"
 
 namespace {

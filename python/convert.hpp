@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planning/raceline.hpp"
-#include "sim/closed_loop/run_summary.hpp"
+#include "loop/run_summary.hpp"
 
 namespace codrive::python {
 

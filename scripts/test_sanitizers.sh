@@ -21,7 +21,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-long_closed_loop='^(FullStackOnCar|Bundled/FullStackOnAMappingRunsMap|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|SafetyFaults|SafetyHealthy|ReportBrowser|IdentifiedPlants)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree|^IdentifyWithEstimator\.(TripleNoise|IntervalsCover)|^Scoring\.(ACarOnItsOwnMap|AMapShifted)'
+long_closed_loop='^(FullStackOnCar|Bundled/FullStackOnAMappingRunsMap|Bundled/TroOnMappingRunMaps|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|SafetyFaults|SafetyHealthy|ReportBrowser|IdentifiedPlants)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree|^IdentifyWithEstimator\.(TripleNoise|IntervalsCover)|^Scoring\.(ACarOnItsOwnMap|AMapShifted)'
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${SANITIZE_CXXFLAGS:--O1}" \
   -DCODRIVE_SANITIZE=ON -DCODRIVE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"

@@ -9,7 +9,7 @@ add_library(codrive_commands STATIC ${command_sources})
 target_include_directories(codrive_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(codrive_commands PUBLIC codrive_core CLI11::CLI11)
 foreach(lib codrive_track codrive_model codrive_solver codrive_planning codrive_control codrive_sim
-            codrive_closed_loop codrive_identify codrive_report codrive_study)
+            codrive_loop codrive_identify codrive_report codrive_study)
   if(TARGET ${lib})
     target_link_libraries(codrive_commands PUBLIC ${lib})
   endif()

@@ -11,7 +11,7 @@
 
 #include "planning/raceline.hpp"
 #include "planning/tro_accuracy.hpp"
-#include "sim/closed_loop/race_setup.hpp"
+#include "loop/race_setup.hpp"
 #include "track_options.hpp"
 #include "tro_options.hpp"
 

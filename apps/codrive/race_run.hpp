@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/closed_loop/closed_loop.hpp"
+#include "loop/closed_loop.hpp"
 #include "track_options.hpp"
 #include "tro_options.hpp"
 

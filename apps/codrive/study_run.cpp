@@ -11,7 +11,7 @@
 #include "report/output_file.hpp"
 #include "report/summary_writer.hpp"
 #include "sim/car/car_params.hpp"
-#include "sim/closed_loop/scoring.hpp"
+#include "loop/scoring.hpp"
 
 namespace codrive::app {
 

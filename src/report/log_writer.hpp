@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/closed_loop/run_summary.hpp"
+#include "loop/run_summary.hpp"
 
 namespace codrive::report {
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/vehicle_params.hpp"
-#include "sim/closed_loop/stack_spec.hpp"
+#include "loop/stack_spec.hpp"
 #include "track/reference_path.hpp"
 
 namespace codrive::report {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "report/log_writer.hpp"
-#include "sim/closed_loop/run_summary.hpp"
+#include "loop/run_summary.hpp"
 
 namespace codrive::report {
 

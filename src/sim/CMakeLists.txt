@@ -4,8 +4,3 @@ file(GLOB sim_car_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/car/*.cp
 add_library(codrive_sim STATIC ${sim_car_sources})
 target_include_directories(codrive_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(codrive_sim PUBLIC codrive_core yaml-cpp Eigen3::Eigen)
-
-# closed loop: added by the closed-loop runner
-file(GLOB_RECURSE sim_loop_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/*.cpp)
-add_library(codrive_closed_loop STATIC ${sim_loop_sources})
-target_link_libraries(codrive_closed_loop PUBLIC codrive_sim codrive_control codrive_planning)

@@ -12,7 +12,7 @@
 #include "core/error.hpp"
 #include "report/settings_json.hpp"
 #include "sim/car/car_params.hpp"
-#include "sim/closed_loop/closed_loop.hpp"
+#include "loop/closed_loop.hpp"
 #include "study/corner_design.hpp"
 #include "study/ladder.hpp"
 #include "study/perturbation.hpp"

@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/closed_loop/run_summary.hpp"
-#include "sim/closed_loop/stack_spec.hpp"
+#include "loop/run_summary.hpp"
+#include "loop/stack_spec.hpp"
 #include "study/study_config.hpp"
 #include "track/track_options.hpp"
 

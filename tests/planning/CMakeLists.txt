@@ -5,9 +5,9 @@ codrive_add_test(planning_tests
   LIBS codrive_planning)
 codrive_add_test(mpc_tests
   SOURCES mpc_test.cpp
-  LIBS codrive_closed_loop)
+  LIBS codrive_loop)
 # It replaces malloc to count allocations: an executable of its own, so that no other test runs
 # (or is inlined) against the replacement.
 codrive_add_test(mpc_allocation_tests
   SOURCES mpc_allocation_test.cpp
-  LIBS codrive_closed_loop)
+  LIBS codrive_loop)

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "planning/mpc_curv.hpp"
-#include "sim/closed_loop/components/mpc_component.hpp"
-#include "sim/closed_loop/race_setup.hpp"
+#include "loop/components/mpc_component.hpp"
+#include "loop/race_setup.hpp"
 #include "support/bundled_race.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 
 #include "planning/emergency_settings.hpp"
 #include "planning/mpc_curv.hpp"
-#include "sim/closed_loop/closed_loop.hpp"
+#include "loop/closed_loop.hpp"
 #include "solver/nlp/ipopt_ocp_solver.hpp"
 #include "support/bundled_race.hpp"
 #include "support/temp_dir.hpp"

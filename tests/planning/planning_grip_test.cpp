@@ -1,5 +1,5 @@
 // A stack's share of the planning model's grip (config/stacks.yaml, planning_grip_1) is
-// applied to lambda alone (the stacks file's own checks: tests/sim/stack_spec_test.cpp).
+// applied to lambda alone (the stacks file's own checks: tests/loop/stack_spec_test.cpp).
 #include <gtest/gtest.h>
 
 #include "planning/planning_grip.hpp"

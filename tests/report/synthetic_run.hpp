@@ -10,7 +10,7 @@
 #include "report/output_file.hpp"
 #include "report/summary_writer.hpp"
 #include "sim/car/car_params.hpp"
-#include "sim/closed_loop/run_summary.hpp"
+#include "loop/run_summary.hpp"
 
 namespace codrive::testing {
 

@@ -5,7 +5,7 @@
 #include "sim/car/delay_line.hpp"
 #include "sim/car/powertrain.hpp"
 #include "sim/car/steering_actuator.hpp"
-#include "sim_test_util.hpp"
+#include "support/sim_test_util.hpp"
 
 namespace codrive::sim {
 namespace {

@@ -8,7 +8,7 @@
 #include "sim/car/brake_blend.hpp"
 #include "sim/car/car.hpp"
 #include "sim/car/powertrain.hpp"
-#include "sim_test_util.hpp"
+#include "support/sim_test_util.hpp"
 
 namespace codrive::sim {
 namespace {

@@ -10,7 +10,7 @@
 #include "sim/car/car.hpp"
 #include "sim/car/suspension.hpp"
 #include "sim/car/tyre.hpp"
-#include "sim_test_util.hpp"
+#include "support/sim_test_util.hpp"
 
 // Counts every heap allocation of this test binary (the step loops below must make none).
 namespace {

@@ -8,7 +8,7 @@
 
 #include "core/error.hpp"
 #include "sim/car/car_params.hpp"
-#include "sim_test_util.hpp"
+#include "support/sim_test_util.hpp"
 #include "support/temp_dir.hpp"
 
 namespace codrive::sim {

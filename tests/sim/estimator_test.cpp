@@ -8,7 +8,7 @@
 
 #include "sim/car/car.hpp"
 #include "sim/car/estimator.hpp"
-#include "sim_test_util.hpp"
+#include "support/sim_test_util.hpp"
 
 namespace codrive::sim {
 namespace {

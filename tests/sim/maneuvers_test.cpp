@@ -5,7 +5,7 @@
 #include "control/motor_controller.hpp"
 #include "control/wheel_geometry.hpp"
 #include "sim/car/maneuvers.hpp"
-#include "sim_test_util.hpp"
+#include "support/sim_test_util.hpp"
 #include "support/bundled_llc.hpp"
 
 namespace codrive::sim {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "sim/car/tyre.hpp"
-#include "sim_test_util.hpp"
+#include "support/sim_test_util.hpp"
 
 namespace codrive::sim {
 namespace {

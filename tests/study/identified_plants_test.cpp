@@ -14,7 +14,7 @@
 #include "identify/identify.hpp"
 #include "identify/vehicle_yaml_patch.hpp"
 #include "model/vehicle_params.hpp"
-#include "sim/closed_loop/closed_loop.hpp"
+#include "loop/closed_loop.hpp"
 #include "study/perturbation.hpp"
 #include "study/study_config.hpp"
 #include "support/temp_dir.hpp"

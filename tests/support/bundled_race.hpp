@@ -4,8 +4,8 @@
 // inputs, or take the prepared race without wall-clock cut-offs.
 #include <string>
 
-#include "sim/closed_loop/race_setup.hpp"
-#include "sim/closed_loop/stack_spec.hpp"
+#include "loop/race_setup.hpp"
+#include "loop/stack_spec.hpp"
 #include "support/bundled_vehicle.hpp"
 
 namespace codrive::testing {

@@ -1,0 +1,26 @@
+#pragma once
+// The state estimator (sim::Estimator) at 1 kHz: each sensor sample that has arrived over the
+// sensors link (after the sensor latency, LinkDelays::sensors_s) becomes an estimate on the
+// estimate link, stamped with the sample's true time plus the latency its stamp does not show
+// (LinkDelays::sensors_unstamped_s): a controller that reads the estimate's age sees only the
+// rest.
+#include "sim/car/estimator.hpp"
+#include "loop/executor.hpp"
+#include "loop/link.hpp"
+
+namespace codrive::sim {
+
+class EstimatorComponent final : public Component {
+ public:
+  EstimatorComponent(const SensorParams& params, std::uint64_t seed, double unstamped_latency_s,
+                     Link<VehicleState>& sensors, Link<VehicleState>& estimate);
+  void step(double t_s) override;
+
+ private:
+  Estimator estimator_;
+  Link<VehicleState>& sensors_;
+  Link<VehicleState>& estimate_;
+  double last_sample_s_ = -1e300;
+};
+
+}  // namespace codrive::sim

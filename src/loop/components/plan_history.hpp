@@ -1,0 +1,39 @@
+#pragma once
+// The plans the safety layer passed on, kept for a while: what the car was planned to do, to
+// judge what it does. Each plan replans from the estimate, so a car that cannot follow its
+// plans (a stuck steering rack, a sudden loss of grip) shows against a plan made some time ago,
+// not against the newest, which starts where the car already is. Fixed capacity, filled once:
+// adding a plan does not allocate after the first round of slots.
+#include <cstddef>
+#include <vector>
+
+#include "loop/messages.hpp"
+
+namespace codrive::sim {
+
+/// The car's estimated pose against a plan's pose for the estimate's stamp (centre-line frame).
+struct PlanOffset {
+  bool valid = false;  ///< a plan old enough that covers the stamp
+  double n_m = 0.0;    ///< estimate's n minus the plan's
+  double mu_rad = 0.0; ///< estimate's mu minus the plan's, wrapped to (-pi, pi]
+};
+
+class PlanHistory {
+ public:
+  explicit PlanHistory(std::size_t capacity = 64) : slots_(capacity) {}
+
+  void add(const PlanMessage& plan);
+  /// The estimate (its stamp and pose) against the newest plan made at or before made_by_s, at
+  /// the stamp on the plan's own time axis; not valid when no kept plan is that old or covers it.
+  PlanOffset offset(double made_by_s, double stamp_s, double n_m, double mu_rad) const;
+
+ private:
+  struct Slot {
+    double made_s = 0.0;
+    std::vector<double> t_s, n_m, mu_rad;  ///< per stage
+  };
+  std::vector<Slot> slots_;
+  std::size_t next_ = 0, count_ = 0;
+};
+
+}  // namespace codrive::sim

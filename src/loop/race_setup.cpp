@@ -1,0 +1,52 @@
+#include "loop/race_setup.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/error.hpp"
+
+namespace codrive::sim {
+
+namespace {
+
+/// The track the stack plans on: its map, with a mapping run's errors when asked.
+track::ReferencePath stackTrack(const RaceInputs& in, const track::TrackOptions& opt) {
+  const std::string& file = in.map_file.empty() ? in.track_file : in.map_file;
+  if (!in.map_errors.any()) return track::loadTrack(file, opt);
+  const auto map = track::readConeMapFile(file);
+  if (!map) throw InputError(file, 0, "map errors (" + in.map_errors.describe() + ") need a cone map, not a centre line");
+  return track::trackFromCones(track::perturbConeMap(*map, in.map_errors, in.map_seed), opt);
+}
+
+}  // namespace
+
+RaceSetup prepareRace(const RaceInputs& in) {
+  if (in.stack.name.empty()) throw std::invalid_argument("prepareRace: no stack given (loadStack)");
+  RaceSetup r;
+  r.planning_grip_1 = in.stack.planning_grip_1;
+  r.stack = in.stack;
+  r.vehicle = planning::withPlanningGrip(model::loadVehicleParams(in.vehicle_file), r.planning_grip_1);
+  r.mpc = planning::loadMpcSettings(in.mpc_file);
+  r.mpc.vmax_mps = in.vmax_mps;
+  r.emergency = planning::loadEmergencySettings(in.mpc_file, r.mpc.reinit_after_failures);
+  r.grip = planning::loadGripObserverSettings(in.mpc_file);
+  track::TrackOptions opt;
+  opt.safety_margin_m = std::isnan(in.track_margin_m) ? in.stack.track_margin_m : in.track_margin_m;
+  r.world = loadWorld(in.track_file);
+  r.track = std::make_shared<const track::ReferencePath>(stackTrack(in, opt));
+  r.track_name = r.track->name();
+  r.track_margin_m = opt.safety_margin_m;
+  r.track_options = opt;
+  planning::TroSettings tro = planning::loadTroSettings(in.tro_file);
+  tro.vmax_mps = in.vmax_mps;
+  tro.torque_vectoring = in.stack.torque_vectoring;
+  if (!in.tro_solver.empty()) tro.solver = in.tro_solver;
+  r.tro_settings = tro;
+  r.tro = planning::solveTro(r.vehicle, planning::samplePath(*r.track, in.ds_m), tro);
+  if (!r.tro.optimal)
+    throw SolverError(r.tro.solver, r.tro.status, "trajectory optimisation failed: " + planning::troFailureText(r.tro));
+  r.line = planning::makeRaceline(r.tro, *r.track);
+  return r;
+}
+
+}  // namespace codrive::sim

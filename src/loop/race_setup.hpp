@@ -1,0 +1,66 @@
+#pragma once
+// Everything a closed-loop run needs before the car moves: track, planning model, the TRO line
+// (offline), the racing line as MPC-Curv's reference path, and the MPC tuning.
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "planning/emergency_settings.hpp"
+#include "planning/grip_observer.hpp"
+#include "planning/mpc_settings.hpp"
+#include "planning/planning_grip.hpp"
+#include "planning/raceline.hpp"
+#include "loop/stack_spec.hpp"
+#include "loop/world.hpp"
+#include "track/map_errors.hpp"
+#include "track/track_options.hpp"
+
+namespace codrive::sim {
+
+/// TRO's spatial step [m] unless told otherwise (--ds): the paper's.
+inline constexpr double kTroDs_m = 0.5;
+
+struct RaceInputs {
+  std::string track_file;  ///< the world: the true track and its cones
+  /// The map the stack plans on ("": the track file itself), e.g. a mapping run's.
+  std::string map_file;
+  /// Errors of a mapping run put on the stack's map (a cone map), reproducible from map_seed.
+  track::MapErrors map_errors;
+  std::uint64_t map_seed = 1;
+  std::string vehicle_file;
+  std::string mpc_file;
+  std::string tro_file;  ///< TRO tuning (config/tro.yaml)
+  /// Room kept free at each edge [m]; NaN: the stack's own (StackSpec::track_margin_m).
+  double track_margin_m = std::numeric_limits<double>::quiet_NaN();
+  double vmax_mps = 1e9;
+  double ds_m = kTroDs_m;
+  /// The stack that races (loadStack from config/stacks.yaml): whether its TRO has M_tv, the
+  /// share of the model's grip it plans with, its margin. Required (a stack without a name is
+  /// std::invalid_argument).
+  StackSpec stack;
+  std::string tro_solver;  ///< TRO's NLP solver, codrive or ipopt ("": the TRO file's solver.name)
+};
+
+struct RaceSetup {
+  StackSpec stack;                    ///< whose line and planning model these are
+  std::string track_name;
+  double track_margin_m = 0.0;
+  track::TrackOptions track_options;  ///< how the track file became the track
+  planning::TroSettings tro_settings; ///< the TRO's, as solved
+  double planning_grip_1 = 1.0;        ///< the stack's share of the model's grip
+  model::VehicleParams vehicle;        ///< the planning model, its lambda scaled by that share
+  std::shared_ptr<const track::ReferencePath> track;      ///< the stack's map: centre line, widths less margin
+  World world;                                            ///< where the car drives: the true track and cones
+  planning::TroResult tro;
+  planning::Raceline line;
+  planning::MpcSettings mpc;
+  planning::EmergencySettings emergency;  ///< the safety layer's (emergency: of the MPC file)
+  planning::GripCorrectionSettings grip;  ///< the grip observer's tuning (grip_observer:), used by a
+                                          ///< stack with that aid
+};
+
+/// Loads and solves TRO. Bad input -> InputError; a failed TRO -> SolverError.
+RaceSetup prepareRace(const RaceInputs& in);
+
+}  // namespace codrive::sim
