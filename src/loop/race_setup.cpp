@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "planning/mpc_file.hpp"
 
 namespace codrive::sim {
 
@@ -26,10 +27,11 @@ RaceSetup prepareRace(const RaceInputs& in) {
   r.planning_grip_1 = in.stack.planning_grip_1;
   r.stack = in.stack;
   r.vehicle = planning::withPlanningGrip(model::loadVehicleParams(in.vehicle_file), r.planning_grip_1);
-  r.mpc = planning::loadMpcSettings(in.mpc_file);
+  const planning::MpcFile mpc_file = planning::loadMpcFile(in.mpc_file);
+  r.mpc = mpc_file.mpc;
   r.mpc.vmax_mps = in.vmax_mps;
-  r.emergency = planning::loadEmergencySettings(in.mpc_file, r.mpc.reinit_after_failures);
-  r.grip = planning::loadGripObserverSettings(in.mpc_file);
+  r.emergency = mpc_file.emergency;
+  r.grip = mpc_file.grip;
   track::TrackOptions opt;
   opt.safety_margin_m = std::isnan(in.track_margin_m) ? in.stack.track_margin_m : in.track_margin_m;
   r.world = loadWorld(in.track_file);

@@ -6,7 +6,11 @@
 namespace codrive::planning {
 
 EmergencySettings loadEmergencySettings(const std::string& path, int reinit_after_failures) {
-  core::YamlSection root(core::loadYamlFile(path), path, "");
+  return emergencySettingsFrom(core::loadYamlFile(path), path, reinit_after_failures);
+}
+
+EmergencySettings emergencySettingsFrom(const YAML::Node& doc, const std::string& path, int reinit_after_failures) {
+  core::YamlSection root(doc, path, "");
   EmergencySettings s;
   auto e = root.section("emergency");
   // a missing key is reported at the section's header, as the other configuration files do

@@ -6,6 +6,10 @@
 #include <limits>
 #include <string>
 
+namespace YAML {
+class Node;
+}
+
 namespace codrive::planning {
 
 /// No values of its own: loadEmergencySettings sets every field from the file (NaN and 0 until then).
@@ -43,5 +47,7 @@ struct EmergencySettings {
 /// Reads the emergency: section of an MPC settings file (the file's other sections are left to
 /// loadMpcSettings); reinit_after_failures is the MPC's, for the consistency check.
 EmergencySettings loadEmergencySettings(const std::string& path, int reinit_after_failures);
+/// The same from the file's parsed document (path names it in errors).
+EmergencySettings emergencySettingsFrom(const YAML::Node& doc, const std::string& path, int reinit_after_failures);
 
 }  // namespace codrive::planning

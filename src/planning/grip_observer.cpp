@@ -9,7 +9,11 @@
 namespace codrive::planning {
 
 GripCorrectionSettings loadGripObserverSettings(const std::string& path) {
-  core::YamlSection root(core::loadYamlFile(path), path, "");
+  return gripObserverSettingsFrom(core::loadYamlFile(path), path);
+}
+
+GripCorrectionSettings gripObserverSettingsFrom(const YAML::Node& doc, const std::string& path) {
+  core::YamlSection root(doc, path, "");
   auto g = root.section("grip_observer");
   GripObserverSettings common;
   common.enabled = true;  // the file holds the tuning; a stack switches it (config/stacks.yaml aids)

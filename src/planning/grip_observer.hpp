@@ -22,6 +22,10 @@
 #include "model/vehicle_params.hpp"
 #include "planning/tyre_grip_observer.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace codrive::planning {
 
 /// One direction's observer (config/mpc.yaml, grip_observer:); the defaults are "off".
@@ -49,6 +53,8 @@ struct GripCorrectionSettings {
 /// directions come enabled, the cautious start's factor apart: a stack switches them
 /// (config/stacks.yaml aids).
 GripCorrectionSettings loadGripObserverSettings(const std::string& path);
+/// The same from the file's parsed document (path names it in errors).
+GripCorrectionSettings gripObserverSettingsFrom(const YAML::Node& doc, const std::string& path);
 
 /// The combined acceleration the model's friction ellipse allows at body speed vx_mps with the
 /// vehicle's lambda: sum over the axles of lambda D F_N, over the mass [m/s^2].

@@ -6,8 +6,10 @@
 
 namespace codrive::planning {
 
-MpcSettings loadMpcSettings(const std::string& path) {
-  core::YamlSection root(core::loadYamlFile(path), path, "");
+MpcSettings loadMpcSettings(const std::string& path) { return mpcSettingsFrom(core::loadYamlFile(path), path); }
+
+MpcSettings mpcSettingsFrom(const YAML::Node& doc, const std::string& path) {
+  core::YamlSection root(doc, path, "");
   MpcSettings s;
   {
     auto h = root.section("horizon");

@@ -7,6 +7,10 @@
 #include "model/cost.hpp"
 #include "solver/sqp/sqp_solver.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace codrive::planning {
 
 /// The struct has no values of its own for what the file holds (NaN, 0): loadMpcSettings fills
@@ -53,5 +57,7 @@ struct MpcSettings {
 
 /// Reads config/mpc.yaml (InputError naming file, line and key on bad input).
 MpcSettings loadMpcSettings(const std::string& path);
+/// The same from the file's parsed document (path names it in errors).
+MpcSettings mpcSettingsFrom(const YAML::Node& doc, const std::string& path);
 
 }  // namespace codrive::planning
