@@ -26,10 +26,10 @@ nlohmann::json entry(const sim::RunSummary& s) {
 }  // namespace
 
 Comparison compare(const CompareOptions& o) {
-  announceTrack(o.run.tv);
+  const auto track = std::make_shared<const track::TrackFile>(announceTrack(o.run.tv));
   if (!o.out.empty()) report::ensureDirectory(o.out);
   Comparison c;
-  c.full.race = prepareRaceFrom(o.run);
+  c.full.race = prepareRaceFrom(o.run, "full", track);
   const sim::RaceSetup& race = c.full.race;
   c.tro = report::troJson(race.tro, race.line,
                           troSettingsJson(trackPath(o.run.tv), *race.track, race.track_options, vehiclePath(o.run.tv),
@@ -40,13 +40,13 @@ Comparison compare(const CompareOptions& o) {
     report::writeRacelineCsv(race.line, o.out + "/tro/raceline.csv");
     report::writeRacelineTum(race.line, o.out + "/tro/raceline_tum.csv");
     report::openOutput(o.out + "/tro/tro.json") << c.tro.dump(2) << '\n';
-    report::writeTrackFiles(*race.track, trackPath(o.run.tv), o.out + "/tro");
+    report::writeTrackFiles(*race.track, race.world.map, o.out + "/tro");
   }
   c.full.summary = runAndWrite(race, o.run, sim::PlantKind::kCar, under(o.out, "full"));
   // the paper's stack plans as the full one unless its tuning says otherwise: one TRO then
   c.paper.race = race;
   c.paper.race.stack = sim::loadStack(stacksConfigPath(o.run), "paper");
-  if (!sim::plansAlike(c.paper.race.stack, race.stack)) c.paper.race = prepareRaceFrom(o.run, "paper");
+  if (!sim::plansAlike(c.paper.race.stack, race.stack)) c.paper.race = prepareRaceFrom(o.run, "paper", track);
   c.paper.summary = runAndWrite(c.paper.race, o.run, sim::PlantKind::kCar, under(o.out, "paper"));
   // the baseline cannot optimise torque vectoring: its line comes from TRO without M_tv
   c.baseline.race = prepareRaceFrom(o.run, "baseline");

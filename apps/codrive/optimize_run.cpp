@@ -20,12 +20,12 @@ void addOptimizeOptions(CLI::App* sub, OptimizeOptions& o) {
 }
 
 Optimization optimize(const OptimizeOptions& o) {
-  announceTrack(o.tv);
+  const track::TrackFile file = announceTrack(o.tv);
   const model::VehicleParams vehicle = loadVehicleFrom(o.tv);
   const track::TrackOptions track_options = trackOptionsFrom(o.tv);
-  std::optional<track::ConeMap> cones;  // for the line's clearance to them
+  const std::optional<track::ConeMap>& cones = file.cones;  // for the line's clearance to them
   Optimization r;
-  r.track = std::make_shared<const track::ReferencePath>(track::loadTrack(trackPath(o.tv), track_options, &cones));
+  r.track = std::make_shared<const track::ReferencePath>(track::buildTrack(file, track_options));
   const track::ReferencePath& track = *r.track;
   if (o.ds_m * 8.0 > track.length()) throw InputError("", 0, "--ds is too large for a track of " + std::to_string(track.length()) + " m");
   const bool write = !o.out.empty();
@@ -64,7 +64,7 @@ Optimization optimize(const OptimizeOptions& o) {
                                &*r.accuracy, sections);
   if (write) {
     report::openOutput(o.out + "/tro.json") << r.tro_json.dump(2) << '\n';
-    report::writeTrackFiles(track, trackPath(o.tv), o.out);
+    report::writeTrackFiles(track, cones, o.out);
   }
   return r;
 }

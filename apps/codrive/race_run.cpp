@@ -51,9 +51,11 @@ std::string stacksConfigPath(const RunOptions& o) {
 }
 std::string mapPath(const RunOptions& o) { return o.map_file.empty() ? "" : resolveTrackArgument(o.map_file); }
 
-sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack) {
+sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack,
+                               std::shared_ptr<const track::TrackFile> track) {
   sim::RaceInputs in;
   in.track_file = trackPath(o.tv);
+  in.track_data = std::move(track);
   in.map_file = mapPath(o);
   in.vehicle_file = vehiclePath(o.tv);
   in.mpc_file = mpcConfigPath(o);
@@ -97,7 +99,7 @@ sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, sim
   report::writeMpcStepsCsv(s, dir + "/mpc_steps.csv");
   // what the report draws the run against: the line it tracked and the track's real edges
   report::writeRacelineCsv(race.line, dir + "/raceline.csv");
-  report::writeTrackFiles(*race.track, trackPath(o.tv), dir);
+  report::writeTrackFiles(*race.track, race.world.map, dir);
   return s;
 }
 

@@ -43,7 +43,9 @@ std::string stacksConfigPath(const RunOptions& o);
 std::string mapPath(const RunOptions& o);
 /// TRO and everything the runs need for the stack of that name (config/stacks.yaml, or an
 /// ablation "<stack>-<aid>"); an unknown name is an InputError naming the file's stacks.
-sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack = "full");
+/// track: the --track file as announceTrack read it (read again when null).
+sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack = "full",
+                               std::shared_ptr<const track::TrackFile> track = nullptr);
 /// Runs one stack on one plant and, given a DIR ("": nothing written), writes DIR/summary.json,
 /// log.csv, mpc_steps.csv, and for the report raceline.csv (the line it tracked), track.csv and
 /// cones.csv.

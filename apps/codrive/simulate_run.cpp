@@ -16,8 +16,8 @@ void addSimulateOptions(CLI::App* sub, SimulateOptions& o) {
 }
 
 StackRun simulate(const SimulateOptions& o) {
-  announceTrack(o.run.tv);
-  StackRun r{prepareRaceFrom(o.run, o.stack), {}};
+  const auto track = std::make_shared<const track::TrackFile>(announceTrack(o.run.tv));
+  StackRun r{prepareRaceFrom(o.run, o.stack, track), {}};
   r.summary = runAndWrite(r.race, o.run, o.plant, o.out);
   if (!o.out.empty()) writeReportOf(o.out);
   return r;

@@ -30,15 +30,18 @@ void addTrackVehicleOptions(CLI::App* sub, TrackVehicleOptions& o, bool stack_ma
 
 std::string trackPath(const TrackVehicleOptions& o) { return resolveTrackArgument(o.track_file); }
 
-std::string announceTrack(const TrackVehicleOptions& o) {
+track::TrackFile announceTrack(const TrackVehicleOptions& o) {
   const std::string path = trackPath(o);
-  const std::string note = track::skippedConesNote(track::inspectTrackFile(path));
-  if (!note.empty()) std::cerr << "codrive: note: " << note << "\n";
+  track::TrackFile file = track::readTrackFile(path);
+  if (file.cones) {
+    const std::string note = track::skippedConesNote({path, track::detectTrackFormat(file.text), file.cones->skipped});
+    if (!note.empty()) std::cerr << "codrive: note: " << note << "\n";
+  }
   // What the builder changes of the track at the commands' margin (a width clipped in a hairpin).
-  const track::ReferencePath built = track::loadTrack(path, trackOptionsFrom(o));
+  const track::ReferencePath built = track::buildTrack(file, trackOptionsFrom(o));
   for (const std::string& n : built.notes())
     std::cerr << "codrive: note: " << path << ": " << n << "\n";
-  return path;
+  return file;
 }
 
 track::TrackOptions trackOptionsFrom(const TrackVehicleOptions& o) {

@@ -26,7 +26,7 @@ std::string trackPath(const TrackVehicleOptions& o);
 /// Checks the track file and says once on stderr which of its cones mark no boundary (one
 /// line) and what building the track at the options' margin changes of it (one line each,
 /// ReferencePath::notes); the commands call it first. Returns trackPath(o).
-std::string announceTrack(const TrackVehicleOptions& o);
+track::TrackFile announceTrack(const TrackVehicleOptions& o);
 track::TrackOptions trackOptionsFrom(const TrackVehicleOptions& o);
 model::VehicleParams loadVehicleFrom(const TrackVehicleOptions& o);
 std::string vehiclePath(const TrackVehicleOptions& o);

@@ -10,13 +10,15 @@ namespace codrive::sim {
 
 namespace {
 
-/// The track the stack plans on: its map, with a mapping run's errors when asked.
-track::ReferencePath stackTrack(const RaceInputs& in, const track::TrackOptions& opt) {
-  const std::string& file = in.map_file.empty() ? in.track_file : in.map_file;
-  if (!in.map_errors.any()) return track::loadTrack(file, opt);
-  const auto map = track::readConeMapFile(file);
-  if (!map) throw InputError(file, 0, "map errors (" + in.map_errors.describe() + ") need a cone map, not a centre line");
-  return track::trackFromCones(track::perturbConeMap(*map, in.map_errors, in.map_seed), opt);
+/// The track the stack plans on: its map (the world's file unless told otherwise), with a
+/// mapping run's errors when asked.
+track::ReferencePath stackTrack(const RaceInputs& in, const track::TrackFile& world_file, const track::TrackOptions& opt) {
+  const track::TrackFile map_file = in.map_file.empty() ? track::TrackFile{} : track::readTrackFile(in.map_file);
+  const track::TrackFile& file = in.map_file.empty() ? world_file : map_file;
+  if (!in.map_errors.any()) return track::buildTrack(file, opt);
+  if (!file.cones)
+    throw InputError(file.text.path, 0, "map errors (" + in.map_errors.describe() + ") need a cone map, not a centre line");
+  return track::trackFromCones(track::perturbConeMap(*file.cones, in.map_errors, in.map_seed), opt);
 }
 
 }  // namespace
@@ -34,8 +36,12 @@ RaceSetup prepareRace(const RaceInputs& in) {
   r.grip = mpc_file.grip;
   track::TrackOptions opt;
   opt.safety_margin_m = std::isnan(in.track_margin_m) ? in.stack.track_margin_m : in.track_margin_m;
-  r.world = loadWorld(in.track_file);
-  r.track = std::make_shared<const track::ReferencePath>(stackTrack(in, opt));
+  // read once: the world and, unless told otherwise, the stack's map
+  const std::shared_ptr<const track::TrackFile> world_data =
+      in.track_data ? in.track_data : std::make_shared<const track::TrackFile>(track::readTrackFile(in.track_file));
+  const track::TrackFile& world_file = *world_data;
+  r.world = worldOf(world_file);
+  r.track = std::make_shared<const track::ReferencePath>(stackTrack(in, world_file, opt));
   r.track_name = r.track->name();
   r.track_margin_m = opt.safety_margin_m;
   r.track_options = opt;

@@ -23,6 +23,8 @@ inline constexpr double kTroDs_m = 0.5;
 
 struct RaceInputs {
   std::string track_file;  ///< the world: the true track and its cones
+  /// track_file as the caller read it (read here when null).
+  std::shared_ptr<const track::TrackFile> track_data;
   /// The map the stack plans on ("": the track file itself), e.g. a mapping run's.
   std::string map_file;
   /// Errors of a mapping run put on the stack's map (a cone map), reproducible from map_seed.

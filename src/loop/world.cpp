@@ -2,14 +2,17 @@
 
 namespace codrive::sim {
 
-World loadWorld(const std::string& track_file) {
+World loadWorld(const std::string& track_file) { return worldOf(track::readTrackFile(track_file)); }
+
+World worldOf(const track::TrackFile& file) {
   World w;
   track::TrackOptions exact;
   exact.safety_margin_m = 0.0;
-  std::optional<track::ConeMap> map;
-  w.track = std::make_shared<const track::ReferencePath>(track::loadTrack(track_file, exact, &map));
+  w.track = std::make_shared<const track::ReferencePath>(track::buildTrack(file, exact));
   w.name = w.track->name();
-  w.cones = std::make_shared<const track::ConeIndex>(map ? track::worldCones(*map) : std::vector<track::WorldCone>{});
+  w.cones = std::make_shared<const track::ConeIndex>(file.cones ? track::worldCones(*file.cones)
+                                                                : std::vector<track::WorldCone>{});
+  w.map = file.cones;
   return w;
 }
 

@@ -3,6 +3,7 @@
 // it, laps are timed and the car is scored on it; the stack plans on its own map of it
 // (RaceSetup::track), which a mapping run may have got wrong.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "track/body_clearance.hpp"
@@ -16,9 +17,13 @@ struct World {
   std::shared_ptr<const track::ReferencePath> track;
   /// Every cone on the ground (both boundaries and the orange ones); none for a centre line.
   std::shared_ptr<const track::ConeIndex> cones;
+  /// The cone map as the file has it (nullopt for a centre line), for the report's drawing.
+  std::optional<track::ConeMap> map;
 };
 
 /// The world of a track file. Bad input -> InputError.
 World loadWorld(const std::string& track_file);
+/// The same of a file already read.
+World worldOf(const track::TrackFile& file);
 
 }  // namespace codrive::sim

@@ -24,11 +24,7 @@ void writeTrackCsv(const track::ReferencePath& track, const std::string& path) {
   }
 }
 
-bool writeConesCsv(const std::string& track_file, const std::string& path) {
-  const track::TextFile file = track::readTextFile(track_file);
-  const track::TrackFormat format = track::detectTrackFormat(file);
-  if (format == track::TrackFormat::kCentreLineCsv) return false;
-  const track::ConeMap cones = format == track::TrackFormat::kConeCsv ? track::readConeCsv(file) : track::readConeYaml(file);
+void writeConesCsv(const track::ConeMap& cones, const std::string& path) {
   std::ofstream out = openOutput(path);
   out.precision(6);
   out << "tag,x_m,y_m\n";
@@ -39,13 +35,14 @@ bool writeConesCsv(const std::string& track_file, const std::string& path) {
   put("blue", cones.left);
   put("yellow", cones.right);
   put("big_orange", cones.big_orange);
-  return true;
 }
 
-void writeTrackFiles(const track::ReferencePath& track, const std::string& track_file, const std::string& dir) {
+void writeTrackFiles(const track::ReferencePath& track, const std::optional<track::ConeMap>& cones,
+                     const std::string& dir) {
   writeTrackCsv(track, dir + "/track.csv");
   // a stale cones.csv from an earlier run on a cone map would draw the wrong cones
-  if (!writeConesCsv(track_file, dir + "/cones.csv")) std::filesystem::remove(dir + "/cones.csv");
+  if (cones) writeConesCsv(*cones, dir + "/cones.csv");
+  else std::filesystem::remove(dir + "/cones.csv");
 }
 
 }  // namespace codrive::report

@@ -23,13 +23,24 @@ std::optional<ConeMap> coneMapOf(const TextFile& file) {
 
 }  // namespace
 
+TrackFile readTrackFile(const std::string& path) {
+  TrackFile f;
+  f.text = readTextFile(path);
+  f.cones = coneMapOf(f.text);
+  return f;
+}
+
+ReferencePath buildTrack(const TrackFile& file, const TrackOptions& options) {
+  checkOptions(options);
+  return file.cones ? buildReferencePath(centreLineFromCones(*file.cones, options), options)
+                    : buildReferencePath(readCentreLineCsv(file.text), options);
+}
+
 ReferencePath loadTrack(const std::string& path, const TrackOptions& options, std::optional<ConeMap>* cones) {
   checkOptions(options);
-  const TextFile file = readTextFile(path);
-  std::optional<ConeMap> map = coneMapOf(file);
-  ReferencePath track = map ? buildReferencePath(centreLineFromCones(*map, options), options)
-                            : buildReferencePath(readCentreLineCsv(file), options);
-  if (cones) *cones = std::move(map);
+  TrackFile file = readTrackFile(path);
+  ReferencePath track = buildTrack(file, options);
+  if (cones) *cones = std::move(file.cones);
   return track;
 }
 

@@ -12,6 +12,7 @@
 #include "track/cone_map.hpp"
 #include "track/cone_map_repair.hpp"
 #include "track/frenet_pose.hpp"
+#include "track/text_input.hpp"
 #include "track/track_options.hpp"
 
 namespace codrive::track {
@@ -80,6 +81,16 @@ class ReferencePath {
 /// caller that needs the cones too reads the file once.
 ReferencePath loadTrack(const std::string& path, const TrackOptions& options = {},
                         std::optional<ConeMap>* cones = nullptr);
+
+/// A track file read once: its text, and its cone map when it is one (as read, before any
+/// repair). Bad input -> codrive::InputError as loadTrack.
+struct TrackFile {
+  TextFile text;
+  std::optional<ConeMap> cones;
+};
+TrackFile readTrackFile(const std::string& path);
+/// The track of a file read once (loadTrack of its path, without reading it again).
+ReferencePath buildTrack(const TrackFile& file, const TrackOptions& options = {});
 
 /// The cone map of a track file, as read (before any repair); nullopt for a centre-line file.
 /// Bad input -> codrive::InputError as loadTrack.
