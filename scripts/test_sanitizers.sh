@@ -16,7 +16,8 @@
 # (IdentifiedPlants.*) and the identification's many-seed statistics (IdentifyWithEstimator's
 # triple-noise and coverage tests: 23 fits; the three-seed test keeps the same code). They drive the same code as the tests
 # kept, for minutes instead of seconds (scripts/test.sh runs them without sanitizers). So are the
-# laps on mapping-run maps and the scoring's two drives: real-time MPC, which the sanitizers slow
+# laps on mapping-run maps (and the TRO on a hundred of them, minutes under the sanitizers) and the
+# scoring's two drives: real-time MPC, which the sanitizers slow
 # past its budget (the scoring's own checks stay, in its off-course test).
 set -euo pipefail
 cd "$(dirname "$0")/.."
