@@ -23,23 +23,16 @@ std::vector<double> linksOf(const std::vector<Cone>& loop) {
   return links;
 }
 
-/// The file order, when it is one: a mapping run lists most cones in driving order, may miss a
-/// few (long links) and add a few out of place (cones far from both their list neighbours).
-/// Those are put where they lengthen the loop least; nullopt when the order is no loop.
-std::optional<std::vector<Cone>> fileOrder(const std::vector<Cone>& cones) {
-  const std::size_t n = cones.size();
-  const std::size_t few = std::max<std::size_t>(3, n / 10);
-  const double median_link = median(linksOf(cones));
-  const double long_link = kLongLink * median_link;
-  // out of place: far from both list neighbours and a detour between them (a cone between two
-  // gaps lies on the way). Two strays near each other may hide each other (the second on the
-  // way from the first back to the loop): the test is repeated on what is left.
-  std::vector<Cone> rest = cones, strays;
+/// Moves the cones out of place from rest to strays: far from both list neighbours and a detour
+/// between them (a cone between two gaps lies on the way), one cone or up to three listed
+/// together (colour errors of one place). Two strays near each other may hide each other (the
+/// second on the way from the first back to the loop): the test is repeated on what is left.
+void takeStrays(std::vector<Cone>& rest, std::vector<Cone>& strays, std::size_t few, double median_link,
+                double long_link) {
   for (bool found = true; found && strays.size() <= few && rest.size() >= 3;) {
     found = false;
     const std::size_t m = rest.size();
     const std::vector<double> links = linksOf(rest);
-    // one cone, or up to three listed together (colour errors of one place)
     std::vector<bool> stray(m, false);
     for (std::size_t run = 1; run <= 3 && m > run + 3; ++run)
       for (std::size_t i = 0; i < m; ++i) {
@@ -58,12 +51,16 @@ std::optional<std::vector<Cone>> fileOrder(const std::vector<Cone>& cones) {
     }
     rest = std::move(kept);
   }
-  // a stray near one of its list's neighbours (a colour error appended next to a gap) makes the
-  // loop cross itself: of the cones ending the two crossing links, the one whose removal
-  // shortens the loop most is out of place
+}
+
+/// A stray near one of its list's neighbours (a colour error appended next to a gap) makes the
+/// loop cross itself: of the cones ending the two crossing links, the one whose removal shortens
+/// the loop most is out of place, if it is off the way and far from a list neighbour.
+void takeCrossingStrays(std::vector<Cone>& rest, std::vector<Cone>& strays, std::size_t few, double median_link,
+                        double long_link) {
   while (strays.size() <= few && rest.size() > 3) {
     const auto hit = findSelfIntersection(positions(rest));
-    if (!hit) break;
+    if (!hit) return;
     const std::size_t m = rest.size();
     auto detour = [&](std::size_t i) {
       const Eigen::Vector2d& prev = rest[(i + m - 1) % m].position;
@@ -73,13 +70,25 @@ std::optional<std::vector<Cone>> fileOrder(const std::vector<Cone>& cones) {
     std::size_t worst = hit->first;
     for (std::size_t i : {hit->first, (hit->first + 1) % m, hit->second, (hit->second + 1) % m})
       if (detour(i) > detour(worst)) worst = i;
-    // only a cone off the way and far from a list neighbour; else the order is no loop
     const double far_m = std::max((rest[worst].position - rest[(worst + m - 1) % m].position).norm(),
                                   (rest[(worst + 1) % m].position - rest[worst].position).norm());
-    if (!(detour(worst) > 2.0 * median_link && far_m > long_link)) break;
+    if (!(detour(worst) > 2.0 * median_link && far_m > long_link)) return;  // no stray: the order is no loop
     strays.push_back(rest[worst]);
     rest.erase(rest.begin() + static_cast<long>(worst));
   }
+}
+
+/// The file order, when it is one: a mapping run lists most cones in driving order, may miss a
+/// few (long links) and add a few out of place (cones far from both their list neighbours).
+/// Those are put where they lengthen the loop least; nullopt when the order is no loop.
+std::optional<std::vector<Cone>> fileOrder(const std::vector<Cone>& cones) {
+  const std::size_t n = cones.size();
+  const std::size_t few = std::max<std::size_t>(3, n / 10);
+  const double median_link = median(linksOf(cones));
+  const double long_link = kLongLink * median_link;
+  std::vector<Cone> rest = cones, strays;
+  takeStrays(rest, strays, few, median_link, long_link);
+  takeCrossingStrays(rest, strays, few, median_link, long_link);
   if (strays.size() > few || rest.size() < 3) return std::nullopt;
   const std::vector<double> rest_links = linksOf(rest);
   if (static_cast<std::size_t>(std::count_if(rest_links.begin(), rest_links.end(),
