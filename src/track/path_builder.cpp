@@ -82,14 +82,15 @@ double marginAt(double width_m, const TrackOptions& o) {
 }
 
 /// One note per stretch of samples where the margin gave way, at its narrowest sample.
-void noteNarrowStretches(const RawTrack& raw, const TrackOptions& o, const Locator& at, std::vector<std::string>& notes) {
-  const std::size_t n = raw.centre.size();
+void noteNarrowStretches(const RawTrack& raw, const TrackOptions& o, const Locator& at, Samples& s) {
+  const std::size_t n = s.margin.size();
   std::vector<bool> narrow(n);
-  for (std::size_t i = 0; i < n; ++i) narrow[i] = marginAt(raw.width_left_m[i] + raw.width_right_m[i], o) < o.safety_margin_m;
+  for (std::size_t i = 0; i < n; ++i) narrow[i] = s.margin[i] < o.safety_margin_m;
   if (std::all_of(narrow.begin(), narrow.end(), [](bool b) { return b; })) {
-    notes.push_back("the whole track is narrower than " + fmt(o.narrow_track_width_m) + " m: the safety margin gives way");
+    s.notes.push_back("the whole track is narrower than " + fmt(o.narrow_track_width_m) + " m: the safety margin gives way");
     return;
   }
+  auto width = [&](std::size_t i) { return raw.width_left_m[s.source[i]] + raw.width_right_m[s.source[i]]; };
   std::size_t first = 0;  // start the walk after a wide sample so that no stretch wraps
   while (narrow[first]) ++first;
   for (std::size_t k = 1; k <= n; ++k) {
@@ -97,11 +98,10 @@ void noteNarrowStretches(const RawTrack& raw, const TrackOptions& o, const Locat
     if (!narrow[i]) continue;
     std::size_t worst = i, count = 0;
     for (; narrow[i]; i = (i + 1) % n, ++k, ++count)
-      if (raw.width_left_m[i] + raw.width_right_m[i] < raw.width_left_m[worst] + raw.width_right_m[worst]) worst = i;
-    const double w = raw.width_left_m[worst] + raw.width_right_m[worst];
-    notes.push_back("the track is " + fixed(w, 2) + " m wide near the " + at.point(worst) + ", narrower than " +
-                    fmt(o.narrow_track_width_m) + " m: the safety margin gives way to " + fixed(marginAt(w, o), 2) +
-                    " m there (" + std::to_string(count) + " samples)");
+      if (width(i) < width(worst)) worst = i;
+    s.notes.push_back("the track is " + fixed(width(worst), 2) + " m wide near the " + at.point(s.source[worst]) +
+                      ", narrower than " + fmt(o.narrow_track_width_m) + " m: the safety margin gives way to " +
+                      fixed(s.margin[worst], 2) + " m there (" + std::to_string(count) + " samples)");
   }
 }
 
@@ -163,7 +163,7 @@ Samples checkedSamples(const RawTrack& raw, const TrackOptions& options, const L
     at.fail(hit->second, "centre line crosses itself: the segment after the " +
                              at.point(hit->second) + " crosses the one after the " +
                              at.point(hit->first));
-  noteNarrowStretches(raw, options, at, s.notes);
+  noteNarrowStretches(raw, options, at, s);
   return s;
 }
 
@@ -437,15 +437,9 @@ ReferencePath buildReferencePath(const RawTrack& raw, const TrackOptions& option
     const std::vector<std::string> notes = clipNotes(clips, grid, options, at, where);
     const bool left = std::any_of(clips.begin(), clips.end(), [](const InnerWidthClip& c) { return c.left; });
     const bool right = std::any_of(clips.begin(), clips.end(), [](const InnerWidthClip& c) { return !c.left; });
-    ReferencePath clipped(raw.name, centre.x, centre.y,
-                          left ? core::PeriodicSpline::interpolate(grid, profile.left_m, final_length) : path.width_left_,
-                          right ? core::PeriodicSpline::interpolate(grid, profile.right_m, final_length) : path.width_right_);
-    clipped.map_report_ = raw.map;
-    clipped.constant_margin_m_ = path.constant_margin_m_;
-    clipped.margin_ = path.margin_;
-    clipped.notes_ = samples.notes;
-    clipped.notes_.insert(clipped.notes_.end(), notes.begin(), notes.end());
-    path = std::move(clipped);
+    if (left) path.width_left_ = core::PeriodicSpline::interpolate(grid, profile.left_m, final_length);
+    if (right) path.width_right_ = core::PeriodicSpline::interpolate(grid, profile.right_m, final_length);
+    path.notes_.insert(path.notes_.end(), notes.begin(), notes.end());
   }
   checkFinished(path, grid, where);
   return path;

@@ -45,6 +45,13 @@ TrackOptions noMargin() {
   return o;
 }
 
+/// The repaired track's left widths are the exact map's, metre by metre (within 5 cm).
+void expectLeftWidthsOf(const ReferencePath& exact, const ReferencePath& path) {
+  for (double s = 0.0; s < path.length(); s += 1.0)
+    EXPECT_NEAR(path.widthLeft(s), exact.widthLeft(exact.project(path.position(s).x(), path.position(s).y()).s_m), 0.05)
+        << "s = " << s;
+}
+
 TEST(MapRepair, ConesSeenTwiceAreMergedAndSaid) {
   ConeMap m = ring();
   const ReferencePath exact = trackFromCones(m, noMargin());
@@ -80,9 +87,7 @@ TEST(MapRepair, AConeOfTheWrongColourBoundsTheSideItStandsOn) {
       if (note.find("(line " + std::to_string(line) + ")") != std::string::npos && note.find("colour is wrong") != std::string::npos)
         named.insert(line);
   EXPECT_EQ(named.size(), 2u);
-  for (double s = 0.0; s < path.length(); s += 1.0) {
-    EXPECT_NEAR(path.widthLeft(s), exact.widthLeft(exact.project(path.position(s).x(), path.position(s).y()).s_m), 0.05);
-  }
+  expectLeftWidthsOf(exact, path);
 }
 
 TEST(MapRepair, TwoConesOfTheWrongColourListedTogetherAreBothFound) {
@@ -97,8 +102,7 @@ TEST(MapRepair, TwoConesOfTheWrongColourListedTogetherAreBothFound) {
   const MapReport& r = *path.mapReport();
   EXPECT_EQ(r.resided, 2);
   EXPECT_EQ(r.skipped, 0);
-  for (double s = 0.0; s < path.length(); s += 1.0)
-    EXPECT_NEAR(path.widthLeft(s), exact.widthLeft(exact.project(path.position(s).x(), path.position(s).y()).s_m), 0.05);
+  expectLeftWidthsOf(exact, path);
 }
 
 TEST(MapRepair, AGapWhereBothSidesMissConesIsNoWiderThanAtItsCones) {
