@@ -26,7 +26,7 @@ nlohmann::json entry(const sim::RunSummary& s) {
 }  // namespace
 
 Comparison compare(const CompareOptions& o) {
-  const auto track = std::make_shared<const track::TrackFile>(announceTrack(o.run.tv));
+  const auto track = std::make_shared<const track::TrackFile>(announceTrack(o.run.tv).file);
   if (!o.out.empty()) report::ensureDirectory(o.out);
   Comparison c;
   c.full.race = prepareRaceFrom(o.run, "full", track);

@@ -20,12 +20,12 @@ void addOptimizeOptions(CLI::App* sub, OptimizeOptions& o) {
 }
 
 Optimization optimize(const OptimizeOptions& o) {
-  const track::TrackFile file = announceTrack(o.tv);
+  AnnouncedTrack announced = announceTrack(o.tv);
   const model::VehicleParams vehicle = loadVehicleFrom(o.tv);
   const track::TrackOptions track_options = trackOptionsFrom(o.tv);
-  const std::optional<track::ConeMap>& cones = file.cones;  // for the line's clearance to them
+  const std::optional<track::ConeMap>& cones = announced.file.cones;  // for the line's clearance to them
   Optimization r;
-  r.track = std::make_shared<const track::ReferencePath>(track::buildTrack(file, track_options));
+  r.track = std::make_shared<const track::ReferencePath>(std::move(announced.track));
   const track::ReferencePath& track = *r.track;
   if (o.ds_m * 8.0 > track.length()) throw InputError("", 0, "--ds is too large for a track of " + std::to_string(track.length()) + " m");
   const bool write = !o.out.empty();

@@ -16,7 +16,7 @@ void addSimulateOptions(CLI::App* sub, SimulateOptions& o) {
 }
 
 StackRun simulate(const SimulateOptions& o) {
-  const auto track = std::make_shared<const track::TrackFile>(announceTrack(o.run.tv));
+  const auto track = std::make_shared<const track::TrackFile>(announceTrack(o.run.tv).file);
   StackRun r{prepareRaceFrom(o.run, o.stack, track), {}};
   r.summary = runAndWrite(r.race, o.run, o.plant, o.out);
   if (!o.out.empty()) writeReportOf(o.out);

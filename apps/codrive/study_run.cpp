@@ -110,7 +110,7 @@ nlohmann::json runStudyFrom(const StudyRunOptions& o, const study::StudyProgress
   if (o.laps < 1) throw InputError("", 0, "study: --laps L (L >= 1) is required");
   if (o.keep_runs && o.out.empty()) throw InputError("", 0, "study: --keep-runs needs --out DIR");
   study::StudyOptions s;
-  s.track_file = announceTrack(o.tv).text.path;
+  s.track_file = announceTrack(o.tv).file.text.path;
   s.vehicle_file = vehiclePath(o.tv);
   s.mpc_file = o.mpc_file.empty() ? dataPath("config/mpc.yaml") : o.mpc_file;
   s.llc_file = o.llc_file.empty() ? dataPath("config/llc.yaml") : o.llc_file;

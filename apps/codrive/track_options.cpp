@@ -30,18 +30,16 @@ void addTrackVehicleOptions(CLI::App* sub, TrackVehicleOptions& o, bool stack_ma
 
 std::string trackPath(const TrackVehicleOptions& o) { return resolveTrackArgument(o.track_file); }
 
-track::TrackFile announceTrack(const TrackVehicleOptions& o) {
+AnnouncedTrack announceTrack(const TrackVehicleOptions& o) {
   const std::string path = trackPath(o);
   track::TrackFile file = track::readTrackFile(path);
-  if (file.cones) {
-    const std::string note = track::skippedConesNote({path, track::detectTrackFormat(file.text), file.cones->skipped});
-    if (!note.empty()) std::cerr << "codrive: note: " << note << "\n";
-  }
+  const std::string note = track::skippedConesNote(track::inspectTrackFile(file));
+  if (!note.empty()) std::cerr << "codrive: note: " << note << "\n";
   // What the builder changes of the track at the commands' margin (a width clipped in a hairpin).
-  const track::ReferencePath built = track::buildTrack(file, trackOptionsFrom(o));
+  track::ReferencePath built = track::buildTrack(file, trackOptionsFrom(o));
   for (const std::string& n : built.notes())
     std::cerr << "codrive: note: " << path << ": " << n << "\n";
-  return file;
+  return {std::move(file), std::move(built)};
 }
 
 track::TrackOptions trackOptionsFrom(const TrackVehicleOptions& o) {

@@ -26,7 +26,13 @@ std::string trackPath(const TrackVehicleOptions& o);
 /// Checks the track file and says once on stderr which of its cones mark no boundary (one
 /// line) and what building the track at the options' margin changes of it (one line each,
 /// ReferencePath::notes); the commands call it first. Returns trackPath(o).
-track::TrackFile announceTrack(const TrackVehicleOptions& o);
+/// The --track file as read and the track it makes at the commands' margin; their notes are said
+/// on stderr.
+struct AnnouncedTrack {
+  track::TrackFile file;
+  track::ReferencePath track;
+};
+AnnouncedTrack announceTrack(const TrackVehicleOptions& o);
 track::TrackOptions trackOptionsFrom(const TrackVehicleOptions& o);
 model::VehicleParams loadVehicleFrom(const TrackVehicleOptions& o);
 std::string vehiclePath(const TrackVehicleOptions& o);

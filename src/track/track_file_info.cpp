@@ -5,15 +5,16 @@
 namespace codrive::track {
 
 TrackFileInfo inspectTrackFile(const std::string& path) {
-  const TextFile file = readTextFile(path);
+  const TrackFile file = readTrackFile(path);
+  if (!file.cones) readCentreLineCsv(file.text);  // a centre line is checked as well
+  return inspectTrackFile(file);
+}
+
+TrackFileInfo inspectTrackFile(const TrackFile& file) {
   TrackFileInfo info;
-  info.path = path;
-  info.format = detectTrackFormat(file);
-  switch (info.format) {
-    case TrackFormat::kCentreLineCsv: readCentreLineCsv(file); break;
-    case TrackFormat::kConeCsv: info.skipped_cones = readConeCsv(file).skipped; break;
-    case TrackFormat::kConeYaml: info.skipped_cones = readConeYaml(file).skipped; break;
-  }
+  info.path = file.text.path;
+  info.format = detectTrackFormat(file.text);
+  if (file.cones) info.skipped_cones = file.cones->skipped;
   return info;
 }
 

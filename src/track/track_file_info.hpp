@@ -4,6 +4,7 @@
 #include <string>
 
 #include "track/cone_map.hpp"
+#include "track/reference_path.hpp"
 #include "track/track_format.hpp"
 
 namespace codrive::track {
@@ -16,6 +17,8 @@ struct TrackFileInfo {
 
 /// Reads and parses the file (bad input -> InputError as loadTrack).
 TrackFileInfo inspectTrackFile(const std::string& path);
+/// The same of a file already read.
+TrackFileInfo inspectTrackFile(const TrackFile& file);
 
 /// "cones" or "centre line".
 const char* trackKind(TrackFormat format);
