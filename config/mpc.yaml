@@ -113,6 +113,10 @@ emergency:              # the safety layer: when it takes MPC-Curv's place, and 
                             # from the estimate, so a car that cannot follow its plans shows against an
                             # older one; at 0.2 s a stuck rack or a patch of low grip stays within the
                             # healthy spread, at 0.5 s it leaves it (the plans reach 1.5 s)
+  tracking_window_s: 0.1    # ... the plans made over this long then, the car held against the nearest
+                            # of them: the baseline's plans differ from tick to tick in tight corners
+                            # (0.5 m in n at 0.5 s ahead on FSI), a car that follows one of them
+                            # follows its plans; a stuck rack or a loss of grip is off them all
   tracking_n_m: 0.7         # |n| off that plan beyond this -> take over (far off its plan); the tuning
                             # runs reached 0.48 m
   tracking_mu_rad: 0.25     # or |mu| off it beyond this; the tuning runs reached 0.19 rad, a steering

@@ -14,10 +14,11 @@ EmergencySettings emergencySettingsFrom(const YAML::Node& doc, const std::string
   EmergencySettings s;
   auto e = root.section("emergency");
   // a missing key is reported at the section's header, as the other configuration files do
-  for (const char* key : {"enabled", "failed_ticks_1", "plan_max_age_s", "predicted_excess_m", "predicted_stages_1",
-                          "estimate_max_age_s", "estimate_jump_m", "tracking_lag_s", "tracking_n_m",
-                          "tracking_mu_rad", "tracking_leaving_n_m", "tracking_leaving_mu_rad", "continue_horizon_s", "decel_mps2", "grip_mps2", "lateral_accel_mps2",
-                          "stop_speed_mps", "horizon_s", "dt_s", "gain_n_radpm", "gain_mu_1"})
+  for (const char* key :
+       {"enabled", "failed_ticks_1", "plan_max_age_s", "predicted_excess_m", "predicted_stages_1",
+        "estimate_max_age_s", "estimate_jump_m", "tracking_lag_s", "tracking_window_s", "tracking_n_m",
+        "tracking_mu_rad", "tracking_leaving_n_m", "tracking_leaving_mu_rad", "continue_horizon_s", "decel_mps2",
+        "grip_mps2", "lateral_accel_mps2", "stop_speed_mps", "horizon_s", "dt_s", "gain_n_radpm", "gain_mu_1"})
     if (!e.has(key)) throw InputError(path, root.lineOf("emergency"), std::string("missing key 'emergency.") + key + "'");
   s.enabled = e.flag("enabled");
   s.failed_ticks = e.integer("failed_ticks_1", 1, 1000);
@@ -32,6 +33,7 @@ EmergencySettings emergencySettingsFrom(const YAML::Node& doc, const std::string
   s.estimate_max_age_s = e.number("estimate_max_age_s", 0.001, 10.0);
   s.estimate_jump_m = e.number("estimate_jump_m", 0.01, 100.0);
   s.tracking_lag_s = e.number("tracking_lag_s", 0.0, 1.5);
+  s.tracking_window_s = e.number("tracking_window_s", 0.0, 1.0);
   s.tracking_n_m = e.number("tracking_n_m", 0.01, 100.0);
   s.tracking_mu_rad = e.number("tracking_mu_rad", 0.001, 3.2);
   s.tracking_leaving_n_m = e.number("tracking_leaving_n_m", 0.01, 100.0);

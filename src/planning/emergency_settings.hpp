@@ -27,8 +27,9 @@ struct EmergencySettings {
   double estimate_max_age_s = kUnset;  ///< estimate's stamp older than this on the safety's clock -> take over
   double estimate_jump_m = kUnset;     ///< estimate this far from its own motion since the last -> take over
   // --- triggers: the car against its plan
-  double tracking_lag_s = kUnset;      ///< the car is judged against the plan made this long ago
-  double tracking_n_m = kUnset;        ///< |n| off that plan's pose at the estimate's time beyond this ...
+  double tracking_lag_s = kUnset;      ///< the car is judged against the plans made this long ago ...
+  double tracking_window_s = kUnset;   ///< ... over this long: against the nearest of them
+  double tracking_n_m = kUnset;        ///< |n| off those plans' poses at the estimate's time beyond this ...
   double tracking_mu_rad = kUnset;     ///< ... or |mu| off it beyond this: far off its plan, take over
   double tracking_leaving_n_m = kUnset;     ///< |n| or |mu| off it beyond these while the car's own
   double tracking_leaving_mu_rad = kUnset;  ///< motion leaves the track: take over if a stop runs less far

@@ -7,6 +7,7 @@ codrive_add_test(closed_loop_tests
   LIBS codrive_loop)
 codrive_add_test(emergency_tests
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/emergency_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/plan_history_test.cpp
   LIBS codrive_loop)
 codrive_add_test(estimate_log_tests
   SOURCES

@@ -1,6 +1,7 @@
 #include "loop/components/plan_history.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/angles.hpp"
 #include "core/time_bracket.hpp"
@@ -19,20 +20,21 @@ void PlanHistory::add(const PlanMessage& plan) {
   count_ = std::min(count_ + 1, slots_.size());
 }
 
-PlanOffset PlanHistory::offset(double made_by_s, double stamp_s, double n_m, double mu_rad) const {
-  // newest first: the first one made by then
-  for (std::size_t i = 1; i <= count_; ++i) {
+PlanOffset PlanHistory::offset(double made_from_s, double made_by_s, double stamp_s, double n_m, double mu_rad) const {
+  PlanOffset nearest;
+  for (std::size_t i = 1; i <= count_; ++i) {  // newest first
     const Slot& s = slots_[(next_ + slots_.size() - i) % slots_.size()];
     if (s.made_s > made_by_s + 1e-9) continue;
+    if (s.made_s < made_from_s - 1e-9) break;
     const core::TimeBracket b = core::bracket(s.t_s, stamp_s);
-    if (!b.valid) return {};
-    PlanOffset o;
-    o.valid = true;
-    o.n_m = n_m - b.at(s.n_m);
-    o.mu_rad = core::wrapAngle(mu_rad - b.at(s.mu_rad));
-    return o;
+    if (!b.valid) continue;
+    const double dn_m = n_m - b.at(s.n_m);
+    const double dmu_rad = core::wrapAngle(mu_rad - b.at(s.mu_rad));
+    if (!nearest.valid || std::abs(dn_m) < std::abs(nearest.n_m)) nearest.n_m = dn_m;
+    if (!nearest.valid || std::abs(dmu_rad) < std::abs(nearest.mu_rad)) nearest.mu_rad = dmu_rad;
+    nearest.valid = true;
   }
-  return {};
+  return nearest;
 }
 
 }  // namespace codrive::sim

@@ -23,9 +23,11 @@ class PlanHistory {
   explicit PlanHistory(std::size_t capacity = 64) : slots_(capacity) {}
 
   void add(const PlanMessage& plan);
-  /// The estimate (its stamp and pose) against the newest plan made at or before made_by_s, at
-  /// the stamp on the plan's own time axis; not valid when no kept plan is that old or covers it.
-  PlanOffset offset(double made_by_s, double stamp_s, double n_m, double mu_rad) const;
+  /// The estimate (its stamp and pose) against the plans made from made_from_s to made_by_s, at
+  /// the stamp on each plan's own time axis: the smallest offsets in n and in mu of any of them
+  /// (plans of a loose solver may differ from tick to tick; a car that follows one of them is
+  /// not off its plans). Not valid when no kept plan made then covers the stamp.
+  PlanOffset offset(double made_from_s, double made_by_s, double stamp_s, double n_m, double mu_rad) const;
 
  private:
   struct Slot {

@@ -93,23 +93,23 @@ TakeOver SafetyComponent::judge(double t_s, const VehicleState* est, bool fresh,
   // the car against the plan it was given (a car that cannot follow its plans: grip, steering,
   // a motor); the stop is judged from the estimated state: its heading to the track, its speed
   // and the stop's friction circle
-  if (fresh) {
-    const PlanOffset off = history_.offset(t_s - c.tracking_lag_s, watch_.trusted().t_s, n_m_, mu_rad_);
-    if (off.valid) {
-      const bool far_off = std::abs(off.n_m) > c.tracking_n_m || std::abs(off.mu_rad) > c.tracking_mu_rad;
-      const bool off_plan =
-          far_off || std::abs(off.n_m) > c.tracking_leaving_n_m || std::abs(off.mu_rad) > c.tracking_leaving_mu_rad;
-      if (off_plan) {
-        const double continuing_m = continuingExcess_m(watch_.trusted(), c.continue_horizon_s);
-        if (far_off || continuing_m > c.predicted_excess_m) {
-          emergency_.plan(t_s, *track_, s_m_, n_m_, mu_rad_, vx_mps_, &stop_poses_, grip_share_1_, braking_share_1_);
-          if (far_off || predictedExcess_m(stop_poses_, c.dt_s, c.horizon_s) < continuing_m)
-            return TakeOver::kDepartsFromPlan;
-        }
-      }
-    }
-  }
+  if (fresh && departing(t_s)) return TakeOver::kDepartsFromPlan;
   return TakeOver::kNone;
+}
+
+bool SafetyComponent::departing(double t_s) {
+  const planning::EmergencySettings& c = emergency_.settings();
+  const double made_by_s = t_s - c.tracking_lag_s;
+  const PlanOffset off =
+      history_.offset(made_by_s - c.tracking_window_s, made_by_s, watch_.trusted().t_s, n_m_, mu_rad_);
+  if (!off.valid) return false;
+  if (std::abs(off.n_m) > c.tracking_n_m || std::abs(off.mu_rad) > c.tracking_mu_rad) return true;  // far off
+  if (!(std::abs(off.n_m) > c.tracking_leaving_n_m || std::abs(off.mu_rad) > c.tracking_leaving_mu_rad)) return false;
+  // off its plans: leaving, where its own motion runs past the edge and a stop would not as far
+  const double continuing_m = continuingExcess_m(watch_.trusted(), c.continue_horizon_s);
+  if (!(continuing_m > c.predicted_excess_m)) return false;
+  emergency_.plan(t_s, *track_, s_m_, n_m_, mu_rad_, vx_mps_, &stop_poses_, grip_share_1_, braking_share_1_);
+  return predictedExcess_m(stop_poses_, c.dt_s, c.horizon_s) < continuing_m;
 }
 
 void SafetyComponent::step(double t_s) {

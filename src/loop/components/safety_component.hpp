@@ -11,8 +11,9 @@
 //     stop, predicted over the same time, would run it less far (mid-corner at speed a stop that
 //     must keep its lateral acceleration within its friction circle runs wider than the plan:
 //     no safety);
-//   - the car: its estimated pose is off the pose the plan made tracking_lag_s ago predicted for
-//     the estimate's stamp (the car does not do what it is planned to do) by more than
+//   - the car: its estimated pose is off the poses the plans made tracking_lag_s ago (over
+//     tracking_window_s) predicted for the estimate's stamp, off the nearest of them (the car
+//     does not do what it is planned to do), by more than
 //     tracking_n_m or tracking_mu_rad, or by more than tracking_leaving_n_m or
 //     tracking_leaving_mu_rad while its own motion held for continue_horizon_s (speed and yaw
 //     rate) runs the body more than predicted_excess_m past the edge and the stop from its
@@ -66,6 +67,9 @@ class SafetyComponent final : public Component {
  private:
   TakeOver judge(double t_s, const VehicleState* est, bool fresh, double jump_m, const PlanMessage* plan,
                  bool new_plan);
+  /// The car against the plans made tracking_lag_s ago, on a fresh estimate: far off them, or
+  /// off them and leaving the track where a stop would not.
+  bool departing(double t_s);
   void setPose(const VehicleState& x);
   double excessAt_m(const track::FrenetPose& f) const;
 
