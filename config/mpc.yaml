@@ -98,8 +98,7 @@ emergency:              # the safety layer: when it takes MPC-Curv's place, and 
   predicted_excess_m: 0.3   # body beyond the real edge in the plan's first stages -> take over (only
                             # from an estimated pose inside the track); the plan keeps the track margin
                             # (0.6 m by default) from the edges, so 0.9 m past its own bounds is no plan
-                            # to keep. Also the excess the car's own motion must reach for a car off its
-                            # plan to be leaving the track (tracking_leaving_*)
+                            # to keep
   predicted_stages_1: 12    # judged stages: 12 x 37.5 ms = 0.45 s, the near future a stop can still
                             # change; later stages are re-planned many times before they are reached
   estimate_max_age_s: 0.05  # estimate's stamp older than this on the safety's clock -> take over (its
@@ -122,13 +121,17 @@ emergency:              # the safety layer: when it takes MPC-Curv's place, and 
   tracking_mu_rad: 0.25     # or |mu| off it beyond this; the tuning runs reached 0.19 rad, a steering
                             # rack stuck at a corner's entry passes 0.25 rad about 1 s later
   tracking_leaving_n_m: 0.6     # |n| off it beyond this while the car's own motion over continue_horizon_s
-  tracking_leaving_mu_rad: 0.13 # runs the body more than predicted_excess_m past the edge, and the stop
+  tracking_leaving_mu_rad: 0.13 # runs the body more than tracking_leaving_excess_m past the edge, and the stop
                                 # runs it less far -> take over. The tuning runs reached 0.44 m and
                                 # 0.10 rad while their own motion would leave (a corner's exit held
                                 # straight); a 40 % loss of grip at a braking zone passes 0.13 rad
                                 # about 0.9 s after it
   continue_horizon_s: 0.5   # the car's own motion, speed and yaw rate held, for this long: where it goes
                             # unless it is steered; as long as the stop needs to turn the car's heading
+  tracking_leaving_excess_m: 1.0  # leaving: that motion runs the body this far past the edge. A yaw rate
+                            # held through a corner's entry overstates it: the baseline's healthy laps
+                            # reach 0.8 m (FSS 2019's last corners, 0.13 rad off its plans); at 40 %
+                            # less grip the car is off its plans and runs 2.0 m wide
   decel_mps2: 8.0           # braking on a straight: two thirds of grip_mps2, firm and regenerative only
   grip_mps2: 12.0           # combined a_x, a_y budget, sqrt(a_x^2 + a_y^2) <= it: the planning model's
                             # usable grip without downforce (lambda D g = 0.75 * 1.6 * 9.81 = 11.8),

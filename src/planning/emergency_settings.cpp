@@ -17,7 +17,8 @@ EmergencySettings emergencySettingsFrom(const YAML::Node& doc, const std::string
   for (const char* key :
        {"enabled", "failed_ticks_1", "plan_max_age_s", "predicted_excess_m", "predicted_stages_1",
         "estimate_max_age_s", "estimate_jump_m", "tracking_lag_s", "tracking_window_s", "tracking_n_m",
-        "tracking_mu_rad", "tracking_leaving_n_m", "tracking_leaving_mu_rad", "continue_horizon_s", "decel_mps2",
+        "tracking_mu_rad", "tracking_leaving_n_m", "tracking_leaving_mu_rad", "continue_horizon_s",
+        "tracking_leaving_excess_m", "decel_mps2",
         "grip_mps2", "lateral_accel_mps2", "stop_speed_mps", "horizon_s", "dt_s", "gain_n_radpm", "gain_mu_1"})
     if (!e.has(key)) throw InputError(path, root.lineOf("emergency"), std::string("missing key 'emergency.") + key + "'");
   s.enabled = e.flag("enabled");
@@ -43,6 +44,7 @@ EmergencySettings emergencySettingsFrom(const YAML::Node& doc, const std::string
                      "emergency.tracking_leaving_n_m and tracking_leaving_mu_rad must not exceed tracking_n_m and "
                      "tracking_mu_rad: a car off its plan and leaving the track is caught before one only off it");
   s.continue_horizon_s = e.number("continue_horizon_s", 0.01, 10.0);
+  s.tracking_leaving_excess_m = e.number("tracking_leaving_excess_m", 0.0, 10.0);
   s.decel_mps2 = e.number("decel_mps2", 0.5, 30.0);
   s.grip_mps2 = e.number("grip_mps2", 1.0, 50.0);
   s.lateral_accel_mps2 = e.number("lateral_accel_mps2", 0.5, 50.0);

@@ -34,6 +34,7 @@ struct EmergencySettings {
   double tracking_leaving_n_m = kUnset;     ///< |n| or |mu| off it beyond these while the car's own
   double tracking_leaving_mu_rad = kUnset;  ///< motion leaves the track: take over if a stop runs less far
   double continue_horizon_s = kUnset;  ///< how far the car's own motion is extrapolated (speed, yaw rate)
+  double tracking_leaving_excess_m = kUnset;  ///< ... and how far past the edge it must run the body
   // --- the stop
   double decel_mps2 = kUnset;          ///< braking on a straight (regenerative only)
   double grip_mps2 = kUnset;           ///< combined a_x, a_y budget (a friction circle)

@@ -107,7 +107,7 @@ bool SafetyComponent::departing(double t_s) {
   if (!(std::abs(off.n_m) > c.tracking_leaving_n_m || std::abs(off.mu_rad) > c.tracking_leaving_mu_rad)) return false;
   // off its plans: leaving, where its own motion runs past the edge and a stop would not as far
   const double continuing_m = continuingExcess_m(watch_.trusted(), c.continue_horizon_s);
-  if (!(continuing_m > c.predicted_excess_m)) return false;
+  if (!(continuing_m > c.tracking_leaving_excess_m)) return false;
   emergency_.plan(t_s, *track_, s_m_, n_m_, mu_rad_, vx_mps_, &stop_poses_, grip_share_1_, braking_share_1_);
   return predictedExcess_m(stop_poses_, c.dt_s, c.horizon_s) < continuing_m;
 }

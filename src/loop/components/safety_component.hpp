@@ -16,7 +16,7 @@
 //     does not do what it is planned to do), by more than
 //     tracking_n_m or tracking_mu_rad, or by more than tracking_leaving_n_m or
 //     tracking_leaving_mu_rad while its own motion held for continue_horizon_s (speed and yaw
-//     rate) runs the body more than predicted_excess_m past the edge and the stop from its
+//     rate) runs the body more than tracking_leaving_excess_m past the edge and the stop from its
 //     estimated state (its heading to the track, its speed, the friction circle) runs less far;
 //   - the estimate: it is not finite, its stamp is older than estimate_max_age_s on the
 //     safety's clock (it stopped coming), or it jumps more than estimate_jump_m away from its
