@@ -13,7 +13,10 @@ baseline:                  # the paper's baseline: no M_tv, the earlier LLC
   llc: baseline
   aids: {grip_observer: false, adaptive_delay_shift: false, yaw_gain_schedule: false, cautious_start: false}
   planning_grip_1: 1.0
-  track_margin_m: 0.6
+  track_margin_m: 0.65     # its steering lags its plans into hairpins (no M_tv to turn the car, no delay
+                           # compensation): nominal car, 10 laps of the 15 bundled Formula Student
+                           # track files, noise seeds 1-3: 0.6 m 35 of 45 runs on track without a
+                           # take-over, 0.65 m 42 (0.7 m: FSS 2019's centre-line file has no TRO line)
 
 paper:                     # the paper's full stack, exactly: fixed 60 ms delay shift, fixed yaw
   llc: paper               # gain 5000 N m s (config/llc.yaml full:), as tuned for the nominal car
