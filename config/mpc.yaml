@@ -114,7 +114,7 @@ emergency:              # the safety layer: when it takes MPC-Curv's place, and 
                             # healthy spread, at 0.5 s it leaves it (the plans reach 1.5 s)
   tracking_window_s: 0.1    # ... the plans made over this long then, the car held against the nearest
                             # of them: the baseline's plans differ from tick to tick in tight corners
-                            # (0.5 m in n at 0.5 s ahead on FSI), a car that follows one of them
+                            # (0.9 m in n at 0.5 s ahead on FSI), a car that follows one of them
                             # follows its plans; a stuck rack or a loss of grip is off them all
   tracking_n_m: 0.7         # |n| off that plan beyond this -> take over (far off its plan); the tuning
                             # runs reached 0.48 m
@@ -131,7 +131,8 @@ emergency:              # the safety layer: when it takes MPC-Curv's place, and 
   tracking_leaving_excess_m: 1.0  # leaving: that motion runs the body this far past the edge. A yaw rate
                             # held through a corner's entry overstates it: the baseline's healthy laps
                             # reach 0.8 m (FSS 2019's last corners, 0.13 rad off its plans); at 40 %
-                            # less grip the car is off its plans and runs 2.0 m wide
+                            # less grip the car is off its plans and runs 2.0 m wide. It costs catches
+                            # (docs/safety.md: on a tuning seed 29 of 58, at 0.3 m 44 with 2 false alarms)
   decel_mps2: 8.0           # braking on a straight: two thirds of grip_mps2, firm and regenerative only
   grip_mps2: 12.0           # combined a_x, a_y budget, sqrt(a_x^2 + a_y^2) <= it: the planning model's
                             # usable grip without downforce (lambda D g = 0.75 * 1.6 * 9.81 = 11.8),
