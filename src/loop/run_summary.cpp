@@ -46,23 +46,6 @@ void RunSummary::finalise() {
   mean_scored_lap_s = flying ? scored_sum / flying : 0.0;
 }
 
-bool RunSummary::stopAfterStep(const LapMonitor& monitor, int laps_wanted, double abort_excess_m, double t_s,
-                               double t_max_s) {
-  if (static_cast<int>(monitor.laps().size()) >= laps_wanted) {
-    completed = true;
-    return true;
-  }
-  if (monitor.excess() > abort_excess_m) {
-    failure = "the car left the track";
-    return true;
-  }
-  if (t_s > t_max_s) {
-    failure = "time limit reached before the laps were driven";
-    return true;
-  }
-  return false;
-}
-
 void RunSummary::close(const LapMonitor& monitor, std::vector<double> mpc_times_s, double sim_time, double wall_time) {
   laps = monitor.laps();
   for (LapRecord& l : laps) {

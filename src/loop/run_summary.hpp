@@ -149,9 +149,6 @@ struct RunSummary {
   /// each lap's cones hit, off-courses and scored time (from contacts, off_courses and scoring,
   /// set before), MPC timing, simulated and wall time; then finalise().
   void close(const LapMonitor& monitor, std::vector<double> mpc_times_s, double sim_time_s, double wall_time_s);
-  /// After each plant step: true when the run ends (all laps driven -> completed; body more than
-  /// abort_excess_m off the track or past t_max_s -> failure says why).
-  bool stopAfterStep(const LapMonitor& monitor, int laps_wanted, double abort_excess_m, double t_s, double t_max_s);
 };
 
 }  // namespace codrive::sim

@@ -18,8 +18,8 @@ EmergencySettings emergencySettingsFrom(const YAML::Node& doc, const std::string
        {"enabled", "failed_ticks_1", "plan_max_age_s", "predicted_excess_m", "predicted_stages_1",
         "estimate_max_age_s", "estimate_jump_m", "tracking_lag_s", "tracking_window_s", "tracking_n_m",
         "tracking_mu_rad", "tracking_leaving_n_m", "tracking_leaving_mu_rad", "continue_horizon_s",
-        "tracking_leaving_excess_m", "decel_mps2",
-        "grip_mps2", "lateral_accel_mps2", "stop_speed_mps", "horizon_s", "dt_s", "gain_n_radpm", "gain_mu_1"})
+        "tracking_leaving_excess_m", "decel_mps2", "grip_mps2", "lateral_accel_mps2", "stop_speed_mps",
+        "horizon_s", "dt_s", "gain_n_radpm", "gain_mu_1"})
     if (!e.has(key)) throw InputError(path, root.lineOf("emergency"), std::string("missing key 'emergency.") + key + "'");
   s.enabled = e.flag("enabled");
   s.failed_ticks = e.integer("failed_ticks_1", 1, 1000);
