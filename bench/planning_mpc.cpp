@@ -6,6 +6,8 @@
 
 #include "planning/mpc_curv.hpp"
 #include "loop/closed_loop.hpp"
+#include "planning/mpc_file.hpp"
+#include "track/reference_path.hpp"
 #include "solver/nlp/ipopt_ocp_solver.hpp"
 
 namespace {
@@ -14,12 +16,13 @@ using namespace codrive;
 
 const sim::RaceSetup& race() {
   static const sim::RaceSetup r = [] {
+    const std::string data = CODRIVE_DATA_DIR;
     sim::RaceInputs in;
-    in.track_file = std::string(CODRIVE_DATA_DIR) + "/data/tracks/default_circuit.csv";
-    in.vehicle_file = std::string(CODRIVE_DATA_DIR) + "/config/vehicle.yaml";
-    in.mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
-    in.tro_file = std::string(CODRIVE_DATA_DIR) + "/config/tro.yaml";
-    in.stack = sim::loadStack(std::string(CODRIVE_DATA_DIR) + "/config/stacks.yaml", "full");
+    in.track = std::make_shared<const track::TrackFile>(track::readTrackFile(data + "/data/tracks/default_circuit.csv"));
+    in.vehicle = model::loadVehicleParams(data + "/config/vehicle.yaml");
+    in.mpc = planning::loadMpcFile(data + "/config/mpc.yaml");
+    in.tro = planning::loadTroSettings(data + "/config/tro.yaml");
+    in.stack = sim::loadStack(data + "/config/stacks.yaml", "full");
     return sim::prepareRace(in);
   }();
   return r;

@@ -4,6 +4,7 @@
 #include "compare_run.hpp"
 #include "convert.hpp"
 #include "keywords.hpp"
+#include "report/summary_writer.hpp"
 #include "simulate_run.hpp"
 
 namespace py = pybind11;
@@ -12,8 +13,8 @@ namespace codrive::python {
 
 namespace {
 
-py::dict runDict(const app::StackRun& r, const app::RunOptions& o, sim::PlantKind plant) {
-  return py::dict(py::arg("summary") = toPython(app::runSummaryJson(r.race, o, plant, r.summary)),
+py::dict runDict(const app::StackRun& r) {
+  return py::dict(py::arg("summary") = toPython(report::summaryJson(r.summary, r.settings)),
                   py::arg("log") = logArrays(r.summary.log));
 }
 
@@ -21,7 +22,7 @@ py::dict simulate(const py::object& track, py::kwargs kwargs) {
   auto o = parseOptions<app::SimulateOptions>(app::addSimulateOptions, track, kwargs, "simulate");
   o.run.progress = false;
   const app::StackRun r = withoutGil([&] { return app::simulate(o); });
-  return runDict(r, o.run, o.plant);
+  return runDict(r);
 }
 
 py::dict compare(const py::object& track, py::kwargs kwargs) {
@@ -29,9 +30,9 @@ py::dict compare(const py::object& track, py::kwargs kwargs) {
   o.run.progress = false;
   const app::Comparison c = withoutGil([&] { return app::compare(o); });
   return py::dict(py::arg("compare") = toPython(c.table), py::arg("tro") = toPython(c.tro),
-                  py::arg("raceline") = racelineArrays(c.full.race.line), py::arg("full") = runDict(c.full, o.run, sim::PlantKind::kCar),
-                  py::arg("paper") = runDict(c.paper, o.run, sim::PlantKind::kCar),
-                  py::arg("baseline") = runDict(c.baseline, o.run, sim::PlantKind::kCar));
+                  py::arg("raceline") = racelineArrays(c.full.race.line), py::arg("full") = runDict(c.full),
+                  py::arg("paper") = runDict(c.paper),
+                  py::arg("baseline") = runDict(c.baseline));
 }
 
 }  // namespace

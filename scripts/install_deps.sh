@@ -6,6 +6,7 @@ packages=(cmake g++ make pkg-config coinor-libipopt-dev libopenblas0-serial libe
           slurm-wlm munge parallel   # scripts/slurm_study.sh and its test (a local Slurm)
           libjs-chart.js             # codrive report: the plotting library inlined into each page
           chromium fonts-dejavu-core  # the report's test opens the page in headless Chromium
+          strace                     # the test that a run reads each file once
           pybind11-dev python3-dev python3-pytest python3-numpy)  # the Python module (python/) and its tests
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done

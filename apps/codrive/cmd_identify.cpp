@@ -14,6 +14,7 @@
 
 #include "command.hpp"
 #include "core/error.hpp"
+#include "core/yaml_strict.hpp"
 #include "identify/car_plant.hpp"
 #include "identify/column_map.hpp"
 #include "identify/identify.hpp"
@@ -150,7 +151,10 @@ void printResult(const identify::Identification& id) {
 
 int runIdentify(const IdentifyOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const model::VehicleParams base = model::loadVehicleParams(o.vehicle);
+  // the vehicle file read once: the planning model to start from, the simulated car, the patch
+  const std::string vehicle_text = readWhole(o.vehicle);
+  const YAML::Node vehicle_doc = core::parseYamlText(vehicle_text, o.vehicle);
+  const model::VehicleParams base = model::vehicleParamsFrom(vehicle_doc, o.vehicle);
   const identify::TorqueConversion conversion{base.wheel_radius_m, base.track_width_m};
   identify::FitSettings settings;
   settings.threads = 2;
@@ -159,7 +163,7 @@ int runIdentify(const IdentifyOptions& o) {
   identify::Identification id;
   if (o.logs.empty()) {
     // the simulated test day: the plant and its estimator come from the vehicle file's sim: section
-    const sim::CarParams car = sim::loadCarParams(o.vehicle);
+    const sim::CarParams car = sim::carParamsFrom(vehicle_doc, o.vehicle);
     identify::CarPlant plant(car, conversion, identify::EstimatorSetup{o.noise == "on", o.seed});
     const identify::ManeuverLogs logs = identify::driveIdentificationManeuvers(plant);
     id = identify::identifyPlanningModel(logs.fit, logs.validation, base, settings);
@@ -185,7 +189,7 @@ int runIdentify(const IdentifyOptions& o) {
   // every value of the fitted model (one not identified is the input's)
   for (const identify::ParameterEstimate& e : id.fit.parameters) values[e.name] = e.value;
   const std::string yaml_path = o.out + "/vehicle.yaml";
-  report::openOutput(yaml_path) << identify::patchVehicleYaml(readWhole(o.vehicle), values, headerComment(id, o),
+  report::openOutput(yaml_path) << identify::patchVehicleYaml(vehicle_text, values, headerComment(id, o),
                                                                o.vehicle);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report::openOutput(o.out + "/identify.json") << resultJson(id, base, o, settings, wall_s).dump(2) << '\n';

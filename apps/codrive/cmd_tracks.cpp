@@ -16,11 +16,13 @@ int runTracks() {
   std::vector<std::string> refused;
   std::printf("%-26s %-12s %10s  %-70s %s\n", "name", "kind", "length", "source", "licence");
   for (const BundledTrack& t : tracks) {
-    const track::TrackFileInfo info = track::inspectTrackFile(t.path);
+    const track::TrackFile file = track::readTrackFile(t.path);
+    const track::TrackFileInfo info = track::inspectTrackFile(file);
     std::string length = "-";
     try {
       char text[32];
-      std::snprintf(text, sizeof text, "%8.1f m", track::loadTrack(t.path).length());  // the geometry as in the file, no margin
+      // the geometry as in the file, no margin
+      std::snprintf(text, sizeof text, "%8.1f m", track::buildTrack(file, track::TrackOptions{}).length());
       length = text;
     } catch (const InputError& e) {  // a file that is no lap (an acceleration run, a skidpad): listed, said why
       refused.push_back(t.name + ": " + e.message());

@@ -26,15 +26,15 @@ nlohmann::json entry(const sim::RunSummary& s) {
 }  // namespace
 
 Comparison compare(const CompareOptions& o) {
-  const auto track = std::make_shared<const track::TrackFile>(announceTrack(o.run.tv).file);
+  const RunConfig config = loadRunConfigFrom(o.run);
   if (!o.out.empty()) report::ensureDirectory(o.out);
   Comparison c;
-  c.full.race = prepareRaceFrom(o.run, "full", track);
+  c.full.race = prepareRaceFrom(config, o.run, "full");
   const sim::RaceSetup& race = c.full.race;
   c.tro = report::troJson(race.tro, race.line,
-                          troSettingsJson(trackPath(o.run.tv), *race.track, race.track_options, vehiclePath(o.run.tv),
-                                          race.vehicle, troConfigPath(o.run.tro), race.tro_settings, o.run.ds_m,
-                                          race.planning_grip_1));
+                          troSettingsJson(config.files.track, *race.track, race.track_options, config.files.vehicle,
+                                          race.vehicle, config.files.tro, config.echo.tro, race.tro_settings,
+                                          o.run.ds_m, race.planning_grip_1));
   if (!o.out.empty()) {
     report::ensureDirectory(o.out + "/tro");
     report::writeRacelineCsv(race.line, o.out + "/tro/raceline.csv");
@@ -42,15 +42,15 @@ Comparison compare(const CompareOptions& o) {
     report::openOutput(o.out + "/tro/tro.json") << c.tro.dump(2) << '\n';
     report::writeTrackFiles(*race.track, race.world.map, o.out + "/tro");
   }
-  c.full.summary = runAndWrite(race, o.run, sim::PlantKind::kCar, under(o.out, "full"));
+  runAndWrite(c.full, config, o.run, sim::PlantKind::kCar, under(o.out, "full"));
   // the paper's stack plans as the full one unless its tuning says otherwise: one TRO then
   c.paper.race = race;
-  c.paper.race.stack = sim::loadStack(stacksConfigPath(o.run), "paper");
-  if (!sim::plansAlike(c.paper.race.stack, race.stack)) c.paper.race = prepareRaceFrom(o.run, "paper", track);
-  c.paper.summary = runAndWrite(c.paper.race, o.run, sim::PlantKind::kCar, under(o.out, "paper"));
+  c.paper.race.stack = stackOf(config, "paper");
+  if (!sim::plansAlike(c.paper.race.stack, race.stack)) c.paper.race = prepareRaceFrom(config, o.run, "paper");
+  runAndWrite(c.paper, config, o.run, sim::PlantKind::kCar, under(o.out, "paper"));
   // the baseline cannot optimise torque vectoring: its line comes from TRO without M_tv
-  c.baseline.race = prepareRaceFrom(o.run, "baseline");
-  c.baseline.summary = runAndWrite(c.baseline.race, o.run, sim::PlantKind::kCar, under(o.out, "baseline"));
+  c.baseline.race = prepareRaceFrom(config, o.run, "baseline");
+  runAndWrite(c.baseline, config, o.run, sim::PlantKind::kCar, under(o.out, "baseline"));
 
   nlohmann::json& j = c.table;
   j["track"] = race.track_name;

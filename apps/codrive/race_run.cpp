@@ -29,8 +29,9 @@ void addRunOptions(CLI::App* sub, RunOptions& o) {
   sub->add_option("--mpc-delay", o.mpc_delay,
                   "MPC -> LLC latency: fixed (sim.delays.mpc_computation_s, reproducible) or measured "
                   "(each solve's time)")
-      ->check(CLI::IsMember({"fixed", "measured"}))
-      ->capture_default_str();
+      ->transform(CLI::CheckedTransformer(std::map<std::string, sim::MpcDelayMode>{
+          {"fixed", sim::MpcDelayMode::kFixed}, {"measured", sim::MpcDelayMode::kMeasured}}))
+      ->default_str("fixed");
   sub->add_option("--mpc-config", o.mpc_file, "MPC-Curv tuning (default: config/mpc.yaml)");
   sub->add_option("--llc-config", o.llc_file, "LLC tuning (default: config/llc.yaml)");
   sub->add_option("--stacks-config", o.stacks_file,
@@ -41,32 +42,14 @@ void addRunOptions(CLI::App* sub, RunOptions& o) {
   sub->add_option("--scoring-config", o.scoring_file, "the penalties of a scored lap (default: config/scoring.yaml)");
 }
 
-std::string mpcConfigPath(const RunOptions& o) { return o.mpc_file.empty() ? dataPath("config/mpc.yaml") : o.mpc_file; }
-std::string llcConfigPath(const RunOptions& o) { return o.llc_file.empty() ? dataPath("config/llc.yaml") : o.llc_file; }
-std::string scoringConfigPath(const RunOptions& o) {
-  return o.scoring_file.empty() ? dataPath("config/scoring.yaml") : o.scoring_file;
-}
-std::string stacksConfigPath(const RunOptions& o) {
-  return o.stacks_file.empty() ? dataPath("config/stacks.yaml") : o.stacks_file;
-}
-std::string mapPath(const RunOptions& o) { return o.map_file.empty() ? "" : resolveTrackArgument(o.map_file); }
+RunConfig loadRunConfigFrom(const RunOptions& o) { return loadRunConfig(o, announceTrack(o.tv).file); }
 
-sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack,
-                               std::shared_ptr<const track::TrackFile> track) {
-  sim::RaceInputs in;
-  in.track_file = trackPath(o.tv);
-  in.track_data = std::move(track);
-  in.map_file = mapPath(o);
-  in.vehicle_file = vehiclePath(o.tv);
-  in.mpc_file = mpcConfigPath(o);
-  in.track_margin_m = o.tv.track_margin_m;
+sim::RaceSetup prepareRaceFrom(const RunConfig& c, const RunOptions& o, const std::string& stack) {
+  sim::RaceInputs in = raceInputsOf(c, o.tv, stackOf(c, stack));
   in.ds_m = o.ds_m;
-  in.vmax_mps = o.tv.vmax_mps;
-  in.stack = sim::loadStack(stacksConfigPath(o), stack);
-  in.tro_file = troConfigPath(o.tro);
-  in.tro_solver = o.tro.solver;
-  std::cerr << "codrive: trajectory optimisation of " << (in.map_file.empty() ? in.track_file : in.map_file)
-            << (in.map_file.empty() ? "" : " (the stack's map of " + in.track_file + ")") << "\n";
+  const RunFileNames& f = c.files;
+  std::cerr << "codrive: trajectory optimisation of " << (f.map.empty() ? f.track : f.map)
+            << (f.map.empty() ? "" : " (the stack's map of " + f.track + ")") << "\n";
   sim::RaceSetup race = sim::prepareRace(in);
   std::cerr << "codrive: TRO lap " << race.tro.lap_time_s << " s (" << race.tro.iterations << " " << race.tro.solver
             << " iterations, "
@@ -74,8 +57,8 @@ sim::RaceSetup prepareRaceFrom(const RunOptions& o, const std::string& stack,
   return race;
 }
 
-sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, sim::PlantKind plant,
-                            const std::string& dir) {
+void runAndWrite(StackRun& run, const RunConfig& c, const RunOptions& o, sim::PlantKind plant, const std::string& dir) {
+  const sim::RaceSetup& race = run.race;
   const std::string& stack = race.stack.name;
   if (!dir.empty()) report::ensureDirectory(dir);
   sim::LoopOptions lo;
@@ -83,29 +66,19 @@ sim::RunSummary runAndWrite(const sim::RaceSetup& race, const RunOptions& o, sim
   lo.noise = o.noise == "on";
   lo.seed = o.seed;
   lo.mpc_delay = o.mpc_delay;
-  lo.scoring = sim::loadScoringSettings(scoringConfigPath(o));
+  lo.scoring = c.scoring;
   if (o.progress) lo.progress = progressPrinter(stack + "/" + sim::toString(plant));
-  sim::RunSummary s;
-  if (plant == sim::PlantKind::kModel) {
-    s = sim::runOnModel(race, lo);
-  } else {
-    sim::CarLoopFiles files{vehiclePath(o.tv), llcConfigPath(o)};
-    s = sim::runOnCar(race, files, lo);
-  }
+  sim::RunSummary& s = run.summary;
+  s = plant == sim::PlantKind::kModel ? sim::runOnModel(race, lo) : sim::runOnCar(race, carInputsOf(c), lo);
   if (o.progress) progressDone();
-  if (dir.empty()) return s;
-  report::writeSummaryJson(s, dir + "/summary.json", runSettingsJson(race, o, plant));
+  run.settings = runSettingsJson(race, c, o, plant);
+  if (dir.empty()) return;
+  report::writeSummaryJson(s, dir + "/summary.json", run.settings);
   report::writeLogCsv(s, dir + "/log.csv");
   report::writeMpcStepsCsv(s, dir + "/mpc_steps.csv");
   // what the report draws the run against: the line it tracked and the track's real edges
   report::writeRacelineCsv(race.line, dir + "/raceline.csv");
   report::writeTrackFiles(*race.track, race.world.map, dir);
-  return s;
-}
-
-nlohmann::json runSummaryJson(const sim::RaceSetup& race, const RunOptions& o, sim::PlantKind plant,
-                              const sim::RunSummary& s) {
-  return report::summaryJson(s, runSettingsJson(race, o, plant));
 }
 
 void writeReportOf(const std::string& dir) {

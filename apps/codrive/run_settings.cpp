@@ -7,7 +7,8 @@ namespace codrive::app {
 nlohmann::json troSettingsJson(const std::string& track_file, const track::ReferencePath& track,
                                const track::TrackOptions& track_options, const std::string& vehicle_file,
                                const model::VehicleParams& vehicle, const std::string& tro_file,
-                               const planning::TroSettings& tro, double ds_m, double planning_grip_1) {
+                               const nlohmann::json& tro_values, const planning::TroSettings& tro, double ds_m,
+                               double planning_grip_1) {
   nlohmann::json j;
   j["track"] = report::trackSettingsJson(track_file, track, track_options);
   // the file's planning model under its own keys; the ellipse's share the stack plans with
@@ -18,7 +19,7 @@ nlohmann::json troSettingsJson(const std::string& track_file, const track::Refer
                   {"planning", report::vehicleParamsJson(as_in_file)},
                   {"planned_lambda_1", vehicle.ellipse_lambda}};
   j["tro"] = {{"file", tro_file},
-              {"values", report::yamlFileJson(tro_file)},
+              {"values", tro_values},
               {"ds_m", ds_m},
               {"vmax_mps", report::finiteOrNull(tro.vmax_mps)},
               {"vx_min_mps", tro.vx_min_mps},
@@ -28,27 +29,27 @@ nlohmann::json troSettingsJson(const std::string& track_file, const track::Refer
   return j;
 }
 
-nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunOptions& o, sim::PlantKind plant) {
+nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunConfig& c, const RunOptions& o,
+                               sim::PlantKind plant) {
   const std::string& stack = race.stack.name;
-  nlohmann::json j = troSettingsJson(trackPath(o.tv), *race.track, race.track_options, vehiclePath(o.tv), race.vehicle,
-                                     troConfigPath(o.tro), race.tro_settings, o.ds_m, race.planning_grip_1);
-  const std::string mpc_file = mpcConfigPath(o);
-  j["mpc"] = {{"file", mpc_file},
-              {"values", report::yamlFileJson(mpc_file)},
+  const RunFileNames& f = c.files;
+  nlohmann::json j = troSettingsJson(f.track, *race.track, race.track_options, f.vehicle, race.vehicle, f.tro,
+                                     c.echo.tro, race.tro_settings, o.ds_m, race.planning_grip_1);
+  j["mpc"] = {{"file", f.mpc},
+              {"values", c.echo.mpc},
               {"vmax_mps", report::finiteOrNull(o.tv.vmax_mps)},
               {"torque_vectoring", race.stack.torque_vectoring}};
   if (plant == sim::PlantKind::kCar) {
-    const std::string llc_file = llcConfigPath(o);
-    j["llc"] = {{"file", llc_file},
-                {"values", report::yamlFileJson(llc_file)},
+    j["llc"] = {{"file", f.llc},
+                {"values", c.echo.llc},
                 {"section", race.stack.baseline_llc ? "baseline" : "full"}};
   }
   j["stack"] = report::stackJson(race.stack, race.track_margin_m);
-  j["stack"]["file"] = stacksConfigPath(o);
-  j["map"] = mapPath(o).empty() ? nlohmann::json(nullptr) : nlohmann::json{{"file", mapPath(o)}};
-  j["scoring"] = {{"file", scoringConfigPath(o)}, {"values", report::yamlFileJson(scoringConfigPath(o))}};
+  j["stack"]["file"] = f.stacks;
+  j["map"] = f.map.empty() ? nlohmann::json(nullptr) : nlohmann::json{{"file", f.map}};
+  j["scoring"] = {{"file", f.scoring}, {"values", c.echo.scoring}};
   j["run"] = {{"stack", stack},         {"plant", plant},        {"laps", o.laps},
-              {"seed", o.seed},         {"noise", o.noise == "on"}, {"mpc_delay", o.mpc_delay}};
+              {"seed", o.seed},         {"noise", o.noise == "on"}, {"mpc_delay", sim::toString(o.mpc_delay)}};
   return j;
 }
 

@@ -11,14 +11,14 @@ void addSimulateOptions(CLI::App* sub, SimulateOptions& o) {
   sub->add_option("--plant", o.plant, "car (four-wheel simulator) or model (the planning model itself)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, sim::PlantKind>{{"car", sim::PlantKind::kCar},
                                                                                {"model", sim::PlantKind::kModel}}))
-      ->capture_default_str();
+      ->default_str("car");
   sub->add_option("--out", o.out, "output directory (created if missing)");
 }
 
 StackRun simulate(const SimulateOptions& o) {
-  const auto track = std::make_shared<const track::TrackFile>(announceTrack(o.run.tv).file);
-  StackRun r{prepareRaceFrom(o.run, o.stack, track), {}};
-  r.summary = runAndWrite(r.race, o.run, o.plant, o.out);
+  const RunConfig config = loadRunConfigFrom(o.run);
+  StackRun r{prepareRaceFrom(config, o.run, o.stack), {}, {}};
+  runAndWrite(r, config, o.run, o.plant, o.out);
   if (!o.out.empty()) writeReportOf(o.out);
   return r;
 }

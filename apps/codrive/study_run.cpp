@@ -69,11 +69,10 @@ void parseShard(const std::string& text, int& k, int& m) {
 /// --stack: "all" (every stack of the file, in its order), "both" (full, baseline) or a comma
 /// list of names; --ablate adds each listed stack without each of its aids in turn (one that
 /// equals a listed stack, e.g. baseline+aids without its one aid, is left out).
-std::vector<sim::StackSpec> studyStacks(const StudyRunOptions& o) {
-  const std::string file = o.stacks_file.empty() ? dataPath("config/stacks.yaml") : o.stacks_file;
+std::vector<sim::StackSpec> studyStacks(const StudyRunOptions& o, const RunConfig& c) {
   std::vector<sim::StackSpec> stacks;
   if (o.stack == "all") {
-    stacks = sim::loadStacks(file);
+    stacks = c.stacks;
   } else {
     const std::string list = o.stack == "both" ? "full,baseline" : o.stack;
     std::size_t begin = 0;
@@ -83,7 +82,7 @@ std::vector<sim::StackSpec> studyStacks(const StudyRunOptions& o) {
       if (name.empty()) throw InputError("", 0, "--stack: an empty name in '" + o.stack + "'");
       for (const sim::StackSpec& s : stacks)
         if (s.name == name) throw InputError("", 0, "--stack: '" + name + "' given twice");
-      stacks.push_back(sim::loadStack(file, name));
+      stacks.push_back(stackOf(c, name));
       begin = end + 1;
     }
   }
@@ -109,21 +108,18 @@ nlohmann::json runStudyFrom(const StudyRunOptions& o, const study::StudyProgress
   if (o.runs < 1) throw InputError("", 0, "study: --runs N (N >= 1) is required");
   if (o.laps < 1) throw InputError("", 0, "study: --laps L (L >= 1) is required");
   if (o.keep_runs && o.out.empty()) throw InputError("", 0, "study: --keep-runs needs --out DIR");
+  // every file read once, here; the workers share what was read
+  const RunConfig c = loadRunConfig(o, announceTrack(o.tv).file);
+  const std::string config_file = o.config_file.empty() ? dataPath("config/study.yaml") : o.config_file;
   study::StudyOptions s;
-  s.track_file = announceTrack(o.tv).file.text.path;
-  s.vehicle_file = vehiclePath(o.tv);
-  s.mpc_file = o.mpc_file.empty() ? dataPath("config/mpc.yaml") : o.mpc_file;
-  s.llc_file = o.llc_file.empty() ? dataPath("config/llc.yaml") : o.llc_file;
-  s.tro_file = troConfigPath(o.tro);
-  s.tro_solver = o.tro.solver;
-  s.config_file = o.config_file.empty() ? dataPath("config/study.yaml") : o.config_file;
-  s.map_file = o.map_file.empty() ? "" : resolveTrackArgument(o.map_file);
-  s.scoring = sim::loadScoringSettings(o.scoring_file.empty() ? dataPath("config/scoring.yaml") : o.scoring_file);
-  s.track_margin_m = o.tv.track_margin_m;  // NaN unless given: each stack's own
-  s.vmax_mps = o.tv.vmax_mps;
+  s.race = raceInputsOf(c, o.tv, {});  // the track margin NaN unless given: each stack's own
+  s.car = carInputsOf(c);
+  s.config = study::studyConfigFrom(readSettingsFile(config_file), config_file);
+  s.map_file = c.files.map;
+  s.scoring = c.scoring;
   s.runs = o.runs;
   s.laps = o.laps;
-  s.stacks = studyStacks(o);
+  s.stacks = studyStacks(o, c);
   s.seed = o.seed;
   s.mode = o.mode;
   s.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -137,11 +133,10 @@ nlohmann::json runStudyFrom(const StudyRunOptions& o, const study::StudyProgress
       report::writeLogCsv(run, run_dir + "/log.csv");
     };
   // bad input before anything is printed
-  study::checkStudyMode(study::loadStudyConfig(s.config_file), s.mode, s.runs);
-  sim::loadCarParams(s.vehicle_file);
+  study::checkStudyMode(s.config, s.mode, s.runs);
   if (!o.out.empty()) report::ensureDirectory(o.out);
-  std::cerr << "codrive: study of " << s.runs << " runs x " << s.laps << " laps on " << s.track_file << " (shard "
-            << s.shard_index << "/" << s.shard_count << ", " << s.jobs << " jobs), ranges from " << s.config_file
+  std::cerr << "codrive: study of " << s.runs << " runs x " << s.laps << " laps on " << c.files.track << " (shard "
+            << s.shard_index << "/" << s.shard_count << ", " << s.jobs << " jobs), ranges from " << config_file
             << "\n";
   const nlohmann::json result = study::runStudy(s, progress);
   if (!o.out.empty()) writeStudy(result, o.out);

@@ -9,26 +9,23 @@
 #include <nlohmann/json.hpp>
 
 #include "study/study.hpp"
+#include "run_config.hpp"
 #include "track_options.hpp"
 #include "tro_options.hpp"
 
 namespace codrive::app {
 
-struct StudyRunOptions {
-  TrackVehicleOptions tv;
+struct StudyRunOptions : RunFileOptions {
   int runs = 0, laps = 0;  ///< required (0: not given)
   std::string stack = "all";
   bool ablate = false;
-  std::string stacks_file;
   std::uint64_t seed = 1;
   std::string mode = "random";
   int jobs = 0;  ///< 0: the number of cores
   std::string shard = "1/1";
   std::string noise = "on";
   bool keep_runs = false;
-  std::string config_file, mpc_file, llc_file;
-  std::string map_file, scoring_file;
-  TroOptions tro;
+  std::string config_file;  ///< the perturbation ranges ("": config/study.yaml)
   std::string out;  ///< "": nothing written
 };
 

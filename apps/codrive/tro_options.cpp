@@ -1,6 +1,8 @@
 #include "tro_options.hpp"
 
+#include "core/yaml_strict.hpp"
 #include "data_paths.hpp"
+#include "report/settings_json.hpp"
 
 namespace codrive::app {
 
@@ -14,10 +16,12 @@ void addTroOptions(CLI::App* sub, TroOptions& o) {
 
 std::string troConfigPath(const TroOptions& o) { return o.file.empty() ? dataPath("config/tro.yaml") : o.file; }
 
-planning::TroSettings troSettingsFrom(const TroOptions& o) {
-  planning::TroSettings s = planning::loadTroSettings(troConfigPath(o));
-  if (!o.solver.empty()) s.solver = o.solver;
-  return s;
+TroFile loadTroFile(const TroOptions& o) {
+  const std::string path = troConfigPath(o);
+  const YAML::Node doc = core::loadYamlFile(path);
+  TroFile f{planning::troSettingsFrom(doc, path), report::yamlNodeJson(doc)};
+  if (!o.solver.empty()) f.settings.solver = o.solver;
+  return f;
 }
 
 }  // namespace codrive::app

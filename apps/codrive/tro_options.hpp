@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "planning/tro_settings.hpp"
 
 namespace codrive::app {
@@ -16,7 +18,12 @@ struct TroOptions {
 
 void addTroOptions(CLI::App* sub, TroOptions& o);
 std::string troConfigPath(const TroOptions& o);
-/// The file's settings with --solver applied (bad input -> InputError).
-planning::TroSettings troSettingsFrom(const TroOptions& o);
+/// The TRO file read once: its settings with --solver applied, and its values as written (the
+/// echo in tro.json and summary.json). Bad input -> InputError.
+struct TroFile {
+  planning::TroSettings settings;
+  nlohmann::json values;
+};
+TroFile loadTroFile(const TroOptions& o);
 
 }  // namespace codrive::app

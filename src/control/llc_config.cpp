@@ -3,12 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/yaml_strict.hpp"
 
 namespace codrive::control {
 namespace {
@@ -112,6 +111,10 @@ LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file) 
   } catch (const YAML::Exception& e) {
     throw InputError(file, e.mark.line + 1, "YAML syntax: " + e.msg);
   }
+  return llcConfigFrom(root, file);
+}
+
+LlcConfig llcConfigFrom(const YAML::Node& root, const std::string& file) {
   if (!root.IsMap()) throw InputError(file, 0, "expected sections full:, baseline:, motor:");
 
   LlcConfig c;
@@ -191,13 +194,7 @@ LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file) 
   return c;
 }
 
-LlcConfig loadLlcConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open the LLC config file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseLlcConfig(text.str(), path);
-}
+LlcConfig loadLlcConfig(const std::string& path) { return llcConfigFrom(core::loadYamlFile(path), path); }
 
 MotorControllerParams withVehicle(MotorControllerParams params, const LlcVehicle& vehicle) {
   params.torque_max_nm = vehicle.torque_max_nm;

@@ -5,6 +5,8 @@
 // Vehicle data (mass, geometry, limits) do not belong here: see LlcVehicle.
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "control/baseline_llc.hpp"
 #include "control/llc.hpp"
 #include "control/motor_controller.hpp"
@@ -21,6 +23,8 @@ struct LlcConfig {
 LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file_name);
 /// Reads and parses a file (a missing file is an InputError).
 LlcConfig loadLlcConfig(const std::string& path);
+/// The same from the file already read (`file` names it in errors).
+LlcConfig llcConfigFrom(const YAML::Node& doc, const std::string& file);
 /// The motor parameters completed with the vehicle's torque limit and wheel radius.
 MotorControllerParams withVehicle(MotorControllerParams params, const LlcVehicle& vehicle);
 /// Path of the bundled config/llc.yaml.

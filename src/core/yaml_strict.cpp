@@ -18,7 +18,10 @@ YAML::Node loadYamlFile(const std::string& path) {
   if (!in) throw InputError(path, 0, "cannot open file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  return parseYamlText(buffer.str(), path);
+}
+
+YAML::Node parseYamlText(const std::string& text, const std::string& path) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, 0, "file is empty");
   for (std::size_t i = 0; i < text.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);

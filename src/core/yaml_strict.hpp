@@ -10,6 +10,8 @@ namespace codrive::core {
 
 /// Loads a YAML file; missing file, directory, empty file or syntax error -> InputError.
 YAML::Node loadYamlFile(const std::string& path);
+/// The same for a file's text already read (`path` names it in errors).
+YAML::Node parseYamlText(const std::string& text, const std::string& path);
 
 /// A map section that checks each key is read once and no unknown key is left over.
 class YamlSection {

@@ -30,17 +30,15 @@ const int kLogEveryTicks = static_cast<int>(std::lround(kLlcPeriod_s / kPlantPer
 
 }  // namespace
 
-RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const LoopOptions& opt) {
+RunSummary runOnCar(const RaceSetup& race, const CarInputs& car, const LoopOptions& opt) {
   const model::VehicleParams& p = race.vehicle;
   const StackSpec& stack = race.stack;
   const bool baseline = stack.baseline_llc;
-  const MpcDelayMode mpc_mode = parseMpcDelayMode(opt.mpc_delay);
+  const MpcDelayMode mpc_mode = opt.mpc_delay;
 
-  // the plant: the vehicle file's sim: section, or a perturbed car (a study). The plant side alone
-  // reads it: the stack knows its own settings and what its messages carry (the estimate's stamp)
-  CarParams car_params = files.plant ? *files.plant : loadCarParams(files.vehicle_file);
+  CarParams car_params = car.plant;
   car_params.sensors.noise_enabled = opt.noise;
-  control::LlcConfig llc_config = control::loadLlcConfig(files.llc_file);
+  control::LlcConfig llc_config = car.llc;
   // codrive's aids beyond the paper, as the stack has them
   llc_config.full.adaptive_shift = stack.aids.adaptive_delay_shift;
   llc_config.full.yaw_schedule.enabled = stack.aids.yaw_gain_schedule;
@@ -123,7 +121,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const Loop
   sum.delays.torque_bus_s = car_params.delays.torque_bus_s;
   sum.delays.sensors_s = car_params.delays.sensors_s;
   sum.delays.sensors_unstamped_s = car_params.delays.sensors_unstamped_s;
-  sum.delays.mpc_mode = mpc_mode == MpcDelayMode::kMeasured ? "measured" : "fixed";
+  sum.delays.mpc_mode = toString(mpc_mode);
   sum.delays.mpc_computation_s =
       mpc_mode == MpcDelayMode::kMeasured ? 1e-3 * sum.mpc.median_ms : car_params.delays.mpc_computation_s;
   return sum;

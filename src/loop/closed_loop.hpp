@@ -17,22 +17,22 @@
 // messages (messages.hpp) over links that hold each link's latency (loop_links.hpp, from the
 // vehicle file's sim.delays and LoopOptions::mpc_delay); an executor (executor.hpp) runs them.
 // Laps, figures and the log are observers (observers/) of the links, not part of any controller.
-#include <optional>
-
+#include "control/llc_config.hpp"
 #include "loop/loop_options.hpp"
 #include "loop/race_setup.hpp"
 #include "loop/run_summary.hpp"
 
 namespace codrive::sim {
 
-struct CarLoopFiles {
-  std::string vehicle_file;  ///< its sim: section configures the plant (and nothing else)
-  std::string llc_file;      ///< LLC gains
-  /// When set, the plant instead of the vehicle file's sim: section (a perturbed car, codrive study).
-  std::optional<CarParams> plant = std::nullopt;
+/// The car's side of a run, as the caller read it.
+struct CarInputs {
+  /// The plant: the vehicle file's sim: section, or a perturbed car (codrive study). The plant
+  /// side alone reads it: the stack knows its own settings and what its messages carry.
+  CarParams plant;
+  control::LlcConfig llc;  ///< the LLC's and motor controller's gains (config/llc.yaml)
 };
 
-RunSummary runOnCar(const RaceSetup& race, const CarLoopFiles& files, const LoopOptions& options);
+RunSummary runOnCar(const RaceSetup& race, const CarInputs& car, const LoopOptions& options);
 
 /// The idealised closed loop (--plant model): MPC-Curv drives its own planning model
 /// (ModelPlantComponent), its inputs applied at once, no LLC, no estimator (the MPC sees the

@@ -12,12 +12,6 @@ std::size_t capacity(double latency_s) { return static_cast<std::size_t>(std::ce
 
 }  // namespace
 
-MpcDelayMode parseMpcDelayMode(const std::string& text) {
-  if (text == "fixed") return MpcDelayMode::kFixed;
-  if (text == "measured") return MpcDelayMode::kMeasured;
-  throw std::invalid_argument("MPC delay mode must be fixed or measured, not '" + text + "'");
-}
-
 LoopLinks::LoopLinks(const LinkDelays& d, MpcDelayMode mpc_mode)
     : sensors(d.sensors_s, capacity(d.sensors_s)),
       estimate(0.0, 2),

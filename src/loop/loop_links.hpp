@@ -13,17 +13,10 @@
 #include "sim/car/car_params.hpp"
 #include "loop/link.hpp"
 #include "loop/messages.hpp"
+#include "loop/mpc_delay_mode.hpp"
 
 namespace codrive::sim {
 
-/// How the MPC -> LLC link's latency is set.
-enum class MpcDelayMode {
-  kFixed,     ///< LinkDelays::mpc_computation_s for every plan (reproducible)
-  kMeasured,  ///< each plan's measured solve time (as fast as this machine solves)
-};
-
-/// "fixed" or "measured"; anything else -> std::invalid_argument.
-MpcDelayMode parseMpcDelayMode(const std::string& text);
 
 struct LoopLinks {
   LoopLinks(const LinkDelays& delays, MpcDelayMode mpc_mode);

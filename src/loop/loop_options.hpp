@@ -5,6 +5,7 @@
 #include <string>
 
 #include "loop/messages.hpp"
+#include "loop/mpc_delay_mode.hpp"
 #include "loop/scoring.hpp"
 
 namespace codrive::sim {
@@ -32,9 +33,8 @@ struct LoopOptions {
   std::uint64_t seed = 1;
   bool keep_log = true;
   double abort_excess_m = 3.0;   ///< stop when the body is this far off the track
-  /// The MPC -> LLC link's latency (car plant): "fixed" (the vehicle file's
-  /// sim.delays.mpc_computation_s, reproducible) or "measured" (each plan's solve time).
-  std::string mpc_delay = "fixed";
+  /// The MPC -> LLC link's latency (car plant).
+  MpcDelayMode mpc_delay = MpcDelayMode::kFixed;
   double max_time_s = 0.0;       ///< simulated time at which the run ends (0: enough for the laps)
   ScoringSettings scoring;       ///< the penalties of a scored lap (config/scoring.yaml)
   LoopFaults faults;

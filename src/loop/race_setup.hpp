@@ -8,6 +8,7 @@
 
 #include "planning/emergency_settings.hpp"
 #include "planning/grip_observer.hpp"
+#include "planning/mpc_file.hpp"
 #include "planning/mpc_settings.hpp"
 #include "planning/planning_grip.hpp"
 #include "planning/raceline.hpp"
@@ -21,27 +22,26 @@ namespace codrive::sim {
 /// TRO's spatial step [m] unless told otherwise (--ds): the paper's.
 inline constexpr double kTroDs_m = 0.5;
 
+/// What a race is prepared from: the files as the caller read them (nothing here opens a file).
 struct RaceInputs {
-  std::string track_file;  ///< the world: the true track and its cones
-  /// track_file as the caller read it (read here when null).
-  std::shared_ptr<const track::TrackFile> track_data;
-  /// The map the stack plans on ("": the track file itself), e.g. a mapping run's.
-  std::string map_file;
+  /// The world: the true track and its cones (required).
+  std::shared_ptr<const track::TrackFile> track;
+  /// The map the stack plans on, e.g. a mapping run's (null: the track file itself).
+  std::shared_ptr<const track::TrackFile> map;
   /// Errors of a mapping run put on the stack's map (a cone map), reproducible from map_seed.
   track::MapErrors map_errors;
   std::uint64_t map_seed = 1;
-  std::string vehicle_file;
-  std::string mpc_file;
-  std::string tro_file;  ///< TRO tuning (config/tro.yaml)
+  model::VehicleParams vehicle;  ///< the planning model as the vehicle file gives it
+  planning::MpcFile mpc;         ///< config/mpc.yaml
+  planning::TroSettings tro;     ///< TRO tuning (config/tro.yaml), its solver as asked
   /// Room kept free at each edge [m]; NaN: the stack's own (StackSpec::track_margin_m).
   double track_margin_m = std::numeric_limits<double>::quiet_NaN();
   double vmax_mps = 1e9;
   double ds_m = kTroDs_m;
-  /// The stack that races (loadStack from config/stacks.yaml): whether its TRO has M_tv, the
-  /// share of the model's grip it plans with, its margin. Required (a stack without a name is
+  /// The stack that races (config/stacks.yaml): whether its TRO has M_tv, the share of the
+  /// model's grip it plans with, its margin. Required (a stack without a name is
   /// std::invalid_argument).
   StackSpec stack;
-  std::string tro_solver;  ///< TRO's NLP solver, codrive or ipopt ("": the TRO file's solver.name)
 };
 
 struct RaceSetup {
@@ -62,7 +62,7 @@ struct RaceSetup {
                                           ///< stack with that aid
 };
 
-/// Loads and solves TRO. Bad input -> InputError; a failed TRO -> SolverError.
+/// Builds the tracks and solves TRO. Bad input -> InputError; a failed TRO -> SolverError.
 RaceSetup prepareRace(const RaceInputs& in);
 
 }  // namespace codrive::sim

@@ -5,7 +5,11 @@
 namespace codrive::sim {
 
 ScoringSettings loadScoringSettings(const std::string& path) {
-  core::YamlSection root(core::loadYamlFile(path), path, "");
+  return scoringSettingsFrom(core::loadYamlFile(path), path);
+}
+
+ScoringSettings scoringSettingsFrom(const YAML::Node& doc, const std::string& path) {
+  core::YamlSection root(doc, path, "");
   auto s = root.section("scoring");
   ScoringSettings out;
   out.rules = s.text("rules");

@@ -3,6 +3,8 @@
 // out and per off-course (config/scoring.yaml, `scoring:`).
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 namespace codrive::sim {
 
 struct ScoringSettings {
@@ -14,5 +16,7 @@ struct ScoringSettings {
 /// Reads the `scoring:` section (strict: unknown, duplicate or out-of-range keys -> InputError
 /// naming file and line).
 ScoringSettings loadScoringSettings(const std::string& path);
+/// The same from the file already read (`path` names it in errors).
+ScoringSettings scoringSettingsFrom(const YAML::Node& doc, const std::string& path);
 
 }  // namespace codrive::sim

@@ -25,8 +25,9 @@ bool aidOn(const StackAids& aids, const std::string& aid) {
   return aidSwitch(copy, aid);
 }
 
-std::vector<StackSpec> loadStacks(const std::string& path) {
-  const YAML::Node root_node = core::loadYamlFile(path);
+std::vector<StackSpec> loadStacks(const std::string& path) { return stacksFrom(core::loadYamlFile(path), path); }
+
+std::vector<StackSpec> stacksFrom(const YAML::Node& root_node, const std::string& path) {
   if (!root_node.IsMap()) throw InputError(path, root_node.Mark().line + 1, "a stacks file is a map of stacks by name");
   core::YamlSection root(root_node, path, "");
   std::vector<StackSpec> stacks;
@@ -63,8 +64,9 @@ std::vector<StackSpec> loadStacks(const std::string& path) {
   return stacks;
 }
 
-StackSpec loadStack(const std::string& path, const std::string& name) {
-  const std::vector<StackSpec> stacks = loadStacks(path);
+StackSpec loadStack(const std::string& path, const std::string& name) { return stackNamed(loadStacks(path), name, path); }
+
+StackSpec stackNamed(const std::vector<StackSpec>& stacks, const std::string& name, const std::string& path) {
   std::string names;
   for (const StackSpec& s : stacks) {
     if (s.name == name) return s;

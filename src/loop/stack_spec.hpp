@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 namespace codrive::sim {
 
 /// codrive's additions beyond the paper; the paper's stacks have none of them.
@@ -48,6 +50,10 @@ bool aidOn(const StackAids& aids, const std::string& aid);
 std::vector<StackSpec> loadStacks(const std::string& path);
 /// The stack `name` of the file (InputError naming the file and its stacks when absent).
 StackSpec loadStack(const std::string& path, const std::string& name);
+/// The same from a stacks file already read (`path` names it in errors).
+std::vector<StackSpec> stacksFrom(const YAML::Node& doc, const std::string& path);
+/// The stack `name` of `stacks`, read from `path` (InputError naming the file and its stacks when absent).
+StackSpec stackNamed(const std::vector<StackSpec>& stacks, const std::string& name, const std::string& path);
 /// `stack` without `aid`, named "<stack>-<aid>" (study --ablate); without the grip observer also
 /// without the cautious start that it raises.
 StackSpec withoutAid(StackSpec stack, const std::string& aid);

@@ -2,8 +2,6 @@
 
 namespace codrive::sim {
 
-World loadWorld(const std::string& track_file) { return worldOf(track::readTrackFile(track_file)); }
-
 World worldOf(const track::TrackFile& file) {
   World w;
   track::TrackOptions exact;

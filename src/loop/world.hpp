@@ -21,9 +21,7 @@ struct World {
   std::optional<track::ConeMap> map;
 };
 
-/// The world of a track file. Bad input -> InputError.
-World loadWorld(const std::string& track_file);
-/// The same of a file already read.
+/// The world of a track file already read. Bad input -> InputError.
 World worldOf(const track::TrackFile& file);
 
 }  // namespace codrive::sim

@@ -19,8 +19,10 @@ AxleTyre readAxleTyre(core::YamlSection s) {
 
 }  // namespace
 
-VehicleParams loadVehicleParams(const std::string& path) {
-  core::YamlSection root(core::loadYamlFile(path), path, "");
+VehicleParams loadVehicleParams(const std::string& path) { return vehicleParamsFrom(core::loadYamlFile(path), path); }
+
+VehicleParams vehicleParamsFrom(const YAML::Node& doc, const std::string& path) {
+  core::YamlSection root(doc, path, "");
   VehicleParams p;
   {
     auto s = root.section("chassis");

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 namespace codrive::model {
 
 /// A parameter no file has set. The parameters describe one car and have no meaningful default:
@@ -59,6 +61,8 @@ struct VehicleParams {
 /// friction_ellipse). The `sim` section is left to the simulator's loader. Every key is
 /// required, checked for range and unknown/duplicate keys; errors are InputError(file, line).
 VehicleParams loadVehicleParams(const std::string& path);
+/// The same from a vehicle file already read (`path` names it in errors).
+VehicleParams vehicleParamsFrom(const YAML::Node& doc, const std::string& path);
 
 /// Every parameter set (finite) and the cross-checks between them (e.g. the body encloses the
 /// wheels); throws InputError naming `file` and the key.

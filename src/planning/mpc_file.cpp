@@ -4,8 +4,9 @@
 
 namespace codrive::planning {
 
-MpcFile loadMpcFile(const std::string& path) {
-  const YAML::Node doc = core::loadYamlFile(path);
+MpcFile loadMpcFile(const std::string& path) { return mpcFileFrom(core::loadYamlFile(path), path); }
+
+MpcFile mpcFileFrom(const YAML::Node& doc, const std::string& path) {
   MpcFile f;
   f.mpc = mpcSettingsFrom(doc, path);
   f.emergency = emergencySettingsFrom(doc, path, f.mpc.reinit_after_failures);

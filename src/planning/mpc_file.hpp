@@ -17,5 +17,7 @@ struct MpcFile {
 
 /// Bad input -> InputError naming the file, line and key.
 MpcFile loadMpcFile(const std::string& path);
+/// The same from the file already read (`path` names it in errors).
+MpcFile mpcFileFrom(const YAML::Node& doc, const std::string& path);
 
 }  // namespace codrive::planning

@@ -12,8 +12,10 @@ void checkTroSolverName(const std::string& name) {
     throw std::invalid_argument("unknown TRO solver '" + name + "' (expected codrive or ipopt)");
 }
 
-TroSettings loadTroSettings(const std::string& path) {
-  core::YamlSection root(core::loadYamlFile(path), path, "");
+TroSettings loadTroSettings(const std::string& path) { return troSettingsFrom(core::loadYamlFile(path), path); }
+
+TroSettings troSettingsFrom(const YAML::Node& doc, const std::string& path) {
+  core::YamlSection root(doc, path, "");
   TroSettings s;
   {
     auto c = root.section("cost");

@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "model/cost.hpp"
 #include "solver/nlp/ipopt_ocp_solver.hpp"
 #include "solver/ocp_ipm/ipm_settings.hpp"
@@ -46,5 +48,7 @@ void checkTroSolverName(const std::string& name);
 
 /// Reads config/tro.yaml (InputError naming file, line and key on bad input).
 TroSettings loadTroSettings(const std::string& path);
+/// The same from the file already read (`path` names it in errors).
+TroSettings troSettingsFrom(const YAML::Node& doc, const std::string& path);
 
 }  // namespace codrive::planning

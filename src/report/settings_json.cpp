@@ -2,10 +2,7 @@
 
 #include <cmath>
 
-#include "core/yaml_strict.hpp"
-
 namespace codrive::report {
-namespace {
 
 nlohmann::json yamlNodeJson(const YAML::Node& node) {
   if (node.IsMap()) {
@@ -28,8 +25,6 @@ nlohmann::json yamlNodeJson(const YAML::Node& node) {
   return text;
 }
 
-}  // namespace
-
 nlohmann::json vehicleParamsJson(const model::VehicleParams& p) {
   nlohmann::json j = nlohmann::json::object();
   for (auto [key, value] : model::parameterList(p)) {
@@ -49,8 +44,6 @@ nlohmann::json trackSettingsJson(const std::string& file, const track::Reference
           {"smoothing_m", options.smoothing},
           {"resample_spacing_m", options.resample_spacing_m}};
 }
-
-nlohmann::json yamlFileJson(const std::string& path) { return yamlNodeJson(core::loadYamlFile(path)); }
 
 nlohmann::json finiteOrNull(double value) {
   if (std::isfinite(value)) return value;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "model/vehicle_params.hpp"
 #include "loop/stack_spec.hpp"
@@ -20,9 +21,8 @@ nlohmann::json trackSettingsJson(const std::string& file, const track::Reference
                                  const track::TrackOptions& options);
 
 /// A YAML tuning file's values (maps, lists, numbers, booleans, text) as JSON, so a result keeps
-/// what the file said when it was run, whatever changes the file later sees. Bad YAML ->
-/// InputError.
-nlohmann::json yamlFileJson(const std::string& path);
+/// what the file said when it was run, whatever changes the file later sees.
+nlohmann::json yamlNodeJson(const YAML::Node& doc);
 
 /// A stack as raced: its name, LLC, torque vectoring, aids, grip share and the margin in effect.
 nlohmann::json stackJson(const sim::StackSpec& stack, double track_margin_m);

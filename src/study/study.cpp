@@ -201,9 +201,9 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
   const auto wall0 = Clock::now();
   if (o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count)
     throw InputError("", 0, "--shard K/M needs 1 <= K <= M");
-  const StudyConfig config = loadStudyConfig(o.config_file);
+  const StudyConfig& config = o.config;
   checkStudyMode(config, o.mode, o.runs);
-  const sim::CarParams nominal = sim::loadCarParams(o.vehicle_file);
+  const sim::CarParams& nominal = o.car.plant;
 
   // TRO once per stack (the baseline's line is without M_tv), shared read-only by every run (a
   // study of the map: each run solves its own too, on its map)
@@ -212,15 +212,7 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
   std::string track_name;
   double track_length = 0.0;
   auto inputsFor = [&](const sim::StackSpec& stack) {
-    sim::RaceInputs in;
-    in.track_file = o.track_file;
-    in.map_file = o.map_file;
-    in.vehicle_file = o.vehicle_file;
-    in.mpc_file = o.mpc_file;
-    in.tro_file = o.tro_file;
-    in.tro_solver = o.tro_solver;
-    in.track_margin_m = o.track_margin_m;
-    in.vmax_mps = o.vmax_mps;
+    sim::RaceInputs in = o.race;
     in.stack = stack;
     return in;
   };
@@ -262,14 +254,13 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
   auto worker = [&] {
     for (std::size_t k = next++; k < tasks.size(); k = next++) {
       const Task& t = tasks[k];
-      sim::CarLoopFiles files{o.vehicle_file, o.llc_file};
-      files.plant = perturbedPlant(nominal, t.draw, config);
+      const sim::CarInputs car{perturbedPlant(nominal, t.draw, config), o.car.llc};
       sim::LoopOptions lo;
       lo.laps = o.laps;
       lo.noise = o.noise;
       lo.seed = t.draw.noise_seed;
       lo.keep_log = static_cast<bool>(o.on_run);
-      lo.mpc_delay = "fixed";
+      lo.mpc_delay = sim::MpcDelayMode::kFixed;
       lo.scoring = o.scoring;
       sim::RunSummary s;
       std::string error;
@@ -281,9 +272,9 @@ json runStudy(const StudyOptions& o, const StudyProgress& progress) {
           in.map_seed = t.draw.noise_seed ^ 0x6d6170u;  // "map": its own stream beside the sensors'
           sim::RaceSetup race = sim::prepareRace(in);
           race.mpc.sqp.linearization_threads = races.at(t.stack->name).mpc.sqp.linearization_threads;
-          s = sim::runOnCar(race, files, lo);
+          s = sim::runOnCar(race, car, lo);
         } else {
-          s = sim::runOnCar(races.at(t.stack->name), files, lo);
+          s = sim::runOnCar(races.at(t.stack->name), car, lo);
         }
       } catch (const std::exception& e) {
         error = std::string("run failed: ") + e.what();

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "loop/closed_loop.hpp"
 #include "loop/run_summary.hpp"
 #include "loop/stack_spec.hpp"
 #include "study/study_config.hpp"
@@ -19,13 +20,15 @@
 
 namespace codrive::study {
 
+/// A study as the caller read its files: every worker shares these, read-only.
 struct StudyOptions {
-  std::string track_file, vehicle_file, mpc_file, llc_file, tro_file, config_file;
-  std::string map_file;         ///< the map the stacks plan on ("": the track file)
+  /// Each stack's race is prepared from these (the stack set per stack; the track margin NaN:
+  /// each stack's own).
+  sim::RaceInputs race;
+  sim::CarInputs car;          ///< the nominal car, which each run perturbs, and the LLC's tuning
+  StudyConfig config;          ///< the perturbation ranges (config/study.yaml)
+  std::string map_file;        ///< the name of the map the stacks plan on, for study.json ("": the track)
   sim::ScoringSettings scoring;  ///< the penalties of a scored lap
-  std::string tro_solver;  ///< TRO's NLP solver ("": the TRO file's)
-  double track_margin_m = std::numeric_limits<double>::quiet_NaN();  ///< NaN: each stack's own
-  double vmax_mps = std::numeric_limits<double>::infinity();
   int runs = 1;
   int laps = 1;
   /// "random": each range drawn uniformly; "corners": each varying range at its min or max by

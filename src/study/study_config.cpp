@@ -82,8 +82,10 @@ std::string StudyConfig::seedPurpose(std::uint64_t seed) const {
   return seed >= tuning_seed_min && seed <= tuning_seed_max ? "tuning" : "reporting";
 }
 
-StudyConfig loadStudyConfig(const std::string& path) {
-  core::YamlSection root(core::loadYamlFile(path), path, "");
+StudyConfig loadStudyConfig(const std::string& path) { return studyConfigFrom(core::loadYamlFile(path), path); }
+
+StudyConfig studyConfigFrom(const YAML::Node& doc, const std::string& path) {
+  core::YamlSection root(doc, path, "");
   StudyConfig c;
   {
     auto p = root.section("perturbation");

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 namespace codrive::study {
 
 /// One perturbed quantity, drawn uniformly in [min, max] (or at its ends: the corners mode).
@@ -36,5 +38,7 @@ const std::vector<std::string>& rangeNames();
 /// Reads study.yaml. Unknown, duplicate, missing or out-of-range keys and min > max raise
 /// InputError(file, line, message naming the key).
 StudyConfig loadStudyConfig(const std::string& path);
+/// The same from the file already read (`path` names it in errors).
+StudyConfig studyConfigFrom(const YAML::Node& doc, const std::string& path);
 
 }  // namespace codrive::study

@@ -18,3 +18,8 @@ codrive_add_test(report_browser_tests
 add_dependencies(report_browser_tests codrive)
 codrive_add_test(readme_tests
   SOURCES readme_test.cpp)
+codrive_add_test(file_access_tests
+  SOURCES file_access_test.cpp)
+codrive_add_test(read_once_tests
+  SOURCES read_once_test.cpp)
+add_dependencies(read_once_tests codrive)

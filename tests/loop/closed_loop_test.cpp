@@ -19,8 +19,7 @@ RunSummary drive(const std::string& track_file, int laps, const std::string& sta
   opt.laps = laps;
   opt.keep_log = false;
   opt.noise = true;
-  const CarLoopFiles files{in.vehicle_file, std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml"};
-  return runOnCar(race, files, opt);
+  return runOnCar(race, testing::carInputsFor(), opt);
 }
 
 void expectFastAndOnTrack(const RunSummary& s, int laps, double max_ratio) {

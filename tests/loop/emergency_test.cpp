@@ -33,15 +33,14 @@ planning::EmergencySettings bundledEmergency() {
 }
 
 RunSummary driveWith(const LoopFaults& faults) {
-  RaceInputs in = testing::bundledRaceInputs();
-  in.mpc_file = kMpcFile;
+  const RaceInputs in = testing::bundledRaceInputs();
   RaceSetup race = testing::preparedWithoutDeadline(in);
   LoopOptions opt;
   opt.laps = 1;
   opt.keep_log = true;
   opt.max_time_s = kFaultAt_s + 10.0;  // the stop from about 18 m/s takes 2-3 s; then the run ends
   opt.faults = faults;
-  return runOnCar(race, {in.vehicle_file, std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml"}, opt);
+  return runOnCar(race, testing::carInputsFor(), opt);
 }
 
 /// The safety layer took over for this cause after the fault, the car stands, and its body

@@ -22,8 +22,7 @@ const std::string kVehicleFile = std::string(CODRIVE_DATA_DIR) + "/config/vehicl
 const std::string kLlcFile = std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml";
 
 RaceSetup race(const std::string& stack) {
-  RaceInputs in = testing::bundledRaceInputs(stack);
-  in.vehicle_file = kVehicleFile;
+  const RaceInputs in = testing::bundledRaceInputs(stack);
   return testing::preparedWithoutDeadline(in);  // runs compare bit for bit
 }
 
@@ -39,7 +38,7 @@ RunSummary drive(const std::string& stack, const CarParams& plant, const std::st
   opt.laps = 1;
   opt.noise = noise;
   opt.max_time_s = t_s;
-  return runOnCar(preparedRace(stack), {vehicle_file, kLlcFile, plant}, opt);
+  return runOnCar(preparedRace(stack), testing::carInputsWith(plant), opt);
 }
 
 CarParams carWithUnstamped(double unstamped_s) {

@@ -24,7 +24,7 @@ constexpr int kRowsBack = 2;
 
 RunSummary driveRecorded(bool noise) {
   RaceInputs in = testing::bundledRaceInputs();
-  in.vehicle_file = kRecordedVehicleFile;
+  in.vehicle = model::loadVehicleParams(kRecordedVehicleFile);
   RaceSetup race = testing::preparedWithoutDeadline(in);
   CarParams car = loadCarParams(kRecordedVehicleFile);
   car.delays.sensors_s = kSensors_s;
@@ -33,7 +33,7 @@ RunSummary driveRecorded(bool noise) {
   opt.laps = 1;
   opt.noise = noise;
   opt.max_time_s = 8.0;
-  return runOnCar(race, {kRecordedVehicleFile, std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml", car}, opt);
+  return runOnCar(race, testing::carInputsWith(car), opt);
 }
 
 /// The rows whose estimate's true time is the time of the row kRowsBack before (all but the

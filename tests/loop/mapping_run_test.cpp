@@ -10,6 +10,7 @@
 
 #include "planning/raceline_clearance.hpp"
 #include "loop/closed_loop.hpp"
+#include "support/bundled_race.hpp"
 #include "loop/race_setup.hpp"
 #include "support/sim_test_util.hpp"
 #include "track/reference_path.hpp"
@@ -20,13 +21,7 @@ namespace {
 constexpr track::MapErrors kMappingRun{0.15, 0.15, 0.10, 2};  // noise, 15 % missed, 10 % twice, 2 colours wrong
 
 RaceInputs fullStackOn(const std::string& name) {
-  RaceInputs in;
-  in.track_file = test::dataPath("data/tracks/" + name + "_cones.csv");
-  in.vehicle_file = test::vehiclePath();
-  in.mpc_file = test::dataPath("config/mpc.yaml");
-  in.tro_file = test::dataPath("config/tro.yaml");
-  in.stack = loadStack(test::dataPath("config/stacks.yaml"), "full");
-  return in;
+  return testing::raceInputsFor(test::dataPath("data/tracks/" + name + "_cones.csv"));
 }
 
 class TroOnMappingRunMaps : public ::testing::TestWithParam<const char*> {};
@@ -71,7 +66,7 @@ TEST_P(FullStackOnAMappingRunsMap, DrivesTenLapsWithoutAConeOrAnOffCourse) {
   LoopOptions lo;
   lo.laps = 10;
   lo.keep_log = false;
-  const RunSummary s = runOnCar(race, {test::vehiclePath(), test::dataPath("config/llc.yaml")}, lo);
+  const RunSummary s = runOnCar(race, testing::carInputsFor(), lo);
   ASSERT_TRUE(s.completed) << s.failure;
   EXPECT_TRUE(s.off_courses.empty());
   EXPECT_TRUE(s.cones_scored);

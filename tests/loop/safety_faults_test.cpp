@@ -19,6 +19,7 @@
 
 #include "sim/car/car_params.hpp"
 #include "loop/closed_loop.hpp"
+#include "support/bundled_race.hpp"
 #include "study/perturbation.hpp"
 #include "study/study_config.hpp"
 
@@ -34,13 +35,7 @@ const RaceSetup& race(const std::string& track) {
   static std::map<std::string, RaceSetup> races;
   auto it = races.find(track);
   if (it == races.end()) {
-    RaceInputs in;
-    in.track_file = kRoot + "/data/tracks/" + track;
-    in.vehicle_file = kRoot + "/config/vehicle.yaml";
-    in.mpc_file = kRoot + "/config/mpc.yaml";
-    in.tro_file = kRoot + "/config/tro.yaml";
-    in.stack = loadStack(kRoot + "/config/stacks.yaml", "full");
-    RaceSetup r = prepareRace(in);
+    RaceSetup r = prepareRace(testing::raceInputsFor(kRoot + "/data/tracks/" + track));
     r.mpc.sqp.time_limit_s = 1.0;  // no wall-clock cut-offs: the outcome must not depend on the load
     it = races.emplace(track, std::move(r)).first;
   }
@@ -69,7 +64,7 @@ RunSummary drive(const Drive& d) {
   // a run without the safety layer goes on until 10 m off: the default 3 m would cut short the
   // excess it is compared with
   opt.abort_excess_m = 10.0;
-  return runOnCar(r, {kRoot + "/config/vehicle.yaml", kRoot + "/config/llc.yaml", d.plant}, opt);
+  return runOnCar(r, d.plant ? testing::carInputsWith(*d.plant) : testing::carInputsFor(), opt);
 }
 
 /// Where braking starts on the TRO line: the first s past from_m where it brakes harder than

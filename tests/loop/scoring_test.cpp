@@ -9,6 +9,7 @@
 #include "loop/closed_loop.hpp"
 #include "loop/observers/scoring_observer.hpp"
 #include "loop/race_setup.hpp"
+#include "support/bundled_race.hpp"
 #include "support/sim_test_util.hpp"
 #include "support/temp_dir.hpp"
 
@@ -29,19 +30,14 @@ std::string writeRing(const codrive::test::TempDir& dir, const std::string& name
 }
 
 RunSummary drive(const std::string& world, const std::string& map, int laps) {
-  RaceInputs in;
-  in.track_file = world;
-  in.map_file = map;
-  in.vehicle_file = test::vehiclePath();
-  in.mpc_file = test::dataPath("config/mpc.yaml");
-  in.tro_file = test::dataPath("config/tro.yaml");
-  in.stack = loadStack(test::dataPath("config/stacks.yaml"), "full");
+  RaceInputs in = testing::raceInputsFor(world);
+  if (!map.empty()) in.map = testing::readTrack(map);
   const RaceSetup race = prepareRace(in);
   LoopOptions lo;
   lo.laps = laps;
   lo.keep_log = false;
   lo.scoring = loadScoringSettings(test::dataPath("config/scoring.yaml"));
-  return runOnCar(race, {test::vehiclePath(), test::dataPath("config/llc.yaml")}, lo);
+  return runOnCar(race, testing::carInputsFor(), lo);
 }
 
 TEST(Scoring, TheShippedPenaltiesAreTheRules) {
@@ -98,7 +94,7 @@ TEST(Scoring, AMapShiftedIntoTheInfieldDrivesOverTheRealInnerCones) {
 
 TEST(Scoring, AnOffCourseIsAllFourWheelsOutsideCountedOnceEachTime) {
   const codrive::test::TempDir dir("scoring_off_course");
-  const World world = loadWorld(writeRing(dir, "world.csv", 0.0));  // centre on radius 22 m, 2 m each side
+  const World world = worldOf(track::readTrackFile(writeRing(dir, "world.csv", 0.0)));  // centre on radius 22 m, 2 m each side
   const CarParams& car = test::defaultCar();
   LapMonitor laps(*world.track, 0.0, 1.45, 0.70);
   Link<PlantReport> truth(0.0, 4);

@@ -15,6 +15,7 @@
 #include "identify/vehicle_yaml_patch.hpp"
 #include "model/vehicle_params.hpp"
 #include "loop/closed_loop.hpp"
+#include "support/bundled_race.hpp"
 #include "study/perturbation.hpp"
 #include "study/study_config.hpp"
 #include "support/temp_dir.hpp"
@@ -71,19 +72,13 @@ TEST(IdentifiedPlants, FullStackRacesEachOnItsOwnIdentifiedModel) {
     const sim::CarParams plant = perturbedPlant(nominal, draw, config);
     const std::string vehicle = identifiedVehicle(plant, draw.noise_seed, dir, id);
     for (const char* track : {"fsg2019_cones.csv", "fsg2023_cones.csv", "default_circuit.csv"}) {
-      sim::RaceInputs in;
-      in.track_file = kRoot + "/data/tracks/" + track;
-      in.vehicle_file = vehicle;
-      in.mpc_file = kRoot + "/config/mpc.yaml";
-      in.tro_file = kRoot + "/config/tro.yaml";
-      in.stack = sim::loadStack(kRoot + "/config/stacks.yaml", "full");
-      sim::RaceSetup race = sim::prepareRace(in);
+      sim::RaceSetup race = sim::prepareRace(testing::raceInputsFor(kRoot + "/data/tracks/" + track, "full", vehicle));
       race.mpc.sqp.time_limit_s = 1.0;  // the outcome must not depend on the machine's load
       sim::LoopOptions opt;
       opt.laps = 5;
       opt.keep_log = false;
       opt.seed = draw.noise_seed;
-      const sim::RunSummary s = sim::runOnCar(race, {vehicle, kRoot + "/config/llc.yaml", plant}, opt);
+      const sim::RunSummary s = sim::runOnCar(race, testing::carInputsWith(plant), opt);
       const std::string what = "plant " + std::to_string(id) + " on " + track;
       EXPECT_TRUE(s.completed) << what << ": " << s.failure;
       EXPECT_FALSE(s.left_track) << what << ": " << s.max_abs_n_excess_m << " m off";

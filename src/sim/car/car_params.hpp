@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 namespace codrive::sim {
 
 inline constexpr double kUnsetParam = std::numeric_limits<double>::quiet_NaN();
@@ -174,5 +176,7 @@ struct CarParams {
 /// planning model and are not looked at). Unknown, duplicate, missing, non-numeric or
 /// out-of-range keys raise InputError(file, line, message naming the key).
 CarParams loadCarParams(const std::string& vehicle_yaml);
+/// The same from a vehicle file already read (`path` names it in errors).
+CarParams carParamsFrom(const YAML::Node& doc, const std::string& path);
 
 }  // namespace codrive::sim

@@ -23,7 +23,11 @@ MagicFormulaParams readMagicFormula(core::YamlSection s) {
 }  // namespace
 
 CarParams loadCarParams(const std::string& vehicle_yaml) {
-  core::YamlSection root(core::loadYamlFile(vehicle_yaml), vehicle_yaml, "");
+  return carParamsFrom(core::loadYamlFile(vehicle_yaml), vehicle_yaml);
+}
+
+CarParams carParamsFrom(const YAML::Node& doc, const std::string& vehicle_yaml) {
+  core::YamlSection root(doc, vehicle_yaml, "");
   core::YamlSection sim = root.section("sim");
   CarParams p;
   {

@@ -1,12 +1,9 @@
 #include "solver/sqp/sqp_solver.hpp"
 
-#include "solver/qp/ocp_qp_io.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace codrive::solver {
 
@@ -66,7 +63,6 @@ SqpSolver::SqpSolver(const OcpNlp& shape, const SqpSettings& settings)
   // built in place: a copy of an unused eigen-solver reads its uninitialised status (UBSan)
   ws_.reserve(pool_->threads());
   for (int t = 0; t < pool_->threads(); ++t) ws_.emplace_back(nx_, nu_, ng_);
-  if (const char* dir = std::getenv("CODRIVE_DUMP_QP")) dump_dir_ = dir;
   for (int k = 0; k < N_; ++k) {
     qp_.soft_g[k].lin_lower.setZero(ng_);
     qp_.soft_g[k].lin_upper.setZero(ng_);
@@ -230,8 +226,6 @@ SqpStatus SqpSolver::solve(const OcpNlp& p, std::vector<Eigen::VectorXd>& z, Eig
     QpSettings qs = settings_.qp;
     qs.time_limit_s = std::min(settings_.qp.time_limit_s, std::max(0.0, remaining()));
     qp_solver_.setSettings(qs);
-    if (!dump_dir_.empty() && qp_calls_++ % 100 == 0)  // every 100th QP, for reproduction
-      writeOcpQp(qp_, dump_dir_ + "/mpc_qp_" + std::to_string(qp_calls_ / 100) + ".txt");
     const QpStatus qs_status = qp_solver_.solve(qp_, sol_);
     stats_.qp_status = qs_status;
     stats_.qp_iterations += qp_solver_.stats().iterations;

@@ -83,6 +83,8 @@ class SqpSolver {
   /// Forgets the multipliers (a trajectory that does not continue the previous one).
   void resetDuals();
   SqpSettings& settings() { return settings_; }
+  /// The last QP the solve built (a caller may write it for reproduction: writeOcpQp).
+  const OcpQp& lastQp() const { return qp_; }
 
  private:
   void linearize(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt);
@@ -116,8 +118,6 @@ class SqpSolver {
   std::unique_ptr<core::WorkerPool> pool_;
   std::vector<Eigen::VectorXd> lam_g_;  ///< path-constraint multipliers of the last QP
   TerminalWorkspace terminal_ws_;
-  std::string dump_dir_;                ///< CODRIVE_DUMP_QP: write QPs there (diagnostics)
-  long qp_calls_ = 0;
 };
 
 }  // namespace codrive::solver
