@@ -429,164 +429,219 @@ struct OcpIpmSolver::Impl {
     r.max_constraint_violation = viol;
   }
 
+  // ---- the iteration ------------------------------------------------------------------------
+
+  using Clock = std::chrono::steady_clock;
+  static double secondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  }
+
+  /// One iteration's filter line search: the current point's measures, and what the search found.
+  struct LineSearch {
+    double theta_k = 0.0, phi_k = 0.0, dphi = 0.0;  ///< violation, barrier objective, its slope
+    double theta_min = 0.0, theta_max = 0.0;         ///< the switching rule's and the filter's bounds
+    double alpha = 0.0, alpha_dual = 0.0;            ///< the step lengths tried, then taken
+    bool h_type = false;                             ///< the accepted step adds to the filter
+    bool filter_rejected = false;                    ///< the last rejected trial point failed the filter itself
+    int trials = 0;
+  };
+
+  /// Ends the solve: the status, the point and its violation, and the time taken.
+  OcpIpmResult finish(OcpIpmResult& r, OcpIpmStatus status, int iter, Clock::time_point t0) const {
+    r.status = status;
+    r.optimal = status == OcpIpmStatus::kOptimal;
+    r.iterations = iter;
+    fillResult(r);
+    r.solve_time_s = secondsSince(t0);
+    if (set.print_level > 0)
+      std::fprintf(stderr, "%s after %d iterations, %.3f s: derivatives %.3f s, Newton steps %.3f s, line search %.3f s\n",
+                   statusName(status), iter, r.solve_time_s, r.derivatives_s, r.newton_step_s, r.line_search_s);
+    return r;
+  }
+
+  /// Monotone (Fiacco-McCormick) barrier update: a smaller mu once the barrier problem is
+  /// solved to kappa_eps mu.
+  void updateBarrier(double& mu, double dual, double primal, double sd, double sc) {
+    const double mu_floor = set.tolerance / 10.0;
+    while (mu > mu_floor && std::max({dual / sd, primal, complementarity(mu) / sc}) <= kKappaEpsilon * mu) {
+      mu = std::max(mu_floor, kKappaMu * mu);
+      filter.clear();
+    }
+  }
+
+  /// The Newton step at mu into the blocks' dv, dpi and dy, and its largest fractions to the
+  /// boundary (ls.alpha, ls.alpha_dual). Returns false when no regularisation factorises.
+  bool newtonStep(double mu, double tau, double& delta_w, double& step_residual, LineSearch& ls) {
+    buildNewtonSystem(mu);
+    delta_w = 0.0;
+    if (!factorWithInertiaCorrection(delta_w)) return false;
+    step_residual = kkt.solveRefined(kMaxRefinements);
+    recoverStep(mu);
+    ls.alpha = maxPrimalStep(tau);
+    ls.alpha_dual = maxDualStep(tau);
+    return true;
+  }
+
+  /// Smallest step the line search tries before it gives up.
+  static double minimumStep(const LineSearch& ls) {
+    double alpha_min = kGammaTheta;
+    if (ls.dphi < 0.0) {
+      alpha_min = std::min(alpha_min, kGammaPhi * ls.theta_k / -ls.dphi);
+      if (ls.theta_k <= ls.theta_min)
+        alpha_min = std::min(alpha_min, kDelta * std::pow(ls.theta_k, kSTheta) / std::pow(-ls.dphi, kSPhi));
+    }
+    return std::max(kGammaAlpha * alpha_min, 1e-16);
+  }
+
+  /// Whether the filter accepts the trial point (th, ph) of step a; sets ls.h_type and
+  /// ls.filter_rejected.
+  bool acceptable(LineSearch& ls, double th, double ph, double a) const {
+    if (!(th <= ls.theta_max) || !std::isfinite(ph)) {
+      ls.filter_rejected = false;
+      return false;
+    }
+    if (!filter.acceptable(th, ph)) {
+      ls.filter_rejected = true;
+      return false;
+    }
+    const bool switching = ls.dphi < 0.0 && a * std::pow(-ls.dphi, kSPhi) > kDelta * std::pow(ls.theta_k, kSTheta);
+    bool ok;
+    if (ls.theta_k <= ls.theta_min && switching) {
+      ls.h_type = false;
+      ok = lessEqual(ph - ls.phi_k, kEta * a * ls.dphi, ls.phi_k);
+    } else {
+      ls.h_type = true;
+      ok = lessEqual(th, (1.0 - kGammaTheta) * ls.theta_k, ls.theta_k) ||
+           lessEqual(ph - ls.phi_k, -kGammaPhi * ls.theta_k, ls.phi_k);
+    }
+    if (!ok) ls.filter_rejected = false;
+    return ok;
+  }
+
+  /// The corrected step's multipliers replace the plain step's.
+  void recoverCorrectedMultipliers(double mu) {
+    for (int k = 0; k < N; ++k) {
+      dy[k] = sig_s[k].cwiseProduct(sb[k].dv) + gb_s[k] - y[k];
+      zb[k].multiplierStep(mu);
+      sb[k].multiplierStep(mu);
+    }
+    for (int k = 0; k <= N; ++k) dpi[k] = kkt.pi[k] - pi[k];
+    if (!periodic) xb.multiplierStep(mu);
+  }
+
+  /// Second-order corrections of the full step ls.alpha, up to kMaxSoc while the violation
+  /// falls fast enough. An accepted one becomes the step; else the plain step is back for the
+  /// backtracking.
+  bool secondOrderCorrections(double mu, double tau, LineSearch& ls) {
+    saveStep();
+    double theta_soc_old = ls.theta_k;
+    for (int soc = 0; soc < kMaxSoc; ++soc) {
+      secondOrderCorrection(ls.alpha);
+      const double a_soc = maxPrimalStep(tau);
+      setTrial(a_soc);
+      if (!evalValues(true)) break;
+      const double th_soc = theta(true);
+      if (acceptable(ls, th_soc, phi(true, mu), ls.alpha)) {
+        recoverCorrectedMultipliers(mu);
+        ls.alpha = a_soc;
+        ls.alpha_dual = maxDualStep(tau);
+        return true;
+      }
+      if (th_soc > kKappaSoc * theta_soc_old) break;
+      theta_soc_old = th_soc;
+    }
+    restoreStep();
+    return false;
+  }
+
+  /// Filter line search with second-order correction, backtracking from ls.alpha. On success the
+  /// accepted trial point is in the blocks' trial, its step lengths in ls.
+  bool filterLineSearch(double mu, double tau, LineSearch& ls) {
+    ls.theta_k = theta(false);
+    ls.phi_k = phi(false, mu);
+    ls.dphi = barrierDirectionalDerivative();
+    bool accepted = false;
+    if (tinyStep()) {
+      setTrial(ls.alpha);
+      accepted = evalValues(true);
+    }
+    const double alpha_min = minimumStep(ls);
+    while (!accepted && ls.alpha >= alpha_min) {
+      ++ls.trials;
+      setTrial(ls.alpha);
+      double th = std::numeric_limits<double>::infinity();
+      if (evalValues(true)) {
+        th = theta(true);
+        accepted = acceptable(ls, th, phi(true, mu), ls.alpha);
+      }
+      if (!accepted && ls.trials == 1 && std::isfinite(th) && th >= ls.theta_k)
+        accepted = secondOrderCorrections(mu, tau, ls);
+      if (!accepted) ls.alpha *= 0.5;
+    }
+    return accepted;
+  }
+
+  /// Ipopt's filter reset: when the filter alone has blocked steps in several successive
+  /// iterations, it holds stale entries from early in this barrier problem. Then an h-type
+  /// iteration's point joins the filter.
+  void updateFilter(const LineSearch& ls, int& filter_blocked, int& filter_resets) {
+    filter_blocked = ls.trials > 1 && ls.filter_rejected ? filter_blocked + 1 : 0;
+    if (filter_blocked >= kFilterResetTrigger && filter_resets < kMaxFilterResets) {
+      filter.clear();
+      filter_blocked = 0;
+      ++filter_resets;
+    }
+    if (ls.h_type) filter.add((1.0 - kGammaTheta) * ls.theta_k, ls.phi_k - kGammaPhi * ls.theta_k);
+  }
+
   OcpIpmResult run() {
     OcpIpmResult r;
-    const auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-    auto finish = [&](OcpIpmStatus status, int iter) {
-      r.status = status;
-      r.optimal = status == OcpIpmStatus::kOptimal;
-      r.iterations = iter;
-      fillResult(r);
-      r.solve_time_s = elapsed();
-      if (set.print_level > 0)
-        std::fprintf(stderr, "%s after %d iterations, %.3f s: derivatives %.3f s, Newton steps %.3f s, line search %.3f s\n",
-                     statusName(status), iter, r.solve_time_s, r.derivatives_s, r.newton_step_s, r.line_search_s);
-      return r;
-    };
-    if (!initialise()) return finish(OcpIpmStatus::kNonFinite, 0);
+    const Clock::time_point t0 = Clock::now();
+    if (!initialise()) return finish(r, OcpIpmStatus::kNonFinite, 0, t0);
     double mu = set.mu_init;
     filter.clear();
     const double theta0 = theta(false);
     const double theta_max = 1e4 * std::max(1.0, theta0), theta_min = 1e-4 * std::max(1.0, theta0);
     int acceptable_count = 0, filter_blocked = 0, filter_resets = 0;
-    using Clock = std::chrono::steady_clock;
-    auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
     for (int iter = 0;; ++iter) {
       auto tic = Clock::now();
-      if (!evalDerivatives()) return finish(OcpIpmStatus::kNonFinite, iter);
-      r.derivatives_s += since(tic);
+      if (!evalDerivatives()) return finish(r, OcpIpmStatus::kNonFinite, iter, t0);
+      r.derivatives_s += secondsSince(tic);
       double sd, sc;
       scales(sd, sc);
       const double dual = dualInfeasibility(), primal = thetaMax();
       const double error = std::max({dual / sd, primal, complementarity(0.0) / sc});
       r.final_error = error;
       r.final_mu = mu;
-      if (error <= set.tolerance && primal <= set.constraint_tolerance) return finish(OcpIpmStatus::kOptimal, iter);
+      if (error <= set.tolerance && primal <= set.constraint_tolerance) return finish(r, OcpIpmStatus::kOptimal, iter, t0);
       acceptable_count = error <= set.acceptable_tolerance ? acceptable_count + 1 : 0;
-      if (acceptable_count >= set.acceptable_iterations) return finish(OcpIpmStatus::kAcceptable, iter);
-      if (iter >= set.max_iterations) return finish(OcpIpmStatus::kMaxIterations, iter);
-      if (elapsed() > set.max_time_s) return finish(OcpIpmStatus::kTimeLimit, iter);
-
-      // Monotone (Fiacco-McCormick) barrier update: a smaller mu once the barrier problem is
-      // solved to kappa_eps mu.
-      const double mu_floor = set.tolerance / 10.0;
-      while (mu > mu_floor &&
-             std::max({dual / sd, primal, complementarity(mu) / sc}) <= kKappaEpsilon * mu) {
-        mu = std::max(mu_floor, kKappaMu * mu);
-        filter.clear();
-      }
+      if (acceptable_count >= set.acceptable_iterations) return finish(r, OcpIpmStatus::kAcceptable, iter, t0);
+      if (iter >= set.max_iterations) return finish(r, OcpIpmStatus::kMaxIterations, iter, t0);
+      if (secondsSince(t0) > set.max_time_s) return finish(r, OcpIpmStatus::kTimeLimit, iter, t0);
+      updateBarrier(mu, dual, primal, sd, sc);
       const double tau = std::max(kTauMin, 1.0 - mu);
 
       tic = Clock::now();
-      buildNewtonSystem(mu);
-      double delta_w = 0.0;
-      if (!factorWithInertiaCorrection(delta_w)) return finish(OcpIpmStatus::kLinearSolverFailed, iter);
-      const double step_residual = kkt.solveRefined(kMaxRefinements);
-      recoverStep(mu);
-      const double alpha_max = maxPrimalStep(tau);
-      double alpha_dual = maxDualStep(tau);
-      r.newton_step_s += since(tic);
+      LineSearch ls;
+      ls.theta_min = theta_min;
+      ls.theta_max = theta_max;
+      double delta_w = 0.0, step_residual = 0.0;
+      if (!newtonStep(mu, tau, delta_w, step_residual, ls)) return finish(r, OcpIpmStatus::kLinearSolverFailed, iter, t0);
+      r.newton_step_s += secondsSince(tic);
       tic = Clock::now();
-
-      // Filter line search with second-order correction.
-      const double theta_k = theta(false), phi_k = phi(false, mu);
-      const double dphi = barrierDirectionalDerivative();
-      double alpha = alpha_max;
-      bool accepted = false, h_type = false;
-      int trials = 0;
-      if (tinyStep()) {
-        setTrial(alpha);
-        accepted = evalValues(true);
-      }
-      double alpha_min = kGammaTheta;
-      if (dphi < 0.0) {
-        alpha_min = std::min(alpha_min, kGammaPhi * theta_k / -dphi);
-        if (theta_k <= theta_min) alpha_min = std::min(alpha_min, kDelta * std::pow(theta_k, kSTheta) / std::pow(-dphi, kSPhi));
-      }
-      alpha_min = std::max(kGammaAlpha * alpha_min, 1e-16);
-      bool filter_rejected = false;  // the last rejected trial point failed the filter itself
-      auto acceptable = [&](double th, double ph, double a, bool& h) {
-        if (!(th <= theta_max) || !std::isfinite(ph)) {
-          filter_rejected = false;
-          return false;
-        }
-        if (!filter.acceptable(th, ph)) {
-          filter_rejected = true;
-          return false;
-        }
-        const bool switching = dphi < 0.0 && a * std::pow(-dphi, kSPhi) > kDelta * std::pow(theta_k, kSTheta);
-        bool ok;
-        if (theta_k <= theta_min && switching) {
-          h = false;
-          ok = lessEqual(ph - phi_k, kEta * a * dphi, phi_k);
-        } else {
-          h = true;
-          ok = lessEqual(th, (1.0 - kGammaTheta) * theta_k, theta_k) || lessEqual(ph - phi_k, -kGammaPhi * theta_k, phi_k);
-        }
-        if (!ok) filter_rejected = false;
-        return ok;
-      };
-      while (!accepted && alpha >= alpha_min) {
-        ++trials;
-        setTrial(alpha);
-        double th = std::numeric_limits<double>::infinity();
-        if (evalValues(true)) {
-          th = theta(true);
-          accepted = acceptable(th, phi(true, mu), alpha, h_type);
-        }
-        if (!accepted && trials == 1 && std::isfinite(th) && th >= theta_k) {
-          // Second-order correction of the full step.
-          saveStep();
-          double theta_soc_old = theta_k;
-          for (int soc = 0; soc < kMaxSoc && !accepted; ++soc) {
-            secondOrderCorrection(alpha);
-            const double a_soc = maxPrimalStep(tau);
-            setTrial(a_soc);
-            if (!evalValues(true)) break;
-            const double th_soc = theta(true);
-            accepted = acceptable(th_soc, phi(true, mu), alpha, h_type);
-            if (accepted) {
-              // The corrected step's multipliers replace the plain step's.
-              for (int k = 0; k < N; ++k) {
-                dy[k] = sig_s[k].cwiseProduct(sb[k].dv) + gb_s[k] - y[k];
-                zb[k].multiplierStep(mu);
-                sb[k].multiplierStep(mu);
-              }
-              for (int k = 0; k <= N; ++k) dpi[k] = kkt.pi[k] - pi[k];
-              if (!periodic) xb.multiplierStep(mu);
-              alpha = a_soc;
-              alpha_dual = maxDualStep(tau);
-              break;
-            }
-            if (th_soc > kKappaSoc * theta_soc_old) break;
-            theta_soc_old = th_soc;
-          }
-          if (!accepted) restoreStep();  // back to the plain step for the backtracking
-        }
-        if (!accepted) alpha *= 0.5;
-      }
-      if (!accepted) {
+      if (!filterLineSearch(mu, tau, ls)) {
         // No restoration phase: a point that violates the constraints clearly and admits no step
         // that reduces the violation is taken as locally infeasible; elsewhere the line search
         // has failed.
-        return finish(primal > kInfeasibleViolation ? OcpIpmStatus::kInfeasible : OcpIpmStatus::kRestorationFailed,
-                      iter);
+        return finish(r, primal > kInfeasibleViolation ? OcpIpmStatus::kInfeasible : OcpIpmStatus::kRestorationFailed,
+                      iter, t0);
       }
-      r.line_search_s += since(tic);
-      // Ipopt's filter reset: when the filter alone has blocked steps in several successive
-      // iterations, it holds stale entries from early in this barrier problem.
-      filter_blocked = trials > 1 && filter_rejected ? filter_blocked + 1 : 0;
-      if (filter_blocked >= kFilterResetTrigger && filter_resets < kMaxFilterResets) {
-        filter.clear();
-        filter_blocked = 0;
-        ++filter_resets;
-      }
-      if (h_type) filter.add((1.0 - kGammaTheta) * theta_k, phi_k - kGammaPhi * theta_k);
+      r.line_search_s += secondsSince(tic);
+      updateFilter(ls, filter_blocked, filter_resets);
       if (set.print_level > 0)
         std::fprintf(stderr, "%4d f %+.8e th %.2e du %.2e mu %.1e dw %.1e a %.2e ad %.2e ls %d res %.1e\n", iter,
-                     phi_k, primal, dual, mu, delta_w, alpha, alpha_dual, trials, step_residual);
-      acceptTrial(alpha, alpha_dual, mu);
+                     ls.phi_k, primal, dual, mu, delta_w, ls.alpha, ls.alpha_dual, ls.trials, step_residual);
+      acceptTrial(ls.alpha, ls.alpha_dual, mu);
     }
   }
 };
