@@ -7,105 +7,120 @@
 
 namespace codrive::solver {
 
+void RiccatiQpSolver::sideResiduals(int k, ResidualNorms& n) {
+  StageRows& w = rows_[k];
+  // w.g, the rows at the iterate, is set by initialize() and kept up to date by takeStep().
+  // Side i: t = sign (g - d) + s >= 0, and for soft sides z + zq s - lam - lam_s = 0.
+  w.lam_row.setZero();
+  for (int i = 0; i < w.n_sides; ++i) {
+    const double lam = w.lam[i], t = w.t[i];
+    w.rt[i] = w.sign[i] * (w.g[w.row[i]] - w.d[i]) + w.s[i] - t;  // s = 0 on hard sides
+    n.ineq = std::max(n.ineq, std::abs(w.rt[i]));
+    n.comp = std::max(n.comp, lam * t);
+    n.mu_sum += lam * t;
+    n.mults = std::max(n.mults, lam);
+    n.gap += lam * w.sign[i] * w.d[i];
+    w.lam_row[w.row[i]] += w.sign[i] * lam;
+  }
+  for (int i = w.n_hard; i < w.n_sides; ++i) {
+    const double sl = w.s[i], lams = w.lams[i];
+    w.rs[i] = w.z[i] + w.zq[i] * sl - w.lam[i] - lams;
+    n.stat = std::max(n.stat, std::abs(w.rs[i]));
+    n.comp = std::max(n.comp, lams * sl);
+    n.mu_sum += lams * sl;
+    n.ray = std::max(n.ray, w.lam[i] + lams);
+  }
+}
+
+template <class Z>
+void RiccatiQpSolver::stationarityResiduals(const OcpQp& qp, int k, ResidualNorms& n) {
+  using namespace kernels;
+  constexpr int NX = Z::nx, NU = Z::nu, NG = Z::ng;
+  StageRows& w = rows_[k];
+  const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
+  const bool x_fixed = (k == 0 && dims_.fixed_initial_state);
+  // Multiplier part of the stationarity: E^T pi - G^T lam (alone it is the Farkas ray).
+  const auto lam_g = segmentN<NG>(w.lam_row, nu + nx, ng);
+  auto ray_u = segmentN<NU>(ray_u_[k], 0, nu);
+  auto ray_x = segmentN<NX>(ray_x_[k], 0, nx);
+  auto rstat_u = segmentN<NU>(rstat_u_[k], 0, nu);
+  auto rstat_x = segmentN<NX>(rstat_x_[k], 0, nx);
+  ray_u = -segmentN<NU>(w.lam_row, 0, nu);
+  ray_x = -segmentN<NX>(w.lam_row, nu, nx);
+  if (w.has_d) gemvTN<NG, NU>(qp.D[k], lam_g.data(), ray_u.data(), -1.0);
+  gemvTN<NG, NX>(qp.C[k], lam_g.data(), ray_x.data(), -1.0);
+  if (k < dims_.N) {
+    gemvTN<NX, NU>(qp.B[k], pi_[k].data(), ray_u.data());
+    gemvTN<NX, NX>(qp.A[k], pi_[k].data(), ray_x.data());
+  }
+  if (k > 0) ray_x -= segmentN<NX>(pi_[k - 1], 0, nx);
+  rstat_u = ray_u + segmentN<NU>(qp.r[k], 0, nu);
+  gemvN<NU, NU>(qp.R[k], u_[k].data(), rstat_u.data());
+  gemvN<NU, NX>(qp.S[k], x_[k].data(), rstat_u.data());
+  if (nu > 0) {
+    n.stat = std::max(n.stat, rstat_u.cwiseAbs().maxCoeff());
+    n.ray = std::max(n.ray, ray_u.cwiseAbs().maxCoeff());
+  }
+  if (!x_fixed) {
+    rstat_x = ray_x + segmentN<NX>(qp.q[k], 0, nx);
+    gemvN<NX, NX>(qp.Q[k], x_[k].data(), rstat_x.data());
+    gemvTN<NU, NX>(qp.S[k], u_[k].data(), rstat_x.data());
+    if (nx > 0) {
+      n.stat = std::max(n.stat, rstat_x.cwiseAbs().maxCoeff());
+      n.ray = std::max(n.ray, ray_x.cwiseAbs().maxCoeff());
+    }
+  } else if (ng > 0) {
+    // Constant part of the rows at the given x_0 (dg is scratch until the step is computed).
+    auto cx = segmentN<NG>(w.dg, nu + nx, ng);
+    cx.setZero();
+    gemvN<NG, NX>(qp.C[k], x_[k].data(), cx.data());
+    n.gap -= lam_g.dot(cx);
+  }
+}
+
+template <class Z>
+void RiccatiQpSolver::dynamicsResiduals(const OcpQp& qp, int k, ResidualNorms& n) {
+  using namespace kernels;
+  constexpr int NX = Z::nx, NU = Z::nu;
+  // sizes of the next stage (equal to this one's on a fixed-size stage)
+  const int nx1 = dims_.nx[k + 1];
+  auto rd = segmentN<NX>(rdyn_[k], 0, nx1);
+  const auto pi = segmentN<NX>(pi_[k], 0, nx1);
+  const auto b = segmentN<NX>(qp.b[k], 0, nx1);
+  rd = b - segmentN<NX>(x_[k + 1], 0, nx1);
+  gemvN<NX, NX>(qp.A[k], x_[k].data(), rd.data());
+  gemvN<NX, NU>(qp.B[k], u_[k].data(), rd.data());
+  if (nx1 > 0) {
+    n.eq = std::max(n.eq, rd.cwiseAbs().maxCoeff());
+    n.mults = std::max(n.mults, pi.cwiseAbs().maxCoeff());
+  }
+  n.gap += pi.dot(b);
+  if (k == 0 && dims_.fixed_initial_state) {  // constant A_0 x_0 of the first dynamics (bt is scratch here)
+    auto ax = segmentN<NX>(bt_[k], 0, nx1);
+    ax.setZero();
+    gemvN<NX, NX>(qp.A[k], x_[k].data(), ax.data());
+    n.gap += pi.dot(ax);
+  }
+}
+
 bool RiccatiQpSolver::computeResiduals(const OcpQp& qp) {
   const int N = dims_.N;
-  double stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0, ray = 0.0, mults = 0.0, gap = 0.0;
-  double mu_sum = 0.0;
+  ResidualNorms n;
   for (int k = 0; k <= N; ++k) {
-    StageRows& w = rows_[k];
-    const int nu = dims_.nu[k], nx = dims_.nx[k], ng = dims_.ng[k];
-    const bool x_fixed = (k == 0 && dims_.fixed_initial_state);
-    // w.g, the rows at the iterate, is set by initialize() and kept up to date by takeStep().
-    // Side i: t = sign (g - d) + s >= 0, and for soft sides z + zq s - lam - lam_s = 0.
-    w.lam_row.setZero();
-    for (int i = 0; i < w.n_sides; ++i) {
-      const double lam = w.lam[i], t = w.t[i];
-      w.rt[i] = w.sign[i] * (w.g[w.row[i]] - w.d[i]) + w.s[i] - t;  // s = 0 on hard sides
-      ineq = std::max(ineq, std::abs(w.rt[i]));
-      comp = std::max(comp, lam * t);
-      mu_sum += lam * t;
-      mults = std::max(mults, lam);
-      gap += lam * w.sign[i] * w.d[i];
-      w.lam_row[w.row[i]] += w.sign[i] * lam;
-    }
-    for (int i = w.n_hard; i < w.n_sides; ++i) {
-      const double sl = w.s[i], lams = w.lams[i];
-      w.rs[i] = w.z[i] + w.zq[i] * sl - w.lam[i] - lams;
-      stat = std::max(stat, std::abs(w.rs[i]));
-      comp = std::max(comp, lams * sl);
-      mu_sum += lams * sl;
-      ray = std::max(ray, w.lam[i] + lams);
-    }
-    // Multiplier part of the stationarity: E^T pi - G^T lam (alone it is the Farkas ray).
+    sideResiduals(k, n);
     forStage(k, [&](auto z) {
       using Z = decltype(z);
-      using namespace kernels;
-      constexpr int NX = Z::nx, NU = Z::nu, NG = Z::ng;
-      const auto lam_g = segmentN<NG>(w.lam_row, nu + nx, ng);
-      auto ray_u = segmentN<NU>(ray_u_[k], 0, nu);
-      auto ray_x = segmentN<NX>(ray_x_[k], 0, nx);
-      auto rstat_u = segmentN<NU>(rstat_u_[k], 0, nu);
-      auto rstat_x = segmentN<NX>(rstat_x_[k], 0, nx);
-      ray_u = -segmentN<NU>(w.lam_row, 0, nu);
-      ray_x = -segmentN<NX>(w.lam_row, nu, nx);
-      if (w.has_d) gemvTN<NG, NU>(qp.D[k], lam_g.data(), ray_u.data(), -1.0);
-      gemvTN<NG, NX>(qp.C[k], lam_g.data(), ray_x.data(), -1.0);
-      if (k < N) {
-        gemvTN<NX, NU>(qp.B[k], pi_[k].data(), ray_u.data());
-        gemvTN<NX, NX>(qp.A[k], pi_[k].data(), ray_x.data());
-      }
-      if (k > 0) ray_x -= segmentN<NX>(pi_[k - 1], 0, nx);
-      rstat_u = ray_u + segmentN<NU>(qp.r[k], 0, nu);
-      gemvN<NU, NU>(qp.R[k], u_[k].data(), rstat_u.data());
-      gemvN<NU, NX>(qp.S[k], x_[k].data(), rstat_u.data());
-      if (nu > 0) {
-        stat = std::max(stat, rstat_u.cwiseAbs().maxCoeff());
-        ray = std::max(ray, ray_u.cwiseAbs().maxCoeff());
-      }
-      if (!x_fixed) {
-        rstat_x = ray_x + segmentN<NX>(qp.q[k], 0, nx);
-        gemvN<NX, NX>(qp.Q[k], x_[k].data(), rstat_x.data());
-        gemvTN<NU, NX>(qp.S[k], u_[k].data(), rstat_x.data());
-        if (nx > 0) {
-          stat = std::max(stat, rstat_x.cwiseAbs().maxCoeff());
-          ray = std::max(ray, ray_x.cwiseAbs().maxCoeff());
-        }
-      } else if (ng > 0) {
-        // Constant part of the rows at the given x_0 (dg is scratch until the step is computed).
-        auto cx = segmentN<NG>(w.dg, nu + nx, ng);
-        cx.setZero();
-        gemvN<NG, NX>(qp.C[k], x_[k].data(), cx.data());
-        gap -= lam_g.dot(cx);
-      }
-      if (k < N) {  // sizes of the next stage (equal to this one's on a fixed-size stage)
-        const int nx1 = dims_.nx[k + 1];
-        auto rd = segmentN<NX>(rdyn_[k], 0, nx1);
-        const auto pi = segmentN<NX>(pi_[k], 0, nx1);
-        const auto b = segmentN<NX>(qp.b[k], 0, nx1);
-        rd = b - segmentN<NX>(x_[k + 1], 0, nx1);
-        gemvN<NX, NX>(qp.A[k], x_[k].data(), rd.data());
-        gemvN<NX, NU>(qp.B[k], u_[k].data(), rd.data());
-        if (nx1 > 0) {
-          eq = std::max(eq, rd.cwiseAbs().maxCoeff());
-          mults = std::max(mults, pi.cwiseAbs().maxCoeff());
-        }
-        gap += pi.dot(b);
-        if (x_fixed) {  // constant A_0 x_0 of the first dynamics (bt is scratch here)
-          auto ax = segmentN<NX>(bt_[k], 0, nx1);
-          ax.setZero();
-          gemvN<NX, NX>(qp.A[k], x_[k].data(), ax.data());
-          gap += pi.dot(ax);
-        }
-      }
+      stationarityResiduals<Z>(qp, k, n);
+      if (k < N) dynamicsResiduals<Z>(qp, k, n);
     });
   }
-  stats_.residuals = QpResiduals{stat, eq, ineq, comp};
-  mu_ = pairs_ > 0 ? mu_sum / pairs_ : 0.0;
-  ray_residual_ = ray;
-  ray_gap_ = gap;
-  multiplier_norm_ = mults;
-  return std::isfinite(stat) && std::isfinite(eq) && std::isfinite(ineq) && std::isfinite(comp) &&
-         std::isfinite(gap);
+  stats_.residuals = QpResiduals{n.stat, n.eq, n.ineq, n.comp};
+  mu_ = pairs_ > 0 ? n.mu_sum / pairs_ : 0.0;
+  ray_residual_ = n.ray;
+  ray_gap_ = n.gap;
+  multiplier_norm_ = n.mults;
+  return std::isfinite(n.stat) && std::isfinite(n.eq) && std::isfinite(n.ineq) && std::isfinite(n.comp) &&
+         std::isfinite(n.gap);
 }
 
 bool RiccatiQpSolver::updateResiduals(double alpha) {

@@ -54,136 +54,159 @@ QpStatus RiccatiQpSolver::solve(const OcpQp& qp, OcpQpSolution& sol) {
   const Clock::time_point start = Clock::now();
   const double start_deadline_clock = clockSeconds(settings_.clock);
   stats_ = QpStats{};
-  const auto finish = [&](QpStatus status, const char* message) {
-    stats_.status = status;
-    stats_.message = message;
-    stats_.mu = mu_;
-    stats_.regularization = std::max(stats_.regularization, riccati_.usedRegularization());
-    stats_.solve_time_s = secondsSince(start);
-    return status;
-  };
-  if (!checkData(qp)) return finish(QpStatus::NumericalFailure, "data not finite or wrong size");
-  if (!loadRows(qp)) return finish(QpStatus::Infeasible, "contradictory hard bounds");
+  if (!checkData(qp)) return finish(QpStatus::NumericalFailure, "data not finite or wrong size", start);
+  if (!loadRows(qp)) return finish(QpStatus::Infeasible, "contradictory hard bounds", start);
   initialize(qp, sol);
 
   const QpSettings& s = settings_;
   double primal_reference = std::numeric_limits<double>::infinity();
   int stalled = 0;
-  const auto primal_feasible = [&](const QpResiduals& r) {
-    return r.equality <= s.tol_equality * scale_eq_ && r.inequality <= s.tol_inequality * scale_ineq_;
-  };
-  const auto converged = [&](const QpResiduals& r) {
-    return primal_feasible(r) && r.stationarity <= s.tol_stationarity * scale_stat_ &&
-           r.complementarity <= s.tol_complementarity;
-  };
   for (int it = 0;; ++it) {
     stats_.iterations = it;
-    // Updated residuals steer the iteration; convergence is only ever declared on computed ones.
-    bool fresh = !(it > 0 && updateResiduals(last_alpha_));
-    if (fresh && !computeResiduals(qp)) return finish(QpStatus::NumericalFailure, "non-finite iterate");
-    if (!fresh && converged(stats_.residuals)) {
-      if (!computeResiduals(qp)) return finish(QpStatus::NumericalFailure, "non-finite iterate");
-      fresh = true;
-    }
+    bool fresh = false;
+    if (!residualsAt(qp, it, fresh)) return finish(QpStatus::NumericalFailure, "non-finite iterate", start);
     const QpResiduals& res = stats_.residuals;
     if (fresh && converged(res)) {
       writeSolution(qp, sol);
-      return finish(QpStatus::Solved, "converged");
+      return finish(QpStatus::Solved, "converged", start);
     }
-    // Infeasible hard constraints: a Farkas ray, or primal residuals that stopped shrinking
-    // (tiny steps) while the multipliers blow up along a ray with a positive bound gap.
-    // A primal point within the tolerances is feasible: it does not stall, however large the
-    // multipliers (heavily penalised soft rows make them so).
-    const double primal = std::max(res.equality / scale_eq_, res.inequality / scale_ineq_);
-    if (primal < 0.5 * primal_reference || primal_feasible(res)) {
-      primal_reference = primal;
-      stalled = 0;
-    } else {
-      ++stalled;
-    }
-    // Large multipliers alone are no sign: heavily penalised soft rows make them so on feasible
-    // QPs. They must also nearly be a ray: their own part of the stationarity (on a soft side
-    // lam + lam_s, which vanishes along a ray) small against their size.
-    const bool diverging = multiplier_norm_ >= s.min_infeasibility_multiplier && ray_gap_ > 0.0 &&
-                           ray_residual_ <= s.stall_ray_tolerance * multiplier_norm_;
-    if (infeasibilityCertified() || (diverging && stalled >= s.stall_iterations)) {
+    trackPrimalProgress(res, primal_reference, stalled);
+    if (hardConstraintsInfeasible(stalled)) {
       writeSolution(qp, sol);
-      return finish(QpStatus::Infeasible, "hard constraints cannot be met");
+      return finish(QpStatus::Infeasible, "hard constraints cannot be met", start);
     }
-    // Under a deadline, keep the best iterate (largest scaled residual smallest) to return.
     const bool deadline_set = std::isfinite(s.time_limit_s);
-    if (deadline_set) {
-      const double merit = std::max({res.stationarity / scale_stat_, res.equality / scale_eq_,
-                                     res.inequality / scale_ineq_, res.complementarity});
-      if (it == 0 || merit < best_merit_) {
-        best_merit_ = merit;
-        best_residuals_ = res;
-        best_mu_ = mu_;
-        best_is_current_ = true;  // copied only once a worse iterate follows it
-      } else if (best_is_current_) {
-        writeSolution(qp, best_, last_alpha_);  // the previous iterate: one step back
-        best_is_current_ = false;
-      }
-    }
+    if (deadline_set) trackBestIterate(qp, it, res);
     if (it >= s.max_iterations) {
       if (!fresh) computeResiduals(qp);  // the statistics report the returned point's
       writeSolution(qp, sol);
-      return finish(QpStatus::MaxIterations, "iteration limit");
+      return finish(QpStatus::MaxIterations, "iteration limit", start);
     }
     if (deadline_set && clockSeconds(s.clock) - start_deadline_clock > s.time_limit_s) {
-      if (best_is_current_) {
-        writeSolution(qp, sol);
-      } else {
-        for (int k = 0; k <= dims_.N; ++k) {
-          sol.x[k] = best_.x[k];
-          sol.u[k] = best_.u[k];
-          if (k < dims_.N) sol.pi[k] = best_.pi[k];
-          sol.lam_lower[k] = best_.lam_lower[k];
-          sol.lam_upper[k] = best_.lam_upper[k];
-          sol.slack_lower[k] = best_.slack_lower[k];
-          sol.slack_upper[k] = best_.slack_upper[k];
-        }
-      }
-      stats_.residuals = best_residuals_;
-      mu_ = best_mu_;
-      return finish(QpStatus::Deadline, "deadline");
+      writeBestIterate(qp, sol);
+      return finish(QpStatus::Deadline, "deadline", start);
     }
 
     const Clock::time_point linear_algebra = Clock::now();
-    if (!factorize(qp)) return finish(QpStatus::NumericalFailure, "KKT matrix not positive definite");
+    if (!factorize(qp)) return finish(QpStatus::NumericalFailure, "KKT matrix not positive definite", start);
     stats_.regularization = std::max(stats_.regularization, riccati_.usedRegularization());
-    double alpha = 1.0;
-    if (pairs_ > 0) {
-      // Predictor (affine) step, then Mehrotra's centring and second-order correction.
-      computeStep(qp, false, 0.0, Complementarity::kCentred);
-      const double alpha_aff = std::min(1.0, maxStep());
-      const double mu_aff = complementarityAfter(alpha_aff);
-      const double sigma = std::clamp(std::pow(mu_aff / mu_, 3.0), 0.0, 1.0);
-      // Never aim far below the tolerance: products pushed to 1e-15 would make lam / t too
-      // large for the factorisation while nothing is gained for termination.
-      const double target = std::max(sigma * mu_, 0.1 * s.tol_complementarity);
-      computeStep(qp, true, target, Complementarity::kMehrotra);
-      double step = maxStep();
-      // A corrected direction is kept only when it goes clearly further.
-      for (int c = 0; c < s.centrality_correctors && step < s.centrality_below_step; ++c) {
-        keepStep(true);
-        addCentralityCorrection(std::min(1.0, 1.5 * step + 0.1), target);
-        computeStep(qp, true, target, Complementarity::kKept);
-        const double corrected = maxStep();
-        if (!(corrected >= 1.01 * step)) {
-          keepStep(false);
-          break;
-        }
-        step = corrected;
-      }
-      alpha = std::min(1.0, s.fraction_to_boundary * step);
-    } else {
-      computeStep(qp, true, 0.0, Complementarity::kCentred);  // equality-constrained: one Newton step is exact
-    }
+    const double alpha = predictorCorrectorStep(qp);
     stats_.riccati_time_s += secondsSince(linear_algebra);
     last_alpha_ = alpha;
     takeStep(alpha);
   }
+}
+
+QpStatus RiccatiQpSolver::finish(QpStatus status, const char* message, Clock::time_point start) {
+  stats_.status = status;
+  stats_.message = message;
+  stats_.mu = mu_;
+  stats_.regularization = std::max(stats_.regularization, riccati_.usedRegularization());
+  stats_.solve_time_s = secondsSince(start);
+  return status;
+}
+
+bool RiccatiQpSolver::primalFeasible(const QpResiduals& r) const {
+  return r.equality <= settings_.tol_equality * scale_eq_ && r.inequality <= settings_.tol_inequality * scale_ineq_;
+}
+
+bool RiccatiQpSolver::converged(const QpResiduals& r) const {
+  return primalFeasible(r) && r.stationarity <= settings_.tol_stationarity * scale_stat_ &&
+         r.complementarity <= settings_.tol_complementarity;
+}
+
+bool RiccatiQpSolver::residualsAt(const OcpQp& qp, int it, bool& fresh) {
+  // Updated residuals steer the iteration; convergence is only ever declared on computed ones.
+  fresh = !(it > 0 && updateResiduals(last_alpha_));
+  if (fresh) return computeResiduals(qp);
+  if (!converged(stats_.residuals)) return true;
+  fresh = true;
+  return computeResiduals(qp);
+}
+
+void RiccatiQpSolver::trackPrimalProgress(const QpResiduals& res, double& primal_reference, int& stalled) const {
+  // A primal point within the tolerances is feasible: it does not stall, however large the
+  // multipliers (heavily penalised soft rows make them so).
+  const double primal = std::max(res.equality / scale_eq_, res.inequality / scale_ineq_);
+  if (primal < 0.5 * primal_reference || primalFeasible(res)) {
+    primal_reference = primal;
+    stalled = 0;
+  } else {
+    ++stalled;
+  }
+}
+
+bool RiccatiQpSolver::hardConstraintsInfeasible(int stalled) const {
+  // Large multipliers alone are no sign: heavily penalised soft rows make them so on feasible
+  // QPs. They must also nearly be a ray: their own part of the stationarity (on a soft side
+  // lam + lam_s, which vanishes along a ray) small against their size.
+  const QpSettings& s = settings_;
+  const bool diverging = multiplier_norm_ >= s.min_infeasibility_multiplier && ray_gap_ > 0.0 &&
+                         ray_residual_ <= s.stall_ray_tolerance * multiplier_norm_;
+  return infeasibilityCertified() || (diverging && stalled >= s.stall_iterations);
+}
+
+void RiccatiQpSolver::trackBestIterate(const OcpQp& qp, int it, const QpResiduals& res) {
+  const double merit = std::max({res.stationarity / scale_stat_, res.equality / scale_eq_,
+                                 res.inequality / scale_ineq_, res.complementarity});
+  if (it == 0 || merit < best_merit_) {
+    best_merit_ = merit;
+    best_residuals_ = res;
+    best_mu_ = mu_;
+    best_is_current_ = true;  // copied only once a worse iterate follows it
+  } else if (best_is_current_) {
+    writeSolution(qp, best_, last_alpha_);  // the previous iterate: one step back
+    best_is_current_ = false;
+  }
+}
+
+void RiccatiQpSolver::writeBestIterate(const OcpQp& qp, OcpQpSolution& sol) {
+  if (best_is_current_) {
+    writeSolution(qp, sol);
+  } else {
+    for (int k = 0; k <= dims_.N; ++k) {
+      sol.x[k] = best_.x[k];
+      sol.u[k] = best_.u[k];
+      if (k < dims_.N) sol.pi[k] = best_.pi[k];
+      sol.lam_lower[k] = best_.lam_lower[k];
+      sol.lam_upper[k] = best_.lam_upper[k];
+      sol.slack_lower[k] = best_.slack_lower[k];
+      sol.slack_upper[k] = best_.slack_upper[k];
+    }
+  }
+  stats_.residuals = best_residuals_;
+  mu_ = best_mu_;
+}
+
+double RiccatiQpSolver::predictorCorrectorStep(const OcpQp& qp) {
+  if (pairs_ == 0) {
+    computeStep(qp, true, 0.0, Complementarity::kCentred);  // equality-constrained: one Newton step is exact
+    return 1.0;
+  }
+  const QpSettings& s = settings_;
+  // Predictor (affine) step, then Mehrotra's centring and second-order correction.
+  computeStep(qp, false, 0.0, Complementarity::kCentred);
+  const double alpha_aff = std::min(1.0, maxStep());
+  const double mu_aff = complementarityAfter(alpha_aff);
+  const double sigma = std::clamp(std::pow(mu_aff / mu_, 3.0), 0.0, 1.0);
+  // Never aim far below the tolerance: products pushed to 1e-15 would make lam / t too
+  // large for the factorisation while nothing is gained for termination.
+  const double target = std::max(sigma * mu_, 0.1 * s.tol_complementarity);
+  computeStep(qp, true, target, Complementarity::kMehrotra);
+  double step = maxStep();
+  // A corrected direction is kept only when it goes clearly further.
+  for (int c = 0; c < s.centrality_correctors && step < s.centrality_below_step; ++c) {
+    keepStep(true);
+    addCentralityCorrection(std::min(1.0, 1.5 * step + 0.1), target);
+    computeStep(qp, true, target, Complementarity::kKept);
+    const double corrected = maxStep();
+    if (!(corrected >= 1.01 * step)) {
+      keepStep(false);
+      break;
+    }
+    step = corrected;
+  }
+  return std::min(1.0, s.fraction_to_boundary * step);
 }
 
 void RiccatiQpSolver::initialize(const OcpQp& qp, const OcpQpSolution& sol) {

@@ -4,6 +4,7 @@
 // diagonal terms of the stage Hessian and gradient, then solves the remaining LQ problem with one
 // Riccati factorisation (shared by predictor and corrector), so an iteration costs
 // O(N (nx + nu)^3). All workspaces are sized at construction; solve() does not allocate.
+#include <chrono>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -74,6 +75,25 @@ class RiccatiQpSolver {
       f(kernels::StageSizes<7, 3, 14>{});
     else f(kernels::DynamicStage{});
   }
+  using Clock = std::chrono::steady_clock;
+  /// Ends solve(): the status, its message and the statistics of the solve begun at `start`.
+  QpStatus finish(QpStatus status, const char* message, Clock::time_point start);
+  bool primalFeasible(const QpResiduals& r) const;
+  bool converged(const QpResiduals& r) const;
+  /// The residuals at iteration `it`, updated or (`fresh`) computed; false at a non-finite iterate.
+  bool residualsAt(const OcpQp& qp, int it, bool& fresh);
+  /// Counts the iterations in a row whose primal residuals did not halve (`stalled`).
+  void trackPrimalProgress(const QpResiduals& res, double& primal_reference, int& stalled) const;
+  /// Infeasible hard constraints: a Farkas ray, or primal residuals that stopped shrinking
+  /// (tiny steps) while the multipliers blow up along a ray with a positive bound gap.
+  bool hardConstraintsInfeasible(int stalled) const;
+  /// Under a deadline, keeps the best iterate (largest scaled residual smallest) to return.
+  void trackBestIterate(const OcpQp& qp, int it, const QpResiduals& res);
+  /// The best iterate into `sol`, and its residuals and mu into the statistics.
+  void writeBestIterate(const OcpQp& qp, OcpQpSolution& sol);
+  /// Mehrotra's predictor-corrector step with the factorisation (one plain Newton step when no
+  /// inequality is in play); returns the step length to take.
+  double predictorCorrectorStep(const OcpQp& qp);
   bool checkData(const OcpQp& qp);
   bool loadRows(const OcpQp& qp);
   void initialize(const OcpQp& qp, const OcpQpSolution& sol);
@@ -81,6 +101,19 @@ class RiccatiQpSolver {
                 Eigen::VectorXd& out) const;
   /// Residuals at the iterate; returns false when a residual is not finite.
   bool computeResiduals(const OcpQp& qp);
+  /// What computeResiduals gathers over the stages: the residuals' inf-norms, the multiplier
+  /// part of the stationarity (ray), the largest multiplier, the bound gap, the sum of products.
+  struct ResidualNorms {
+    double stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0, ray = 0.0, mults = 0.0, gap = 0.0, mu_sum = 0.0;
+  };
+  /// Inequality and soft-side residuals of stage k, and its multipliers summed per row (lam_row).
+  void sideResiduals(int k, ResidualNorms& n);
+  /// Stationarity of stage k's x and u, and its multiplier part alone (the Farkas ray).
+  template <class Z>
+  void stationarityResiduals(const OcpQp& qp, int k, ResidualNorms& n);
+  /// Defect of the dynamics from stage k to k + 1 (k < N).
+  template <class Z>
+  void dynamicsResiduals(const OcpQp& qp, int k, ResidualNorms& n);
   /// The same after a step alpha, from the last ones and without products with the data;
   /// returns false when they must be computed instead.
   bool updateResiduals(double alpha);
