@@ -110,79 +110,76 @@ void Car::step(const ActuatorCommand& cmd, double dt_s) {
   time_s_ += dt_s;
 }
 
-void Car::substep(double h_s) {
+Car::WheelSlip Car::wheelSlip(int i) const {
+  const CarState& s = state_;
+  const double radius_m = params_.wheels.radius_m;
+  // Contact-patch velocity in the wheel frame.
+  const double vwx = s.vx_mps - s.r_radps * wheel_y_m_[i];
+  const double vwy = s.vy_mps + s.r_radps * wheel_x_m_[i];
+  const double c = cos_steer_[i];
+  const double sn = sin_steer_[i];
+  WheelSlip slip;
+  slip.v_long = c * vwx + sn * vwy;
+  const double v_lat = -sn * vwx + c * vwy;
+  slip.v_ref = std::max(std::abs(slip.v_long), params_.tyre.slip_speed_floor_mps);
+  slip.kappa = (s.omega_radps[i] * radius_m - slip.v_long) / slip.v_ref;
+  slip.alpha = std::atan(v_lat / slip.v_ref);
+  return slip;
+}
+
+Car::WheelForce Car::wheelSubstep(int i, double h_s) {
   const double radius_m = params_.wheels.radius_m;
   const double inertia = params_.wheels.inertia_kgm2;
   const TyreParams& tp = params_.tyre;
   const double floor_mps = tp.slip_speed_floor_mps;
   const double rolling_nm = 0.25 * params_.aero.rolling_resistance_n * radius_m;
   CarState& s = state_;
-  s.fz_n = suspension_.wheelLoads_n(suspensionLoad(s.vx_mps, tyre_fx_sum_n_, tyre_fy_sum_n_));
+  const WheelSlip slip = wheelSlip(i);
+  const double v_long = slip.v_long, v_ref = slip.v_ref, kappa = slip.kappa, alpha = slip.alpha;
+  const double omega = s.omega_radps[i];
 
-  double fx_sum = 0.0;
-  double fy_sum = 0.0;
-  double mz_sum = 0.0;
-  double power_w = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    // Contact-patch velocity in the wheel frame.
-    const double vwx = s.vx_mps - s.r_radps * wheel_y_m_[i];
-    const double vwy = s.vy_mps + s.r_radps * wheel_x_m_[i];
-    const double c = cos_steer_[i];
-    const double sn = sin_steer_[i];
-    const double v_long = c * vwx + sn * vwy;
-    const double v_lat = -sn * vwx + c * vwy;
-    const double v_ref = std::max(std::abs(v_long), floor_mps);
-    const double omega = s.omega_radps[i];
-    const double kappa = (omega * radius_m - v_long) / v_ref;
-    const double alpha = std::atan(v_lat / v_ref);
+  // Transient slip: exact first-order step over the distance rolled (plus the floor); at low
+  // speed the force slip fades from the transient to the kinematic one.
+  const double gain_kappa = transientSlipGain(v_long, floor_mps, tp.relaxation_length_long_m, h_s);
+  const double gain_alpha = transientSlipGain(v_long, floor_mps, tp.relaxation_length_lat_m, h_s);
+  const double kinematic_share = kinematicSlipShare(v_long, tp.relaxation_blend_speed_mps);
+  double& kappa_t = s.slip_ratio_transient_1[i];
+  double& alpha_t = s.slip_angle_transient_rad[i];
+  alpha_t += gain_alpha * (alpha - alpha_t);
+  const double kappa_t_pred = kappa_t + gain_kappa * (kappa - kappa_t);
+  const double kappa_force = kappa_t_pred + kinematic_share * (kappa - kappa_t_pred);
+  const double alpha_force = alpha_t + kinematic_share * (alpha - alpha_t);
+  TyreForces tf = tyre_.forces(kappa_force, alpha_force, s.fz_n[i]);
+  tf.fx_n *= friction_scale_;
+  tf.fy_n *= friction_scale_;
+  tf.dfx_dkappa_n *= friction_scale_;
 
-    // Transient slip: exact first-order step over the distance rolled (plus the floor); at low
-    // speed the force slip fades from the transient to the kinematic one.
-    const double gain_kappa =
-        transientSlipGain(v_long, floor_mps, tp.relaxation_length_long_m, h_s);
-    const double gain_alpha = transientSlipGain(v_long, floor_mps, tp.relaxation_length_lat_m, h_s);
-    const double kinematic_share = kinematicSlipShare(v_long, tp.relaxation_blend_speed_mps);
-    double& kappa_t = s.slip_ratio_transient_1[i];
-    double& alpha_t = s.slip_angle_transient_rad[i];
-    alpha_t += gain_alpha * (alpha - alpha_t);
-    const double kappa_t_pred = kappa_t + gain_kappa * (kappa - kappa_t);
-    const double kappa_force = kappa_t_pred + kinematic_share * (kappa - kappa_t_pred);
-    const double alpha_force = alpha_t + kinematic_share * (alpha - alpha_t);
-    TyreForces tf = tyre_.forces(kappa_force, alpha_force, s.fz_n[i]);
-    tf.fx_n *= friction_scale_;
-    tf.fy_n *= friction_scale_;
-    tf.dfx_dkappa_n *= friction_scale_;
+  // Wheel spin, linearly implicit in F_x(omega) through the force slip:
+  // I dw = h (T - R F_x(w_new)) - friction.
+  const double dkappa_domega = (kinematic_share + (1.0 - kinematic_share) * gain_kappa) * radius_m / v_ref;
+  const double dfx_domega = std::max(tf.dfx_dkappa_n, 0.0) * dkappa_domega;
+  const double denom = inertia / h_s + radius_m * dfx_domega;
+  const double omega_free = omega + (s.motor_torque_nm[i] - radius_m * tf.fx_n) / denom;
+  const double stop = (s.brake_torque_nm[i] + rolling_nm) / denom;
+  const double omega_new = std::abs(omega_free) <= stop ? 0.0 : omega_free - std::copysign(stop, omega_free);
+  const double fx_cap = friction_scale_ * tyre_.loadScale(s.fz_n[i]) * s.fz_n[i] * tp.longitudinal.d_1;
+  const double fx = std::clamp(tf.fx_n + dfx_domega * (omega_new - omega), -fx_cap, fx_cap);
+  s.omega_radps[i] = omega_new;
+  kappa_t = kappa_t_pred + gain_kappa * (omega_new - omega) * radius_m / v_ref;
 
-    // Wheel spin, linearly implicit in F_x(omega) through the force slip:
-    // I dw = h (T - R F_x(w_new)) - friction.
-    const double dkappa_domega =
-        (kinematic_share + (1.0 - kinematic_share) * gain_kappa) * radius_m / v_ref;
-    const double dfx_domega = std::max(tf.dfx_dkappa_n, 0.0) * dkappa_domega;
-    const double denom = inertia / h_s + radius_m * dfx_domega;
-    const double omega_free = omega + (s.motor_torque_nm[i] - radius_m * tf.fx_n) / denom;
-    const double stop = (s.brake_torque_nm[i] + rolling_nm) / denom;
-    const double omega_new =
-        std::abs(omega_free) <= stop ? 0.0 : omega_free - std::copysign(stop, omega_free);
-    const double fx_cap = friction_scale_ * tyre_.loadScale(s.fz_n[i]) * s.fz_n[i] * tp.longitudinal.d_1;
-    const double fx = std::clamp(tf.fx_n + dfx_domega * (omega_new - omega), -fx_cap, fx_cap);
-    s.omega_radps[i] = omega_new;
-    kappa_t = kappa_t_pred + gain_kappa * (omega_new - omega) * radius_m / v_ref;
+  outputs_.slip_ratio_1[i] = kappa;
+  outputs_.slip_angle_rad[i] = alpha;
+  outputs_.fx_n[i] = fx;
+  outputs_.fy_n[i] = tf.fy_n;
+  outputs_.fz_n[i] = s.fz_n[i];
+  outputs_.wheel_ground_speed_mps[i] = v_long;
+  const double c = cos_steer_[i];
+  const double sn = sin_steer_[i];
+  return {c * fx - sn * tf.fy_n, sn * fx + c * tf.fy_n, s.motor_torque_nm[i] * omega_new};
+}
 
-    const double fx_body = c * fx - sn * tf.fy_n;
-    const double fy_body = sn * fx + c * tf.fy_n;
-    fx_sum += fx_body;
-    fy_sum += fy_body;
-    mz_sum += wheel_x_m_[i] * fy_body - wheel_y_m_[i] * fx_body;
-    power_w += s.motor_torque_nm[i] * omega_new;
-
-    outputs_.slip_ratio_1[i] = kappa;
-    outputs_.slip_angle_rad[i] = alpha;
-    outputs_.fx_n[i] = fx;
-    outputs_.fy_n[i] = tf.fy_n;
-    outputs_.fz_n[i] = s.fz_n[i];
-    outputs_.wheel_ground_speed_mps[i] = v_long;
-  }
-
+void Car::integrateChassis(double fx_sum, double fy_sum, double mz_sum, double h_s) {
+  CarState& s = state_;
   const ChassisParams& ch = params_.chassis;
   const double drag_n = params_.aero.drag_coeff_ns2pm2 * s.vx_mps * std::abs(s.vx_mps);
   const double ax = (fx_sum - drag_n) / ch.mass_kg;
@@ -199,6 +196,29 @@ void Car::substep(double h_s) {
   s.y_m += h_s * (s.vx_mps * spsi + s.vy_mps * cpsi);
   s.psi_rad += h_s * s.r_radps;
 
+  outputs_.ax_mps2 = ax;
+  outputs_.ay_mps2 = ay;
+  outputs_.drag_n = drag_n;
+  outputs_.downforce_n = params_.aero.lift_coeff_ns2pm2 * vx * vx;
+}
+
+void Car::substep(double h_s) {
+  CarState& s = state_;
+  s.fz_n = suspension_.wheelLoads_n(suspensionLoad(s.vx_mps, tyre_fx_sum_n_, tyre_fy_sum_n_));
+
+  double fx_sum = 0.0;
+  double fy_sum = 0.0;
+  double mz_sum = 0.0;
+  double power_w = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const WheelForce f = wheelSubstep(i, h_s);
+    fx_sum += f.fx_body_n;
+    fy_sum += f.fy_body_n;
+    mz_sum += wheel_x_m_[i] * f.fy_body_n - wheel_y_m_[i] * f.fx_body_n;
+    power_w += f.power_w;
+  }
+  integrateChassis(fx_sum, fy_sum, mz_sum, h_s);
+
   tyre_fx_sum_n_ = fx_sum;
   tyre_fy_sum_n_ = fy_sum;
   suspension_.step(suspensionLoad(s.vx_mps, tyre_fx_sum_n_, tyre_fy_sum_n_), h_s);
@@ -206,11 +226,6 @@ void Car::substep(double h_s) {
   s.roll_rate_radps = suspension_.rollRate_radps();
   s.pitch_rad = suspension_.pitch_rad();
   s.pitch_rate_radps = suspension_.pitchRate_radps();
-
-  outputs_.ax_mps2 = ax;
-  outputs_.ay_mps2 = ay;
-  outputs_.drag_n = drag_n;
-  outputs_.downforce_n = params_.aero.lift_coeff_ns2pm2 * vx * vx;
   outputs_.drive_power_w = power_w;
 }
 

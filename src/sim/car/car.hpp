@@ -102,6 +102,20 @@ class Car {
  private:
   void updateWheelAngles(double delta_rad);
   void substep(double h_s);
+  /// Wheel i's contact patch at the current state: its speed along the wheel, the slip's
+  /// reference speed, slip ratio and slip angle.
+  struct WheelSlip {
+    double v_long = 0.0, v_ref = 0.0, kappa = 0.0, alpha = 0.0;
+  };
+  WheelSlip wheelSlip(int i) const;
+  /// Wheel i's tyre force on the body (body frame) and its motor's power.
+  struct WheelForce {
+    double fx_body_n = 0.0, fy_body_n = 0.0, power_w = 0.0;
+  };
+  /// Steps wheel i's transient slip and spin over h_s at the loads in state_.fz_n.
+  WheelForce wheelSubstep(int i, double h_s);
+  /// Steps the chassis velocities (explicit) and pose over h_s under the tyre force sums.
+  void integrateChassis(double fx_sum, double fy_sum, double mz_sum, double h_s);
 
   CarParams params_;
   Tyre tyre_;
