@@ -51,6 +51,86 @@ void polishOnFreeWheels(Eigen::Vector4d& tau, const Eigen::Vector4d& lo, const E
   tau = candidate;
 }
 
+/// The normal loads to split by: an equal split when any is not finite or not positive.
+WheelArray usableLoads(const WheelArray& normal_load_n) {
+  WheelArray fz = normal_load_n;
+  bool loads_ok = true;
+  for (double f : fz) loads_ok = loads_ok && std::isfinite(f) && f > 0.0;
+  if (!loads_ok) fz.fill(1.0);
+  return fz;
+}
+
+/// The wheel limits as a box lo <= hi (a non-finite limit counts as zero).
+void wheelLimitBox(const WheelArray& lower_nm, const WheelArray& upper_nm, Eigen::Vector4d& lo, Eigen::Vector4d& hi) {
+  for (int i = 0; i < 4; ++i) {
+    const double a = std::isfinite(lower_nm[i]) ? lower_nm[i] : 0.0;
+    const double b = std::isfinite(upper_nm[i]) ? upper_nm[i] : 0.0;
+    lo[i] = std::min(a, b);
+    hi[i] = std::max(a, b);
+  }
+}
+
+/// The stationary point of the weighted problem with each wheel free (0), on its lower (1) or
+/// upper (2) limit, as the base-3 digits of `code` say.
+Eigen::Vector4d activeSetPoint(int code, const Eigen::Matrix4d& hessian, const Eigen::Vector4d& gradient_rhs,
+                               const Eigen::Vector4d& lo, const Eigen::Vector4d& hi) {
+  int state[4];
+  int c = code;
+  for (int i = 0; i < 4; ++i) {
+    state[i] = c % 3;
+    c /= 3;
+  }
+  Eigen::Matrix4d system;
+  Eigen::Vector4d rhs;
+  for (int i = 0; i < 4; ++i) {
+    if (state[i] == 0) {
+      system.row(i) = hessian.row(i);
+      rhs[i] = gradient_rhs[i];
+    } else {
+      system.row(i) = Eigen::RowVector4d::Unit(i);
+      rhs[i] = state[i] == 1 ? lo[i] : hi[i];
+    }
+  }
+  return system.partialPivLu().solve(rhs);
+}
+
+/// Step 4 when tau breaks a limit: the box-constrained least-squares optimum (moment, then total,
+/// then closeness to tau), best over the 81 active sets.
+Eigen::Vector4d boxLimitedSplit(const Eigen::Vector4d& tau, const Eigen::Vector4d& lo, const Eigen::Vector4d& hi,
+                                const Eigen::Vector4d& arms, double total, double moment) {
+  const Eigen::Vector4d ones = Eigen::Vector4d::Ones();
+  const Eigen::Matrix4d hessian = kMomentWeight * arms * arms.transpose() +
+                                  kTotalWeight * ones * ones.transpose() +
+                                  kClosenessWeight * Eigen::Matrix4d::Identity();
+  const Eigen::Vector4d gradient_rhs =
+      kMomentWeight * moment * arms + kTotalWeight * total * ones + kClosenessWeight * tau;
+  auto cost = [&](const Eigen::Vector4d& x) {
+    const double em = arms.dot(x) - moment;
+    const double et = ones.dot(x) - total;
+    return kMomentWeight * em * em + kTotalWeight * et * et +
+           kClosenessWeight * (x - tau).squaredNorm();
+  };
+  double best_cost = std::numeric_limits<double>::infinity();
+  Eigen::Vector4d best = tau.cwiseMax(lo).cwiseMin(hi);  // always feasible fallback
+  const double tolerance_nm = 1e-9 * (1.0 + hi.cwiseAbs().maxCoeff() + lo.cwiseAbs().maxCoeff());
+  // Each wheel free (0), on its lower (1) or upper (2) limit: the optimum is one of these.
+  for (int code = 0; code < 81; ++code) {
+    const Eigen::Vector4d x = activeSetPoint(code, hessian, gradient_rhs, lo, hi);
+    bool feasible = x.allFinite();
+    for (int i = 0; i < 4 && feasible; ++i) {
+      feasible = x[i] >= lo[i] - tolerance_nm && x[i] <= hi[i] + tolerance_nm;
+    }
+    if (!feasible) continue;
+    const Eigen::Vector4d clipped = x.cwiseMax(lo).cwiseMin(hi);
+    const double j = cost(clipped);
+    if (j < best_cost) {
+      best_cost = j;
+      best = clipped;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 double wheelYawMoment_nm(const WheelArray& torque_nm, double delta_rad,
@@ -76,10 +156,7 @@ TorqueAllocation TorqueAllocator::allocate(double total_torque_nm, double yaw_mo
   const double moment = std::isfinite(yaw_moment_nm) ? yaw_moment_nm : 0.0;
   const double delta = std::isfinite(delta_rad) ? delta_rad : 0.0;
 
-  WheelArray fz = normal_load_n;
-  bool loads_ok = true;
-  for (double f : fz) loads_ok = loads_ok && std::isfinite(f) && f > 0.0;
-  if (!loads_ok) fz.fill(1.0);
+  const WheelArray fz = usableLoads(normal_load_n);
   const double fz_sum = fz[0] + fz[1] + fz[2] + fz[3];
 
   TorqueAllocation out;
@@ -104,65 +181,12 @@ TorqueAllocation TorqueAllocator::allocate(double total_torque_nm, double yaw_mo
 
   // 4. wheel limits.
   Eigen::Vector4d lo, hi;
-  for (int i = 0; i < 4; ++i) {
-    const double a = std::isfinite(lower_nm[i]) ? lower_nm[i] : 0.0;
-    const double b = std::isfinite(upper_nm[i]) ? upper_nm[i] : 0.0;
-    lo[i] = std::min(a, b);
-    hi[i] = std::max(a, b);
-  }
+  wheelLimitBox(lower_nm, upper_nm, lo, hi);
   bool inside = true;
   for (int i = 0; i < 4; ++i) inside = inside && tau[i] >= lo[i] && tau[i] <= hi[i];
-
   if (!inside) {
     out.limited = true;
-    const Eigen::Vector4d ones = Eigen::Vector4d::Ones();
-    const Eigen::Matrix4d hessian = kMomentWeight * arms * arms.transpose() +
-                                    kTotalWeight * ones * ones.transpose() +
-                                    kClosenessWeight * Eigen::Matrix4d::Identity();
-    const Eigen::Vector4d gradient_rhs =
-        kMomentWeight * moment * arms + kTotalWeight * total * ones + kClosenessWeight * tau;
-    auto cost = [&](const Eigen::Vector4d& x) {
-      const double em = arms.dot(x) - moment;
-      const double et = ones.dot(x) - total;
-      return kMomentWeight * em * em + kTotalWeight * et * et +
-             kClosenessWeight * (x - tau).squaredNorm();
-    };
-    double best_cost = std::numeric_limits<double>::infinity();
-    Eigen::Vector4d best = tau.cwiseMax(lo).cwiseMin(hi);  // always feasible fallback
-    const double tolerance_nm = 1e-9 * (1.0 + hi.cwiseAbs().maxCoeff() + lo.cwiseAbs().maxCoeff());
-    // Each wheel free (0), on its lower (1) or upper (2) limit: the optimum is one of these.
-    for (int code = 0; code < 81; ++code) {
-      int state[4];
-      int c = code;
-      for (int i = 0; i < 4; ++i) {
-        state[i] = c % 3;
-        c /= 3;
-      }
-      Eigen::Matrix4d system;
-      Eigen::Vector4d rhs;
-      for (int i = 0; i < 4; ++i) {
-        if (state[i] == 0) {
-          system.row(i) = hessian.row(i);
-          rhs[i] = gradient_rhs[i];
-        } else {
-          system.row(i) = Eigen::RowVector4d::Unit(i);
-          rhs[i] = state[i] == 1 ? lo[i] : hi[i];
-        }
-      }
-      const Eigen::Vector4d x = system.partialPivLu().solve(rhs);
-      bool feasible = x.allFinite();
-      for (int i = 0; i < 4 && feasible; ++i) {
-        feasible = x[i] >= lo[i] - tolerance_nm && x[i] <= hi[i] + tolerance_nm;
-      }
-      if (!feasible) continue;
-      const Eigen::Vector4d clipped = x.cwiseMax(lo).cwiseMin(hi);
-      const double j = cost(clipped);
-      if (j < best_cost) {
-        best_cost = j;
-        best = clipped;
-      }
-    }
-    tau = best;
+    tau = boxLimitedSplit(tau, lo, hi, arms, total, moment);
     polishOnFreeWheels(tau, lo, hi, arms, total, moment, tau_nominal);
   }
 
