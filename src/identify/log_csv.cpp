@@ -58,6 +58,132 @@ class HeaderColumns {
   std::map<std::string, int> index_;
 };
 
+/// Which of the optional columns a log has.
+struct LogLayout {
+  LogChannels channels;
+  bool torques = false;  ///< the four commanded wheel torques (else fm_n)
+  bool stamp = false;    ///< t_est_s
+  bool mtv = false;      ///< mtv_nm
+};
+
+/// The header's layout; InputError when it lacks a column every log needs.
+LogLayout requireColumns(const HeaderColumns& cols, const std::string& path, int header_line,
+                         const std::string& map_note) {
+  for (const char* c : {"t_s", "vx_mps", "r_radps", "delta_rad"})
+    if (!cols.has(c))
+      throw InputError(path, header_line, "missing column " + cols.column(c) + map_note +
+                                              ": a log needs t_s, vx_mps, r_radps, delta_rad, vy_mps or ay_mps2, and "
+                                              "the torque_*_nm columns or fm_n");
+  const char* torque_names[] = {"torque_fl_nm", "torque_fr_nm", "torque_rl_nm", "torque_rr_nm"};
+  LogLayout layout;
+  layout.torques =
+      std::all_of(std::begin(torque_names), std::end(torque_names), [&](const char* c) { return cols.has(c); });
+  if (!layout.torques && !cols.has("fm_n")) {
+    std::string missing;
+    for (const char* c : torque_names)
+      if (!cols.has(c)) missing = cols.column(c);
+    throw InputError(path, header_line, "missing column " + missing + map_note +
+                                            ": needs the commanded torque_fl_nm, torque_fr_nm, torque_rl_nm, "
+                                            "torque_rr_nm, or fm_n");
+  }
+  layout.channels.vy = cols.has("vy_mps");
+  layout.channels.ay = cols.has("ay_mps2");
+  layout.channels.ax = cols.has("ax_mps2");
+  if (!layout.channels.vy && !layout.channels.ay)
+    throw InputError(path, header_line, "missing columns " + cols.column("vy_mps") + " and " + cols.column("ay_mps2") +
+                                            map_note + ": the lateral dynamics need at least one of them");
+  layout.stamp = cols.has("t_est_s");
+  layout.mtv = cols.has("mtv_nm");
+  return layout;
+}
+
+/// The value of `signal` in a row's cells, in codrive's units; InputError when the row is short
+/// or the value beyond the signal's physical range.
+double cellValue(const HeaderColumns& cols, const std::vector<std::string>& cells, const std::string& signal,
+                 const std::string& path, int line) {
+  const int i = cols.index(signal);
+  if (i >= static_cast<int>(cells.size()))
+    throw InputError(path, line, "row has " + std::to_string(cells.size()) + " cells, column " +
+                                     cols.column(signal) + " is number " + std::to_string(i + 1));
+  const double v = cols.scale(signal) * track::parseNumber(cells[i], path, line, cols.column(signal), 1e300);
+  const auto range = physicalRanges().find(signal);
+  const double max_abs = range == physicalRanges().end() ? kMaxTime_s : range->second.max_abs;
+  if (std::abs(v) > max_abs) {
+    const char* unit = range == physicalRanges().end() ? "s" : range->second.unit;
+    throw InputError(path, line, "column " + cols.column(signal) + ": " + number(v) + " " + unit +
+                                     " is beyond what a car can have (|value| <= " + number(max_abs) + " " + unit +
+                                     "); logged in other units? map them with --columns");
+  }
+  return v;
+}
+
+/// The sample of one data row.
+LogSample rowSample(const HeaderColumns& cols, const LogLayout& layout, const TorqueConversion& conversion,
+                    const std::vector<std::string>& cells, const std::string& path, int line) {
+  const auto value = [&](const std::string& signal) { return cellValue(cols, cells, signal, path, line); };
+  LogSample s;
+  s.line = line;
+  s.clock_s = value("t_s");
+  s.t_s = layout.stamp ? value("t_est_s") : s.clock_s;
+  s.vx_mps = value("vx_mps");
+  s.vy_mps = layout.channels.vy ? value("vy_mps") : 0.0;
+  s.r_radps = value("r_radps");
+  s.ax_mps2 = layout.channels.ax ? value("ax_mps2") : 0.0;
+  s.ay_mps2 = layout.channels.ay ? value("ay_mps2") : 0.0;
+  s.delta_rad = value("delta_rad");
+  if (layout.torques) {
+    const WheelArray t{value("torque_fl_nm"), value("torque_fr_nm"), value("torque_rl_nm"), value("torque_rr_nm")};
+    s.fm_n = conversion.motorForce_n(t);
+    s.mtv_nm = conversion.yawMoment_nm(t);
+  } else {
+    s.fm_n = value("fm_n");
+    s.mtv_nm = layout.mtv ? value("mtv_nm") : 0.0;
+  }
+  return s;
+}
+
+/// Adds s to the last recording, or to a new one when time restarts and the column map splits
+/// there; a row that repeats the estimate's stamp holds no new measurement and is dropped.
+/// InputError when time repeats, or goes back without the split.
+void addSample(std::vector<DriveLog>& logs, const LogSample& s, const HeaderColumns& cols, const LogLayout& layout,
+               bool split_time_restarts, const std::string& path) {
+  const int line = s.line;
+  const DriveLog& log = logs.back();
+  if (!log.rows.empty()) {
+    const LogSample& prev = log.rows.back();
+    if (s.clock_s == prev.clock_s)
+      throw InputError(path, line, "column " + cols.column("t_s") + ": time " + number(s.clock_s) +
+                                       " s repeats the previous row's (duplicated stamp)");
+    if (s.clock_s < prev.clock_s) {
+      if (!split_time_restarts)
+        throw InputError(path, line, "column " + cols.column("t_s") + ": time goes back from " +
+                                         number(prev.clock_s) + " to " + number(s.clock_s) +
+                                         " s; a recording restart? give each recording its own --log, or set "
+                                         "time_restarts: split in a column map (--columns)");
+      DriveLog next;
+      next.name = path + "#" + std::to_string(logs.size() + 1);
+      next.channels = layout.channels;
+      logs.push_back(next);
+    } else if (layout.stamp && s.t_s < prev.t_s) {
+      throw InputError(path, line, "column " + cols.column("t_est_s") + ": the estimate's stamp goes back from " +
+                                       number(prev.t_s) + " to " + number(s.t_s) + " s");
+    } else if (layout.stamp && s.t_s == prev.t_s) {
+      return;  // the same estimate logged again: no new measurement
+    }
+  }
+  logs.back().rows.push_back(s);
+}
+
+/// InputError when a recording holds fewer than kMinLogRows rows.
+void checkLogLengths(const std::vector<DriveLog>& logs, const std::string& path, int last_line) {
+  for (const DriveLog& log : logs)
+    if (static_cast<int>(log.rows.size()) < kMinLogRows)
+      throw InputError(path, log.rows.empty() ? last_line : log.rows.back().line,
+                       "log too short: " + std::to_string(log.rows.size()) + " data rows" +
+                           (logs.size() > 1 ? " in recording " + log.name : std::string()) + ", needs at least " +
+                           std::to_string(kMinLogRows));
+}
+
 }  // namespace
 
 std::vector<DriveLog> readDriveLogCsv(const std::string& path, const TorqueConversion& conversion,
@@ -70,107 +196,20 @@ std::vector<DriveLog> readDriveLogCsv(const std::string& path, const TorqueConve
   if (!header.empty() && header[0] == '#') header = track::trim(header.substr(1));
   const HeaderColumns cols(track::splitCells(header), columns);
   const std::string map_note = columns.file.empty() ? "" : " (column map " + columns.file + ")";
-
-  for (const char* c : {"t_s", "vx_mps", "r_radps", "delta_rad"})
-    if (!cols.has(c))
-      throw InputError(path, header_line, "missing column " + cols.column(c) + map_note +
-                                              ": a log needs t_s, vx_mps, r_radps, delta_rad, vy_mps or ay_mps2, and "
-                                              "the torque_*_nm columns or fm_n");
-  const char* torque_names[] = {"torque_fl_nm", "torque_fr_nm", "torque_rl_nm", "torque_rr_nm"};
-  const bool has_torques =
-      std::all_of(std::begin(torque_names), std::end(torque_names), [&](const char* c) { return cols.has(c); });
-  if (!has_torques && !cols.has("fm_n")) {
-    std::string missing;
-    for (const char* c : torque_names)
-      if (!cols.has(c)) missing = cols.column(c);
-    throw InputError(path, header_line, "missing column " + missing + map_note +
-                                            ": needs the commanded torque_fl_nm, torque_fr_nm, torque_rl_nm, "
-                                            "torque_rr_nm, or fm_n");
-  }
-  LogChannels channels;
-  channels.vy = cols.has("vy_mps");
-  channels.ay = cols.has("ay_mps2");
-  channels.ax = cols.has("ax_mps2");
-  if (!channels.vy && !channels.ay)
-    throw InputError(path, header_line, "missing columns " + cols.column("vy_mps") + " and " + cols.column("ay_mps2") +
-                                            map_note + ": the lateral dynamics need at least one of them");
-  const bool has_stamp = cols.has("t_est_s");
-  const bool has_mtv = cols.has("mtv_nm");
+  const LogLayout layout = requireColumns(cols, path, header_line, map_note);
 
   std::vector<DriveLog> logs(1);
   logs[0].name = path;
-  logs[0].channels = channels;
+  logs[0].channels = layout.channels;
   int last_line = header_line;
   for (std::size_t k = header_index + 1; k < file.lines.size(); ++k) {
     if (track::isBlank(file.lines[k])) continue;
     const int line = static_cast<int>(k) + 1;
     last_line = line;
-    const std::vector<std::string> cells = track::splitCells(file.lines[k]);
-    const auto value = [&](const std::string& signal) {
-      const int i = cols.index(signal);
-      if (i >= static_cast<int>(cells.size()))
-        throw InputError(path, line, "row has " + std::to_string(cells.size()) + " cells, column " +
-                                         cols.column(signal) + " is number " + std::to_string(i + 1));
-      const double v = cols.scale(signal) * track::parseNumber(cells[i], path, line, cols.column(signal), 1e300);
-      const auto range = physicalRanges().find(signal);
-      const double max_abs = range == physicalRanges().end() ? kMaxTime_s : range->second.max_abs;
-      if (std::abs(v) > max_abs) {
-        const char* unit = range == physicalRanges().end() ? "s" : range->second.unit;
-        throw InputError(path, line, "column " + cols.column(signal) + ": " + number(v) + " " + unit +
-                                         " is beyond what a car can have (|value| <= " + number(max_abs) + " " + unit +
-                                         "); logged in other units? map them with --columns");
-      }
-      return v;
-    };
-    LogSample s;
-    s.line = line;
-    s.clock_s = value("t_s");
-    s.t_s = has_stamp ? value("t_est_s") : s.clock_s;
-    s.vx_mps = value("vx_mps");
-    s.vy_mps = channels.vy ? value("vy_mps") : 0.0;
-    s.r_radps = value("r_radps");
-    s.ax_mps2 = channels.ax ? value("ax_mps2") : 0.0;
-    s.ay_mps2 = channels.ay ? value("ay_mps2") : 0.0;
-    s.delta_rad = value("delta_rad");
-    if (has_torques) {
-      const WheelArray t{value("torque_fl_nm"), value("torque_fr_nm"), value("torque_rl_nm"), value("torque_rr_nm")};
-      s.fm_n = conversion.motorForce_n(t);
-      s.mtv_nm = conversion.yawMoment_nm(t);
-    } else {
-      s.fm_n = value("fm_n");
-      s.mtv_nm = has_mtv ? value("mtv_nm") : 0.0;
-    }
-    DriveLog& log = logs.back();
-    if (!log.rows.empty()) {
-      const LogSample& prev = log.rows.back();
-      if (s.clock_s == prev.clock_s)
-        throw InputError(path, line, "column " + cols.column("t_s") + ": time " + number(s.clock_s) +
-                                         " s repeats the previous row's (duplicated stamp)");
-      if (s.clock_s < prev.clock_s) {
-        if (!columns.split_time_restarts)
-          throw InputError(path, line, "column " + cols.column("t_s") + ": time goes back from " +
-                                           number(prev.clock_s) + " to " + number(s.clock_s) +
-                                           " s; a recording restart? give each recording its own --log, or set "
-                                           "time_restarts: split in a column map (--columns)");
-        DriveLog next;
-        next.name = path + "#" + std::to_string(logs.size() + 1);
-        next.channels = channels;
-        logs.push_back(next);
-      } else if (has_stamp && s.t_s < prev.t_s) {
-        throw InputError(path, line, "column " + cols.column("t_est_s") + ": the estimate's stamp goes back from " +
-                                         number(prev.t_s) + " to " + number(s.t_s) + " s");
-      } else if (has_stamp && s.t_s == prev.t_s) {
-        continue;  // the same estimate logged again: no new measurement
-      }
-    }
-    logs.back().rows.push_back(s);
+    const LogSample s = rowSample(cols, layout, conversion, track::splitCells(file.lines[k]), path, line);
+    addSample(logs, s, cols, layout, columns.split_time_restarts, path);
   }
-  for (const DriveLog& log : logs)
-    if (static_cast<int>(log.rows.size()) < kMinLogRows)
-      throw InputError(path, log.rows.empty() ? last_line : log.rows.back().line,
-                       "log too short: " + std::to_string(log.rows.size()) + " data rows" +
-                           (logs.size() > 1 ? " in recording " + log.name : std::string()) + ", needs at least " +
-                           std::to_string(kMinLogRows));
+  checkLogLengths(logs, path, last_line);
   return logs;
 }
 
