@@ -221,18 +221,20 @@ struct LinearFit {
   std::vector<double> sum2_by_log;     ///< their squared residuals [N^2]
 };
 
-/// -(C_r0 + C_d v^2) = m a_x - F_M (1 + cos delta) + F_yF sin delta on the straight rows (idle
-/// only, or all), Huber-weighted; ci95 per 1 s cluster of rows.
-LinearFit fitResistances(const model::VehicleParams& p, const std::vector<Segment>& segments, int logs,
-                         bool idle_only, double huber_k, double vx_shift_mps = 0.0, double vx_lead_s = 0.0) {
-  struct Row {
-    double x1, y;
-    int cluster, log;
-  };
-  std::vector<Row> rows;
-  double v_lo = 1e9, v_hi = -1e9;
+/// A straight row of the resistance fit: -(C_r0 + C_d x1) = y, in its cluster and log.
+struct ResistanceRow {
+  double x1, y;
+  int cluster, log;
+};
+
+/// The rows with a_x on the straights above the fit's speed (idle only, or all), v_x shifted by
+/// vx_shift_mps + vx_lead_s a_x; clusters of kLongitudinalCluster_s numbered from 0 (`cluster`:
+/// the last one's), and the range [v_lo, v_hi] of their logged speeds.
+std::vector<ResistanceRow> resistanceRows(const model::VehicleParams& p, const std::vector<Segment>& segments,
+                                          bool idle_only, double vx_shift_mps, double vx_lead_s, int& cluster,
+                                          double& v_lo, double& v_hi) {
+  std::vector<ResistanceRow> rows;
   const double idle_n = 0.01 * p.fm_max_n;
-  int cluster = -1;
   for (const Segment& s : segments) {
     if (!s.channels.ax) continue;
     double cluster_start = -1e300;
@@ -258,13 +260,13 @@ LinearFit fitResistances(const model::VehicleParams& p, const std::vector<Segmen
       v_hi = std::max(v_hi, s.vx_mps[i]);
     }
   }
-  LinearFit out;
-  out.rows_by_log.assign(logs, 0);
-  out.sum2_by_log.assign(logs, 0.0);
-  if (rows.size() < 20 || v_hi - v_lo < 3.0 || cluster < 2) return out;
-  std::vector<double> w(rows.size(), 1.0);
-  Eigen::Vector2d beta = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d ata_inv;
+  return rows;
+}
+
+/// Iteratively reweighted least squares of the rows (three passes, Huber weights w from the
+/// robust spread): beta = (C_r0, C_d) and the inverse of the last weighted normal matrix.
+void huberReweightedFit(const std::vector<ResistanceRow>& rows, double huber_k, std::vector<double>& w,
+                        Eigen::Vector2d& beta, Eigen::Matrix2d& ata_inv) {
   for (int pass = 0; pass < 3; ++pass) {
     Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
     Eigen::Vector2d atb = Eigen::Vector2d::Zero();
@@ -276,13 +278,31 @@ LinearFit fitResistances(const model::VehicleParams& p, const std::vector<Segmen
     ata_inv = ata.inverse();
     beta = ata_inv * atb;
     std::vector<double> abs_e;
-    for (const Row& r : rows) abs_e.push_back(std::abs(r.y + beta(0) + beta(1) * r.x1));
+    for (const ResistanceRow& r : rows) abs_e.push_back(std::abs(r.y + beta(0) + beta(1) * r.x1));
     const double scale = std::max(kRobustSpread * median(abs_e), 1e-9);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const double rw = huberRootWeight(abs_e[i], scale, huber_k);
       w[i] = rw * rw;
     }
   }
+}
+
+/// -(C_r0 + C_d v^2) = m a_x - F_M (1 + cos delta) + F_yF sin delta on the straight rows (idle
+/// only, or all), Huber-weighted; ci95 per 1 s cluster of rows.
+LinearFit fitResistances(const model::VehicleParams& p, const std::vector<Segment>& segments, int logs,
+                         bool idle_only, double huber_k, double vx_shift_mps = 0.0, double vx_lead_s = 0.0) {
+  double v_lo = 1e9, v_hi = -1e9;
+  int cluster = -1;
+  const std::vector<ResistanceRow> rows =
+      resistanceRows(p, segments, idle_only, vx_shift_mps, vx_lead_s, cluster, v_lo, v_hi);
+  LinearFit out;
+  out.rows_by_log.assign(logs, 0);
+  out.sum2_by_log.assign(logs, 0.0);
+  if (rows.size() < 20 || v_hi - v_lo < 3.0 || cluster < 2) return out;
+  std::vector<double> w(rows.size(), 1.0);
+  Eigen::Vector2d beta = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d ata_inv;
+  huberReweightedFit(rows, huber_k, w, beta, ata_inv);
   std::vector<Eigen::Vector2d> score(cluster + 1, Eigen::Vector2d::Zero());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Eigen::Vector2d a(-1.0, -rows[i].x1);
@@ -303,34 +323,18 @@ LinearFit fitResistances(const model::VehicleParams& p, const std::vector<Segmen
   return out;
 }
 
-}  // namespace
-
-ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::VehicleParams& base,
-                          const FitSettings& settings) {
-  ModelFit fit;
-  fit.params = base;
-  const std::vector<Segment> segments = fitSegments(logs);
-  LateralProblem problem(base, segments, lateralWindows(segments, base, settings.window_s));
-  fit.windows = problem.blocks();
-
-  // 1. Tyres, lift and yaw inertia.
-  LateralResult lateral;
-  if (problem.blocks() >= 2) lateral = fitLateral(problem, base, settings);
-  fit.lm_status = problem.blocks() >= 2 ? lateral.lm.status : LmStatus::kTooFewResiduals;
-  fit.lm_iterations = lateral.lm.iterations;
+/// Step 1's estimates into fit.parameters: each lateral parameter identified with its
+/// interval, or the reason it is not.
+void addLateralEstimates(const LateralResult& lateral, const Eigen::VectorXd& theta, int windows,
+                         const FitSettings& settings, ModelFit& fit) {
   const bool lateral_ok = lateral.lm.ok();
-  const Eigen::VectorXd theta = lateral_ok ? lateral.lm.theta : thetaOf(base);
-  fit.params = withTheta(base, theta);
-  fit.r_scale_radps = problem.scale(LateralProblem::kR);
-  fit.ay_scale_mps2 = problem.scale(LateralProblem::kAy);
-  fit.vy_scale_mps = problem.scale(LateralProblem::kVy);
   const Eigen::VectorXd lo = thetaLower(), hi = thetaUpper();
   for (int i = 0; i < kNtheta; ++i) {
     ParameterEstimate e{kNames[i], kUnits[i], theta(i), 0.0, lateral_ok && !lateral.held[i], false, ""};
     if (e.identified) {
       e.ci95_half = lateral.ci95_half(i);
       e.at_bound = theta(i) <= lo(i) || theta(i) >= hi(i);
-    } else if (problem.blocks() < 2) {
+    } else if (windows < 2) {
       e.reason = "no laterally excited stretch above 3.5 m/s in the logs";
     } else if (!lateral_ok) {
       e.reason = std::string("the lateral fit failed (") + toString(lateral.lm.status) + ")";
@@ -339,34 +343,33 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
     }
     fit.parameters.push_back(e);
   }
+}
 
-  // 2. Resistances.
-  bool have_ax = false;
-  for (const DriveLog& l : logs) have_ax = have_ax || l.channels.ax;
-  const int n_logs = static_cast<int>(logs.size());
-  bool idle_only = true;
-  LinearFit res = fitResistances(fit.params, segments, n_logs, idle_only, settings.huber_k);
-  if (!res.ok) res = fitResistances(fit.params, segments, n_logs, idle_only = false, settings.huber_k);
-  const bool res_ok = res.ok && res.value(0) >= 0.0 && res.value(1) >= 0.0;
-  if (res_ok) {
-    // the v_x estimate's systematic errors (an offset, and a lag that shifts it by lag * a_x
-    // through a coast-down) move both resistances alike on every row, so no spread of the
-    // residuals shows them: each enters the interval as the fit's sensitivity to an error of
-    // the stated size
-    const double dv = settings.vx_systematic_mps, lag = settings.vx_lag_systematic_s;
-    const std::array<LinearFit, 4> shifted = {
-        fitResistances(fit.params, segments, n_logs, idle_only, settings.huber_k, dv, 0.0),
-        fitResistances(fit.params, segments, n_logs, idle_only, settings.huber_k, -dv, 0.0),
-        fitResistances(fit.params, segments, n_logs, idle_only, settings.huber_k, 0.0, lag),
-        fitResistances(fit.params, segments, n_logs, idle_only, settings.huber_k, 0.0, -lag)};
-    for (int i = 0; i < 2; ++i) {
-      double half = res.ci95_half(i);
-      for (int k = 0; k < 4; k += 2)
-        if (shifted[k].ok && shifted[k + 1].ok)
-          half = std::hypot(half, kNormal975 * 0.5 * std::abs(shifted[k].value(i) - shifted[k + 1].value(i)));
-      res.ci95_half(i) = half;
-    }
+/// Widens the resistances' intervals by the v_x estimate's systematic errors. They (an offset,
+/// and a lag that shifts it by lag * a_x through a coast-down) move both resistances alike on
+/// every row, so no spread of the residuals shows them: each enters the interval as the fit's
+/// sensitivity to an error of the stated size.
+void addSystematicErrors(LinearFit& res, const model::VehicleParams& p, const std::vector<Segment>& segments,
+                         int n_logs, bool idle_only, const FitSettings& settings) {
+  const double dv = settings.vx_systematic_mps, lag = settings.vx_lag_systematic_s;
+  const std::array<LinearFit, 4> shifted = {
+      fitResistances(p, segments, n_logs, idle_only, settings.huber_k, dv, 0.0),
+      fitResistances(p, segments, n_logs, idle_only, settings.huber_k, -dv, 0.0),
+      fitResistances(p, segments, n_logs, idle_only, settings.huber_k, 0.0, lag),
+      fitResistances(p, segments, n_logs, idle_only, settings.huber_k, 0.0, -lag)};
+  for (int i = 0; i < 2; ++i) {
+    double half = res.ci95_half(i);
+    for (int k = 0; k < 4; k += 2)
+      if (shifted[k].ok && shifted[k + 1].ok)
+        half = std::hypot(half, kNormal975 * 0.5 * std::abs(shifted[k].value(i) - shifted[k + 1].value(i)));
+    res.ci95_half(i) = half;
   }
+}
+
+/// Step 2's estimates: drag and rolling resistance identified, or `base`'s values and the
+/// reason.
+std::array<ParameterEstimate, 2> resistanceEstimates(const LinearFit& res, bool res_ok, bool have_ax,
+                                                     const model::VehicleParams& base, const FitSettings& settings) {
   std::array<ParameterEstimate, 2> resist = {
       ParameterEstimate{"aero.drag_coeff_ns2pm2", "N s^2/m^2", base.drag_coeff_ns2pm2, 0.0, false, false, ""},
       ParameterEstimate{"aero.rolling_resistance_n", "N", base.rolling_resistance_n, 0.0, false, false, ""}};
@@ -385,18 +388,21 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
       e.ci95_half = res.ci95_half(i);
     }
   }
-  fit.params.drag_coeff_ns2pm2 = resist[0].value;
-  fit.params.rolling_resistance_n = resist[1].value;
-  fit.parameters.push_back(resist[0]);
-  fit.parameters.push_back(resist[1]);
+  return resist;
+}
 
-  // Prediction errors of the fitted model per log, in its windows.
+/// Prediction errors of the fitted model per log: lateral in its windows, longitudinal on the
+/// resistance fit's rows.
+std::vector<FitResidual> predictionResiduals(const std::vector<DriveLog>& logs, const std::vector<Segment>& segments,
+                                             const LateralProblem& problem, const LateralResult& lateral,
+                                             const Eigen::VectorXd& theta, const LinearFit& res) {
   std::vector<std::array<double, 3>> sum2(logs.size(), {0.0, 0.0, 0.0});
   std::vector<int> rows(logs.size(), 0);
-  for (int w = 0; lateral_ok && w < problem.blocks(); ++w) {
+  for (int w = 0; lateral.lm.ok() && w < problem.blocks(); ++w) {
     const int log = segments[problem.window(w).segment].log;
     problem.errorSums(w, theta, lateral.lm.locals[w], sum2[log], rows[log]);
   }
+  std::vector<FitResidual> residuals;
   for (std::size_t k = 0; k < logs.size(); ++k) {
     FitResidual r;
     r.source = logs[k].name;
@@ -410,8 +416,49 @@ ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::Vehicl
       r.longitudinal_rows = res.rows_by_log[k];
       r.longitudinal_rms_n = std::sqrt(res.sum2_by_log[k] / res.rows_by_log[k]);
     }
-    fit.residuals.push_back(r);
+    residuals.push_back(r);
   }
+  return residuals;
+}
+
+}  // namespace
+
+ModelFit fitPlanningModel(const std::vector<DriveLog>& logs, const model::VehicleParams& base,
+                          const FitSettings& settings) {
+  ModelFit fit;
+  fit.params = base;
+  const std::vector<Segment> segments = fitSegments(logs);
+  LateralProblem problem(base, segments, lateralWindows(segments, base, settings.window_s));
+  fit.windows = problem.blocks();
+
+  // 1. Tyres, lift and yaw inertia.
+  LateralResult lateral;
+  if (problem.blocks() >= 2) lateral = fitLateral(problem, base, settings);
+  fit.lm_status = problem.blocks() >= 2 ? lateral.lm.status : LmStatus::kTooFewResiduals;
+  fit.lm_iterations = lateral.lm.iterations;
+  const Eigen::VectorXd theta = lateral.lm.ok() ? lateral.lm.theta : thetaOf(base);
+  fit.params = withTheta(base, theta);
+  fit.r_scale_radps = problem.scale(LateralProblem::kR);
+  fit.ay_scale_mps2 = problem.scale(LateralProblem::kAy);
+  fit.vy_scale_mps = problem.scale(LateralProblem::kVy);
+  addLateralEstimates(lateral, theta, problem.blocks(), settings, fit);
+
+  // 2. Resistances.
+  bool have_ax = false;
+  for (const DriveLog& l : logs) have_ax = have_ax || l.channels.ax;
+  const int n_logs = static_cast<int>(logs.size());
+  bool idle_only = true;
+  LinearFit res = fitResistances(fit.params, segments, n_logs, idle_only, settings.huber_k);
+  if (!res.ok) res = fitResistances(fit.params, segments, n_logs, idle_only = false, settings.huber_k);
+  const bool res_ok = res.ok && res.value(0) >= 0.0 && res.value(1) >= 0.0;
+  if (res_ok) addSystematicErrors(res, fit.params, segments, n_logs, idle_only, settings);
+  const std::array<ParameterEstimate, 2> resist = resistanceEstimates(res, res_ok, have_ax, base, settings);
+  fit.params.drag_coeff_ns2pm2 = resist[0].value;
+  fit.params.rolling_resistance_n = resist[1].value;
+  fit.parameters.push_back(resist[0]);
+  fit.parameters.push_back(resist[1]);
+
+  fit.residuals = predictionResiduals(logs, segments, problem, lateral, theta, res);
   return fit;
 }
 
