@@ -137,6 +137,84 @@ void covariances(const std::vector<BlockLinearisation>& lin, const std::vector<b
   out.covariance_blocks = s_inv * meat * s_inv;
 }
 
+/// The cost 1/2 |r|^2 at (theta, locals), the blocks evaluated in parallel into buffers kept
+/// from call to call; infinite when a block is not finite.
+class BlockCost {
+ public:
+  BlockCost(const BlockResiduals& f, int threads) : f_(f), threads_(threads), r_(f.blocks()), cost_(f.blocks()) {}
+  double operator()(const Eigen::VectorXd& theta, const std::vector<Eigen::VectorXd>& locals) {
+    core::parallelFor(f_.blocks(), threads_, [&](int w) {
+      cost_[w] = f_.evaluate(w, theta, locals[w], r_[w]) ? 0.5 * r_[w].squaredNorm() : INFINITY;
+    });
+    double sum = 0.0;
+    for (double c : cost_) sum += c;
+    return std::isfinite(sum) ? sum : INFINITY;
+  }
+
+ private:
+  const BlockResiduals& f_;
+  int threads_;
+  std::vector<Eigen::VectorXd> r_;
+  std::vector<double> cost_;
+};
+
+/// Linearises every block at (theta, locals) in parallel; false when one is not finite.
+bool lineariseBlocks(const BlockResiduals& f, const Eigen::VectorXd& theta, const std::vector<Eigen::VectorXd>& locals,
+                     bool central, int threads, std::vector<BlockLinearisation>& lin) {
+  core::parallelFor(f.blocks(), threads, [&](int w) { linearise(f, w, theta, locals[w], central, lin[w]); });
+  return std::all_of(lin.begin(), lin.end(), [](const BlockLinearisation& l) { return l.finite; });
+}
+
+/// The globals held for a step: fixed, or at a bound with the gradient pointing out of the box.
+std::vector<bool> heldGlobals(const std::vector<bool>& fixed, const Eigen::VectorXd& theta, const Eigen::VectorXd& lower,
+                              const Eigen::VectorXd& upper, const Eigen::VectorXd& a_g) {
+  std::vector<bool> held = fixed;
+  for (int i = 0; i < static_cast<int>(held.size()); ++i)
+    held[i] = held[i] || (theta(i) <= lower(i) && a_g(i) > 0.0) || (theta(i) >= upper(i) && a_g(i) < 0.0);
+  return held;
+}
+
+/// |theta_i - from_i| <= tol (|from_i| + tol) for every global.
+bool smallStep(const Eigen::VectorXd& theta, const Eigen::VectorXd& from, double tol) {
+  bool small_step = true;
+  for (int i = 0; i < theta.size(); ++i)
+    small_step = small_step && std::abs(theta(i) - from(i)) <= tol * (std::abs(from(i)) + tol);
+  return small_step;
+}
+
+/// One Levenberg-Marquardt step from `out`: the damping raised until a step lowers the cost,
+/// which is then taken (and the damping lowered). False when no step does below the largest
+/// damping; `converged` when the step taken is within the tolerances.
+bool takeDampedStep(const NormalEquations& ne, const std::vector<bool>& held, const Eigen::VectorXd& lower,
+                    const Eigen::VectorXd& upper, const BlockLmSettings& settings, BlockCost& total, double& lambda,
+                    BlockLmResult& out, bool& converged) {
+  while (lambda < 1e12) {
+    Eigen::VectorXd d_theta;
+    std::vector<Eigen::VectorXd> d_local;
+    if (!solveStep(ne, lambda, held, d_theta, d_local)) {
+      lambda *= 4.0;
+      continue;
+    }
+    const Eigen::VectorXd theta = (out.theta + d_theta).cwiseMax(lower).cwiseMin(upper);
+    std::vector<Eigen::VectorXd> locals = out.locals;
+    for (std::size_t w = 0; w < d_local.size(); ++w) locals[w] += d_local[w];
+    const double cost = total(theta, locals);
+    if (!(cost < out.cost)) {
+      lambda *= 4.0;
+      continue;
+    }
+    const double decrease = (out.cost - cost) / std::max(out.cost, 1e-300);
+    const bool small_step = smallStep(theta, out.theta, settings.relative_step_tolerance);
+    out.theta = theta;
+    out.locals = std::move(locals);
+    out.cost = cost;
+    lambda = std::max(lambda / 3.0, 1e-12);
+    converged = decrease < settings.relative_cost_tolerance || small_step;
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 BlockLmResult solveBlockLeastSquares(const BlockResiduals& f, const Eigen::VectorXd& theta0,
@@ -162,69 +240,28 @@ BlockLmResult solveBlockLeastSquares(const BlockResiduals& f, const Eigen::Vecto
   }
 
   std::vector<BlockLinearisation> lin(nb);
-  std::vector<Eigen::VectorXd> trial_r(nb);
-  std::vector<double> block_cost(nb);
-  const auto total = [&](const Eigen::VectorXd& theta, const std::vector<Eigen::VectorXd>& locals) {
-    core::parallelFor(nb, settings.threads, [&](int w) {
-      block_cost[w] = f.evaluate(w, theta, locals[w], trial_r[w]) ? 0.5 * trial_r[w].squaredNorm() : INFINITY;
-    });
-    double sum = 0.0;
-    for (double c : block_cost) sum += c;
-    return std::isfinite(sum) ? sum : INFINITY;
-  };
+  BlockCost total(f, settings.threads);
   out.cost = total(out.theta, out.locals);
   if (!std::isfinite(out.cost)) return out;
 
   double lambda = settings.initial_damping;
   out.status = LmStatus::kMaxIterations;
   for (out.iterations = 0; out.iterations < settings.max_iterations; ++out.iterations) {
-    core::parallelFor(nb, settings.threads,
-                      [&](int w) { linearise(f, w, out.theta, out.locals[w], false, lin[w]); });
-    if (!std::all_of(lin.begin(), lin.end(), [](const BlockLinearisation& l) { return l.finite; })) {
+    if (!lineariseBlocks(f, out.theta, out.locals, false, settings.threads, lin)) {
       out.status = LmStatus::kNonFinite;
       return out;
     }
     const NormalEquations ne = assemble(lin, ng);
-    // held: fixed, or at a bound with the gradient pointing out of the box
-    std::vector<bool> held = fixed;
-    for (int i = 0; i < ng; ++i)
-      held[i] = held[i] || (out.theta(i) <= lower(i) && ne.a_g(i) > 0.0) || (out.theta(i) >= upper(i) && ne.a_g(i) < 0.0);
-    bool accepted = false, converged = false;
-    while (!accepted && lambda < 1e12) {
-      Eigen::VectorXd d_theta;
-      std::vector<Eigen::VectorXd> d_local;
-      if (!solveStep(ne, lambda, held, d_theta, d_local)) {
-        lambda *= 4.0;
-        continue;
-      }
-      const Eigen::VectorXd theta = (out.theta + d_theta).cwiseMax(lower).cwiseMin(upper);
-      std::vector<Eigen::VectorXd> locals = out.locals;
-      for (int w = 0; w < nb; ++w) locals[w] += d_local[w];
-      const double cost = total(theta, locals);
-      if (cost < out.cost) {
-        const double decrease = (out.cost - cost) / std::max(out.cost, 1e-300);
-        bool small_step = true;
-        for (int i = 0; i < ng; ++i)
-          small_step = small_step && std::abs(theta(i) - out.theta(i)) <=
-                                         settings.relative_step_tolerance * (std::abs(out.theta(i)) + settings.relative_step_tolerance);
-        out.theta = theta;
-        out.locals = std::move(locals);
-        out.cost = cost;
-        lambda = std::max(lambda / 3.0, 1e-12);
-        accepted = true;
-        converged = decrease < settings.relative_cost_tolerance || small_step;
-      } else {
-        lambda *= 4.0;
-      }
-    }
+    const std::vector<bool> held = heldGlobals(fixed, out.theta, lower, upper, ne.a_g);
+    bool converged = false;
+    const bool accepted = takeDampedStep(ne, held, lower, upper, settings, total, lambda, out, converged);
     if (!accepted || converged) {  // no step lowers the cost any more: a minimum to this precision
       out.status = LmStatus::kConverged;
       ++out.iterations;
       break;
     }
   }
-  core::parallelFor(nb, settings.threads, [&](int w) { linearise(f, w, out.theta, out.locals[w], true, lin[w]); });
-  if (!std::all_of(lin.begin(), lin.end(), [](const BlockLinearisation& l) { return l.finite; })) {
+  if (!lineariseBlocks(f, out.theta, out.locals, true, settings.threads, lin)) {
     out.status = LmStatus::kNonFinite;
     return out;
   }
