@@ -156,12 +156,8 @@ nlohmann::json mpcData(const std::string& path) {
   return j;
 }
 
-}  // namespace
-
-nlohmann::json runData(const std::string& dir) {
-  const std::string summary_path = dir + "/summary.json";
-  const nlohmann::json summary = readJsonFile(summary_path);
-  const std::string name = member(summary, "stack", Kind::string, summary_path).get<std::string>();
+/// The laps of summary.json as the page lists them.
+nlohmann::json lapList(const nlohmann::json& summary, const std::string& summary_path) {
   nlohmann::json laps = nlohmann::json::array();
   const nlohmann::json& lap_list = member(summary, "laps", Kind::array, summary_path);
   for (std::size_t i = 0; i < lap_list.size(); ++i) {
@@ -171,6 +167,79 @@ nlohmann::json runData(const std::string& dir) {
                     {"left_track", lap_list[i].value("left_track", false)},
                     {"max_excess_m", lap_list[i].value("max_abs_n_excess_m", 0.0)}});
   }
+  return laps;
+}
+
+/// The four wheels' torques summed, row by row.
+std::vector<double> wheelTorqueSum(const CsvTable& log) {
+  std::vector<double> torque(log.rows());
+  for (std::size_t i = 0; i < log.rows(); ++i)
+    torque[i] = log.column("torque_fl_nm")[i] + log.column("torque_fr_nm")[i] + log.column("torque_rl_nm")[i] +
+                log.column("torque_rr_nm")[i];
+  return torque;
+}
+
+/// j's traces (each lap over s) and line (the best lap's on the map, or the longest stretch when
+/// no lap is whole); laps up to `whole_laps` are complete.
+void addLapTraces(nlohmann::json& j, const CsvTable& log, const std::vector<double>& torque, int best,
+                  std::size_t whole_laps) {
+  const std::vector<double>& s = log.column("s_m");
+  const std::vector<double>& vx = log.column("vx_mps");
+  const double length_m = std::max(1.0, *std::max_element(s.begin(), s.end()));
+  const std::vector<LapRows> lap_rows = lapRows(log, length_m);
+  const LapRows* line_lap = &lap_rows.front();
+  for (const LapRows& l : lap_rows) {
+    if (l.lap == best || (best == 0 && l.end - l.begin > line_lap->end - line_lap->begin)) line_lap = &l;
+    // each value the mean over its metre: the 200 Hz torques and yaw moment would alias
+    const std::vector<std::size_t> rows = everyDistance(s, l.begin, l.end, kTraceStep_m);
+    j["traces"].push_back({{"lap", l.lap},
+                           {"complete", l.lap <= static_cast<int>(whole_laps)},
+                           {"s_m", pick(s, rows, 1)},
+                           {"vx_mps", pickMean(vx, rows, l.end, 2)},
+                           {"delta_deg", pickMean(log.column("delta_rad"), rows, l.end, 2, kRadToDeg)},
+                           {"mtv_nm", pickMean(log.column("yaw_moment_nm"), rows, l.end, 0)},
+                           {"torque_nm", pickMean(torque, rows, l.end, 0)}});
+  }
+  const std::vector<std::size_t> line = everyDistance(s, line_lap->begin, line_lap->end, kBestLapLineStep_m);
+  j["line"] = {{"lap", line_lap->lap},
+               {"x_m", pick(poseColumn(log, "x_m"), line, 2)},
+               {"y_m", pick(poseColumn(log, "y_m"), line, 2)},
+               {"vx_mps", pick(vx, line, 2)}};
+}
+
+/// The g-g cloud: the accelerations of the rows above kCloudMinSpeed_mps, thinned.
+nlohmann::json ggCloud(const CsvTable& log) {
+  const std::vector<double>& vx = log.column("vx_mps");
+  std::vector<std::size_t> moving;
+  for (std::size_t i = 0; i < log.rows(); ++i)
+    if (vx[i] > kCloudMinSpeed_mps) moving.push_back(i);
+  std::vector<std::size_t> cloud;
+  for (std::size_t k : everyNth(0, moving.size(), kCloudStride, kCloudMax)) cloud.push_back(moving[k]);
+  return {{"ax_mps2", pick(log.column("ax_mps2"), cloud, 2)}, {"ay_mps2", pick(log.column("ay_mps2"), cloud, 2)}};
+}
+
+/// The replay's samples of the whole run.
+nlohmann::json replayData(const CsvTable& log, const std::vector<double>& torque) {
+  const std::vector<std::size_t> rows = everyNth(0, log.rows(), kReplayStride, kReplayMax);
+  return {{"t_s", pick(log.column("t_s"), rows, 3)},
+          {"lap", pick(log.column("lap"), rows, 0)},
+          {"x_m", pick(poseColumn(log, "x_m"), rows, 2)},
+          {"y_m", pick(poseColumn(log, "y_m"), rows, 2)},
+          {"psi_deg", pick(poseColumn(log, "psi_rad"), rows, 1, kRadToDeg)},
+          {"vx_mps", pick(log.column("vx_mps"), rows, 2)},
+          {"delta_deg", pick(log.column("delta_rad"), rows, 2, kRadToDeg)},
+          {"torque_nm", pick(torque, rows, 0)},
+          {"mtv_nm", pick(log.column("yaw_moment_nm"), rows, 0)},
+          {"emergency", pick(log.column("emergency"), rows, 0)}};
+}
+
+}  // namespace
+
+nlohmann::json runData(const std::string& dir) {
+  const std::string summary_path = dir + "/summary.json";
+  const nlohmann::json summary = readJsonFile(summary_path);
+  const std::string name = member(summary, "stack", Kind::string, summary_path).get<std::string>();
+  const nlohmann::json laps = lapList(summary, summary_path);
   const int best = bestFlyingLap(laps);
   double wheel_radius_m = 0.0;
   if (summary.contains("plant") && summary["plant"].contains("wheels"))
@@ -191,55 +260,14 @@ nlohmann::json runData(const std::string& dir) {
 
   const CsvTable log = readCsvTable(dir + "/log.csv", kLogColumns);
   if (log.rows() == 0) return j;
-  const std::vector<double>& s = log.column("s_m");
-  const std::vector<double>& vx = log.column("vx_mps");
-  std::vector<double> torque(log.rows());
-  for (std::size_t i = 0; i < log.rows(); ++i)
-    torque[i] = log.column("torque_fl_nm")[i] + log.column("torque_fr_nm")[i] + log.column("torque_rl_nm")[i] +
-                log.column("torque_rr_nm")[i];
-  const double length_m = std::max(1.0, *std::max_element(s.begin(), s.end()));
-
-  // each lap over s; the best lap's line on the map (or the longest stretch when no lap is whole)
-  const std::vector<LapRows> lap_rows = lapRows(log, length_m);
-  const LapRows* line_lap = &lap_rows.front();
-  for (const LapRows& l : lap_rows) {
-    if (l.lap == best || (best == 0 && l.end - l.begin > line_lap->end - line_lap->begin)) line_lap = &l;
-    // each value the mean over its metre: the 200 Hz torques and yaw moment would alias
-    const std::vector<std::size_t> rows = everyDistance(s, l.begin, l.end, kTraceStep_m);
-    j["traces"].push_back({{"lap", l.lap},
-                           {"complete", l.lap <= static_cast<int>(laps.size())},
-                           {"s_m", pick(s, rows, 1)},
-                           {"vx_mps", pickMean(vx, rows, l.end, 2)},
-                           {"delta_deg", pickMean(log.column("delta_rad"), rows, l.end, 2, kRadToDeg)},
-                           {"mtv_nm", pickMean(log.column("yaw_moment_nm"), rows, l.end, 0)},
-                           {"torque_nm", pickMean(torque, rows, l.end, 0)}});
-  }
-  const std::vector<std::size_t> line = everyDistance(s, line_lap->begin, line_lap->end, kBestLapLineStep_m);
-  j["line"] = {{"lap", line_lap->lap},
-               {"x_m", pick(poseColumn(log, "x_m"), line, 2)},
-               {"y_m", pick(poseColumn(log, "y_m"), line, 2)},
-               {"vx_mps", pick(vx, line, 2)}};
-
-  std::vector<std::size_t> moving;
-  for (std::size_t i = 0; i < log.rows(); ++i)
-    if (vx[i] > kCloudMinSpeed_mps) moving.push_back(i);
-  std::vector<std::size_t> cloud;
-  for (std::size_t k : everyNth(0, moving.size(), kCloudStride, kCloudMax)) cloud.push_back(moving[k]);
-  j["gg"] = {{"ax_mps2", pick(log.column("ax_mps2"), cloud, 2)}, {"ay_mps2", pick(log.column("ay_mps2"), cloud, 2)}};
-  if (summary.contains("plant"))
+  const std::vector<double> torque = wheelTorqueSum(log);
+  addLapTraces(j, log, torque, best, laps.size());
+  j["gg"] = ggCloud(log);
+  if (summary.contains("plant")) {
+    const std::vector<double>& vx = log.column("vx_mps");
     j["friction"] = frictionLimit(summary["plant"], *std::max_element(vx.begin(), vx.end()));
-
-  const std::vector<std::size_t> rows = everyNth(0, log.rows(), kReplayStride, kReplayMax);
-  j["replay"] = {{"t_s", pick(log.column("t_s"), rows, 3)},
-                 {"lap", pick(log.column("lap"), rows, 0)},
-                 {"x_m", pick(poseColumn(log, "x_m"), rows, 2)},
-                 {"y_m", pick(poseColumn(log, "y_m"), rows, 2)},
-                 {"psi_deg", pick(poseColumn(log, "psi_rad"), rows, 1, kRadToDeg)},
-                 {"vx_mps", pick(vx, rows, 2)},
-                 {"delta_deg", pick(log.column("delta_rad"), rows, 2, kRadToDeg)},
-                 {"torque_nm", pick(torque, rows, 0)},
-                 {"mtv_nm", pick(log.column("yaw_moment_nm"), rows, 0)},
-                 {"emergency", pick(log.column("emergency"), rows, 0)}};
+  }
+  j["replay"] = replayData(log, torque);
   return j;
 }
 
