@@ -7,6 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/settings_table.hpp"
+
 #include "control/baseline_llc.hpp"
 #include "control/llc.hpp"
 #include "control/motor_controller.hpp"
@@ -25,6 +27,8 @@ LlcConfig parseLlcConfig(const std::string& yaml_text, const std::string& file_n
 LlcConfig loadLlcConfig(const std::string& path);
 /// The same from the file already read (`file` names it in errors).
 LlcConfig llcConfigFrom(const YAML::Node& doc, const std::string& file);
+/// The keys of config/llc.yaml.
+const core::SettingsTable<LlcConfig>& llcConfigTable();
 /// The motor parameters completed with the vehicle's torque limit and wheel radius.
 MotorControllerParams withVehicle(MotorControllerParams params, const LlcVehicle& vehicle);
 /// Path of the bundled config/llc.yaml.

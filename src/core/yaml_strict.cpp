@@ -51,9 +51,11 @@ YamlSection::YamlSection(const YAML::Node& node, std::string file, std::string p
                        "a key of '" + (path_.empty() ? std::string("the top level") : path_) + "' is not a name");
     const std::string key = kv.first.Scalar();
     if (!seen.insert(key).second)
-      throw InputError(file_, kv.first.Mark().line + 1, "duplicate key '" + path_ + "." + key + "'");
+      throw InputError(file_, kv.first.Mark().line + 1, "duplicate key '" + qualified(key) + "'");
   }
 }
+
+std::string YamlSection::qualified(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
 int YamlSection::line() const { return node_.Mark().line + 1; }
 
@@ -72,14 +74,19 @@ bool YamlSection::has(const std::string& key) const {
 YAML::Node YamlSection::lookup(const std::string& key) const {
   for (const auto& kv : node_)
     if (kv.first.Scalar() == key) return kv.second;
-  throw InputError(file_, line(), "missing key '" + path_ + "." + key + "'");
+  // at the section's header: the key belongs there
+  throw InputError(file_, header_line_ > 0 ? header_line_ : line(), "missing key '" + qualified(key) + "'");
 }
 
-double YamlSection::number(const std::string& key, double lo, double hi) {
+double YamlSection::number(const std::string& key, double lo, double hi) { return read(key, lo, hi, false); }
+
+double YamlSection::numberAbove(const std::string& key, double lo, double hi) { return read(key, lo, hi, true); }
+
+double YamlSection::read(const std::string& key, double lo, double hi, bool above_lo) {
   const YAML::Node v = lookup(key);
   used_.insert(key);
   const int at = v.Mark().line + 1;
-  const std::string name = path_ + "." + key;
+  const std::string name = qualified(key);
   if (!v.IsScalar()) throw InputError(file_, at, "'" + name + "' must be a number");
   double value = 0.0;
   try {
@@ -91,9 +98,10 @@ double YamlSection::number(const std::string& key, double lo, double hi) {
     throw InputError(file_, at, "'" + name + "' is not a number: '" + v.as<std::string>() + "'");
   }
   if (!std::isfinite(value)) throw InputError(file_, at, "'" + name + "' must be finite");
-  if (value < lo || value > hi) {
+  if (value < lo || (above_lo && value == lo) || value > hi) {
     std::ostringstream os;
-    os << "'" << name << "' = " << value << " is outside the physical range [" << lo << ", " << hi << "]";
+    os << "'" << name << "' = " << value << " is outside the physical range " << (above_lo ? "(" : "[") << lo << ", "
+       << hi << "]";
     throw InputError(file_, at, os.str());
   }
   return value;
@@ -102,7 +110,7 @@ double YamlSection::number(const std::string& key, double lo, double hi) {
 int YamlSection::integer(const std::string& key, int lo, int hi) {
   const double value = number(key, lo, hi);
   if (value != std::floor(value))
-    throw InputError(file_, lineOf(key), "'" + path_ + "." + key + "' must be a whole number, not " + lookup(key).as<std::string>());
+    throw InputError(file_, lineOf(key), "'" + qualified(key) + "' must be a whole number, not " + lookup(key).as<std::string>());
   return static_cast<int>(value);
 }
 
@@ -116,7 +124,7 @@ bool YamlSection::flag(const std::string& key) {
   try {
     return v.as<bool>();
   } catch (const YAML::Exception&) {
-    throw InputError(file_, v.Mark().line + 1, "'" + path_ + "." + key + "' must be true or false");
+    throw InputError(file_, v.Mark().line + 1, "'" + qualified(key) + "' must be true or false");
   }
 }
 
@@ -125,14 +133,16 @@ bool YamlSection::flagOr(const std::string& key, bool fallback) { return has(key
 std::string YamlSection::text(const std::string& key) {
   const YAML::Node v = lookup(key);
   used_.insert(key);
-  if (!v.IsScalar()) throw InputError(file_, v.Mark().line + 1, "'" + path_ + "." + key + "' must be text");
+  if (!v.IsScalar()) throw InputError(file_, v.Mark().line + 1, "'" + qualified(key) + "' must be text");
   return v.as<std::string>();
 }
 
 YamlSection YamlSection::section(const std::string& key) {
   const YAML::Node v = lookup(key);
   used_.insert(key);
-  return YamlSection(v, file_, path_.empty() ? key : path_ + "." + key);
+  YamlSection child(v, file_, qualified(key));
+  child.header_line_ = lineOf(key);
+  return child;
 }
 
 void YamlSection::skip(const std::string& key) { used_.insert(key); }
@@ -142,7 +152,7 @@ void YamlSection::finish() const {
     const std::string key = kv.first.Scalar();
     if (!used_.count(key))
       throw InputError(file_, kv.first.Mark().line + 1,
-                       "unknown key '" + (path_.empty() ? key : path_ + "." + key) + "'");
+                       "unknown key '" + qualified(key) + "'");
   }
 }
 

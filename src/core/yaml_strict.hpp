@@ -19,6 +19,8 @@ class YamlSection {
   YamlSection(const YAML::Node& node, std::string file, std::string path);
   /// A required finite number in [lo, hi].
   double number(const std::string& key, double lo, double hi);
+  /// A required finite number in (lo, hi]: above lo, at most hi.
+  double numberAbove(const std::string& key, double lo, double hi);
   /// A required whole number in [lo, hi]: 40.9 is refused, not read as 40.
   int integer(const std::string& key, int lo, int hi);
   /// An optional number: `fallback` when the key is absent.
@@ -39,10 +41,13 @@ class YamlSection {
 
  private:
   YAML::Node lookup(const std::string& key) const;
+  double read(const std::string& key, double lo, double hi, bool above_lo);
+  std::string qualified(const std::string& key) const;  ///< "section.key"
   YAML::Node node_;
   std::string file_;
   std::string path_;
   std::set<std::string> used_;
+  int header_line_ = 0;  ///< the line of the key that opens this section (0: the top level)
 };
 
 }  // namespace codrive::core

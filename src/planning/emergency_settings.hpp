@@ -6,9 +6,7 @@
 #include <limits>
 #include <string>
 
-namespace YAML {
-class Node;
-}
+#include "core/settings_table.hpp"
 
 namespace codrive::planning {
 
@@ -50,6 +48,8 @@ struct EmergencySettings {
 /// loadMpcSettings); reinit_after_failures is the MPC's, for the consistency check.
 EmergencySettings loadEmergencySettings(const std::string& path, int reinit_after_failures);
 /// The same from the file's parsed document (path names it in errors).
+/// The keys of the emergency: section.
+const core::SettingsTable<EmergencySettings>& emergencySettingsTable();
 EmergencySettings emergencySettingsFrom(const YAML::Node& doc, const std::string& path, int reinit_after_failures);
 
 }  // namespace codrive::planning

@@ -12,45 +12,46 @@ GripCorrectionSettings loadGripObserverSettings(const std::string& path) {
   return gripObserverSettingsFrom(core::loadYamlFile(path), path);
 }
 
+const core::SettingsTable<GripCorrectionSettings>& gripObserverSettingsTable() {
+  using S = GripCorrectionSettings;
+  static const core::SettingsTable<S> table = {
+      {"grip_observer.memory_s", "s", 0.01, 1000.0, [](S& s) -> auto& { return s.braking.memory_s; }},
+      {"grip_observer.min_weight_s", "s", 0.0, 100.0, [](S& s) -> auto& { return s.braking.min_weight_s; }},
+      {"grip_observer.active_share_1", "1", 0.1, 1.0, [](S& s) -> auto& { return s.braking.active_share_1; }},
+      {"grip_observer.recovery_per_s", "1/s", 0.0, 10.0, [](S& s) -> auto& { return s.braking.recovery_per_s; }},
+      {"grip_observer.braking.dead_band_1", "1", 0.0, 1.0, [](S& s) -> auto& { return s.braking.dead_band_1; }},
+      {"grip_observer.braking.max_factor_1", "1", 1.0, 10.0, [](S& s) -> auto& { return s.braking.max_factor_1; }},
+      {"grip_observer.lateral.dead_band_1", "1", 0.0, 1.0, [](S& s) -> auto& { return s.lateral.dead_band_1; }},
+      {"grip_observer.lateral.max_factor_1", "1", 1.0, 10.0, [](S& s) -> auto& { return s.lateral.max_factor_1; }},
+      {"grip_observer.tyre.memory_s", "s", 0.1, 1000.0, [](S& s) -> auto& { return s.tyre.memory_s; }},
+      {"grip_observer.tyre.min_weight_s", "s", 0.0, 100.0, [](S& s) -> auto& { return s.tyre.min_weight_s; }},
+      {"grip_observer.tyre.active_share_1", "1", 0.05, 1.0, [](S& s) -> auto& { return s.tyre.active_share_1; }},
+      {"grip_observer.tyre.max_long_share_1", "1", 0.0, 1.0, [](S& s) -> auto& { return s.tyre.max_long_share_1; }},
+      {"grip_observer.tyre.min_speed_mps", "m/s", 1.0, 100.0, [](S& s) -> auto& { return s.tyre.min_speed_mps; }},
+      {"grip_observer.tyre.threshold_ratio_1", "1", 0.1, 1.5, [](S& s) -> auto& { return s.tyre.threshold_ratio_1; }},
+      {"grip_observer.cautious_start_share_1", "1", 0.1, 1.0, [](S& s) -> auto& { return s.cautious_start_share_1; }},
+  };
+  return table;
+}
+
 GripCorrectionSettings gripObserverSettingsFrom(const YAML::Node& doc, const std::string& path) {
   core::YamlSection root(doc, path, "");
-  auto g = root.section("grip_observer");
-  GripObserverSettings common;
-  common.enabled = true;  // the file holds the tuning; a stack switches it (config/stacks.yaml aids)
-  common.memory_s = g.number("memory_s", 0.01, 1000.0);
-  common.min_weight_s = g.number("min_weight_s", 0.0, 100.0);
-  common.active_share_1 = g.number("active_share_1", 0.1, 1.0);
-  common.recovery_per_s = g.number("recovery_per_s", 0.0, 10.0);
-  auto direction = [&](const char* key) {
-    GripObserverSettings s = common;
-    auto d = g.section(key);
-    s.dead_band_1 = d.number("dead_band_1", 0.0, 1.0);
-    s.max_factor_1 = d.number("max_factor_1", 1.0, 10.0);
-    d.finish();
-    return s;
-  };
   GripCorrectionSettings s;
-  s.braking = direction("braking");
-  s.lateral = direction("lateral");
-  {
-    auto t = g.section("tyre");
-    s.tyre.enabled = true;
-    s.tyre.memory_s = t.number("memory_s", 0.1, 1000.0);
-    s.tyre.min_weight_s = t.number("min_weight_s", 0.0, 100.0);
-    s.tyre.active_share_1 = t.number("active_share_1", 0.05, 1.0);
-    s.tyre.max_long_share_1 = t.number("max_long_share_1", 0.0, 1.0);
-    s.tyre.min_speed_mps = t.number("min_speed_mps", 1.0, 100.0);
-    s.tyre.threshold_ratio_1 = t.number("threshold_ratio_1", 0.1, 1.5);
-    s.tyre.max_factor_1 = s.lateral.max_factor_1;  // the same bound on the same lambda
-    t.finish();
+  core::loadSettings(gripObserverSettingsTable(), root, s);
+  // the file holds the tuning; a stack switches the observers (config/stacks.yaml aids)
+  s.braking.enabled = s.lateral.enabled = s.tyre.enabled = true;
+  for (GripObserverSettings* d : {&s.lateral}) {  // what both directions share
+    d->memory_s = s.braking.memory_s;
+    d->min_weight_s = s.braking.min_weight_s;
+    d->active_share_1 = s.braking.active_share_1;
+    d->recovery_per_s = s.braking.recovery_per_s;
   }
-  const double share = g.number("cautious_start_share_1", 0.1, 1.0);
-  s.cautious_start_factor_1 = 1.0 / share;
+  s.tyre.max_factor_1 = s.lateral.max_factor_1;  // the same bound on the same lambda
+  s.cautious_start_factor_1 = 1.0 / s.cautious_start_share_1;
   if (s.cautious_start_factor_1 > s.lateral.max_factor_1)
-    throw InputError(path, g.lineOf("cautious_start_share_1"),
+    throw InputError(path, root.section("grip_observer").lineOf("cautious_start_share_1"),
                      "grip_observer.cautious_start_share_1 below 1 / lateral.max_factor_1: a start the factor "
                      "could never hold");
-  g.finish();
   for (const char* other : {"horizon", "cost", "soft_constraints", "low_speed", "solver", "emergency"})
     if (root.has(other)) root.skip(other);
   root.finish();

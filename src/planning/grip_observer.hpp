@@ -19,12 +19,9 @@
 #include <limits>
 #include <string>
 
+#include "core/settings_table.hpp"
 #include "model/vehicle_params.hpp"
 #include "planning/tyre_grip_observer.hpp"
-
-namespace YAML {
-class Node;
-}
 
 namespace codrive::planning {
 
@@ -45,7 +42,9 @@ struct GripCorrectionSettings {
   GripObserverSettings braking;   ///< scales rho_long (planned against measured deceleration)
   GripObserverSettings lateral;   ///< divides lambda (planned against measured combined acceleration)
   TyreGripSettings tyre;          ///< divides lambda too (the tyres' curve against the IMU's a_y)
-  /// the cautious start: the overall factor's start, 1 / the share of the model's grip first planned with
+  /// the cautious start: the share of the model's grip first planned with, and the overall
+  /// factor it starts from (1 / the share)
+  double cautious_start_share_1 = 1.0;
   double cautious_start_factor_1 = 1.0;
 };
 
@@ -55,6 +54,9 @@ struct GripCorrectionSettings {
 GripCorrectionSettings loadGripObserverSettings(const std::string& path);
 /// The same from the file's parsed document (path names it in errors).
 GripCorrectionSettings gripObserverSettingsFrom(const YAML::Node& doc, const std::string& path);
+/// The keys of the grip_observer: section; its memory_s, min_weight_s, active_share_1 and
+/// recovery_per_s hold for both directions (the table fills the braking one's, the lateral copies them).
+const core::SettingsTable<GripCorrectionSettings>& gripObserverSettingsTable();
 
 /// The combined acceleration the model's friction ellipse allows at body speed vx_mps with the
 /// vehicle's lambda: sum over the axles of lambda D F_N, over the mass [m/s^2].

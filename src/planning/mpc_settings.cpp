@@ -6,71 +6,64 @@
 
 namespace codrive::planning {
 
+const core::SettingsTable<MpcSettings>& mpcSettingsTable() {
+  using S = MpcSettings;
+  static const core::SettingsTable<S> table = {
+      {"horizon.stages_1", "1", 2, 400, [](S& s) -> auto& { return s.horizon; }},
+      {"horizon.rate_hz", "Hz", 1.0, 1000.0, [](S& s) -> auto& { return s.rate_hz; }},
+      {"horizon.time_scaling_1", "1", 0.1, 10.0, [](S& s) -> auto& { return s.time_scaling; }},
+      {"horizon.rk2_substeps_1", "1", 1, 20, [](S& s) -> auto& { return s.rk2_substeps; }},
+      {"horizon.rk2_substeps_below_mps", "m/s", 0.0, 1e3, [](S& s) -> auto& { return s.rk2_substeps_below_mps; }},
+      {"horizon.terminal_n_band_m", "m", 0.0, 100.0, [](S& s) -> auto& { return s.terminal_n_band_m; }},
+      {"cost.r_dfm_s2pn2", "s^2/N^2", 0.0, 1e3, [](S& s) -> auto& { return s.weights.r_dfm; }},
+      {"cost.r_ddelta_s2prad2", "s^2/rad^2", 0.0, 1e3, [](S& s) -> auto& { return s.weights.r_ddelta; }},
+      {"cost.r_mtv_pn2m2", "1/(N m)^2", 0.0, 1e3, [](S& s) -> auto& { return s.weights.r_mtv; }},
+      {"cost.q_beta_prad2", "1/rad^2", 0.0, 1e6, [](S& s) -> auto& { return s.weights.q_beta; }},
+      {"cost.q_n_pm2", "1/m^2", 0.0, 1e6, [](S& s) -> auto& { return s.weights.q_n; }},
+      {"soft_constraints.track_lin_pm", "1/m", 0.0, 1e9, [](S& s) -> auto& { return s.soft_track_lin; }},
+      {"soft_constraints.track_quad_pm2", "1/m^2", 0.0, 1e9, [](S& s) -> auto& { return s.soft_track_quad; }},
+      {"soft_constraints.ellipse_lin_1", "1", 0.0, 1e9, [](S& s) -> auto& { return s.soft_ellipse_lin; }},
+      {"soft_constraints.ellipse_quad_1", "1", 0.0, 1e9, [](S& s) -> auto& { return s.soft_ellipse_quad; }},
+      {"soft_constraints.terminal_speed_lin_spm", "s/m", 0.0, 1e9, [](S& s) -> auto& { return s.soft_terminal_lin; }},
+      {"soft_constraints.terminal_speed_quad_s2pm2", "s^2/m^2", 0.0, 1e9,
+       [](S& s) -> auto& { return s.soft_terminal_quad; }},
+      {"soft_constraints.initial_relaxation_stages_1", "1", 0, 400, [](S& s) -> auto& { return s.relax_stages; }},
+      {"soft_constraints.initial_relaxation_track_stages_1", "1", 0, 400,
+       [](S& s) -> auto& { return s.relax_track_stages; }},
+      {"low_speed.kinematic_below_mps", "m/s", 0.0, 20.0, [](S& s) -> auto& { return s.low_speed.v_kinematic_mps; }},
+      {"low_speed.dynamic_above_mps", "m/s", 0.0, 30.0, [](S& s) -> auto& { return s.low_speed.v_dynamic_mps; }},
+      {"solver.sqp_iterations_1", "1", 1, 100, [](S& s) -> auto& { return s.sqp.max_iterations; }},
+      {"solver.sqp_iterations_low_speed_1", "1", 1, 100, [](S& s) -> auto& { return s.sqp_iterations_low_speed; }},
+      {"solver.time_limit_s", "s", 1e-4, 1.0, [](S& s) -> auto& { return s.sqp.time_limit_s; }},
+      {"solver.computation_delay_s", "s", 0.0, 1.0, [](S& s) -> auto& { return s.computation_delay_s; }},
+      {"solver.hessian_floor_1", "1", 0.0, 1e6, [](S& s) -> auto& { return s.sqp.hessian_floor; }},
+      {"solver.qp_iterations_1", "1", 1, 1000, [](S& s) -> auto& { return s.sqp.qp.max_iterations; }},
+      {"solver.qp_warm_start", [](S& s) -> auto& { return s.sqp.qp.warm_start; }},
+      {"solver.step_tolerance_1", "1", 0.0, 1.0, [](S& s) -> auto& { return s.sqp.step_tolerance; }},
+      {"solver.constraint_curvature", [](S& s) -> auto& { return s.sqp.constraint_curvature; }},
+      {"solver.linearization_threads_1", "1", 1, 16, [](S& s) -> auto& { return s.sqp.linearization_threads; }},
+      // one tolerance for stationarity, equality and inequality (copied below)
+      {"solver.qp_tolerance_1", "1", 1e-14, 1e-1, [](S& s) -> auto& { return s.sqp.qp.tol_stationarity; }},
+      {"solver.qp_complementarity_tolerance_1", "1", 1e-14, 1e-1,
+       [](S& s) -> auto& { return s.sqp.qp.tol_complementarity; }},
+      {"solver.reinit_after_failures_1", "1", 1, 1000, [](S& s) -> auto& { return s.reinit_after_failures; }},
+  };
+  return table;
+}
+
 MpcSettings loadMpcSettings(const std::string& path) { return mpcSettingsFrom(core::loadYamlFile(path), path); }
 
 MpcSettings mpcSettingsFrom(const YAML::Node& doc, const std::string& path) {
   core::YamlSection root(doc, path, "");
   MpcSettings s;
-  {
-    auto h = root.section("horizon");
-    s.horizon = h.integer("stages_1", 2, 400);
-    s.rate_hz = h.number("rate_hz", 1.0, 1000.0);
-    s.time_scaling = h.number("time_scaling_1", 0.1, 10.0);
-    s.rk2_substeps = h.integer("rk2_substeps_1", 1, 20);
-    s.rk2_substeps_below_mps = h.number("rk2_substeps_below_mps", 0.0, 1e3);
-    s.terminal_n_band_m = h.number("terminal_n_band_m", 0.0, 100.0);
-    h.finish();
-  }
-  {
-    auto c = root.section("cost");
-    s.weights.r_dfm = c.number("r_dfm_s2pn2", 0.0, 1e3);
-    s.weights.r_ddelta = c.number("r_ddelta_s2prad2", 0.0, 1e3);
-    s.weights.r_mtv = c.number("r_mtv_pn2m2", 0.0, 1e3);
-    s.weights.q_beta = c.number("q_beta_prad2", 0.0, 1e6);
-    s.weights.q_n = c.number("q_n_pm2", 0.0, 1e6);
-    c.finish();
-  }
-  {
-    auto c = root.section("soft_constraints");
-    s.soft_track_lin = c.number("track_lin_pm", 0.0, 1e9);
-    s.soft_track_quad = c.number("track_quad_pm2", 0.0, 1e9);
-    s.soft_ellipse_lin = c.number("ellipse_lin_1", 0.0, 1e9);
-    s.soft_ellipse_quad = c.number("ellipse_quad_1", 0.0, 1e9);
-    s.soft_terminal_lin = c.number("terminal_speed_lin_spm", 0.0, 1e9);
-    s.soft_terminal_quad = c.number("terminal_speed_quad_s2pm2", 0.0, 1e9);
-    s.relax_stages = c.integer("initial_relaxation_stages_1", 0, 400);
-    s.relax_track_stages = c.integer("initial_relaxation_track_stages_1", 0, 400);
-    c.finish();
-  }
-  {
-    auto c = root.section("low_speed");
-    s.low_speed.v_kinematic_mps = c.number("kinematic_below_mps", 0.0, 20.0);
-    s.low_speed.v_dynamic_mps = c.number("dynamic_above_mps", 0.0, 30.0);
-    c.finish();
-    if (s.low_speed.v_dynamic_mps <= s.low_speed.v_kinematic_mps)
-      throw InputError(path, c.line(), "low_speed.dynamic_above_mps must exceed low_speed.kinematic_below_mps");
-  }
-  {
-    auto c = root.section("solver");
-    s.sqp.qp = solver::realTimeQpSettings();
-    s.sqp.max_iterations = c.integer("sqp_iterations_1", 1, 100);
-    s.sqp_iterations_low_speed = c.integer("sqp_iterations_low_speed_1", 1, 100);
-    s.sqp.time_limit_s = c.number("time_limit_s", 1e-4, 1.0);
-    s.computation_delay_s = c.number("computation_delay_s", 0.0, 1.0);
-    s.sqp.hessian_floor = c.number("hessian_floor_1", 0.0, 1e6);
-    s.sqp.qp.max_iterations = c.integer("qp_iterations_1", 1, 1000);
-    s.sqp.qp.warm_start = c.flag("qp_warm_start");
-    s.sqp.step_tolerance = c.number("step_tolerance_1", 0.0, 1.0);
-    s.sqp.constraint_curvature = c.flag("constraint_curvature");
-    s.sqp.linearization_threads = c.integer("linearization_threads_1", 1, 16);
-    s.sqp.qp.tol_stationarity = s.sqp.qp.tol_equality = s.sqp.qp.tol_inequality =
-        c.number("qp_tolerance_1", 1e-14, 1e-1);
-    s.sqp.qp.tol_complementarity = c.number("qp_complementarity_tolerance_1", 1e-14, 1e-1);
-    s.reinit_after_failures = c.integer("reinit_after_failures_1", 1, 1000);
-    c.finish();
-  }
-  root.skip("emergency");      // the safety layer's (loadEmergencySettings)
-  root.skip("grip_observer");  // the full stack's grip correction (loadGripObserverSettings)
+  s.sqp.qp = solver::realTimeQpSettings();  // the keys the file does not set
+  core::loadSettings(mpcSettingsTable(), root, s);
+  s.sqp.qp.tol_equality = s.sqp.qp.tol_inequality = s.sqp.qp.tol_stationarity;
+  if (s.low_speed.v_dynamic_mps <= s.low_speed.v_kinematic_mps)
+    throw InputError(path, root.lineOf("low_speed"),
+                     "low_speed.dynamic_above_mps must exceed low_speed.kinematic_below_mps");
+  root.skip("emergency");      // the safety layer's (emergencySettingsTable)
+  root.skip("grip_observer");  // the full stack's grip correction (gripObserverSettingsTable)
   root.finish();
   return s;
 }

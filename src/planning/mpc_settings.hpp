@@ -3,6 +3,7 @@
 #include <limits>
 #include <string>
 
+#include "core/settings_table.hpp"
 #include "model/bicycle_model.hpp"
 #include "model/cost.hpp"
 #include "solver/sqp/sqp_solver.hpp"
@@ -57,6 +58,8 @@ struct MpcSettings {
 
 /// Reads config/mpc.yaml (InputError naming file, line and key on bad input).
 MpcSettings loadMpcSettings(const std::string& path);
+/// The keys of config/mpc.yaml's sections horizon, cost, soft_constraints, low_speed, solver.
+const core::SettingsTable<MpcSettings>& mpcSettingsTable();
 /// The same from the file's parsed document (path names it in errors).
 MpcSettings mpcSettingsFrom(const YAML::Node& doc, const std::string& path);
 

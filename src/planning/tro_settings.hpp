@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/settings_table.hpp"
 #include "model/cost.hpp"
 #include "solver/nlp/ipopt_ocp_solver.hpp"
 #include "solver/ocp_ipm/ipm_settings.hpp"
@@ -50,5 +51,7 @@ void checkTroSolverName(const std::string& name);
 TroSettings loadTroSettings(const std::string& path);
 /// The same from the file already read (`path` names it in errors).
 TroSettings troSettingsFrom(const YAML::Node& doc, const std::string& path);
+/// The keys of config/tro.yaml.
+const core::SettingsTable<TroSettings>& troSettingsTable();
 
 }  // namespace codrive::planning

@@ -87,12 +87,12 @@ TEST(LlcConfig, UnsetGainsAndVehicleDataAreRejected) {
 
 TEST(LlcConfig, UnknownKeyNamesKeyAndLine) {
   const std::string text = edited("  steer_kd_s:", "  steer_ki_1: 1.0\n  steer_kd_s:");
-  expectError(text, "unknown key full.steer_ki_1", lineOf(text, "steer_ki_1"));
+  expectError(text, "unknown key 'full.steer_ki_1'", lineOf(text, "steer_ki_1"));
 }
 
 TEST(LlcConfig, MissingKeyNamesKeyAndSection) {
   const std::string text = edited("  kp_nm_per_mps: 200.0", "");
-  expectError(text, "missing key motor.kp_nm_per_mps", lineOf(text, "motor:"));
+  expectError(text, "missing key 'motor.kp_nm_per_mps'", lineOf(text, "motor:"));
 }
 
 TEST(LlcConfig, BadNumberNamesKeyAndLine) {
@@ -113,9 +113,9 @@ TEST(LlcConfig, NonPositiveGainIsRejected) {
 
 TEST(LlcConfig, DuplicateKeyAndSectionAreRejected) {
   std::string text = edited("  steer_kd_s: 0.02", "  steer_kd_s: 0.02\n  steer_kd_s: 0.03");
-  expectError(text, "duplicate key full.steer_kd_s", lineOf(text, "steer_kd_s: 0.03"));
+  expectError(text, "duplicate key 'full.steer_kd_s'", lineOf(text, "steer_kd_s: 0.03"));
   text = bundledText() + "\nmotor:\n  traction_control: false\n";
-  expectError(text, "duplicate section motor", static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1);
+  expectError(text, "duplicate key 'motor'", static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1);
 }
 
 TEST(LlcConfig, BadBoolMissingSectionAndSyntax) {

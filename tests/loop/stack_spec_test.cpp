@@ -118,7 +118,7 @@ TEST(StackSpec, BadFilesNameTheirLine) {
                     line);
   expectRefused(path, line, "cautious_start needs grip_observer");
   path = editedFile("  track_margin_m: 0.6\n", "", line);
-  expectRefused(path, line - 3, "track_margin_m");  // a missing key: its section's first line
+  expectRefused(path, line - 4, "track_margin_m");  // a missing key: at its section's header
 }
 
 }  // namespace
