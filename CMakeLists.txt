@@ -64,6 +64,7 @@ foreach(layer core track model solver planning control sim loop identify report 
 endforeach()
 add_subdirectory(apps/codrive)
 add_subdirectory(apps/trackgen)
+add_subdirectory(apps/settings_dict)
 
 if(CODRIVE_BUILD_TESTS)
   enable_testing()

@@ -38,7 +38,20 @@ fi
 # -O1 with assertions kept (Eigen's index checks, _GLIBCXX_ASSERTIONS from CODRIVE_BUILD_FUZZ).
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
   -DCODRIVE_BUILD_FUZZ=ON -DCODRIVE_BUILD_TESTS=OFF -DCODRIVE_BUILD_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/%/_fuzz}"  # only what runs
+cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/%/_fuzz}" codrive_settings_dict  # only what runs
+
+# A YAML reader's dictionary: the YAML syntax and the words of its settings tables, which spell
+# every key once; the other readers' are written out in fuzz/dict/.
+dictionary() {
+  case "$1" in
+    mpc_yaml|tro_yaml|llc_yaml)
+      mkdir -p build-fuzz/dict
+      { cat fuzz/dict/yaml_syntax.dict; build-fuzz/apps/settings_dict/codrive_settings_dict "$1"; } \
+        >build-fuzz/dict/"$1".dict
+      echo build-fuzz/dict/"$1".dict ;;
+    *) echo fuzz/dict/"$1".dict ;;
+  esac
+}
 
 bundled_seeds() {
   case "$1" in
@@ -69,7 +82,7 @@ for t in "${targets[@]}"; do
   status=0
   build-fuzz/fuzz/"$t"_fuzz -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
     -max_total_time="$seconds" -timeout="$timeout_s" -rss_limit_mb="$rss_mb" -malloc_limit_mb="$rss_mb" \
-    -max_len=16384 -dict=fuzz/dict/"$t".dict -artifact_prefix="$findings"/ "$corpus" "$seed_dir" \
+    -max_len=16384 -dict="$(dictionary "$t")" -artifact_prefix="$findings"/ "$corpus" "$seed_dir" \
     >build-fuzz/"$t".log 2>&1 || status=$?
   rm -f "$findings"/slow-unit-*  # libFuzzer's notes on slow inputs: the timeouts below decide
   for f in "$findings"/timeout-*; do

@@ -33,7 +33,7 @@ Comparison compare(const CompareOptions& o) {
   const sim::RaceSetup& race = c.full.race;
   c.tro = report::troJson(race.tro, race.line,
                           troSettingsJson(config.files.track, *race.track, race.track_options, config.files.vehicle,
-                                          race.vehicle, config.files.tro, config.echo.tro, race.tro_settings,
+                                          race.vehicle, config.files.tro, race.tro_settings,
                                           o.run.ds_m, race.planning_grip_1));
   if (!o.out.empty()) {
     report::ensureDirectory(o.out + "/tro");

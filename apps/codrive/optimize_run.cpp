@@ -31,8 +31,7 @@ Optimization optimize(const OptimizeOptions& o) {
   const bool write = !o.out.empty();
   if (write) report::ensureDirectory(o.out);
   std::cerr << "codrive optimize: " << track.name() << ", " << track.length() << " m, ds " << o.ds_m << " m\n";
-  const TroFile tro_file = loadTroFile(o.tro);
-  planning::TroSettings settings = tro_file.settings;
+  planning::TroSettings settings = loadTro(o.tro);
   settings.vmax_mps = o.tv.vmax_mps;
   r.tro = planning::solveTro(vehicle, planning::samplePath(track, o.ds_m), settings);
   const planning::TroResult& tro = r.tro;
@@ -61,7 +60,7 @@ Optimization optimize(const OptimizeOptions& o) {
   }
   r.tro_json = report::troJson(tro, line,
                                troSettingsJson(trackPath(o.tv), track, track_options, vehiclePath(o.tv), vehicle,
-                                               troConfigPath(o.tro), tro_file.values, settings, o.ds_m),
+                                               troConfigPath(o.tro), settings, o.ds_m),
                                &*r.accuracy, sections);
   if (write) {
     report::openOutput(o.out + "/tro.json") << r.tro_json.dump(2) << '\n';

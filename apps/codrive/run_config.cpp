@@ -4,7 +4,6 @@
 #include "core/error.hpp"
 #include "core/yaml_strict.hpp"
 #include "data_paths.hpp"
-#include "report/settings_json.hpp"
 
 namespace codrive::app {
 
@@ -13,8 +12,6 @@ namespace {
 std::string orBundled(const std::string& file, const char* bundled) { return file.empty() ? dataPath(bundled) : file; }
 
 }  // namespace
-
-YAML::Node readSettingsFile(const std::string& path) { return core::loadYamlFile(path); }
 
 RunConfig loadRunConfig(const RunFileOptions& o, track::TrackFile track) {
   RunConfig c;
@@ -30,20 +27,14 @@ RunConfig loadRunConfig(const RunFileOptions& o, track::TrackFile track) {
 
   c.track = std::make_shared<const track::TrackFile>(std::move(track));
   if (!f.map.empty()) c.map = std::make_shared<const track::TrackFile>(track::readTrackFile(f.map));
-  const YAML::Node vehicle = readSettingsFile(f.vehicle);
+  const YAML::Node vehicle = core::loadYamlFile(f.vehicle);  // once: the planning model and the plant
   c.vehicle = model::vehicleParamsFrom(vehicle, f.vehicle);
   if (vehicle.IsMap() && vehicle["sim"]) c.plant = sim::carParamsFrom(vehicle, f.vehicle);
-  const YAML::Node mpc = readSettingsFile(f.mpc);
-  c.mpc = planning::mpcFileFrom(mpc, f.mpc);
-  const YAML::Node llc = readSettingsFile(f.llc);
-  c.llc = control::llcConfigFrom(llc, f.llc);
-  TroFile tro = loadTroFile(o.tro);
-  c.tro = tro.settings;
-  c.stacks = sim::stacksFrom(readSettingsFile(f.stacks), f.stacks);
-  const YAML::Node scoring = readSettingsFile(f.scoring);
-  c.scoring = sim::scoringSettingsFrom(scoring, f.scoring);
-  c.echo = {report::yamlNodeJson(mpc), report::yamlNodeJson(llc), std::move(tro.values),
-            report::yamlNodeJson(scoring)};
+  c.mpc = planning::loadMpcFile(f.mpc);
+  c.llc = control::loadLlcConfig(f.llc);
+  c.tro = loadTro(o.tro);
+  c.stacks = sim::loadStacks(f.stacks);
+  c.scoring = sim::loadScoringSettings(f.scoring);
   return c;
 }
 

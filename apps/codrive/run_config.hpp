@@ -46,10 +46,6 @@ struct RunConfig {
   control::LlcConfig llc;
   std::vector<sim::StackSpec> stacks;             ///< the stacks file's, in its order
   sim::ScoringSettings scoring;
-  /// The settings files' values as read, echoed in summary.json and tro.json.
-  struct Echo {
-    nlohmann::json mpc, llc, tro, scoring;
-  } echo;
 };
 
 /// Reads every file of the options once; `track` is the --track file as announceTrack read it.
@@ -64,8 +60,5 @@ sim::RaceInputs raceInputsOf(const RunConfig& c, const TrackVehicleOptions& tv, 
 
 /// The car side of a run on the four-wheel simulator (a vehicle file without sim: -> InputError).
 sim::CarInputs carInputsOf(const RunConfig& c);
-
-/// A YAML settings file read once (the library's `...From(doc, path)` reads its values).
-YAML::Node readSettingsFile(const std::string& path);
 
 }  // namespace codrive::app

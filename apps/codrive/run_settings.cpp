@@ -7,8 +7,7 @@ namespace codrive::app {
 nlohmann::json troSettingsJson(const std::string& track_file, const track::ReferencePath& track,
                                const track::TrackOptions& track_options, const std::string& vehicle_file,
                                const model::VehicleParams& vehicle, const std::string& tro_file,
-                               const nlohmann::json& tro_values, const planning::TroSettings& tro, double ds_m,
-                               double planning_grip_1) {
+                               const planning::TroSettings& tro, double ds_m, double planning_grip_1) {
   nlohmann::json j;
   j["track"] = report::trackSettingsJson(track_file, track, track_options);
   // the file's planning model under its own keys; the ellipse's share the stack plans with
@@ -19,7 +18,7 @@ nlohmann::json troSettingsJson(const std::string& track_file, const track::Refer
                   {"planning", report::vehicleParamsJson(as_in_file)},
                   {"planned_lambda_1", vehicle.ellipse_lambda}};
   j["tro"] = {{"file", tro_file},
-              {"values", tro_values},
+              {"values", core::settingsJson(planning::troSettingsTable(), tro)},
               {"ds_m", ds_m},
               {"vmax_mps", report::finiteOrNull(tro.vmax_mps)},
               {"vx_min_mps", tro.vx_min_mps},
@@ -34,20 +33,24 @@ nlohmann::json runSettingsJson(const sim::RaceSetup& race, const RunConfig& c, c
   const std::string& stack = race.stack.name;
   const RunFileNames& f = c.files;
   nlohmann::json j = troSettingsJson(f.track, *race.track, race.track_options, f.vehicle, race.vehicle, f.tro,
-                                     c.echo.tro, race.tro_settings, o.ds_m, race.planning_grip_1);
+                                     race.tro_settings, o.ds_m, race.planning_grip_1);
+  // the MPC file's three tables: MPC-Curv's, the safety layer's, the grip observers'
+  nlohmann::json mpc_values = core::settingsJson(planning::mpcSettingsTable(), race.mpc);
+  mpc_values.update(core::settingsJson(planning::emergencySettingsTable(), race.emergency));
+  mpc_values.update(core::settingsJson(planning::gripObserverSettingsTable(), race.grip));
   j["mpc"] = {{"file", f.mpc},
-              {"values", c.echo.mpc},
+              {"values", mpc_values},
               {"vmax_mps", report::finiteOrNull(o.tv.vmax_mps)},
               {"torque_vectoring", race.stack.torque_vectoring}};
   if (plant == sim::PlantKind::kCar) {
     j["llc"] = {{"file", f.llc},
-                {"values", c.echo.llc},
+                {"values", core::settingsJson(control::llcConfigTable(), c.llc)},
                 {"section", race.stack.baseline_llc ? "baseline" : "full"}};
   }
   j["stack"] = report::stackJson(race.stack, race.track_margin_m);
   j["stack"]["file"] = f.stacks;
   j["map"] = f.map.empty() ? nlohmann::json(nullptr) : nlohmann::json{{"file", f.map}};
-  j["scoring"] = {{"file", f.scoring}, {"values", c.echo.scoring}};
+  j["scoring"] = {{"file", f.scoring}, {"values", core::settingsJson(sim::scoringSettingsTable(), c.scoring)}};
   j["run"] = {{"stack", stack},         {"plant", plant},        {"laps", o.laps},
               {"seed", o.seed},         {"noise", o.noise == "on"}, {"mpc_delay", sim::toString(o.mpc_delay)}};
   return j;

@@ -114,7 +114,7 @@ nlohmann::json runStudyFrom(const StudyRunOptions& o, const study::StudyProgress
   study::StudyOptions s;
   s.race = raceInputsOf(c, o.tv, {});  // the track margin NaN unless given: each stack's own
   s.car = carInputsOf(c);
-  s.config = study::studyConfigFrom(readSettingsFile(config_file), config_file);
+  s.config = study::loadStudyConfig(config_file);
   s.map_file = c.files.map;
   s.scoring = c.scoring;
   s.runs = o.runs;

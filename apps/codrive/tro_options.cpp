@@ -1,8 +1,6 @@
 #include "tro_options.hpp"
 
-#include "core/yaml_strict.hpp"
 #include "data_paths.hpp"
-#include "report/settings_json.hpp"
 
 namespace codrive::app {
 
@@ -16,12 +14,10 @@ void addTroOptions(CLI::App* sub, TroOptions& o) {
 
 std::string troConfigPath(const TroOptions& o) { return o.file.empty() ? dataPath("config/tro.yaml") : o.file; }
 
-TroFile loadTroFile(const TroOptions& o) {
-  const std::string path = troConfigPath(o);
-  const YAML::Node doc = core::loadYamlFile(path);
-  TroFile f{planning::troSettingsFrom(doc, path), report::yamlNodeJson(doc)};
-  if (!o.solver.empty()) f.settings.solver = o.solver;
-  return f;
+planning::TroSettings loadTro(const TroOptions& o) {
+  planning::TroSettings s = planning::loadTroSettings(troConfigPath(o));
+  if (!o.solver.empty()) s.solver = o.solver;
+  return s;
 }
 
 }  // namespace codrive::app

@@ -5,8 +5,6 @@
 
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "planning/tro_settings.hpp"
 
 namespace codrive::app {
@@ -18,12 +16,7 @@ struct TroOptions {
 
 void addTroOptions(CLI::App* sub, TroOptions& o);
 std::string troConfigPath(const TroOptions& o);
-/// The TRO file read once: its settings with --solver applied, and its values as written (the
-/// echo in tro.json and summary.json). Bad input -> InputError.
-struct TroFile {
-  planning::TroSettings settings;
-  nlohmann::json values;
-};
-TroFile loadTroFile(const TroOptions& o);
+/// The TRO file's settings with --solver applied (bad input -> InputError).
+planning::TroSettings loadTro(const TroOptions& o);
 
 }  // namespace codrive::app

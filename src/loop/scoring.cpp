@@ -8,14 +8,20 @@ ScoringSettings loadScoringSettings(const std::string& path) {
   return scoringSettingsFrom(core::loadYamlFile(path), path);
 }
 
+const core::SettingsTable<ScoringSettings>& scoringSettingsTable() {
+  using S = ScoringSettings;
+  static const core::SettingsTable<S> table = {
+      {"scoring.rules", [](S& s) -> auto& { return s.rules; }},
+      {"scoring.cone_down_or_out_s", "s", 0.0, 1000.0, [](S& s) -> auto& { return s.cone_down_or_out_s; }},
+      {"scoring.off_course_s", "s", 0.0, 1000.0, [](S& s) -> auto& { return s.off_course_s; }},
+  };
+  return table;
+}
+
 ScoringSettings scoringSettingsFrom(const YAML::Node& doc, const std::string& path) {
   core::YamlSection root(doc, path, "");
-  auto s = root.section("scoring");
   ScoringSettings out;
-  out.rules = s.text("rules");
-  out.cone_down_or_out_s = s.number("cone_down_or_out_s", 0.0, 1000.0);
-  out.off_course_s = s.number("off_course_s", 0.0, 1000.0);
-  s.finish();
+  core::loadSettings(scoringSettingsTable(), root, out);
   root.finish();
   return out;
 }

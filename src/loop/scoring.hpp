@@ -5,6 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/settings_table.hpp"
+
 namespace codrive::sim {
 
 struct ScoringSettings {
@@ -18,5 +20,7 @@ struct ScoringSettings {
 ScoringSettings loadScoringSettings(const std::string& path);
 /// The same from the file already read (`path` names it in errors).
 ScoringSettings scoringSettingsFrom(const YAML::Node& doc, const std::string& path);
+/// The keys of config/scoring.yaml.
+const core::SettingsTable<ScoringSettings>& scoringSettingsTable();
 
 }  // namespace codrive::sim

@@ -4,27 +4,6 @@
 
 namespace codrive::report {
 
-nlohmann::json yamlNodeJson(const YAML::Node& node) {
-  if (node.IsMap()) {
-    nlohmann::json j = nlohmann::json::object();
-    for (auto it = node.begin(); it != node.end(); ++it) j[it->first.as<std::string>()] = yamlNodeJson(it->second);
-    return j;
-  }
-  if (node.IsSequence()) {
-    nlohmann::json j = nlohmann::json::array();
-    for (const YAML::Node& item : node) j.push_back(yamlNodeJson(item));
-    return j;
-  }
-  if (!node.IsScalar()) return nullptr;
-  const std::string& text = node.Scalar();
-  if (text == "true" || text == "false") return text == "true";
-  long long whole = 0;
-  if (YAML::convert<long long>::decode(node, whole)) return whole;
-  double value = 0.0;
-  if (YAML::convert<double>::decode(node, value) && std::isfinite(value)) return value;
-  return text;
-}
-
 nlohmann::json vehicleParamsJson(const model::VehicleParams& p) {
   nlohmann::json j = nlohmann::json::object();
   for (auto [key, value] : model::parameterList(p)) {

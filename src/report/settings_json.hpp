@@ -1,10 +1,9 @@
 #pragma once
 // The settings a run was made with, as JSON for summary.json and tro.json: the vehicle's planning
-// parameters, how the track file became the track, and a tuning file's values as written.
+// parameters, how the track file became the track, and the stack as raced.
 #include <string>
 
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "model/vehicle_params.hpp"
 #include "loop/stack_spec.hpp"
@@ -20,9 +19,6 @@ nlohmann::json vehicleParamsJson(const model::VehicleParams& p);
 nlohmann::json trackSettingsJson(const std::string& file, const track::ReferencePath& track,
                                  const track::TrackOptions& options);
 
-/// A YAML tuning file's values (maps, lists, numbers, booleans, text) as JSON, so a result keeps
-/// what the file said when it was run, whatever changes the file later sees.
-nlohmann::json yamlNodeJson(const YAML::Node& doc);
 
 /// A stack as raced: its name, LLC, torque vectoring, aids, grip share and the margin in effect.
 nlohmann::json stackJson(const sim::StackSpec& stack, double track_margin_m);

@@ -23,3 +23,8 @@ codrive_add_test(file_access_tests
 codrive_add_test(read_once_tests
   SOURCES read_once_test.cpp)
 add_dependencies(read_once_tests codrive)
+# the fuzz dictionaries' words come from the settings tables (scripts/fuzz.sh)
+add_test(NAME SettingsDict.MpcKeys COMMAND codrive_settings_dict mpc_yaml)
+set_tests_properties(SettingsDict.MpcKeys PROPERTIES PASS_REGULAR_EXPRESSION "\"stages_1\".*\"tracking_window_s\"|\"tracking_window_s\".*\"stages_1\"")
+add_test(NAME SettingsDict.UnknownTargetFails COMMAND codrive_settings_dict nothing)
+set_tests_properties(SettingsDict.UnknownTargetFails PROPERTIES WILL_FAIL TRUE)

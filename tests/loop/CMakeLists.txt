@@ -1,6 +1,7 @@
 codrive_add_test(loop_components_tests
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/loop_components_test.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/stack_spec_test.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/settings_tables_test.cpp
   LIBS codrive_loop)
 codrive_add_test(closed_loop_tests
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop_test.cpp
