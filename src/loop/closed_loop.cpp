@@ -28,34 +28,60 @@ constexpr double kPlantPeriod_s = 1e-3;  // plant, estimator and motor controlle
 constexpr double kLlcPeriod_s = 5e-3;    // LLC: 200 Hz
 const int kLogEveryTicks = static_cast<int>(std::lround(kLlcPeriod_s / kPlantPeriod_s));  // a row per LLC tick
 
+/// The stack's LLC. The baseline holds each first input for one MPC period and plans from the
+/// state predicted from the estimate's stamp to when the plan acts; the full LLC up-samples and
+/// shifts the targets instead.
+std::unique_ptr<control::LowLevelController> stackLlc(const StackSpec& stack, const control::LlcConfig& config,
+                                                      const control::LlcVehicle& nominal, double mpc_period_s) {
+  if (stack.baseline_llc) return std::make_unique<control::BaselineLlc>(config.baseline, nominal, mpc_period_s);
+  return std::make_unique<control::Llc>(config.full, nominal);
+}
+
+/// codrive's aids beyond the paper in the LLC, as the stack has them.
+control::LlcConfig withStackAids(control::LlcConfig config, const StackAids& aids) {
+  config.full.adaptive_shift = aids.adaptive_delay_shift;
+  config.full.yaw_schedule.enabled = aids.yaw_gain_schedule;
+  return config;
+}
+
+/// The grip correction is an aid: the paper's stacks plan with the model as it is.
+planning::GripCorrectionSettings stackGrip(const RaceSetup& race) {
+  const StackAids& aids = race.stack.aids;
+  planning::GripCorrectionSettings grip = race.grip;
+  grip.braking.enabled = grip.braking.enabled && aids.grip_observer;
+  grip.lateral.enabled = grip.lateral.enabled && aids.grip_observer;
+  grip.tyre.enabled = grip.tyre.enabled && aids.grip_observer;
+  if (aids.cautious_start) grip.lateral.start_factor_1 = grip.cautious_start_factor_1;
+  return grip;
+}
+
+/// The latencies the run had, as summary.json reports them.
+void writeDelays(RunSummary& sum, const CarParams& car, MpcDelayMode mode) {
+  sum.delays.steering_s = car.delays.steering_s;
+  sum.delays.torque_bus_s = car.delays.torque_bus_s;
+  sum.delays.sensors_s = car.delays.sensors_s;
+  sum.delays.sensors_unstamped_s = car.delays.sensors_unstamped_s;
+  sum.delays.mpc_mode = toString(mode);
+  sum.delays.mpc_computation_s =
+      mode == MpcDelayMode::kMeasured ? 1e-3 * sum.mpc.median_ms : car.delays.mpc_computation_s;
+}
+
 }  // namespace
 
 RunSummary runOnCar(const RaceSetup& race, const CarInputs& car, const LoopOptions& opt) {
   const model::VehicleParams& p = race.vehicle;
   const StackSpec& stack = race.stack;
-  const bool baseline = stack.baseline_llc;
   const MpcDelayMode mpc_mode = opt.mpc_delay;
 
   CarParams car_params = car.plant;
   car_params.sensors.noise_enabled = opt.noise;
-  control::LlcConfig llc_config = car.llc;
-  // codrive's aids beyond the paper, as the stack has them
-  llc_config.full.adaptive_shift = stack.aids.adaptive_delay_shift;
-  llc_config.full.yaw_schedule.enabled = stack.aids.yaw_gain_schedule;
+  const control::LlcConfig llc_config = withStackAids(car.llc, stack.aids);
   const control::LlcVehicle nominal = control::llcVehicleFrom(p);  // what the controllers know of the car
   planning::MpcSettings mpc_settings = race.mpc;
   mpc_settings.torque_vectoring = stack.torque_vectoring;
   const double mpc_period_s = 1.0 / mpc_settings.rate_hz;
-  // the baseline holds each first input for one MPC period and plans from the state predicted
-  // from the estimate's stamp to when the plan acts; the full LLC up-samples and shifts the
-  // targets instead
-  std::unique_ptr<control::LowLevelController> llc;
-  if (baseline)
-    llc = std::make_unique<control::BaselineLlc>(llc_config.baseline, nominal, mpc_period_s);
-  else
-    llc = std::make_unique<control::Llc>(llc_config.full, nominal);
-  LatencyPrediction latency;
-  latency.predict = baseline;
+  LatencyPrediction latency;  // the baseline's MPC plans from the state predicted to when its plan acts
+  latency.predict = stack.baseline_llc;
   latency.computation_s = mpc_settings.computation_delay_s;
 
   // components and the links between them; the links hold every latency
@@ -73,17 +99,11 @@ RunSummary runOnCar(const RaceSetup& race, const CarInputs& car, const LoopOptio
   FaultInjector<PlanMessage> plan_fault(plan_raw, links.plan, opt.faults.plan, opt.faults.plan_lost);
   EstimatorComponent estimator(car_params.sensors, opt.seed, car_params.delays.sensors_unstamped_s, links.sensors,
                                opt.faults.onEstimate() ? estimate_raw : links.estimate);
-  // the grip correction is an aid: the paper's stacks plan with the model as it is
-  planning::GripCorrectionSettings grip = race.grip;
-  grip.braking.enabled = grip.braking.enabled && stack.aids.grip_observer;
-  grip.lateral.enabled = grip.lateral.enabled && stack.aids.grip_observer;
-  grip.tyre.enabled = grip.tyre.enabled && stack.aids.grip_observer;
-  if (stack.aids.cautious_start) grip.lateral.start_factor_1 = grip.cautious_start_factor_1;
   MpcComponent mpc(p, mpc_settings, race.line, race.track, links.estimate, opt.faults.onPlan() ? plan_raw : links.plan,
-                   latency, grip);
+                   latency, stackGrip(race));
   SafetyComponent safety(p, race.emergency, race.track, {p.corner_length_m, p.corner_width_m},
                          {links.estimate, links.plan, links.targets});
-  LlcComponent llc_component(std::move(llc),
+  LlcComponent llc_component(stackLlc(stack, llc_config, nominal, mpc_period_s),
                              {links.targets, links.estimate, links.steering, links.torque_request, links.llc_report});
   MotorComponent motors(control::withVehicle(llc_config.motor, nominal), nominal.geometry(), kPlantPeriod_s,
                         links.torque_request, links.estimate, links.torque_bus, links.motor_report);
@@ -117,13 +137,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarInputs& car, const LoopOptio
   sum.scoring = opt.scoring;
   scoring.writeTo(sum);
   observers.writeTo(sum, t_end);
-  sum.delays.steering_s = car_params.delays.steering_s;
-  sum.delays.torque_bus_s = car_params.delays.torque_bus_s;
-  sum.delays.sensors_s = car_params.delays.sensors_s;
-  sum.delays.sensors_unstamped_s = car_params.delays.sensors_unstamped_s;
-  sum.delays.mpc_mode = toString(mpc_mode);
-  sum.delays.mpc_computation_s =
-      mpc_mode == MpcDelayMode::kMeasured ? 1e-3 * sum.mpc.median_ms : car_params.delays.mpc_computation_s;
+  writeDelays(sum, car_params, mpc_mode);
   return sum;
 }
 

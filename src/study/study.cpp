@@ -1,7 +1,6 @@
 #include "study/study.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -10,6 +9,7 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "core/worker_pool.hpp"
 #include "report/settings_json.hpp"
 #include "sim/car/car_params.hpp"
 #include "loop/closed_loop.hpp"
@@ -196,133 +196,150 @@ void checkStudyMode(const StudyConfig& config, const std::string& mode, int runs
   if (!problem.empty()) throw InputError("", 0, "--mode corners: " + problem);
 }
 
+namespace {
+
+/// Each stack's race: TRO once per stack that plans differently (the baseline's line is without
+/// M_tv), shared read-only by every run.
+struct StudyRaces {
+  std::map<std::string, sim::RaceSetup> by_stack;
+  json tro_lap_time_s = json::object();
+  std::string track_name;
+  double track_length_m = 0.0;
+};
+
+sim::RaceInputs inputsFor(const StudyOptions& o, const sim::StackSpec& stack) {
+  sim::RaceInputs in = o.race;
+  in.stack = stack;
+  return in;
+}
+
+StudyRaces prepareRaces(const StudyOptions& o) {
+  if (o.stacks.empty()) throw InputError("", 0, "study: no stack given");
+  StudyRaces r;
+  for (const sim::StackSpec& stack : o.stacks) {
+    if (r.by_stack.count(stack.name)) throw InputError("", 0, "study: stack '" + stack.name + "' given twice");
+    const sim::RaceSetup* same = nullptr;  // stacks that plan alike share one TRO
+    for (const auto& [name, race] : r.by_stack)
+      if (sim::plansAlike(race.stack, stack)) same = &race;
+    if (same) {
+      sim::RaceSetup copy = *same;
+      copy.stack = stack;
+      r.by_stack.emplace(stack.name, std::move(copy));
+    } else {
+      r.by_stack.emplace(stack.name, sim::prepareRace(inputsFor(o, stack)));
+    }
+    const sim::RaceSetup& race = r.by_stack.at(stack.name);
+    r.tro_lap_time_s[stack.name] = race.tro.lap_time_s;
+    r.track_name = race.track_name;
+    r.track_length_m = race.track->length();
+  }
+  return r;
+}
+
+struct Task {
+  RunDraw draw;
+  const sim::StackSpec* stack;
+};
+
+/// The shard's runs, each with every stack.
+std::vector<Task> studyTasks(const StudyOptions& o) {
+  std::vector<Task> tasks;
+  for (int i = 0; i < o.runs; ++i) {
+    if (i % o.shard_count != o.shard_index - 1) continue;
+    const RunDraw d = o.mode == "corners" ? cornerRun(o.config, o.seed, i, o.runs) : drawRun(o.config, o.seed, i);
+    for (const sim::StackSpec& stack : o.stacks) tasks.push_back({d, &stack});
+  }
+  return tasks;
+}
+
+/// One run: the draw's car with the stack (on a map of its own when the study perturbs the map:
+/// its mapping errors drawn, its TRO on it, a failure of which is the run's).
+json runTask(const StudyOptions& o, const StudyRaces& races, const Task& t) {
+  const sim::CarInputs car{perturbedPlant(o.car.plant, t.draw, o.config), o.car.llc};
+  sim::LoopOptions lo;
+  lo.laps = o.laps;
+  lo.noise = o.noise;
+  lo.seed = t.draw.noise_seed;
+  lo.keep_log = static_cast<bool>(o.on_run);
+  lo.mpc_delay = sim::MpcDelayMode::kFixed;
+  lo.scoring = o.scoring;
+  sim::RunSummary s;
+  std::string error;
+  try {
+    const sim::RaceSetup& shared = races.by_stack.at(t.stack->name);
+    if (o.config.perturbsMap()) {
+      sim::RaceInputs in = inputsFor(o, *t.stack);
+      in.map_errors = mapErrorsOf(t.draw);
+      in.map_seed = t.draw.noise_seed ^ 0x6d6170u;  // "map": its own stream beside the sensors'
+      sim::RaceSetup race = sim::prepareRace(in);
+      race.mpc.sqp.linearization_threads = shared.mpc.sqp.linearization_threads;
+      s = sim::runOnCar(race, car, lo);
+    } else {
+      s = sim::runOnCar(shared, car, lo);
+    }
+  } catch (const std::exception& e) {
+    error = std::string("run failed: ") + e.what();
+  }
+  if (o.on_run && error.empty()) o.on_run(t.draw.id, t.stack->name, s);
+  return runJson(t.draw, t.stack->name, s, error);
+}
+
+json studySettings(const StudyOptions& o, const StudyRaces& races) {
+  json settings;
+  settings["track"] = races.track_name;
+  settings["map"] = o.map_file.empty() ? json(nullptr) : json(o.map_file);
+  settings["scoring"] = {{"rules", o.scoring.rules}, {"cone_down_or_out_s", o.scoring.cone_down_or_out_s},
+                         {"off_course_s", o.scoring.off_course_s}};
+  settings["track_length_m"] = races.track_length_m;
+  settings["laps"] = o.laps;
+  settings["runs"] = o.runs;
+  settings["seed"] = o.seed;
+  settings["seed_purpose"] = o.config.seedPurpose(o.seed);  // tuning seeds are not evidence
+  settings["tuning_seeds"] = {{"min", o.config.tuning_seed_min}, {"max", o.config.tuning_seed_max}};
+  settings["mode"] = o.mode;
+  json names = json::array(), specs = json::object();
+  for (const sim::StackSpec& st : o.stacks) {
+    names.push_back(st.name);
+    specs[st.name] = report::stackJson(st, races.by_stack.at(st.name).track_margin_m);
+  }
+  settings["stacks"] = names;
+  settings["stack_specs"] = specs;  // each stack's LLC, aids and tuning as raced
+  settings["noise"] = o.noise;
+  settings["tro_solver"] = races.by_stack.begin()->second.tro_settings.solver;
+  settings["ranges"] = rangesJson(o.config);
+  settings["shard"] = {{"index", o.shard_index}, {"count", o.shard_count}};
+  return settings;
+}
+
+}  // namespace
+
 json runStudy(const StudyOptions& o, const StudyProgress& progress) {
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
   if (o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count)
     throw InputError("", 0, "--shard K/M needs 1 <= K <= M");
-  const StudyConfig& config = o.config;
-  checkStudyMode(config, o.mode, o.runs);
-  const sim::CarParams& nominal = o.car.plant;
-
-  // TRO once per stack (the baseline's line is without M_tv), shared read-only by every run (a
-  // study of the map: each run solves its own too, on its map)
-  std::map<std::string, sim::RaceSetup> races;
-  json tro = json::object();
-  std::string track_name;
-  double track_length = 0.0;
-  auto inputsFor = [&](const sim::StackSpec& stack) {
-    sim::RaceInputs in = o.race;
-    in.stack = stack;
-    return in;
-  };
-  if (o.stacks.empty()) throw InputError("", 0, "study: no stack given");
-  for (const sim::StackSpec& stack : o.stacks) {
-    if (races.count(stack.name)) throw InputError("", 0, "study: stack '" + stack.name + "' given twice");
-    // stacks that plan alike share one TRO
-    const sim::RaceSetup* same = nullptr;
-    for (const auto& [name, r] : races)
-      if (sim::plansAlike(r.stack, stack)) same = &r;
-    if (same) {
-      sim::RaceSetup copy = *same;
-      copy.stack = stack;
-      races.emplace(stack.name, std::move(copy));
-    } else {
-      races.emplace(stack.name, sim::prepareRace(inputsFor(stack)));
-    }
-    const sim::RaceSetup& r = races.at(stack.name);
-    tro[stack.name] = r.tro.lap_time_s;
-    track_name = r.track_name;
-    track_length = r.track->length();
-  }
-
-  struct Task {
-    RunDraw draw;
-    const sim::StackSpec* stack;
-  };
-  std::vector<Task> tasks;
-  for (int i = 0; i < o.runs; ++i) {
-    if (i % o.shard_count != o.shard_index - 1) continue;
-    const RunDraw d = o.mode == "corners" ? cornerRun(config, o.seed, i, o.runs) : drawRun(config, o.seed, i);
-    for (const sim::StackSpec& stack : o.stacks) tasks.push_back({d, &stack});
-  }
-
-  std::vector<json> results(tasks.size());
-  std::atomic<std::size_t> next{0};
-  std::mutex report_mutex;
-  int done = 0;
-  auto worker = [&] {
-    for (std::size_t k = next++; k < tasks.size(); k = next++) {
-      const Task& t = tasks[k];
-      const sim::CarInputs car{perturbedPlant(nominal, t.draw, config), o.car.llc};
-      sim::LoopOptions lo;
-      lo.laps = o.laps;
-      lo.noise = o.noise;
-      lo.seed = t.draw.noise_seed;
-      lo.keep_log = static_cast<bool>(o.on_run);
-      lo.mpc_delay = sim::MpcDelayMode::kFixed;
-      lo.scoring = o.scoring;
-      sim::RunSummary s;
-      std::string error;
-      try {
-        if (config.perturbsMap()) {
-          // the run's own map: its mapping errors drawn, its TRO on it (a failure is the run's)
-          sim::RaceInputs in = inputsFor(*t.stack);
-          in.map_errors = mapErrorsOf(t.draw);
-          in.map_seed = t.draw.noise_seed ^ 0x6d6170u;  // "map": its own stream beside the sensors'
-          sim::RaceSetup race = sim::prepareRace(in);
-          race.mpc.sqp.linearization_threads = races.at(t.stack->name).mpc.sqp.linearization_threads;
-          s = sim::runOnCar(race, car, lo);
-        } else {
-          s = sim::runOnCar(races.at(t.stack->name), car, lo);
-        }
-      } catch (const std::exception& e) {
-        error = std::string("run failed: ") + e.what();
-      }
-      results[k] = runJson(t.draw, t.stack->name, s, error);
-      if (o.on_run && error.empty()) o.on_run(t.draw.id, t.stack->name, s);
-      std::lock_guard<std::mutex> lock(report_mutex);
-      ++done;
-      if (progress) progress(results[k], done, static_cast<int>(tasks.size()));
-    }
-  };
+  checkStudyMode(o.config, o.mode, o.runs);
+  StudyRaces races = prepareRaces(o);
+  const std::vector<Task> tasks = studyTasks(o);
   const int threads = std::max(1, std::min<int>(o.jobs, static_cast<int>(tasks.size())));
   // The jobs already share the cores: each run's linearisation gets what is left of them (one
   // thread when jobs >= cores), so its helper does not compete with the other runs' solvers.
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  for (auto& [stack, race] : races)
+  for (auto& [stack, race] : races.by_stack)
     race.mpc.sqp.linearization_threads = std::clamp(cores / threads, 1, race.mpc.sqp.linearization_threads);
-  std::vector<std::thread> pool;
-  for (int j = 1; j < threads; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
 
-  json settings;
-  settings["track"] = track_name;
-  settings["map"] = o.map_file.empty() ? json(nullptr) : json(o.map_file);
-  settings["scoring"] = {{"rules", o.scoring.rules}, {"cone_down_or_out_s", o.scoring.cone_down_or_out_s},
-                         {"off_course_s", o.scoring.off_course_s}};
-  settings["track_length_m"] = track_length;
-  settings["laps"] = o.laps;
-  settings["runs"] = o.runs;
-  settings["seed"] = o.seed;
-  settings["seed_purpose"] = config.seedPurpose(o.seed);  // tuning seeds are not evidence
-  settings["tuning_seeds"] = {{"min", config.tuning_seed_min}, {"max", config.tuning_seed_max}};
-  settings["mode"] = o.mode;
-  json names = json::array(), specs = json::object();
-  for (const sim::StackSpec& st : o.stacks) {
-    names.push_back(st.name);
-    specs[st.name] = report::stackJson(st, races.at(st.name).track_margin_m);
-  }
-  settings["stacks"] = names;
-  settings["stack_specs"] = specs;  // each stack's LLC, aids and tuning as raced
-  settings["noise"] = o.noise;
-  settings["tro_solver"] = races.begin()->second.tro_settings.solver;
-  settings["ranges"] = rangesJson(config);
-  settings["shard"] = {{"index", o.shard_index}, {"count", o.shard_count}};
-  json timing = {{"wall_time_s", std::chrono::duration<double>(Clock::now() - wall0).count()},
-                 {"jobs", threads}};
-  return assembleStudy(settings, json(results), tro, timing);
+  std::vector<json> results(tasks.size());
+  std::mutex report_mutex;
+  int done = 0;
+  core::WorkerPool pool(threads);
+  pool.forEach(static_cast<int>(tasks.size()), [&](int k, int) {
+    results[k] = runTask(o, races, tasks[k]);
+    std::lock_guard<std::mutex> lock(report_mutex);
+    ++done;
+    if (progress) progress(results[k], done, static_cast<int>(tasks.size()));
+  });
+  json timing = {{"wall_time_s", std::chrono::duration<double>(Clock::now() - wall0).count()}, {"jobs", threads}};
+  return assembleStudy(studySettings(o, races), json(results), races.tro_lap_time_s, timing);
 }
 
 }  // namespace codrive::study

@@ -44,7 +44,9 @@ void expectEchoIsFile(const core::SettingsTable<S>& table, const S& loaded, cons
       case core::SettingKind::kNumber: EXPECT_EQ(e.get<double>(), v.as<double>()) << file << ": " << k.key; break;
       case core::SettingKind::kInteger: EXPECT_EQ(e.get<int>(), v.as<int>()) << file << ": " << k.key; break;
       case core::SettingKind::kFlag: EXPECT_EQ(e.get<bool>(), v.as<bool>()) << file << ": " << k.key; break;
-      case core::SettingKind::kText: EXPECT_EQ(e.get<std::string>(), v.as<std::string>()) << file << ": " << k.key; break;
+      case core::SettingKind::kText:
+        EXPECT_EQ(e.get<std::string>(), v.as<std::string>()) << file << ": " << k.key;
+        break;
     }
   }
 }
