@@ -25,6 +25,21 @@ bool aidOn(const StackAids& aids, const std::string& aid) {
   return aidSwitch(copy, aid);
 }
 
+const core::SettingsTable<StackSpec>& stackSettingsTable() {
+  using S = StackSpec;
+  static const core::SettingsTable<S> table = {
+      {"llc", [](S& s) -> auto& { return s.llc; }},
+      {"aids.grip_observer", [](S& s) -> auto& { return s.aids.grip_observer; }},
+      {"aids.adaptive_delay_shift", [](S& s) -> auto& { return s.aids.adaptive_delay_shift; }},
+      {"aids.yaw_gain_schedule", [](S& s) -> auto& { return s.aids.yaw_gain_schedule; }},
+      {"aids.cautious_start", [](S& s) -> auto& { return s.aids.cautious_start; }},
+      // above 1 would promise grip the identified model does not have
+      {"planning_grip_1", "1", 0.5, 1.0, [](S& s) -> auto& { return s.planning_grip_1; }},
+      {"track_margin_m", "m", 0.0, 5.0, [](S& s) -> auto& { return s.track_margin_m; }},
+  };
+  return table;
+}
+
 std::vector<StackSpec> loadStacks(const std::string& path) { return stacksFrom(core::loadYamlFile(path), path); }
 
 std::vector<StackSpec> stacksFrom(const YAML::Node& root_node, const std::string& path) {
@@ -38,14 +53,11 @@ std::vector<StackSpec> stacksFrom(const YAML::Node& root_node, const std::string
     if (s.name.empty() || s.name.find_first_of(" ,/\\\t") != std::string::npos)
       throw InputError(path, line, "stack name '" + s.name + "' must be non-empty without spaces, commas or slashes");
     auto st = root.section(s.name);
-    const std::string llc = st.text("llc");
-    if (llc != "paper" && llc != "baseline")
-      throw InputError(path, st.lineOf("llc"), "'" + s.name + ".llc' must be paper or baseline, got '" + llc + "'");
-    s.baseline_llc = llc == "baseline";
+    core::loadSettings(stackSettingsTable(), st, s);
+    if (s.llc != "paper" && s.llc != "baseline")
+      throw InputError(path, st.lineOf("llc"), "'" + s.name + ".llc' must be paper or baseline, got '" + s.llc + "'");
+    s.baseline_llc = s.llc == "baseline";
     s.torque_vectoring = !s.baseline_llc;
-    auto aids = st.section("aids");
-    for (const char* aid : kAidNames) aidSwitch(s.aids, aid) = aids.flag(aid);
-    aids.finish();
     if (s.baseline_llc && (s.aids.adaptive_delay_shift || s.aids.yaw_gain_schedule))
       throw InputError(path, st.lineOf("aids"),
                        "'" + s.name + "': the baseline LLC has no delay shift and a fixed yaw gain; "
@@ -53,9 +65,6 @@ std::vector<StackSpec> stacksFrom(const YAML::Node& root_node, const std::string
     if (s.aids.cautious_start && !s.aids.grip_observer)
       throw InputError(path, st.lineOf("aids"),
                        "'" + s.name + "': cautious_start needs grip_observer (nothing else raises the grip it starts with)");
-    // above 1 would promise grip the identified model does not have
-    s.planning_grip_1 = st.number("planning_grip_1", 0.5, 1.0);
-    s.track_margin_m = st.number("track_margin_m", 0.0, 5.0);
     st.finish();
     stacks.push_back(s);
   }

@@ -8,6 +8,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/settings_table.hpp"
+
 namespace codrive::sim {
 
 /// codrive's additions beyond the paper; the paper's stacks have none of them.
@@ -27,13 +29,17 @@ inline constexpr const char* kAidNames[] = {"grip_observer", "adaptive_delay_shi
 
 struct StackSpec {
   std::string name;                ///< e.g. "full"; names a stack's outputs
-  bool baseline_llc = false;       ///< the baseline's LLC (held first input, predicted start state)
+  std::string llc = "paper";       ///< "paper" or "baseline", as the file names it
+  bool baseline_llc = false;       ///< llc is the baseline's (held first input, predicted start state)
   /// M_tv in TRO and MPC-Curv: the paper's LLC tracks it, the baseline's plans without it
   bool torque_vectoring = true;
   StackAids aids;
   double planning_grip_1 = 1.0;    ///< share of the model's usable grip (friction_ellipse.lambda_1)
   double track_margin_m = 0.6;     ///< room kept free at each edge of the map
 };
+
+/// The keys of one stack's section of a stacks file.
+const core::SettingsTable<StackSpec>& stackSettingsTable();
 
 /// Whether two stacks plan alike (the same TRO problem: M_tv, grip share and margin), so one TRO
 /// line serves both.

@@ -30,14 +30,11 @@ nlohmann::json finiteOrNull(double value) {
 }
 
 nlohmann::json stackJson(const sim::StackSpec& s, double track_margin_m) {
-  nlohmann::json aids = nlohmann::json::object();
-  for (const char* aid : sim::kAidNames) aids[aid] = sim::aidOn(s.aids, aid);
-  return {{"name", s.name},
-          {"llc", s.baseline_llc ? "baseline" : "paper"},
-          {"torque_vectoring", s.torque_vectoring},
-          {"aids", aids},
-          {"planning_grip_1", s.planning_grip_1},
-          {"track_margin_m", track_margin_m}};
+  nlohmann::json j = core::settingsJson(sim::stackSettingsTable(), s);
+  j["name"] = s.name;
+  j["torque_vectoring"] = s.torque_vectoring;
+  j["track_margin_m"] = track_margin_m;  // in effect: --track-margin overrides the stack's
+  return j;
 }
 
 }  // namespace codrive::report
