@@ -359,6 +359,16 @@ void checkGaps(const std::vector<Cone>& loop, const std::string& side, const std
 /// both sides miss cones, neither side's spline shows the bend), and each keeps clear of what no
 /// cone shows in proportion to its distance from the nearest seen cone (an unseen apex narrows
 /// the track).
+/// Each shift not known, linearly between the known ones around it (the first and last are known).
+void interpolateUnknown(std::vector<Eigen::Vector2d>& shift, const std::vector<bool>& known) {
+  for (std::size_t j = 1, last = 0; j < shift.size(); ++j) {
+    if (!known[j]) continue;
+    for (std::size_t u = last + 1; u < j; ++u)
+      shift[u] = shift[last] + (shift[j] - shift[last]) * (static_cast<double>(u - last) / static_cast<double>(j - last));
+    last = j;
+  }
+}
+
 Loop followingTheOtherSide(const Bridged& side, const std::vector<Cone>& cones, const Loop& other_points,
                            const Bridged& other, const std::vector<Cone>& other_cones) {
   const std::size_t m = other.points.size();
@@ -411,12 +421,7 @@ Loop followingTheOtherSide(const Bridged& side, const std::vector<Cone>& cones, 
         shift[j + 1] = beside - out[k + j];
         known[j + 1] = true;
       }
-    for (std::size_t j = 1, last = 0; j < count + 2; ++j) {
-      if (!known[j]) continue;
-      for (std::size_t u = last + 1; u < j; ++u)
-        shift[u] = shift[last] + (shift[j] - shift[last]) * (static_cast<double>(u - last) / static_cast<double>(j - last));
-      last = j;
-    }
+    interpolateUnknown(shift, known);
     // and what no cone shows is kept clear of in proportion to how far it is from one seen
     const Eigen::Vector2d& p1 = cones[static_cast<std::size_t>(i)].position;
     const Eigen::Vector2d& p2 = cones[static_cast<std::size_t>(i + 1) % cones.size()].position;

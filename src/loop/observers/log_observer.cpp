@@ -10,6 +10,34 @@ LogObserver::LogObserver(const LoopLinks& links, const LapMonitor& laps, const t
                          int every_ticks, std::vector<LogRow>& rows)
     : links_(links), laps_(laps), track_(track), every_(every_ticks), rows_(rows) {}
 
+namespace {
+
+/// The targets the LLC tracked and what it commanded; without an LLC (the model plant) the plan's
+/// first stage is the target and its input acts as it is.
+void addTargets(LogRow& r, const LlcReport* llc, const PlanMessage* plan, const PlantReport& plant) {
+  if (llc) {
+    const control::LlcDiagnostics& d = llc->diagnostics;
+    r.target_ax_mps2 = d.targets.ax_mps2;
+    r.target_r_radps = d.targets.r_radps;
+    r.target_delta_rad = d.targets.delta_rad;
+    r.delta_cmd_rad = llc->command.steering_rad;
+    r.yaw_moment_nm = d.yaw_moment_nm;
+    r.mtv_plan_nm = d.targets.mtv_nm;
+    r.delay_shift_s = d.delay_shift_s;
+    r.fm_plan_n = d.targets.fm_n;
+  } else if (plan && !plan->targets.empty()) {
+    const TargetTrajectory& t = plan->targets;
+    r.target_ax_mps2 = t.ax_mps2.front();
+    r.target_r_radps = t.r_radps.front();
+    r.target_delta_rad = t.delta_rad.front();
+    r.delta_cmd_rad = plant.truth.delta_rad;
+    r.yaw_moment_nm = r.mtv_plan_nm = plan->first_input(model::U::kMtv);
+    r.fm_plan_n = t.fm_n.front();
+  }
+}
+
+}  // namespace
+
 bool LogObserver::observe(double t_s) {
   if (++calls_ % every_ != 0) return false;
   const PlantReport* plant = links_.truth.lastSent();
@@ -42,26 +70,7 @@ bool LogObserver::observe(double t_s) {
   } else {  // a non-finite estimate has no place on the track (and must not spoil the warm start)
     r.s_m = r.n_m = r.mu_rad = std::numeric_limits<double>::quiet_NaN();
   }
-  if (llc) {
-    const control::LlcDiagnostics& d = llc->diagnostics;
-    r.target_ax_mps2 = d.targets.ax_mps2;
-    r.target_r_radps = d.targets.r_radps;
-    r.target_delta_rad = d.targets.delta_rad;
-    r.delta_cmd_rad = llc->command.steering_rad;
-    r.yaw_moment_nm = d.yaw_moment_nm;
-    r.mtv_plan_nm = d.targets.mtv_nm;
-    r.delay_shift_s = d.delay_shift_s;
-    r.fm_plan_n = d.targets.fm_n;
-  } else if (plan && !plan->targets.empty()) {
-    // no LLC (the model plant): the plan's first stage is the target, its input acts as it is
-    const TargetTrajectory& t = plan->targets;
-    r.target_ax_mps2 = t.ax_mps2.front();
-    r.target_r_radps = t.r_radps.front();
-    r.target_delta_rad = t.delta_rad.front();
-    r.delta_cmd_rad = plant->truth.delta_rad;
-    r.yaw_moment_nm = r.mtv_plan_nm = plan->first_input(model::U::kMtv);
-    r.fm_plan_n = t.fm_n.front();
-  }
+  addTargets(r, llc, plan, *plant);
   if (torque) {
     r.torque_fl_nm = torque->torque_nm[kFL];
     r.torque_fr_nm = torque->torque_nm[kFR];
