@@ -7,6 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/settings_table.hpp"
+
 namespace codrive::model {
 
 /// A parameter no file has set. The parameters describe one car and have no meaningful default:
@@ -63,12 +65,14 @@ struct VehicleParams {
 VehicleParams loadVehicleParams(const std::string& path);
 /// The same from a vehicle file already read (`path` names it in errors).
 VehicleParams vehicleParamsFrom(const YAML::Node& doc, const std::string& path);
+/// The keys of the vehicle file's planning sections (chassis, tyre, aero, limits, friction_ellipse).
+const core::SettingsTable<VehicleParams>& vehicleParamsTable();
 
 /// Every parameter set (finite) and the cross-checks between them (e.g. the body encloses the
 /// wheels); throws InputError naming `file` and the key.
 void validate(const VehicleParams& p, const std::string& file);
 
-/// Every parameter with its key in the vehicle file ("chassis.mass_kg", ...), in file order.
+/// Every parameter with its key in the vehicle file ("chassis.mass_kg", ...), in file order (the table's).
 std::vector<std::pair<std::string, double>> parameterList(const VehicleParams& p);
 
 }  // namespace codrive::model
