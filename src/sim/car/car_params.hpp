@@ -7,6 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/settings_table.hpp"
+
 namespace codrive::sim {
 
 inline constexpr double kUnsetParam = std::numeric_limits<double>::quiet_NaN();
@@ -178,5 +180,7 @@ struct CarParams {
 CarParams loadCarParams(const std::string& vehicle_yaml);
 /// The same from a vehicle file already read (`path` names it in errors).
 CarParams carParamsFrom(const YAML::Node& doc, const std::string& path);
+/// The keys of the `sim:` section as full paths ("sim.chassis.mass_kg"): none is a planning model key.
+const core::SettingsTable<CarParams>& carParamsTable();
 
 }  // namespace codrive::sim
