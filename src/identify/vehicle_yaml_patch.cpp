@@ -1,13 +1,39 @@
 #include "identify/vehicle_yaml_patch.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "core/error.hpp"
+#include "model/vehicle_params.hpp"
 
 namespace codrive::identify {
+namespace {
+
+/// Refuses what the vehicle file's loader would: a key that is not a planning key
+/// (model::vehicleParamsTable) or a value, as written, outside the key's range.
+void checkIdentifiedValue(const std::string& key, double value, const std::string& file) {
+  const core::SettingsTable<model::VehicleParams>& table = model::vehicleParamsTable();
+  const auto k = std::find_if(table.begin(), table.end(), [&](const auto& s) { return s.key == key; });
+  if (k == table.end())
+    throw InputError(file, 0, "cannot write the identified value: '" + key +
+                                  "' is not a key of the vehicle file's planning sections");
+  const std::string written = yamlNumber(value);
+  const double v = std::strtod(written.c_str(), nullptr);
+  const bool above_lo = k->lower == core::LowerBound::kExclusive ? v > k->lo : v >= k->lo;
+  if (!(above_lo && v <= k->hi)) {
+    std::ostringstream os;
+    os << "cannot write the identified value: '" << key << "' = " << written << " is outside the physical range "
+       << (k->lower == core::LowerBound::kExclusive ? "(" : "[") << k->lo << ", " << k->hi << "]";
+    throw InputError(file, 0, os.str());
+  }
+}
+
+}  // namespace
 
 std::string yamlNumber(double value) {
   char buf[64];
@@ -20,6 +46,7 @@ std::string yamlNumber(double value) {
 
 std::string patchVehicleYaml(const std::string& text, const std::map<std::string, double>& values,
                              const std::string& header, const std::string& file) {
+  for (const auto& [path, value] : values) checkIdentifiedValue(path, value, file);
   std::vector<std::pair<int, std::string>> stack;  // (indent, key) of the enclosing maps
   std::map<std::string, bool> done;
   std::ostringstream out;

@@ -10,7 +10,9 @@ namespace codrive::identify {
 
 /// `text` with each path's value replaced and `header` on top as comment lines marked
 /// "# identify: " (a previous such header at the top is dropped, so re-identifying a file does
-/// not pile them up). Throws InputError(file, 0, ...) when a path is not in the text.
+/// not pile them up). Throws InputError(file, 0, ...) when a path is not a key of
+/// model::vehicleParamsTable(), its value (as written) is outside the key's range, or the path is
+/// not in the text: identify never writes a file the loader would refuse for its keys.
 std::string patchVehicleYaml(const std::string& text, const std::map<std::string, double>& values,
                              const std::string& header, const std::string& file);
 

@@ -2,7 +2,9 @@
 // included, and never touches the plant's keys of the same name.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -23,13 +25,57 @@ std::string readAll(const std::string& p) {
   return s.str();
 }
 
+/// The message of patchVehicleYaml's InputError for `values` on `text` ("" when none is thrown).
+std::string refusal(const std::string& text, const std::map<std::string, double>& values) {
+  try {
+    patchVehicleYaml(text, values, "", "f.yaml");
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "f.yaml");
+    return e.message();
+  }
+  return "";
+}
+
+bool holds(const std::string& message, const std::string& part) { return message.find(part) != std::string::npos; }
+
+const std::string kSmallFile =
+    "aero:\n  drag_coeff_ns2pm2: 1.0   # keep me\ntyre:\n  front:\n    pacejka_b_1: 2.0\nsim:\n  aero:\n"
+    "    drag_coeff_ns2pm2: 3.0 # plant\n";
+
 TEST(VehicleYamlPatch, ReplacesOnlyThePlanningValues) {
-  const std::string text = "a:\n  x_m: 1.0   # keep me\n  b:\n    x_m: 2.0\nsim:\n  a:\n    x_m: 3.0 # plant\n";
-  const std::string out = patchVehicleYaml(text, {{"a.x_m", 1.5}, {"a.b.x_m", 0.25}}, "made by a test", "f.yaml");
-  EXPECT_EQ(out, "# identify: made by a test\na:\n  x_m: 1.5   # keep me\n  b:\n    x_m: 0.25\nsim:\n  a:\n    x_m: 3.0 # plant\n");
-  EXPECT_THROW(patchVehicleYaml(text, {{"a.y_m", 1.0}}, "", "f.yaml"), InputError);
-  EXPECT_EQ(patchVehicleYaml(out, {}, "again", "f.yaml").rfind("# identify: again\na:\n", 0), 0u)
+  const std::string out = patchVehicleYaml(
+      kSmallFile, {{"aero.drag_coeff_ns2pm2", 1.5}, {"tyre.front.pacejka_b_1", 0.25}}, "made by a test", "f.yaml");
+  EXPECT_EQ(out,
+            "# identify: made by a test\naero:\n  drag_coeff_ns2pm2: 1.5   # keep me\ntyre:\n  front:\n"
+            "    pacejka_b_1: 0.25\nsim:\n  aero:\n    drag_coeff_ns2pm2: 3.0 # plant\n");
+  const std::string missing = refusal(kSmallFile, {{"aero.lift_coeff_ns2pm2", 1.0}});
+  EXPECT_TRUE(holds(missing, "no key 'aero.lift_coeff_ns2pm2'")) << "a key of the table the text lacks: " << missing;
+  EXPECT_EQ(patchVehicleYaml(out, {}, "again", "f.yaml").rfind("# identify: again\naero:\n", 0), 0u)
       << "the previous header is replaced, not stacked";
+}
+
+// Only the planning model's keys (model::vehicleParamsTable) are written: a misspelt key, a key
+// without its section and the plant's own key of the same name are refused by name.
+TEST(VehicleYamlPatch, KeyNotInTheTableIsRefusedByName) {
+  for (const std::string key : {"aero.drag_coef_ns2pm2", "drag_coeff_ns2pm2", "sim.aero.drag_coeff_ns2pm2"}) {
+    const std::string message = refusal(kSmallFile, {{key, 0.5}});
+    EXPECT_TRUE(holds(message, "'" + key + "' is not a key")) << key << ": " << message;
+  }
+}
+
+// A value the loader would refuse is never written: the message names the key, the value and
+// the range. The value is judged as written (six digits), the range's ends included.
+TEST(VehicleYamlPatch, ValueOutsideItsKeyRangeIsRefused) {
+  const std::string high = refusal(kSmallFile, {{"tyre.front.pacejka_b_1", 1500.0}});
+  EXPECT_TRUE(holds(high, "'tyre.front.pacejka_b_1' = 1500.0 is outside the physical range [0.01, 1000]")) << high;
+  const std::string low = refusal(kSmallFile, {{"aero.drag_coeff_ns2pm2", -0.1}});
+  EXPECT_TRUE(holds(low, "'aero.drag_coeff_ns2pm2' = -0.1 is outside the physical range [0, 1000]")) << low;
+  const std::string nan = refusal(kSmallFile, {{"aero.drag_coeff_ns2pm2", std::nan("")}});
+  EXPECT_TRUE(holds(nan, "'aero.drag_coeff_ns2pm2' = nan")) << nan;
+  EXPECT_EQ(refusal(kSmallFile, {{"tyre.front.pacejka_b_1", 1e3}, {"aero.drag_coeff_ns2pm2", 0.0}}), "");
+  EXPECT_EQ(refusal(kSmallFile, {{"tyre.front.pacejka_b_1", 1000.0000001}}), "") << "written as 1000.0";
+  EXPECT_NE(refusal(kSmallFile, {{"tyre.front.pacejka_b_1", 3.0}, {"aero.drag_coeff_ns2pm2", 1e4}}), "")
+      << "one value out of range refuses the whole patch";
 }
 
 TEST(VehicleYamlPatch, BundledFileStillLoadsWithNewValues) {
