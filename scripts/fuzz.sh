@@ -44,7 +44,7 @@ cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/%/_fuzz}" codrive_s
 # every key once; the other readers' are written out in fuzz/dict/.
 dictionary() {
   case "$1" in
-    mpc_yaml|tro_yaml|llc_yaml)
+    mpc_yaml|tro_yaml|llc_yaml|vehicle_yaml)
       mkdir -p build-fuzz/dict
       { cat fuzz/dict/yaml_syntax.dict; build-fuzz/apps/settings_dict/codrive_settings_dict "$1"; } \
         >build-fuzz/dict/"$1".dict

@@ -8,10 +8,12 @@
 
 #include "control/llc_config.hpp"
 #include "core/settings_table.hpp"
+#include "model/vehicle_params.hpp"
 #include "planning/mpc_settings.hpp"
 #include "planning/emergency_settings.hpp"
 #include "planning/grip_observer.hpp"
 #include "planning/tro_settings.hpp"
+#include "sim/car/car_params.hpp"
 
 namespace {
 
@@ -39,8 +41,11 @@ int main(int argc, char** argv) {
     addWords(planning::troSettingsTable(), words);
   } else if (target == "llc_yaml") {
     addWords(control::llcConfigTable(), words);
+  } else if (target == "vehicle_yaml") {
+    addWords(model::vehicleParamsTable(), words);
+    addWords(sim::carParamsTable(), words);
   } else {
-    std::fprintf(stderr, "usage: codrive_settings_dict mpc_yaml|tro_yaml|llc_yaml\n");
+    std::fprintf(stderr, "usage: codrive_settings_dict mpc_yaml|tro_yaml|llc_yaml|vehicle_yaml\n");
     return 2;
   }
   std::printf("# the keys of %s's settings tables (codrive_settings_dict)\n", target.c_str());

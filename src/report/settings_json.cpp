@@ -5,13 +5,7 @@
 namespace codrive::report {
 
 nlohmann::json vehicleParamsJson(const model::VehicleParams& p) {
-  nlohmann::json j = nlohmann::json::object();
-  for (auto [key, value] : model::parameterList(p)) {
-    for (char& c : key)
-      if (c == '.') c = '/';  // "tyre.front.pacejka_b_1" -> /tyre/front/pacejka_b_1
-    j[nlohmann::json::json_pointer("/" + key)] = value;
-  }
-  return j;
+  return core::settingsJson(model::vehicleParamsTable(), p);
 }
 
 nlohmann::json trackSettingsJson(const std::string& file, const track::ReferencePath& track,

@@ -5,85 +5,10 @@
 
 namespace codrive::report {
 
-namespace {
-
-nlohmann::json magicFormulaJson(const sim::MagicFormulaParams& m) {
-  return {{"b_1", m.b_1}, {"c_1", m.c_1}, {"d_1", m.d_1}, {"e_1", m.e_1}};
-}
-
-}  // namespace
-
 nlohmann::json carParamsJson(const sim::CarParams& p) {
-  nlohmann::json j;
-  j["chassis"] = {{"mass_kg", p.chassis.mass_kg},           {"yaw_inertia_kgm2", p.chassis.yaw_inertia_kgm2},
-                  {"lf_m", p.chassis.lf_m},                 {"lr_m", p.chassis.lr_m},
-                  {"track_front_m", p.chassis.track_front_m}, {"track_rear_m", p.chassis.track_rear_m},
-                  {"cog_height_m", p.chassis.cog_height_m}};
-  j["wheels"] = {{"radius_m", p.wheels.radius_m}, {"inertia_kgm2", p.wheels.inertia_kgm2}};
-  const sim::SuspensionParams& q = p.suspension;
-  j["suspension"] = {{"unsprung_mass_kg", q.unsprung_mass_kg},
-                     {"roll_inertia_kgm2", q.roll_inertia_kgm2},
-                     {"pitch_inertia_kgm2", q.pitch_inertia_kgm2},
-                     {"roll_stiffness_front_nm_per_deg", q.roll_stiffness_front_nm_per_deg},
-                     {"roll_stiffness_rear_nm_per_deg", q.roll_stiffness_rear_nm_per_deg},
-                     {"roll_damping_ratio_1", q.roll_damping_ratio_1},
-                     {"pitch_stiffness_nm_per_deg", q.pitch_stiffness_nm_per_deg},
-                     {"pitch_damping_ratio_1", q.pitch_damping_ratio_1},
-                     {"roll_centre_height_front_m", q.roll_centre_height_front_m},
-                     {"roll_centre_height_rear_m", q.roll_centre_height_rear_m},
-                     {"pitch_centre_height_m", q.pitch_centre_height_m}};
-  j["aero"] = {{"drag_coeff_ns2pm2", p.aero.drag_coeff_ns2pm2},
-               {"lift_coeff_ns2pm2", p.aero.lift_coeff_ns2pm2},
-               {"balance_front_1", p.aero.balance_front_1},
-               {"rolling_resistance_n", p.aero.rolling_resistance_n}};
-  j["tyre"] = {{"longitudinal", magicFormulaJson(p.tyre.longitudinal)},
-               {"lateral", magicFormulaJson(p.tyre.lateral)},
-               {"nominal_load_n", p.tyre.nominal_load_n},
-               {"load_sensitivity_1", p.tyre.load_sensitivity_1},
-               {"slip_speed_floor_mps", p.tyre.slip_speed_floor_mps},
-               {"relaxation_length_long_m", p.tyre.relaxation_length_long_m},
-               {"relaxation_length_lat_m", p.tyre.relaxation_length_lat_m},
-               {"relaxation_blend_speed_mps", p.tyre.relaxation_blend_speed_mps}};
-  j["powertrain"] = {{"motor_torque_max_nm", p.powertrain.motor_torque_max_nm},
-                     {"motor_power_max_w", p.powertrain.motor_power_max_w},
-                     {"wheel_speed_max_radps", p.powertrain.wheel_speed_max_radps},
-                     {"torque_time_constant_s", p.powertrain.torque_time_constant_s},
-                     {"battery_power_max_w", p.powertrain.battery_power_max_w},
-                     {"regen_fade_speed_radps", p.powertrain.regen_fade_speed_radps},
-                     {"charge_power_max_w", p.powertrain.charge_power_max_w},
-                     {"hydraulic_brakes", p.powertrain.hydraulic_brakes}};
-  j["brakes"] = {{"pressure_max_pa", p.brakes.pressure_max_pa},
-                 {"torque_per_pressure_nm_per_pa", p.brakes.torque_per_pressure_nm_per_pa},
-                 {"bias_front_1", p.brakes.bias_front_1},
-                 {"time_constant_s", p.brakes.time_constant_s}};
-  j["steering"] = {{"rate_max_radps", p.steering.rate_max_radps},
-                   {"angle_max_rad", p.steering.angle_max_rad},
-                   {"natural_frequency_radps", p.steering.natural_frequency_radps},
-                   {"damping_ratio_1", p.steering.damping_ratio_1},
-                   {"ackermann_1", p.steering.ackermann_1}};
-  const sim::SensorParams& s = p.sensors;
-  j["sensors"] = {{"noise_pos_m", s.noise_pos_m},
-                  {"noise_yaw_rad", s.noise_yaw_rad},
-                  {"noise_vel_mps", s.noise_vel_mps},
-                  {"noise_yaw_rate_radps", s.noise_yaw_rate_radps},
-                  {"noise_acc_mps2", s.noise_acc_mps2},
-                  {"noise_delta_rad", s.noise_delta_rad},
-                  {"noise_ddelta_radps", s.noise_ddelta_radps},
-                  {"noise_omega_radps", s.noise_omega_radps},
-                  {"velocity_filter_time_s", s.velocity_filter_time_s},
-                  {"vx_bias_sigma_mps", s.vx_bias_sigma_mps},
-                  {"vy_bias_sigma_mps", s.vy_bias_sigma_mps},
-                  {"bias_correlation_time_s", s.bias_correlation_time_s},
-                  {"yaw_rate_bias_radps", s.yaw_rate_bias_radps},
-                  {"vy_bias_mps", s.vy_bias_mps},
-                  {"ax_bias_mps2", s.ax_bias_mps2},
-                  {"noise_enabled", s.noise_enabled}};
-  j["delays"] = {{"sensors_s", p.delays.sensors_s},
-                 {"sensors_unstamped_s", p.delays.sensors_unstamped_s},
-                 {"steering_s", p.delays.steering_s},
-                 {"torque_bus_s", p.delays.torque_bus_s},
-                 {"mpc_computation_s", p.delays.mpc_computation_s}};
-  j["integration"] = {{"substeps_1", p.integration.substeps_1}};
+  // the vehicle file's sim: section as in effect, and whether the run had sensor noise (--noise)
+  nlohmann::json j = core::settingsJson(sim::carParamsTable(), p).at("sim");
+  j["sensors"]["noise_enabled"] = p.sensors.noise_enabled;
   return j;
 }
 
