@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "core/statistics.hpp"
 #include "identify/block_least_squares.hpp"
@@ -19,7 +21,13 @@ enum Theta : int { kBf = 0, kCf, kDf, kBr, kCr, kDr, kCl, kIz, kNtheta };
 const char* const kNames[kNtheta] = {"tyre.front.pacejka_b_1", "tyre.front.pacejka_c_1", "tyre.front.pacejka_d_1",
                                      "tyre.rear.pacejka_b_1",  "tyre.rear.pacejka_c_1",  "tyre.rear.pacejka_d_1",
                                      "aero.lift_coeff_ns2pm2", "chassis.yaw_inertia_kgm2"};
-const char* const kUnits[kNtheta] = {"1/rad", "1", "1", "1/rad", "1", "1", "N s^2/m^2", "kg m^2"};
+
+/// A planning parameter's unit, as its settings table gives it.
+std::string unitOf(const std::string& key) {
+  for (const core::Setting<model::VehicleParams>& k : model::vehicleParamsTable())
+    if (k.key == key) return k.unit;
+  throw std::logic_error("no planning parameter " + key);
+}
 /// Parameters identified together: an axle's curve, the lift, the yaw inertia.
 const std::vector<std::vector<int>> kGroups = {{kBf, kCf, kDf}, {kBr, kCr, kDr}, {kCl}, {kIz}};
 constexpr double kStraight_rad = 0.02;
@@ -330,7 +338,7 @@ void addLateralEstimates(const LateralResult& lateral, const Eigen::VectorXd& th
   const bool lateral_ok = lateral.lm.ok();
   const Eigen::VectorXd lo = thetaLower(), hi = thetaUpper();
   for (int i = 0; i < kNtheta; ++i) {
-    ParameterEstimate e{kNames[i], kUnits[i], theta(i), 0.0, lateral_ok && !lateral.held[i], false, ""};
+    ParameterEstimate e{kNames[i], unitOf(kNames[i]), theta(i), 0.0, lateral_ok && !lateral.held[i], false, ""};
     if (e.identified) {
       e.ci95_half = lateral.ci95_half(i);
       e.at_bound = theta(i) <= lo(i) || theta(i) >= hi(i);

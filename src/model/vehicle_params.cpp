@@ -20,11 +20,11 @@ const core::SettingsTable<VehicleParams>& vehicleParamsTable() {
       {"chassis.wheel_inertia_kgm2", "kg m^2", 0.0, 1e3, [](S& s) -> auto& { return s.wheel_inertia_kgm2; }},
       {"chassis.track_width_m", "m", 0.05, 10.0, [](S& s) -> auto& { return s.track_width_m; }},
       {"chassis.cog_height_m", "m", 0.0, 10.0, [](S& s) -> auto& { return s.cog_height_m; }},
-      // the same ranges for both axles
-      {"tyre.front.pacejka_b_1", "1", 0.01, 1e3, [](S& s) -> auto& { return s.tyre_front.b_1; }},
+      // the same ranges for both axles; B multiplies the slip angle (the key's _1: per radian)
+      {"tyre.front.pacejka_b_1", "1/rad", 0.01, 1e3, [](S& s) -> auto& { return s.tyre_front.b_1; }},
       {"tyre.front.pacejka_c_1", "1", 0.01, 2.0, [](S& s) -> auto& { return s.tyre_front.c_1; }},
       {"tyre.front.pacejka_d_1", "1", 0.01, 5.0, [](S& s) -> auto& { return s.tyre_front.d_1; }},
-      {"tyre.rear.pacejka_b_1", "1", 0.01, 1e3, [](S& s) -> auto& { return s.tyre_rear.b_1; }},
+      {"tyre.rear.pacejka_b_1", "1/rad", 0.01, 1e3, [](S& s) -> auto& { return s.tyre_rear.b_1; }},
       {"tyre.rear.pacejka_c_1", "1", 0.01, 2.0, [](S& s) -> auto& { return s.tyre_rear.c_1; }},
       {"tyre.rear.pacejka_d_1", "1", 0.01, 5.0, [](S& s) -> auto& { return s.tyre_rear.d_1; }},
       {"aero.lift_coeff_ns2pm2", "N s^2/m^2", 0.0, 1e3, [](S& s) -> auto& { return s.lift_coeff_ns2pm2; }},
