@@ -52,6 +52,11 @@ struct Setting {
     bind(+ref);
   }
 
+  bool aboveLo() const { return lower == LowerBound::kExclusive; }
+  /// Whether a number lies in this key's range, and the range as text ("[lo, hi]", "(lo, hi]").
+  bool admits(double v) const { return inPhysicalRange(v, lo, hi, aboveLo()); }
+  std::string rangeText() const { return physicalRangeText(lo, hi, aboveLo()); }
+
   std::string key;   ///< dotted path in the file
   std::string unit;  ///< SI unit ("1": dimensionless); empty for flags and texts
   double lo = 0.0, hi = 0.0;
@@ -80,8 +85,7 @@ template <class S>
 void readSetting(const Setting<S>& k, const std::string& name, YamlSection& section, S& s) {
   switch (k.kind) {
     case SettingKind::kNumber:
-      k.number(s) = k.lower == LowerBound::kExclusive ? section.numberAbove(name, k.lo, k.hi)
-                                                      : section.number(name, k.lo, k.hi);
+      k.number(s) = k.aboveLo() ? section.numberAbove(name, k.lo, k.hi) : section.number(name, k.lo, k.hi);
       break;
     case SettingKind::kInteger:
       k.integer(s) = section.integer(name, static_cast<int>(k.lo), static_cast<int>(k.hi));
@@ -142,6 +146,23 @@ nlohmann::json settingsJson(const SettingsTable<S>& table, const S& values) {
     }
   }
   return out;
+}
+
+/// The row of `key` (nullptr: not a key of the table).
+template <class S>
+const Setting<S>* findSetting(const SettingsTable<S>& table, const std::string& key) {
+  const auto it = std::find_if(table.begin(), table.end(), [&key](const Setting<S>& k) { return k.key == key; });
+  return it == table.end() ? nullptr : &*it;
+}
+
+/// Marks the top-level sections the table's keys name as read elsewhere (a file that several
+/// tables share, e.g. the MPC file's three).
+template <class S>
+void skipSectionsOf(const SettingsTable<S>& table, YamlSection& root) {
+  for (const Setting<S>& k : table) {
+    const auto path = splitKey(k.key).first;
+    if (!path.empty()) root.skip(path.front());
+  }
 }
 
 /// The table's keys (dotted), in order.

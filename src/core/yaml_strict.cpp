@@ -10,6 +10,16 @@
 
 namespace codrive::core {
 
+bool inPhysicalRange(double v, double lo, double hi, bool above_lo) {
+  return (above_lo ? v > lo : v >= lo) && v <= hi;
+}
+
+std::string physicalRangeText(double lo, double hi, bool above_lo) {
+  std::ostringstream os;
+  os << (above_lo ? "(" : "[") << lo << ", " << hi << "]";
+  return os.str();
+}
+
 YAML::Node loadYamlFile(const std::string& path) {
   struct stat st {};
   if (stat(path.c_str(), &st) != 0) throw InputError(path, 0, "cannot open file (does it exist?)");
@@ -98,10 +108,9 @@ double YamlSection::read(const std::string& key, double lo, double hi, bool abov
     throw InputError(file_, at, "'" + name + "' is not a number: '" + v.as<std::string>() + "'");
   }
   if (!std::isfinite(value)) throw InputError(file_, at, "'" + name + "' must be finite");
-  if (value < lo || (above_lo && value == lo) || value > hi) {
+  if (!inPhysicalRange(value, lo, hi, above_lo)) {
     std::ostringstream os;
-    os << "'" << name << "' = " << value << " is outside the physical range " << (above_lo ? "(" : "[") << lo << ", "
-       << hi << "]";
+    os << "'" << name << "' = " << value << " is outside the physical range " << physicalRangeText(lo, hi, above_lo);
     throw InputError(file_, at, os.str());
   }
   return value;

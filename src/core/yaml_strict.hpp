@@ -8,6 +8,10 @@
 
 namespace codrive::core {
 
+/// Whether v lies in [lo, hi], or (lo, hi] when above_lo; and that range as text, "[lo, hi]".
+bool inPhysicalRange(double v, double lo, double hi, bool above_lo);
+std::string physicalRangeText(double lo, double hi, bool above_lo);
+
 /// Loads a YAML file; missing file, directory, empty file or syntax error -> InputError.
 YAML::Node loadYamlFile(const std::string& path);
 /// The same for a file's text already read (`path` names it in errors).

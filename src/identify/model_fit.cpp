@@ -24,8 +24,7 @@ const char* const kNames[kNtheta] = {"tyre.front.pacejka_b_1", "tyre.front.pacej
 
 /// A planning parameter's unit, as its settings table gives it.
 std::string unitOf(const std::string& key) {
-  for (const core::Setting<model::VehicleParams>& k : model::vehicleParamsTable())
-    if (k.key == key) return k.unit;
+  if (const auto* k = core::findSetting(model::vehicleParamsTable(), key)) return k->unit;
   throw std::logic_error("no planning parameter " + key);
 }
 /// Parameters identified together: an axle's curve, the lift, the yaw inertia.

@@ -17,20 +17,15 @@ namespace {
 /// Refuses what the vehicle file's loader would: a key that is not a planning key
 /// (model::vehicleParamsTable) or a value, as written, outside the key's range.
 void checkIdentifiedValue(const std::string& key, double value, const std::string& file) {
-  const core::SettingsTable<model::VehicleParams>& table = model::vehicleParamsTable();
-  const auto k = std::find_if(table.begin(), table.end(), [&](const auto& s) { return s.key == key; });
-  if (k == table.end())
+  const core::Setting<model::VehicleParams>* k = core::findSetting(model::vehicleParamsTable(), key);
+  if (!k)
     throw InputError(file, 0, "cannot write the identified value: '" + key +
                                   "' is not a key of the vehicle file's planning sections");
   const std::string written = yamlNumber(value);
   const double v = std::strtod(written.c_str(), nullptr);
-  const bool above_lo = k->lower == core::LowerBound::kExclusive ? v > k->lo : v >= k->lo;
-  if (!(above_lo && v <= k->hi)) {
-    std::ostringstream os;
-    os << "cannot write the identified value: '" << key << "' = " << written << " is outside the physical range "
-       << (k->lower == core::LowerBound::kExclusive ? "(" : "[") << k->lo << ", " << k->hi << "]";
-    throw InputError(file, 0, os.str());
-  }
+  if (!k->admits(v))
+    throw InputError(file, 0, "cannot write the identified value: '" + key + "' = " + written +
+                                  " is outside the physical range " + k->rangeText());
 }
 
 }  // namespace

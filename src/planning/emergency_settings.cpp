@@ -2,6 +2,8 @@
 
 #include "core/error.hpp"
 #include "core/yaml_strict.hpp"
+#include "planning/grip_observer.hpp"
+#include "planning/mpc_settings.hpp"
 
 namespace codrive::planning {
 
@@ -56,8 +58,8 @@ EmergencySettings emergencySettingsFrom(const YAML::Node& doc, const std::string
                      "tracking_mu_rad: a car off its plan and leaving the track is caught before one only off it");
   if (s.decel_mps2 > s.grip_mps2 || s.lateral_accel_mps2 > s.grip_mps2)
     throw InputError(path, e.line(), "emergency: decel_mps2 and lateral_accel_mps2 must not exceed grip_mps2");
-  for (const char* other : {"horizon", "cost", "soft_constraints", "low_speed", "solver", "grip_observer"})
-    if (root.has(other)) root.skip(other);
+  core::skipSectionsOf(mpcSettingsTable(), root);           // MPC-Curv's
+  core::skipSectionsOf(gripObserverSettingsTable(), root);  // the grip observers'
   root.finish();  // anything else at the top level is unknown
   return s;
 }

@@ -5,6 +5,8 @@
 
 #include "core/error.hpp"
 #include "core/yaml_strict.hpp"
+#include "planning/emergency_settings.hpp"
+#include "planning/mpc_settings.hpp"
 
 namespace codrive::planning {
 
@@ -52,8 +54,8 @@ GripCorrectionSettings gripObserverSettingsFrom(const YAML::Node& doc, const std
     throw InputError(path, root.section("grip_observer").lineOf("cautious_start_share_1"),
                      "grip_observer.cautious_start_share_1 below 1 / lateral.max_factor_1: a start the factor "
                      "could never hold");
-  for (const char* other : {"horizon", "cost", "soft_constraints", "low_speed", "solver", "emergency"})
-    if (root.has(other)) root.skip(other);
+  core::skipSectionsOf(mpcSettingsTable(), root);        // MPC-Curv's
+  core::skipSectionsOf(emergencySettingsTable(), root);  // the safety layer's
   root.finish();
   return s;
 }

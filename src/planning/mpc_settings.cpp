@@ -2,6 +2,8 @@
 
 #include "core/error.hpp"
 #include "core/yaml_strict.hpp"
+#include "planning/emergency_settings.hpp"
+#include "planning/grip_observer.hpp"
 #include "solver/qp/qp_settings.hpp"
 
 namespace codrive::planning {
@@ -62,8 +64,8 @@ MpcSettings mpcSettingsFrom(const YAML::Node& doc, const std::string& path) {
   if (s.low_speed.v_dynamic_mps <= s.low_speed.v_kinematic_mps)
     throw InputError(path, root.lineOf("low_speed"),
                      "low_speed.dynamic_above_mps must exceed low_speed.kinematic_below_mps");
-  root.skip("emergency");      // the safety layer's (emergencySettingsTable)
-  root.skip("grip_observer");  // the full stack's grip correction (gripObserverSettingsTable)
+  core::skipSectionsOf(emergencySettingsTable(), root);      // the safety layer's
+  core::skipSectionsOf(gripObserverSettingsTable(), root);  // the full stack's grip correction
   root.finish();
   return s;
 }

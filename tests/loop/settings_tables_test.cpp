@@ -10,19 +10,12 @@
 #include "loop/scoring.hpp"
 #include "planning/mpc_file.hpp"
 #include "planning/tro_settings.hpp"
+#include "support/settings_table_checks.hpp"
 
 namespace codrive {
 namespace {
 
 const std::string kRoot = CODRIVE_DATA_DIR;
-
-/// The file's node at a dotted key.
-YAML::Node at(const YAML::Node& doc, const std::string& key) {
-  const auto [path, name] = core::splitKey(key);
-  YAML::Node n = YAML::Clone(doc);
-  for (const std::string& part : path) n = n[part];
-  return n[name];
-}
 
 /// The echo's value at a dotted key.
 const nlohmann::json& at(const nlohmann::json& echo, const std::string& key) {
@@ -37,7 +30,7 @@ void expectEchoIsFile(const core::SettingsTable<S>& table, const S& loaded, cons
   const YAML::Node doc = core::loadYamlFile(kRoot + "/" + file);
   const nlohmann::json echo = core::settingsJson(table, loaded);
   for (const core::Setting<S>& k : table) {
-    const YAML::Node v = at(doc, k.key);
+    const YAML::Node v = testing::valueAt(doc, k.key);
     ASSERT_TRUE(v.IsDefined()) << file << ": " << k.key;
     const nlohmann::json& e = at(echo, k.key);
     switch (k.kind) {

@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/settings_table.hpp"
 #include "model/vehicle_params.hpp"
+#include "support/settings_table_checks.hpp"
 #include "support/temp_dir.hpp"
 
 namespace codrive::model {
@@ -68,35 +69,6 @@ std::string replacedLine(const std::string& text, const std::string& key, int nt
   return text.substr(0, pos) + (to.empty() ? "" : to + "\n") + text.substr(end + 1);
 }
 
-/// The value at `key`'s dotted path (const lookups: they never add a key to `node`).
-YAML::Node valueAt(const YAML::Node& node, const std::string& key) {
-  const std::size_t dot = key.find('.');
-  if (dot == std::string::npos) return node[key];
-  return valueAt(node[key.substr(0, dot)], key.substr(dot + 1));
-}
-
-int leafCount(const nlohmann::json& j) {
-  if (!j.is_object()) return 1;
-  int n = 0;
-  for (const auto& item : j.items()) n += leafCount(item.value());
-  return n;
-}
-
-const core::Setting<VehicleParams>& setting(const std::string& key) {
-  for (const core::Setting<VehicleParams>& k : vehicleParamsTable())
-    if (k.key == key) return k;
-  throw std::out_of_range(key);
-}
-
-/// The nearest number past the key's bound that reads back as itself (1e-9 past a zero bound).
-std::string justOutside(const core::Setting<VehicleParams>& k, bool above) {
-  const double bound = above ? k.hi : k.lo;
-  const double v = bound == 0.0 ? (above ? 1e-9 : -1e-9) : std::nextafter(bound, above ? HUGE_VAL : -HUGE_VAL);
-  std::ostringstream os;
-  os << std::setprecision(17) << v;
-  return os.str();
-}
-
 TEST(VehicleParams, DefaultFileLoads) {
   const VehicleParams p = loadVehicleParams(kDefault);
   EXPECT_DOUBLE_EQ(p.mass_kg, 190.0);
@@ -130,7 +102,7 @@ TEST(VehicleParams, UnsetParametersAreRejectedByKey) {
 TEST(VehicleParams, TableKeysRoundTripThroughTheBundledFile) {
   const YAML::Node file = YAML::LoadFile(kDefault);
   const nlohmann::json echo = core::settingsJson(vehicleParamsTable(), loadVehicleParams(kDefault));
-  EXPECT_EQ(leafCount(echo), static_cast<int>(vehicleParamsTable().size()));
+  EXPECT_EQ(testing::leafCount(echo), static_cast<int>(vehicleParamsTable().size()));
   for (const std::string& key : core::settingKeys(vehicleParamsTable())) {
     const auto [path, name] = core::splitKey(key);
     const nlohmann::json* at = &echo;
@@ -139,7 +111,7 @@ TEST(VehicleParams, TableKeysRoundTripThroughTheBundledFile) {
       at = &at->at(part);
     }
     ASSERT_TRUE(at->contains(name)) << key;
-    const YAML::Node value = valueAt(file, key);
+    const YAML::Node value = testing::valueAt(file, key);
     ASSERT_TRUE(value.IsScalar()) << key << " is not in the bundled file";
     EXPECT_EQ(at->at(name).get<double>(), value.as<double>()) << key;
   }
@@ -158,7 +130,8 @@ TEST(VehicleParams, ValueJustOutsideItsRangeIsRefusedByKey) {
                         Case{"limits.fm_min_n", "  fm_min_n:", 0, true},
                         Case{"limits.delta_max_rad", "  delta_max_rad:", 0, false},
                         Case{"friction_ellipse.lambda_1", "  lambda_1:", 0, true}}) {
-    const std::string value_line = c.line_key + " " + justOutside(setting(c.key), c.above);
+    const std::string value_line =
+        c.line_key + " " + testing::justOutside(testing::settingOf(vehicleParamsTable(), c.key), c.above);
     const std::string t = replacedLine(base, c.line_key, c.nth, value_line);
     expectError(writeTemp("outside.yaml", t), "'" + c.key + "' = ", lineOf(t, value_line));
     expectError(writeTemp("outside.yaml", t), "physical range");

@@ -15,6 +15,7 @@
 #include "core/settings_table.hpp"
 #include "sim/car/car_params.hpp"
 #include "support/sim_test_util.hpp"
+#include "support/settings_table_checks.hpp"
 #include "support/temp_dir.hpp"
 
 namespace codrive::sim {
@@ -71,37 +72,6 @@ Failure loadText(const std::string& text) {
   return {};
 }
 
-/// The value at `key`'s dotted path (const lookups: they never add a key to `node`).
-YAML::Node valueAt(const YAML::Node& node, const std::string& key) {
-  const std::size_t dot = key.find('.');
-  if (dot == std::string::npos) return node[key];
-  return valueAt(node[key.substr(0, dot)], key.substr(dot + 1));
-}
-
-int leafCount(const nlohmann::json& j) {
-  if (!j.is_object()) return 1;
-  int n = 0;
-  for (const auto& item : j.items()) n += leafCount(item.value());
-  return n;
-}
-
-const core::Setting<CarParams>& setting(const std::string& key) {
-  for (const core::Setting<CarParams>& k : carParamsTable())
-    if (k.key == key) return k;
-  throw std::out_of_range(key);
-}
-
-/// The nearest value past the key's bound that reads back as itself: the next whole number, the
-/// next double (1e-9 past a zero bound).
-std::string justOutside(const core::Setting<CarParams>& k, bool above) {
-  if (k.kind == core::SettingKind::kInteger) return std::to_string(static_cast<int>(above ? k.hi + 1 : k.lo - 1));
-  const double bound = above ? k.hi : k.lo;
-  const double v = bound == 0.0 ? (above ? 1e-9 : -1e-9) : std::nextafter(bound, above ? HUGE_VAL : -HUGE_VAL);
-  std::ostringstream os;
-  os << std::setprecision(17) << v;
-  return os.str();
-}
-
 TEST(CarParams, DefaultFileLoads) {
   const CarParams& p = test::defaultCar();
   EXPECT_DOUBLE_EQ(p.chassis.mass_kg, 190.0);
@@ -144,7 +114,7 @@ TEST(CarParams, DefaultFileLoads) {
 TEST(CarParams, TableKeysRoundTripThroughTheBundledFile) {
   const YAML::Node file = YAML::LoadFile(test::vehiclePath());
   const nlohmann::json echo = core::settingsJson(carParamsTable(), loadCarParams(test::vehiclePath()));
-  EXPECT_EQ(leafCount(echo), static_cast<int>(carParamsTable().size()));
+  EXPECT_EQ(testing::leafCount(echo), static_cast<int>(carParamsTable().size()));
   ASSERT_EQ(echo.size(), 1u) << "every key is under sim:";
   for (const core::Setting<CarParams>& k : carParamsTable()) {
     const auto [path, name] = core::splitKey(k.key);
@@ -155,7 +125,7 @@ TEST(CarParams, TableKeysRoundTripThroughTheBundledFile) {
     }
     ASSERT_TRUE(at->contains(name)) << k.key;
     const nlohmann::json& echoed = at->at(name);
-    const YAML::Node value = valueAt(file, k.key);
+    const YAML::Node value = testing::valueAt(file, k.key);
     ASSERT_TRUE(value.IsScalar()) << k.key << " is not in the bundled file";
     switch (k.kind) {
       case core::SettingKind::kNumber: EXPECT_EQ(echoed.get<double>(), value.as<double>()) << k.key; break;
@@ -178,7 +148,8 @@ TEST(CarParams, ValueJustOutsideItsRangeIsRefusedByKey) {
                         Case{"sim.sensors.yaw_rate_bias_radps", "yaw_rate_bias_radps: 0.0", false},
                         Case{"sim.integration.substeps_1", "substeps_1: 1", true},
                         Case{"sim.integration.substeps_1", "substeps_1: 1", false}}) {
-    const std::string to = c.from.substr(0, c.from.find(':') + 2) + justOutside(setting(c.key), c.above);
+    const std::string to = c.from.substr(0, c.from.find(':') + 2) +
+                           testing::justOutside(testing::settingOf(carParamsTable(), c.key), c.above);
     const std::string text = replaceInSim(readDefault(), c.from, to);
     const Failure f = loadText(text);
     EXPECT_EQ(f.line, lineOf(text, to)) << to;

@@ -83,8 +83,6 @@ class SqpSolver {
   /// Forgets the multipliers (a trajectory that does not continue the previous one).
   void resetDuals();
   SqpSettings& settings() { return settings_; }
-  /// The last QP the solve built (a caller may write it for reproduction: writeOcpQp).
-  const OcpQp& lastQp() const { return qp_; }
 
  private:
   void linearize(const OcpNlp& p, const std::vector<Eigen::VectorXd>& z, const Eigen::VectorXd& xt);
