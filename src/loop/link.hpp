@@ -17,10 +17,12 @@
 #include <utility>
 #include <vector>
 
+#include "loop/link_ends.hpp"
+
 namespace codrive::sim {
 
 template <class T>
-class Link {
+class Link final : public Sender<T>, public Receiver<T> {
  public:
   using LatencyOf = std::function<double(const T&)>;
 
@@ -29,12 +31,12 @@ class Link {
   Link(LatencyOf latency_of, std::size_t capacity) : latency_of_(std::move(latency_of)), ring_(capacity + 1) {}
 
   /// A message that counts as arrived before anything sent (the state before the start).
-  void prime(const T& value) {
+  void prime(const T& value) override {
     delivered_ = value;
     has_delivered_ = true;
   }
 
-  void send(double t_s, const T& value) {
+  void send(double t_s, const T& value) override {
     const double latency = latency_of_ ? latency_of_(value) : fixed_latency_s_;
     double arrives = t_s + (latency > 0.0 ? latency : 0.0);
     if (pending_ > 0 && arrives < last_arrival_s_) arrives = last_arrival_s_;  // keep the order
@@ -53,7 +55,7 @@ class Link {
   }
 
   /// The newest message arrived by t_s (nullptr when none has, nor was primed).
-  const T* receive(double t_s) {
+  const T* receive(double t_s) override {
     // 1e-9 s absorbs the rounding of accumulated time stamps
     while (pending_ > 0 && ring_[first_].arrives_s <= t_s + 1e-9) deliverFirst();
     return has_delivered_ ? &delivered_ : nullptr;
@@ -68,7 +70,7 @@ class Link {
   /// Messages sent so far (observers tell a new message by it).
   std::uint64_t sentCount() const { return sent_; }
   /// Messages delivered to a reader so far, and the send time of the last one.
-  std::uint64_t deliveredCount() const { return delivered_count_; }
+  std::uint64_t deliveredCount() const override { return delivered_count_; }
   double deliveredSentTime_s() const { return delivered_sent_s_; }
   /// The fixed latency (0 when the latency is a function of the message).
   double latency_s() const { return latency_of_ ? 0.0 : fixed_latency_s_; }

@@ -15,6 +15,7 @@
 #include "support/bundled_race.hpp"
 #include "core/error.hpp"
 #include "planning/emergency_planner.hpp"
+#include "loop/link.hpp"
 #include "loop/closed_loop.hpp"
 #include "loop/components/safety_component.hpp"
 #include "support/bundled_vehicle.hpp"

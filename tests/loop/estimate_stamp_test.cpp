@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "support/bundled_race.hpp"
+#include "loop/link.hpp"
 #include "loop/closed_loop.hpp"
 #include "loop/components/mpc_component.hpp"
 #include "support/bundled_llc.hpp"

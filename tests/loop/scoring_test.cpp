@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "loop/link.hpp"
 #include "loop/closed_loop.hpp"
 #include "loop/observers/scoring_observer.hpp"
 #include "loop/race_setup.hpp"

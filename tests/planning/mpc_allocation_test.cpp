@@ -13,6 +13,7 @@
 
 #include "planning/mpc_curv.hpp"
 #include "loop/components/mpc_component.hpp"
+#include "loop/link.hpp"
 #include "loop/race_setup.hpp"
 #include "support/bundled_race.hpp"
 

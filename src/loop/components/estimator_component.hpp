@@ -6,21 +6,22 @@
 // rest.
 #include "sim/car/estimator.hpp"
 #include "loop/executor.hpp"
-#include "loop/link.hpp"
+#include "loop/link_ends.hpp"
 
 namespace codrive::sim {
 
 class EstimatorComponent final : public Component {
  public:
   EstimatorComponent(const SensorParams& params, std::uint64_t seed, double unstamped_latency_s,
-                     Link<VehicleState>& sensors, Link<VehicleState>& estimate);
+                     Receiver<VehicleState>& sensors, Sender<VehicleState>& estimate);
   void step(double t_s) override;
 
  private:
   Estimator estimator_;
-  Link<VehicleState>& sensors_;
-  Link<VehicleState>& estimate_;
+  Receiver<VehicleState>& sensors_;
+  Sender<VehicleState>& estimate_;
   double last_sample_s_ = -1e300;
+  bool sent_any_ = false;
 };
 
 }  // namespace codrive::sim

@@ -8,7 +8,7 @@
 #include <functional>
 
 #include "loop/executor.hpp"
-#include "loop/link.hpp"
+#include "loop/link_ends.hpp"
 
 namespace codrive::sim {
 
@@ -17,7 +17,7 @@ class FaultInjector final : public Component {
  public:
   using Fault = std::function<void(double t_s, T& message)>;
   using Loss = std::function<bool(double t_s)>;
-  FaultInjector(Link<T>& in, Link<T>& out, Fault fault, Loss lost = {})
+  FaultInjector(Receiver<T>& in, Sender<T>& out, Fault fault, Loss lost = {})
       : in_(in), out_(out), fault_(std::move(fault)), lost_(std::move(lost)) {}
 
   void step(double t_s) override {
@@ -31,8 +31,8 @@ class FaultInjector final : public Component {
   }
 
  private:
-  Link<T>& in_;
-  Link<T>& out_;
+  Receiver<T>& in_;
+  Sender<T>& out_;
   Fault fault_;
   Loss lost_;
   T message_{};

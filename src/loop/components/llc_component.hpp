@@ -7,7 +7,7 @@
 
 #include "control/low_level_controller.hpp"
 #include "loop/executor.hpp"
-#include "loop/link.hpp"
+#include "loop/link_ends.hpp"
 #include "loop/messages.hpp"
 
 namespace codrive::sim {
@@ -15,11 +15,11 @@ namespace codrive::sim {
 class LlcComponent final : public Component {
  public:
   struct Links {
-    Link<TargetsMessage>& targets;
-    Link<VehicleState>& estimate;
-    Link<SteeringMessage>& steering;
-    Link<TorqueMessage>& torque_request;
-    Link<LlcReport>& report;
+    Receiver<TargetsMessage>& targets;
+    Receiver<VehicleState>& estimate;
+    Sender<SteeringMessage>& steering;
+    Sender<TorqueMessage>& torque_request;
+    Sender<LlcReport>& report;
   };
   LlcComponent(std::unique_ptr<control::LowLevelController> llc, Links links);
   void step(double t_s) override;

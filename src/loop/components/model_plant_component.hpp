@@ -7,7 +7,7 @@
 // controller sees the truth, at once) and on the truth link (observers).
 #include "model/bicycle_model.hpp"
 #include "loop/executor.hpp"
-#include "loop/link.hpp"
+#include "loop/link_ends.hpp"
 #include "loop/messages.hpp"
 
 namespace codrive::sim {
@@ -15,9 +15,9 @@ namespace codrive::sim {
 class ModelPlantComponent final : public Component {
  public:
   struct Links {
-    Link<PlanMessage>& plan;
-    Link<VehicleState>& estimate;
-    Link<PlantReport>& truth;
+    Receiver<PlanMessage>& plan;
+    Sender<VehicleState>& estimate;
+    Sender<PlantReport>& truth;
   };
   /// Places the model at rest at the pose and publishes that state as the one before the start.
   ModelPlantComponent(const model::VehicleParams& params, const model::LowSpeedBlend& low_speed, double x_m,

@@ -3,8 +3,8 @@
 namespace codrive::sim {
 
 MotorComponent::MotorComponent(const control::MotorControllerParams& params, const control::WheelGeometry& geometry,
-                               double period_s, Link<TorqueMessage>& request, Link<VehicleState>& estimate,
-                               Link<TorqueMessage>& torque_bus, Link<MotorReport>& report)
+                               double period_s, Receiver<TorqueMessage>& request, Receiver<VehicleState>& estimate,
+                               Sender<TorqueMessage>& torque_bus, Sender<MotorReport>& report)
     : motors_(params), geometry_(geometry), period_s_(period_s), request_(request), estimate_(estimate),
       bus_(torque_bus), report_(report) {}
 

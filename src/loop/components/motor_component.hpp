@@ -5,7 +5,7 @@
 #include "control/motor_controller.hpp"
 #include "control/wheel_geometry.hpp"
 #include "loop/executor.hpp"
-#include "loop/link.hpp"
+#include "loop/link_ends.hpp"
 #include "loop/messages.hpp"
 
 namespace codrive::sim {
@@ -13,8 +13,8 @@ namespace codrive::sim {
 class MotorComponent final : public Component {
  public:
   MotorComponent(const control::MotorControllerParams& params, const control::WheelGeometry& geometry,
-                 double period_s, Link<TorqueMessage>& request, Link<VehicleState>& estimate,
-                 Link<TorqueMessage>& torque_bus, Link<MotorReport>& report);
+                 double period_s, Receiver<TorqueMessage>& request, Receiver<VehicleState>& estimate,
+                 Sender<TorqueMessage>& torque_bus, Sender<MotorReport>& report);
   void step(double t_s) override;
 
  private:
@@ -22,10 +22,10 @@ class MotorComponent final : public Component {
   control::WheelGeometry geometry_;
   double period_s_;  ///< the time step of the first tick
   double last_t_s_ = 1e300;
-  Link<TorqueMessage>& request_;
-  Link<VehicleState>& estimate_;
-  Link<TorqueMessage>& bus_;
-  Link<MotorReport>& report_;
+  Receiver<TorqueMessage>& request_;
+  Receiver<VehicleState>& estimate_;
+  Sender<TorqueMessage>& bus_;
+  Sender<MotorReport>& report_;
 };
 
 }  // namespace codrive::sim

@@ -6,7 +6,7 @@ namespace X = model::X;
 
 MpcComponent::MpcComponent(const model::VehicleParams& vehicle, const planning::MpcSettings& settings,
                            const planning::Raceline& line, std::shared_ptr<const track::ReferencePath> track,
-                           Link<VehicleState>& estimate, Link<PlanMessage>& plan, const LatencyPrediction& latency,
+                           Receiver<VehicleState>& estimate, Sender<PlanMessage>& plan, const LatencyPrediction& latency,
                            const planning::GripCorrectionSettings& grip)
     : vehicle_(vehicle),
       settings_(settings),

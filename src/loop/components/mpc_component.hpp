@@ -10,7 +10,7 @@
 #include "planning/mpc_curv.hpp"
 #include "planning/mpc_start.hpp"
 #include "loop/executor.hpp"
-#include "loop/link.hpp"
+#include "loop/link_ends.hpp"
 #include "loop/messages.hpp"
 
 namespace codrive::sim {
@@ -21,7 +21,7 @@ class MpcComponent final : public Component {
  public:
   MpcComponent(const model::VehicleParams& vehicle, const planning::MpcSettings& settings,
                const planning::Raceline& line, std::shared_ptr<const track::ReferencePath> track,
-               Link<VehicleState>& estimate, Link<PlanMessage>& plan, const LatencyPrediction& latency = {},
+               Receiver<VehicleState>& estimate, Sender<PlanMessage>& plan, const LatencyPrediction& latency = {},
                const planning::GripCorrectionSettings& grip = {});
   /// The grip observers' factors in force (1: the model's grip).
   double brakingGripFactor() const { return grip_.braking(); }
@@ -34,8 +34,8 @@ class MpcComponent final : public Component {
   std::shared_ptr<const track::ReferencePath> track_;
   planning::MpcCurv mpc_;
   LatencyPrediction latency_;
-  Link<VehicleState>& estimate_;
-  Link<PlanMessage>& plan_link_;
+  Receiver<VehicleState>& estimate_;
+  Sender<PlanMessage>& plan_link_;
   PlanMessage message_;
   planning::GripObservers grip_;
   double t_last_s_ = 0.0;

@@ -6,8 +6,6 @@ PlantComponent::PlantComponent(const CarParams& params, double x_m, double y_m, 
                                Links links, Fault fault)
     : car_(params), period_s_(period_s), links_(links), fault_(std::move(fault)) {
   car_.reset(x_m, y_m, psi_rad, 0.0);
-  links_.steering.prime(SteeringMessage{});
-  links_.torque.prime(TorqueMessage{});
   links_.sensors.prime(car_.truth());
   report_.truth = car_.truth();
   report_.outputs = car_.outputs();
@@ -15,9 +13,9 @@ PlantComponent::PlantComponent(const CarParams& params, double x_m, double y_m, 
 }
 
 void PlantComponent::step(double t_s) {
-  ActuatorCommand cmd;
-  cmd.steering_rad = links_.steering.receive(t_s)->steering_rad;
-  cmd.torque_nm = links_.torque.receive(t_s)->torque_nm;
+  ActuatorCommand cmd;  // before the first command arrives: straight wheels, no torque
+  if (const SteeringMessage* steering = links_.steering.receive(t_s)) cmd.steering_rad = steering->steering_rad;
+  if (const TorqueMessage* torque = links_.torque.receive(t_s)) cmd.torque_nm = torque->torque_nm;
   if (fault_) fault_(t_s, car_, cmd);
   car_.step(cmd, period_s_);
   const double t_next = t_s + period_s_;

@@ -8,7 +8,7 @@
 
 #include "sim/car/car.hpp"
 #include "loop/executor.hpp"
-#include "loop/link.hpp"
+#include "loop/link_ends.hpp"
 #include "loop/messages.hpp"
 
 namespace codrive::sim {
@@ -16,10 +16,10 @@ namespace codrive::sim {
 class PlantComponent final : public Component {
  public:
   struct Links {
-    Link<SteeringMessage>& steering;
-    Link<TorqueMessage>& torque;
-    Link<VehicleState>& sensors;
-    Link<PlantReport>& truth;
+    Receiver<SteeringMessage>& steering;
+    Receiver<TorqueMessage>& torque;
+    Sender<VehicleState>& sensors;
+    Sender<PlantReport>& truth;
   };
   using Fault = std::function<void(double t_s, Car& car, ActuatorCommand& applied)>;
   /// Places the car at rest at the pose and publishes that state as the one before the start.

@@ -35,7 +35,7 @@
 #include "loop/components/estimate_watch.hpp"
 #include "loop/components/plan_history.hpp"
 #include "loop/executor.hpp"
-#include "loop/link.hpp"
+#include "loop/link_ends.hpp"
 #include "loop/messages.hpp"
 
 namespace codrive::sim {
@@ -48,9 +48,9 @@ struct BodyGeometry {
 class SafetyComponent final : public Component {
  public:
   struct Links {
-    Link<VehicleState>& estimate;
-    Link<PlanMessage>& plan;
-    Link<TargetsMessage>& targets;
+    Receiver<VehicleState>& estimate;
+    Receiver<PlanMessage>& plan;
+    Sender<TargetsMessage>& targets;
   };
   SafetyComponent(const model::VehicleParams& vehicle, const planning::EmergencySettings& settings,
                   std::shared_ptr<const track::ReferencePath> track, const BodyGeometry& body, Links links);
