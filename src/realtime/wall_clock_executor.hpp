@@ -1,0 +1,73 @@
+#pragma once
+// The closed loop's components on the wall clock: one thread per rate (the components of one
+// period share it and step in the order added, as on the simulated executor), each released on
+// absolute deadlines k * period after a common epoch with clock_nanosleep, so a late tick never
+// shifts the ones after it. A component gets step(t) with its release time t in seconds since the
+// epoch (its messages are stamped on that clock); observers of a rate run after its components.
+//
+// Deadline accounting per component: a tick misses when its step ends after the next release; a
+// thread that falls a whole period behind skips the releases it missed (each a miss) instead of
+// running them back to back. Lateness is the step's start after its release.
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "loop/executor.hpp"
+#include "realtime/timing_stats.hpp"
+
+namespace codrive::rt {
+
+struct ThreadSettings {
+  int fifo_priority = 0;   ///< SCHED_FIFO priority of every thread (1..99; 0: the normal scheduler)
+  std::vector<int> cpus;   ///< the threads are pinned in turn to these CPUs (empty: not pinned)
+};
+
+struct ComponentTiming {
+  std::string name;
+  double period_s = 0.0;
+  std::uint64_t ticks = 0;   ///< steps run
+  std::uint64_t misses = 0;  ///< steps that ended after the next release, and releases skipped
+  TimingSummary lateness;    ///< step start after its release
+  TimingSummary compute;     ///< step duration
+};
+
+class WallClockExecutor {
+ public:
+  explicit WallClockExecutor(ThreadSettings settings = {});
+  ~WallClockExecutor();
+  WallClockExecutor(const WallClockExecutor&) = delete;
+  WallClockExecutor& operator=(const WallClockExecutor&) = delete;
+
+  void add(sim::Component& component, double period_s, std::string name);
+  /// After every tick of the components of this period, on their thread; true ends the run.
+  void observe(sim::Observer& observer, double period_s);
+
+  /// Runs until an observer or stop() ends it, or for max_duration_s; returns the time reached.
+  double run(double max_duration_s);
+  /// Ends the run from any thread (async-signal-safe: it only stores a flag).
+  void stop() { stop_.store(true); }
+  bool stopping() const { return stop_.load(); }
+
+  std::vector<ComponentTiming> timings() const;
+  /// What the system did not grant (real-time priority, CPU affinity), one line each.
+  const std::vector<std::string>& notes() const { return notes_; }
+
+ private:
+  struct Entry;
+  struct Group;
+  void runGroup(Group& group, std::size_t index);
+  Group& groupOf(double period_s);
+
+  ThreadSettings settings_;
+  std::vector<Group*> groups_;
+  std::vector<std::string> notes_;
+  std::atomic<bool> stop_{false};
+  std::int64_t epoch_ns_ = 0;
+  double max_duration_s_ = 0.0;
+};
+
+/// CLOCK_MONOTONIC now [ns].
+std::int64_t monotonicNow_ns();
+
+}  // namespace codrive::rt
