@@ -57,7 +57,7 @@ endif()
 add_compile_definitions(CODRIVE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Layers, dependencies pointing downwards.
-foreach(layer core track model solver planning control sim loop realtime identify report study)
+foreach(layer core track model solver planning control sim loop realtime deploy identify report study)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
     add_subdirectory(src/${layer})
   endif()

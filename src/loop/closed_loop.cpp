@@ -3,8 +3,6 @@
 #include <cmath>
 #include <memory>
 
-#include "control/baseline_llc.hpp"
-#include "control/llc.hpp"
 #include "control/llc_config.hpp"
 #include "loop/components/estimator_component.hpp"
 #include "loop/components/fault_injector.hpp"
@@ -16,6 +14,7 @@
 #include "loop/components/safety_component.hpp"
 #include "loop/executor.hpp"
 #include "loop/loop_links.hpp"
+#include "loop/stack_parts.hpp"
 #include "loop/observers/run_observers.hpp"
 #include "loop/observers/safe_stop_observer.hpp"
 #include "loop/observers/scoring_observer.hpp"
@@ -27,33 +26,6 @@ namespace {
 constexpr double kPlantPeriod_s = 1e-3;  // plant, estimator and motor controller: 1 kHz
 constexpr double kLlcPeriod_s = 5e-3;    // LLC: 200 Hz
 const int kLogEveryTicks = static_cast<int>(std::lround(kLlcPeriod_s / kPlantPeriod_s));  // a row per LLC tick
-
-/// The stack's LLC. The baseline holds each first input for one MPC period and plans from the
-/// state predicted from the estimate's stamp to when the plan acts; the full LLC up-samples and
-/// shifts the targets instead.
-std::unique_ptr<control::LowLevelController> stackLlc(const StackSpec& stack, const control::LlcConfig& config,
-                                                      const control::LlcVehicle& nominal, double mpc_period_s) {
-  if (stack.baseline_llc) return std::make_unique<control::BaselineLlc>(config.baseline, nominal, mpc_period_s);
-  return std::make_unique<control::Llc>(config.full, nominal);
-}
-
-/// codrive's aids beyond the paper in the LLC, as the stack has them.
-control::LlcConfig withStackAids(control::LlcConfig config, const StackAids& aids) {
-  config.full.adaptive_shift = aids.adaptive_delay_shift;
-  config.full.yaw_schedule.enabled = aids.yaw_gain_schedule;
-  return config;
-}
-
-/// The grip correction is an aid: the paper's stacks plan with the model as it is.
-planning::GripCorrectionSettings stackGrip(const RaceSetup& race) {
-  const StackAids& aids = race.stack.aids;
-  planning::GripCorrectionSettings grip = race.grip;
-  grip.braking.enabled = grip.braking.enabled && aids.grip_observer;
-  grip.lateral.enabled = grip.lateral.enabled && aids.grip_observer;
-  grip.tyre.enabled = grip.tyre.enabled && aids.grip_observer;
-  if (aids.cautious_start) grip.lateral.start_factor_1 = grip.cautious_start_factor_1;
-  return grip;
-}
 
 /// The latencies the run had, as summary.json reports them.
 void writeDelays(RunSummary& sum, const CarParams& car, MpcDelayMode mode) {
@@ -77,12 +49,9 @@ RunSummary runOnCar(const RaceSetup& race, const CarInputs& car, const LoopOptio
   car_params.sensors.noise_enabled = opt.noise;
   const control::LlcConfig llc_config = withStackAids(car.llc, stack.aids);
   const control::LlcVehicle nominal = control::llcVehicleFrom(p);  // what the controllers know of the car
-  planning::MpcSettings mpc_settings = race.mpc;
-  mpc_settings.torque_vectoring = stack.torque_vectoring;
+  const planning::MpcSettings mpc_settings = stackMpc(race);
   const double mpc_period_s = 1.0 / mpc_settings.rate_hz;
-  LatencyPrediction latency;  // the baseline's MPC plans from the state predicted to when its plan acts
-  latency.predict = stack.baseline_llc;
-  latency.computation_s = mpc_settings.computation_delay_s;
+  const LatencyPrediction latency = stackLatency(race);
 
   // components and the links between them; the links hold every latency
   LoopLinks links(car_params.delays, mpc_mode);
@@ -142,8 +111,7 @@ RunSummary runOnCar(const RaceSetup& race, const CarInputs& car, const LoopOptio
 }
 
 RunSummary runOnModel(const RaceSetup& race, const LoopOptions& opt) {
-  planning::MpcSettings mpc_settings = race.mpc;
-  mpc_settings.torque_vectoring = race.stack.torque_vectoring;
+  const planning::MpcSettings mpc_settings = stackMpc(race);
   // no latency anywhere: the MPC's inputs act at once on its own model, which it sees exactly
   LinkDelays none;
   none.sensors_s = none.sensors_unstamped_s = none.steering_s = none.torque_bus_s = none.mpc_computation_s = 0.0;

@@ -45,6 +45,8 @@ enum class TakeOver {
   kStaleEstimate,      ///< the newest estimate's stamp is older than emergency.estimate_max_age_s
   kEstimateJump,       ///< the estimate jumped away from its own motion (a localisation jump)
   kDepartsFromPlan,    ///< the car is off its plan and its own motion leaves the track
+  kEmergencyStop,      ///< the mission's emergency stop (the rules' remote stop)
+  kMissionFinished,    ///< the mission's laps are done: the car stops on the track
 };
 inline const char* toString(TakeOver cause) {
   switch (cause) {
@@ -56,6 +58,8 @@ inline const char* toString(TakeOver cause) {
     case TakeOver::kStaleEstimate: return "stale_estimate";
     case TakeOver::kEstimateJump: return "estimate_jump";
     case TakeOver::kDepartsFromPlan: return "departs_from_plan";
+    case TakeOver::kEmergencyStop: return "emergency_stop";
+    case TakeOver::kMissionFinished: return "mission_finished";
   }
   return "?";
 }

@@ -2,6 +2,7 @@
 // What a closed-loop run reports (summary.json of the design contract) and logs (log.csv).
 #include "loop/plant_kind.hpp"
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -103,6 +104,29 @@ struct BrakingEnergy {
   double regenShare_1() const { return regen_j + friction_j > 0.0 ? regen_j / (regen_j + friction_j) : 0.0; }
 };
 
+/// A component on the wall clock (summary.json `wall_clock.components`): its deadlines.
+struct RealtimeComponent {
+  std::string name;
+  double period_s = 0.0;
+  std::uint64_t ticks = 0, misses = 0;  ///< misses: steps that ended after the next release, releases skipped
+  double lateness_p50_s = 0.0, lateness_p99_s = 0.0, lateness_max_s = 0.0;  ///< start after the release
+  double compute_p50_s = 0.0, compute_p99_s = 0.0, compute_max_s = 0.0;
+};
+/// A link between processes (summary.json `wall_clock.links`): its message's stamp to its arrival.
+struct LinkLatency {
+  std::string name;
+  std::uint64_t count = 0;
+  double p50_s = 0.0, p99_s = 0.0, max_s = 0.0;
+};
+/// A process of the stack on the wall clock (codrive drive, codrive plant serve).
+struct RealtimeRun {
+  std::string process;
+  std::vector<RealtimeComponent> components;
+  std::vector<LinkLatency> links;
+  std::vector<std::string> notes;   ///< what the system did not grant (priority, affinity)
+  std::vector<std::string> events;  ///< take-overs and failsafes, each with its time and cause
+};
+
 struct RunSummary {
   std::string stack;   ///< "full", "baseline" or "model"
   std::string track;
@@ -144,6 +168,7 @@ struct RunSummary {
   double max_abs_n_excess_m = 0.0;
   std::vector<LogRow> log;
   std::vector<MpcStepRecord> mpc_steps;
+  std::optional<RealtimeRun> wall_clock;  ///< a process on the wall clock (summary.json `wall_clock`)
   void finalise();  ///< best/mean over the flying laps (2..N), left_track
   /// The end of a run: laps and body excess from the monitor (the unfinished lap included),
   /// each lap's cones hit, off-courses and scored time (from contacts, off_courses and scoring,

@@ -4,6 +4,7 @@
 #include <sched.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -65,13 +66,22 @@ void WallClockExecutor::observe(sim::Observer& observer, double period_s) {
   groupOf(period_s).observers.push_back(&observer);
 }
 
-double WallClockExecutor::run(double max_duration_s) {
-  max_duration_s_ = max_duration_s;
-  epoch_ns_ = monotonicNow_ns() + 20000000;  // 20 ms for the threads to start and settle
+Epoch Epoch::now() {
+  timespec mono{}, real{};
+  clock_gettime(CLOCK_MONOTONIC, &mono);
+  clock_gettime(CLOCK_REALTIME, &real);
+  return {static_cast<std::int64_t>(mono.tv_sec) * 1000000000 + mono.tv_nsec,
+          static_cast<std::int64_t>(real.tv_sec) * 1000000000 + real.tv_nsec};
+}
+
+double WallClockExecutor::run(double max_duration_s, std::int64_t epoch_monotonic_ns) {
+  start_ns_ = monotonicNow_ns() + 20000000;  // 20 ms for the threads to start and settle
+  epoch_ns_ = epoch_monotonic_ns > 0 ? epoch_monotonic_ns : start_ns_;
+  end_ns_ = start_ns_ + static_cast<std::int64_t>(std::min(max_duration_s, 1e7) * 1e9);
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < groups_.size(); ++i) threads.emplace_back([this, i] { runGroup(*groups_[i], i); });
   for (std::thread& t : threads) t.join();
-  return 1e-9 * static_cast<double>(monotonicNow_ns() - epoch_ns_);
+  return 1e-9 * static_cast<double>(std::min(monotonicNow_ns(), end_ns_) - epoch_ns_);
 }
 
 void WallClockExecutor::runGroup(Group& group, std::size_t index) {
@@ -94,8 +104,9 @@ void WallClockExecutor::runGroup(Group& group, std::size_t index) {
     }
   }
   const std::int64_t period = group.period_ns;
-  const auto end_k = static_cast<std::int64_t>(std::floor(max_duration_s_ * 1e9 / static_cast<double>(period)));
-  for (std::int64_t k = 0; k <= end_k && !stop_.load(std::memory_order_relaxed);) {
+  const std::int64_t first_k = (start_ns_ - epoch_ns_ + period - 1) / period;
+  const std::int64_t end_k = (end_ns_ - epoch_ns_) / period;
+  for (std::int64_t k = first_k; k <= end_k && !stop_.load(std::memory_order_relaxed);) {
     const std::int64_t release = epoch_ns_ + k * period;
     const timespec wake = timespecOf(release);
     while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr) == EINTR) {

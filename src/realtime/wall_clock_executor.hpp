@@ -44,7 +44,9 @@ class WallClockExecutor {
   void observe(sim::Observer& observer, double period_s);
 
   /// Runs until an observer or stop() ends it, or for max_duration_s; returns the time reached.
-  double run(double max_duration_s);
+  /// The steps' times count from epoch_monotonic_ns (CLOCK_MONOTONIC; 0: the start), the first
+  /// release being the first whole period 20 ms or more from now.
+  double run(double max_duration_s, std::int64_t epoch_monotonic_ns = 0);
   /// Ends the run from any thread (async-signal-safe: it only stores a flag).
   void stop() { stop_.store(true); }
   bool stopping() const { return stop_.load(); }
@@ -63,11 +65,17 @@ class WallClockExecutor {
   std::vector<Group*> groups_;
   std::vector<std::string> notes_;
   std::atomic<bool> stop_{false};
-  std::int64_t epoch_ns_ = 0;
-  double max_duration_s_ = 0.0;
+  std::int64_t epoch_ns_ = 0, start_ns_ = 0, end_ns_ = 0;
 };
 
 /// CLOCK_MONOTONIC now [ns].
 std::int64_t monotonicNow_ns();
+
+/// One instant on both clocks: the executor's (monotonic) and the stamps' (the system clock, as
+/// ROS time), so a process's local time and its messages' stamps have one epoch.
+struct Epoch {
+  std::int64_t monotonic_ns = 0, realtime_ns = 0;
+  static Epoch now();
+};
 
 }  // namespace codrive::rt

@@ -33,6 +33,18 @@ nlohmann::json scoringJson(const sim::RunSummary& s) {
           {"off_course_events", off}};
 }
 
+nlohmann::json wallClockJson(const sim::RealtimeRun& r) {
+  nlohmann::json components = nlohmann::json::array(), links = nlohmann::json::array();
+  for (const sim::RealtimeComponent& c : r.components)
+    components.push_back({{"name", c.name}, {"period_s", c.period_s}, {"ticks", c.ticks}, {"deadline_misses", c.misses},
+                          {"lateness_s", {{"p50", c.lateness_p50_s}, {"p99", c.lateness_p99_s}, {"max", c.lateness_max_s}}},
+                          {"compute_s", {{"p50", c.compute_p50_s}, {"p99", c.compute_p99_s}, {"max", c.compute_max_s}}}});
+  for (const sim::LinkLatency& l : r.links)
+    links.push_back({{"name", l.name}, {"messages", l.count}, {"p50_s", l.p50_s}, {"p99_s", l.p99_s}, {"max_s", l.max_s}});
+  return {{"process", r.process}, {"components", components}, {"links", links}, {"notes", r.notes},
+          {"events", r.events}};
+}
+
 nlohmann::json summaryJson(const sim::RunSummary& s, const nlohmann::json& settings) {
   nlohmann::json j;
   j["stack"] = s.stack;
@@ -90,6 +102,7 @@ nlohmann::json summaryJson(const sim::RunSummary& s, const nlohmann::json& setti
                     {"friction_brake_energy_j", s.braking.friction_j},
                     {"regen_share_1", s.braking.regenShare_1()},
                     {"peak_charge_power_w", s.braking.peak_charge_power_w}};
+  if (s.wall_clock) j["wall_clock"] = wallClockJson(*s.wall_clock);
   j["settings"] = settings;
   return j;
 }

@@ -14,6 +14,8 @@ namespace codrive::report {
 /// The four-wheel car's parameters as summary.json's plant object (sections as in the vehicle
 /// file's sim: section).
 nlohmann::json carParamsJson(const sim::CarParams& params);
+/// A process on the wall clock: its components' deadlines, its links' latencies, notes, events.
+nlohmann::json wallClockJson(const sim::RealtimeRun& run);
 /// settings: what the run was made with (written as `settings`; see the command line).
 nlohmann::json summaryJson(const sim::RunSummary& run, const nlohmann::json& settings = nlohmann::json::object());
 void writeSummaryJson(const sim::RunSummary& run, const std::string& path,

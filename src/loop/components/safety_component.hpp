@@ -57,6 +57,11 @@ class SafetyComponent final : public Component {
   void step(double t_s) override;
 
   TakeOver cause() const { return cause_; }
+  /// A stop asked for from outside (the mission: its emergency stop, its laps done): taken over
+  /// at the next step with that cause, unless it has already taken over. On the step's thread.
+  void requestStop(TakeOver cause) {
+    if (cause_ == TakeOver::kNone) cause_ = cause;
+  }
   /// Largest body excess past the real edges over the first `stages` poses of a plan [m].
   double predictedExcess_m(const PlanMessage& plan, int stages) const;
   /// The same for the predicted poses of a stop, up to horizon_s after its start [m].

@@ -19,11 +19,15 @@ RunObservers::RunObservers(const RaceSetup& race, const LoopOptions& opt, const 
       log_(links, laps_.monitor(), *race.track, log_every_ticks, summary.log),
       progress_(opt.progress, [this] { return laps_.fraction(); }) {}
 
+std::vector<Observer*> RunObservers::observers() {
+  std::vector<Observer*> all{&laps_, &metrics_};
+  if (keep_log_) all.push_back(&log_);
+  all.push_back(&progress_);
+  return all;
+}
+
 void RunObservers::attachTo(Executor& executor) {
-  executor.observe(laps_);
-  executor.observe(metrics_);
-  if (keep_log_) executor.observe(log_);
-  executor.observe(progress_);
+  for (Observer* o : observers()) executor.observe(*o);
 }
 
 void RunObservers::writeTo(RunSummary& s, double t_end_s) const {

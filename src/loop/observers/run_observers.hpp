@@ -2,6 +2,7 @@
 // What every closed loop records, whatever its plant: laps and the end of the run on the world
 // (with the run's time limit), the figures, the log and progress, and the summary they make.
 #include <chrono>
+#include <vector>
 
 #include "loop/executor.hpp"
 #include "loop/loop_links.hpp"
@@ -31,6 +32,8 @@ class RunObservers {
                double base_period_s, int log_every_ticks, RunSummary& summary);
   /// Laps first: the observers added after it may read its lap monitor.
   void attachTo(Executor& executor);
+  /// The same observers in the same order, for another executor.
+  std::vector<Observer*> observers();
   const LapObserver& laps() const { return laps_; }
 
   /// The summary's common part: the race, completion, the figures, laps and timing (the
