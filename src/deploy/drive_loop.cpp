@@ -62,6 +62,7 @@ class PlannerRecord final : public sim::Observer {
       result_.take_over_t_s = t_s;
     }
     result_.mission_state = sim::toString(mission_.state());
+    result_.mission_cause = mission_.cause();
     result_.laps = mission_.laps();
     return mission_.done();
   }

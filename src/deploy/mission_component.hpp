@@ -6,6 +6,7 @@
 // It is done once the car has stood for standstill_s after a stop (finished or emergency), and
 // publishes its state on every change and once a second.
 #include <cstdint>
+#include <string>
 
 #include "loop/car_messages.hpp"
 #include "loop/components/safety_component.hpp"
@@ -29,6 +30,7 @@ class MissionComponent final : public sim::Component {
   sim::MissionState state() const { return message_.state; }
   bool done() const { return done_; }
   int laps() const { return static_cast<int>(message_.laps); }
+  const std::string& cause() const { return message_.cause; }
 
  private:
   void publish(double t_s);
