@@ -56,8 +56,30 @@ endif()
 # Project data shipped with the sources (default track, vehicle, tuning).
 add_compile_definitions(CODRIVE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+# The DDS layer (src/dds, docs/deployment.md): on where Cyclone DDS and ROS 2's msg2idl are
+# installed (Debian: cyclonedds-dev cyclonedds-tools rosidl-tools python3-catkin-pkg python3-empy;
+# scripts/install_deps.sh). Cyclone's generated types are C, so C is enabled with it. Off in the
+# fuzz build, which builds the file readers' targets only.
+find_package(CycloneDDS 0.10 CONFIG QUIET)
+find_program(CODRIVE_MSG2IDL msg2idl.py PATHS /usr/libexec/rosidl)
+set(codrive_dds_default OFF)
+if(CycloneDDS_FOUND AND CODRIVE_MSG2IDL AND NOT CODRIVE_BUILD_FUZZ)
+  set(codrive_dds_default ON)
+endif()
+option(CODRIVE_BUILD_DDS "Build the DDS layer (needs Cyclone DDS and ROS 2's rosidl tools)" ${codrive_dds_default})
+if(CODRIVE_BUILD_DDS)
+  if(NOT CycloneDDS_FOUND OR NOT CODRIVE_MSG2IDL)
+    message(FATAL_ERROR "CODRIVE_BUILD_DDS needs Cyclone DDS 0.10 and msg2idl.py (Debian: cyclonedds-dev "
+                        "cyclonedds-tools rosidl-tools python3-catkin-pkg python3-empy; scripts/install_deps.sh)")
+  endif()
+  enable_language(C)
+else()
+  message(STATUS "codrive: the DDS layer is not built (CODRIVE_BUILD_DDS=OFF; it needs Cyclone DDS and "
+                 "ROS 2's rosidl tools: scripts/install_deps.sh)")
+endif()
+
 # Layers, dependencies pointing downwards.
-foreach(layer core track model solver planning control sim loop identify report study)
+foreach(layer core track model solver planning control sim loop dds identify report study)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
     add_subdirectory(src/${layer})
   endif()

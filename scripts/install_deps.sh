@@ -7,6 +7,7 @@ packages=(cmake g++ make pkg-config coinor-libipopt-dev libopenblas0-serial libe
           libjs-chart.js             # codrive report: the plotting library inlined into each page
           chromium fonts-dejavu-core  # the report's test opens the page in headless Chromium
           strace                     # the test that a run reads each file once
+          cyclonedds-dev cyclonedds-tools rosidl-tools python3-catkin-pkg python3-empy  # src/dds: DDS, ROS 2 msg -> IDL
           pybind11-dev python3-dev python3-pytest python3-numpy)  # the Python module (python/) and its tests
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
