@@ -5,11 +5,20 @@ file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 list(APPEND cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/version.cpp)
 list(REMOVE_ITEM command_sources ${cli_sources})
+# codrive drive and codrive plant serve talk DDS: built with the DDS layer only
+set(car_process_sources car_process.cpp drive_run.cpp plant_run.cpp)
+set(car_process_commands cmd_drive.cpp cmd_plant.cpp)
+if(NOT TARGET codrive_dds)
+  list(TRANSFORM car_process_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  list(TRANSFORM car_process_commands PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  list(REMOVE_ITEM command_sources ${car_process_sources})
+  list(REMOVE_ITEM cli_sources ${car_process_commands})
+endif()
 add_library(codrive_commands STATIC ${command_sources})
 target_include_directories(codrive_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(codrive_commands PUBLIC codrive_core CLI11::CLI11)
 foreach(lib codrive_track codrive_model codrive_solver codrive_planning codrive_control codrive_sim
-            codrive_loop codrive_identify codrive_report codrive_study)
+            codrive_loop codrive_realtime codrive_dds codrive_deploy codrive_identify codrive_report codrive_study)
   if(TARGET ${lib})
     target_link_libraries(codrive_commands PUBLIC ${lib})
   endif()
@@ -20,6 +29,7 @@ target_compile_definitions(codrive_commands PRIVATE CODRIVE_CHARTJS="${CODRIVE_C
 
 add_executable(codrive ${cli_sources})
 target_link_libraries(codrive PRIVATE codrive_commands)
+target_compile_definitions(codrive PRIVATE CODRIVE_WITH_DDS=$<BOOL:$<TARGET_EXISTS:codrive_dds>>)
 
 # codrive --version: the project version, and git describe of the sources at configure time
 # (empty outside a git checkout; nothing is fetched).

@@ -20,5 +20,7 @@ void addReportCommand(CLI::App& root, Action& action);
 void addIdentifyCommand(CLI::App& root, Action& action);
 void addStudyCommand(CLI::App& root, Action& action);
 void addTracksCommand(CLI::App& root, Action& action);
+void addDriveCommand(CLI::App& root, Action& action);
+void addPlantCommand(CLI::App& root, Action& action);
 
 }  // namespace codrive::app

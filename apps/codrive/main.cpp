@@ -20,6 +20,10 @@ int main(int argc, char** argv) {
   app::addIdentifyCommand(root, action);
   app::addStudyCommand(root, action);
   app::addTracksCommand(root, action);
+#if CODRIVE_WITH_DDS
+  app::addDriveCommand(root, action);
+  app::addPlantCommand(root, action);
+#endif
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -25,10 +25,22 @@ void MissionComponent::step(double t_s) {
     if (command->command == sim::MissionCommand::kStop) safety_.requestStop(sim::TakeOver::kEmergencyStop);
   }
   // a lap: the plan's start wraps past the start line (a jump back of more than half the track)
+  // after more than half a lap of progress (a car that starts on the line may first be seen just
+  // behind it)
   const sim::PlanMessage* plan = links_.plan.receive(t_s);
   if (plan && links_.plan.deliveredCount() != plans_seen_) {
     plans_seen_ = links_.plan.deliveredCount();
-    if (have_s_ && last_s_m_ - plan->s_m > 0.5 * track_length_m_) ++message_.laps;
+    if (have_s_) {
+      const double half = 0.5 * track_length_m_;
+      double ds = plan->s_m - last_s_m_;
+      if (ds < -half) ds += track_length_m_;
+      if (ds > half) ds -= track_length_m_;
+      travelled_m_ += ds;
+      if (last_s_m_ - plan->s_m > half) {
+        if (travelled_m_ > half) ++message_.laps;
+        travelled_m_ = 0.0;
+      }
+    }
     last_s_m_ = plan->s_m;
     have_s_ = true;
   }

@@ -41,7 +41,7 @@ class MissionComponent final : public sim::Component {
   Links links_;
   sim::MissionStateMessage message_;
   std::uint64_t commands_seen_ = 0, plans_seen_ = 0;
-  double last_s_m_ = 0.0, stood_since_s_ = -1.0, last_publish_s_ = -1e9;
+  double last_s_m_ = 0.0, travelled_m_ = 0.0, stood_since_s_ = -1.0, last_publish_s_ = -1e9;
   bool have_s_ = false, done_ = false;
 };
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "deploy/car_actuators.hpp"
+#include "deploy/timing_report.hpp"
 #include "loop/components/estimator_component.hpp"
 #include "loop/components/plant_component.hpp"
 #include "loop/loop_links.hpp"
@@ -178,20 +179,17 @@ PlantLoop::~PlantLoop() = default;
 sim::Sender<sim::ActuatorsMessage>& PlantLoop::actuatorsIn() { return parts_->actuators_in; }
 void PlantLoop::stop() { parts_->executor.stop(); }
 
-std::vector<sim::RealtimeComponent> realtimeComponents(const std::vector<rt::ComponentTiming>& timings) {
-  std::vector<sim::RealtimeComponent> out;
-  for (const rt::ComponentTiming& t : timings)
-    out.push_back({t.name, t.period_s, t.ticks, t.misses, t.lateness.p50_s, t.lateness.p99_s, t.lateness.max_s,
-                   t.compute.p50_s, t.compute.p99_s, t.compute.max_s});
-  return out;
-}
-
 sim::RunSummary PlantLoop::run(std::int64_t epoch_monotonic_ns) {
   Parts& p = *parts_;
   const double t_end = p.executor.run(1e9, epoch_monotonic_ns);
   sim::RunSummary& sum = p.summary;
   sum.plant = sim::PlantKind::kCar;
   sum.plant_params = p.car;
+  sum.delays.steering_s = p.car.delays.steering_s;
+  sum.delays.torque_bus_s = p.car.delays.torque_bus_s;
+  sum.delays.sensors_s = p.car.delays.sensors_s;
+  sum.delays.sensors_unstamped_s = p.car.delays.sensors_unstamped_s;
+  sum.delays.mpc_computation_s = 0.0;  // the car's computer's own (its summary.json)
   sum.scoring = p.settings.scoring;
   p.scoring->writeTo(sum);
   p.run_observers->writeTo(sum, t_end);

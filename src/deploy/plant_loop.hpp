@@ -51,7 +51,4 @@ class PlantLoop {
   std::unique_ptr<Parts> parts_;
 };
 
-/// The wall-clock executor's timings as summary.json's.
-std::vector<sim::RealtimeComponent> realtimeComponents(const std::vector<rt::ComponentTiming>& timings);
-
 }  // namespace codrive::deploy

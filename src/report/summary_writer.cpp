@@ -91,6 +91,7 @@ nlohmann::json summaryJson(const sim::RunSummary& s, const nlohmann::json& setti
   j["max_slip_ratio_1"] = s.max_slip_ratio_1;
   j["slip_band_fraction_1"] = s.slip_band_fraction_1;
   j["max_abs_n_excess_m"] = s.max_abs_n_excess_m;
+  j["final_speed_mps"] = s.final_speed_mps;
   j["sim_time_s"] = s.sim_time_s;
   j["wall_time_s"] = s.wall_time_s;
   j["realtime_factor"] = s.realtime_factor;
@@ -102,7 +103,14 @@ nlohmann::json summaryJson(const sim::RunSummary& s, const nlohmann::json& setti
                     {"friction_brake_energy_j", s.braking.friction_j},
                     {"regen_share_1", s.braking.regenShare_1()},
                     {"peak_charge_power_w", s.braking.peak_charge_power_w}};
-  if (s.wall_clock) j["wall_clock"] = wallClockJson(*s.wall_clock);
+  if (s.wall_clock) {
+    j["wall_clock"] = wallClockJson(*s.wall_clock);
+    // a process of the car alone: the stack's figures are the car's computer's (its summary.json)
+    if (s.wall_clock->process == "plant serve")
+      for (const char* key : {"mpc", "llc", "emergency", "yaw_rate_rms_error_radps", "yaw_rate_rms_relative_1",
+                              "tro_lap_time_s", "mpc_delay_mode"})
+        j.erase(key);
+  }
   j["settings"] = settings;
   return j;
 }

@@ -150,6 +150,7 @@ struct Mission : ::testing::Test {
 TEST_F(Mission, CountsLapsAndAsksForTheStopWhenTheyAreDone) {
   const double length = track->length();
   double t = 0.0;
+  tick(t += 0.025, length - 0.1);  // seen just behind the start line first: no lap
   for (double s = 0.0; s < length; s += 5.0) tick(t += 0.025, s);
   EXPECT_EQ(mission.laps(), 0);
   tick(t += 0.025, 1.0);  // across the line

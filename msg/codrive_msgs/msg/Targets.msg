@@ -10,6 +10,8 @@ uint8 CAUSE_NO_PLAN=4              # no new plan for too long
 uint8 CAUSE_STALE_ESTIMATE=5       # the newest estimate is too old
 uint8 CAUSE_ESTIMATE_JUMP=6        # the estimate jumped away from its own motion
 uint8 CAUSE_DEPARTS_FROM_PLAN=7    # the car is off its plan and its motion leaves the track
+uint8 CAUSE_EMERGENCY_STOP=8       # the mission's emergency stop (the rules' remote stop)
+uint8 CAUSE_MISSION_FINISHED=9     # the mission's laps are done: the car stops on the track
 
 # stamp: the MPC tick the targets answer
 std_msgs/Header header
