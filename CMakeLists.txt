@@ -53,10 +53,12 @@ if(CODRIVE_BUILD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# Project data shipped with the sources (default track, vehicle, tuning).
+# Project data shipped with the sources (default track, vehicle, tuning). An installed codrive
+# reads its copy under share/codrive instead (cmake/codrive_package.cmake, docs/install.md).
 add_compile_definitions(CODRIVE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-# Layers, dependencies pointing downwards.
+# Layers, dependencies pointing downwards; each exports its library (codrive_export_library).
+include(cmake/codrive_package.cmake)
 foreach(layer core track model solver planning control sim loop identify report study)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
     add_subdirectory(src/${layer})
@@ -65,6 +67,7 @@ endforeach()
 add_subdirectory(apps/codrive)
 add_subdirectory(apps/trackgen)
 add_subdirectory(apps/settings_dict)
+codrive_install_package()
 
 if(CODRIVE_BUILD_TESTS)
   enable_testing()

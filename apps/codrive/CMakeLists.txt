@@ -20,6 +20,12 @@ target_compile_definitions(codrive_commands PRIVATE CODRIVE_CHARTJS="${CODRIVE_C
 
 add_executable(codrive ${cli_sources})
 target_link_libraries(codrive PRIVATE codrive_commands)
+install(TARGETS codrive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The installed program finds its data from where it runs (PREFIX/bin -> PREFIX/share/codrive),
+# whatever prefix it was installed to.
+file(RELATIVE_PATH data_from_bindir /${CMAKE_INSTALL_BINDIR} /${CODRIVE_INSTALL_DATADIR})
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/data_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "CODRIVE_DATA_FROM_BINDIR=\"${data_from_bindir}\"")
 
 # codrive --version: the project version, and git describe of the sources at configure time
 # (empty outside a git checkout; nothing is fetched).

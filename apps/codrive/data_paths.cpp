@@ -1,12 +1,33 @@
 #include "data_paths.hpp"
 
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 
 namespace codrive::app {
 
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The data installed with the running program (PREFIX/share/codrive for PREFIX/bin/codrive),
+/// wherever that prefix is; empty for the build tree's program and for any other program (python3
+/// with the module): those read the source tree.
+std::string installedDataDir() {
+  std::error_code error;
+  const fs::path program = fs::read_symlink("/proc/self/exe", error);
+  if (error || program.filename() != "codrive") return "";
+  const fs::path dir = (program.parent_path() / CODRIVE_DATA_FROM_BINDIR).lexically_normal();
+  return fs::is_directory(dir / "config", error) ? dir.string() : "";
+}
+
+}  // namespace
+
 std::string dataPath(const std::string& relative) {
+  static const std::string installed = installedDataDir();
   const char* env = std::getenv("CODRIVE_DATA_DIR");
-  return std::string(env ? env : CODRIVE_DATA_DIR) + "/" + relative;
+  const std::string dir = env ? env : !installed.empty() ? installed : CODRIVE_DATA_DIR;
+  return dir + "/" + relative;
 }
 std::string defaultTrackPath() { return dataPath("data/tracks/default_circuit.csv"); }
 std::string defaultVehiclePath() { return dataPath("config/vehicle.yaml"); }

@@ -7,8 +7,9 @@
 
 namespace codrive::app {
 
-/// Paths of the bundled default data (resolved relative to the source tree at build time,
-/// overridable with the CODRIVE_DATA_DIR environment variable).
+/// Paths of the bundled default data: under the directory the CODRIVE_DATA_DIR environment variable
+/// names, else the installed copy (PREFIX/share/codrive) for an installed codrive, else the source
+/// tree it was built from.
 std::string dataPath(const std::string& relative);
 std::string defaultTrackPath();
 std::string defaultVehiclePath();

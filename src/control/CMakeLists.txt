@@ -2,5 +2,5 @@
 # baseline low-level controller.
 file(GLOB control_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(codrive_control STATIC ${control_sources})
-target_include_directories(codrive_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
+codrive_export_library(codrive_control)
 target_link_libraries(codrive_control PUBLIC codrive_core codrive_model yaml-cpp Eigen3::Eigen)

@@ -102,6 +102,4 @@ MotorControllerParams withVehicle(MotorControllerParams params, const LlcVehicle
   return params;
 }
 
-std::string defaultLlcConfigPath() { return std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml"; }
-
 }  // namespace codrive::control

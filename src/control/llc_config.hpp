@@ -31,7 +31,9 @@ LlcConfig llcConfigFrom(const YAML::Node& doc, const std::string& file);
 const core::SettingsTable<LlcConfig>& llcConfigTable();
 /// The motor parameters completed with the vehicle's torque limit and wheel radius.
 MotorControllerParams withVehicle(MotorControllerParams params, const LlcVehicle& vehicle);
-/// Path of the bundled config/llc.yaml.
-std::string defaultLlcConfigPath();
+/// Path of the bundled config/llc.yaml. Inline, so that it names the data of the build that
+/// includes it: the source tree in the build tree, share/codrive of the installed package
+/// (CODRIVE_DATA_DIR of codrive::core).
+inline std::string defaultLlcConfigPath() { return std::string(CODRIVE_DATA_DIR) + "/config/llc.yaml"; }
 
 }  // namespace codrive::control

@@ -1,5 +1,6 @@
 file(GLOB planning_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_library(codrive_planning STATIC ${planning_sources})
+codrive_export_library(codrive_planning)
 target_link_libraries(codrive_planning PUBLIC codrive_model codrive_solver)
 if(TARGET codrive_track)
   target_link_libraries(codrive_planning PUBLIC codrive_track)

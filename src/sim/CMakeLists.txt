@@ -2,5 +2,5 @@
 # standard maneuvers. Deliberately independent of the planning model (src/model).
 file(GLOB sim_car_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/car/*.cpp)
 add_library(codrive_sim STATIC ${sim_car_sources})
-target_include_directories(codrive_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+codrive_export_library(codrive_sim)
 target_link_libraries(codrive_sim PUBLIC codrive_core yaml-cpp Eigen3::Eigen)
