@@ -20,10 +20,12 @@
 # scoring's two drives: real-time MPC, which the sanitizers slow
 # past its budget (the scoring's own checks stay, in its off-course test). And the traces of which
 # files a run opens (ReadOnce.*: a simulate and a six-run study under strace), which no build changes.
+# And the installed package's test (Install.*): its consumer, built without the sanitizers, cannot
+# link the instrumented libraries.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-long_closed_loop='^(FullStackOnCar|Bundled/FullStackOnAMappingRunsMap|Bundled/TroOnMappingRunMaps|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|SafetyFaults|SafetyHealthy|ReportBrowser|IdentifiedPlants)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree|^IdentifyWithEstimator\.(TripleNoise|IntervalsCover)|^Scoring\.(ACarOnItsOwnMap|AMapShifted)|^ReadOnce\.'
+long_closed_loop='^(FullStackOnCar|Bundled/FullStackOnAMappingRunsMap|Bundled/TroOnMappingRunMaps|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|SafetyFaults|SafetyHealthy|ReportBrowser|IdentifiedPlants)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree|^IdentifyWithEstimator\.(TripleNoise|IntervalsCover)|^Scoring\.(ACarOnItsOwnMap|AMapShifted)|^ReadOnce\.|^Install\.'
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${SANITIZE_CXXFLAGS:--O1}" \
   -DCODRIVE_SANITIZE=ON -DCODRIVE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"

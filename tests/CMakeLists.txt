@@ -15,7 +15,7 @@ function(codrive_add_test name)
     PROPERTIES TIMEOUT 900 ENVIRONMENT "TMPDIR=${CODRIVE_TEST_TMP_ROOT}")
 endfunction()
 
-foreach(layer core track model solver planning control sim loop identify report study apps)
+foreach(layer core track model solver planning control sim loop identify report study apps install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
