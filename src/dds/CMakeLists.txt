@@ -58,10 +58,19 @@ get_target_property(msg_generated ${msg_package}_idl INTERFACE_SOURCES)
 list(FILTER msg_generated INCLUDE REGEX "\\.c$")
 add_library(${msg_package}_c STATIC ${msg_generated})
 add_dependencies(${msg_package}_c ${msg_package}_idl_generate)
-target_include_directories(${msg_package}_c PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(${msg_package}_c PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
+                                                  $<INSTALL_INTERFACE:${CODRIVE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(${msg_package}_c PUBLIC CycloneDDS::ddsc)
 
 # codrive's headers here are "dds/NAME.hpp", beside Cyclone's <dds/NAME.h>: the suffix keeps them apart.
 file(GLOB dds_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(codrive_dds STATIC ${dds_sources})
 target_link_libraries(codrive_dds PUBLIC codrive_loop ${msg_package}_c)
+codrive_export_library(codrive_dds)
+# the generated types go along, as codrive::codrive_msgs_c, their headers beside codrive's
+set_target_properties(${msg_package}_c PROPERTIES EXPORT_NAME ${msg_package}_c)
+install(TARGETS ${msg_package}_c EXPORT codriveTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${msg_package} DESTINATION ${CODRIVE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/std_msgs ${CMAKE_CURRENT_BINARY_DIR}/builtin_interfaces
+        DESTINATION ${CODRIVE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")

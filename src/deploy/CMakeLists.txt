@@ -4,3 +4,4 @@
 file(GLOB_RECURSE deploy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(codrive_deploy STATIC ${deploy_sources})
 target_link_libraries(codrive_deploy PUBLIC codrive_realtime codrive_loop)
+codrive_export_library(codrive_deploy)
