@@ -3,8 +3,9 @@
 # benchmarks into OUT (default out/docs), then the table scripts write each page's generated
 # block in place (docs/results.md, docs/performance.md); the runs' stderr goes to OUT/stderr.log.
 # Needs a build with the benchmarks (bash scripts/build.sh -DCODRIVE_BUILD_BENCH=ON).
-#   bash scripts/docs_tables.sh [PART...]    PART: laps tro maneuver bench study (default: all)
-# On 2 cores: laps 2 min, tro and maneuver under 1 min, bench a few minutes, study 10 min
+#   bash scripts/docs_tables.sh [PART...]    PART: laps tro maneuver bench study car (default: all)
+# On 2 cores: laps 2 min, tro and maneuver under 1 min, bench a few minutes, study 10 min, car 5 min
+# (real time)
 # quiet (20 min under load). Run it on a quiet machine: the timings and, through MPC-Curv's time budget, the
 # closed-loop results depend on the load.
 set -euo pipefail
@@ -13,7 +14,7 @@ out=${OUT:-out/docs}
 codrive=${CODRIVE:-build/apps/codrive/codrive}
 bench=${BENCH_DIR:-build/bench}
 parts=("$@")
-[ ${#parts[@]} -gt 0 ] || parts=(laps tro maneuver bench study)
+[ ${#parts[@]} -gt 0 ] || parts=(laps tro maneuver bench study car)
 tracks=(default_circuit fsg2019_cones.csv fsg2023_cones.csv)
 mkdir -p "$out"
 
@@ -80,6 +81,20 @@ for part in "${parts[@]}"; do
         "$out"/study_fsg2019_cones{,_no_safety} --write docs/results.md
       python3 scripts/study_table.py --note "$note" --table effects "$out/study_corners_fsg2019_cones" --write docs/results.md
       ;;
-    *) echo "docs_tables.sh: unknown part '$part' (laps tro maneuver bench study)" >&2; exit 2 ;;
+    car)  # the stack as two processes over DDS on the wall clock beside the in-process loop, 5 laps
+      export CYCLONEDDS_URI='<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface name="lo"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><Peers><Peer address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>'
+      dirs=()
+      for t in default_circuit fsg2019_cones; do
+        d="$out/car_$t"
+        allow3 "$codrive" simulate --track "$t" --laps 5 --mpc-delay fixed --out "$d/simulate" 2>>"$out/stderr.log"
+        "$codrive" plant serve --track "$t" --laps 5 --domain 77 --out "$d/plant" 2>>"$out/stderr.log" &
+        allow3 "$codrive" drive --track "$t" --laps 5 --mpc-delay fixed --domain 77 --out "$d/drive" 2>>"$out/stderr.log"
+        wait $! || true
+        dirs+=("$d")
+      done
+      python3 scripts/car_table.py laps "${dirs[@]}" --write docs/deployment.md
+      python3 scripts/car_table.py timing "${dirs[@]}" --write docs/deployment.md
+      ;;
+    *) echo "docs_tables.sh: unknown part '$part' (laps tro maneuver bench study car)" >&2; exit 2 ;;
   esac
 done

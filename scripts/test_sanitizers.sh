@@ -21,11 +21,13 @@
 # past its budget (the scoring's own checks stay, in its off-course test). And the traces of which
 # files a run opens (ReadOnce.*: a simulate and a six-run study under strace), which no build changes.
 # And the installed package's test (Install.*): its consumer, built without the sanitizers, cannot
-# link the instrumented libraries.
+# link the instrumented libraries. And the processes over DDS (CarProcesses.*): laps in real time,
+# a minute each; their parts (the wall-clock executor, the shared link, the DDS layer, the deploy
+# components) are tested here on their own.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-long_closed_loop='^(FullStackOnCar|Bundled/FullStackOnAMappingRunsMap|Bundled/TroOnMappingRunMaps|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|SafetyFaults|SafetyHealthy|ReportBrowser|IdentifiedPlants)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree|^IdentifyWithEstimator\.(TripleNoise|IntervalsCover)|^Scoring\.(ACarOnItsOwnMap|AMapShifted)|^ReadOnce\.|^Install\.'
+long_closed_loop='^(FullStackOnCar|Bundled/FullStackOnAMappingRunsMap|Bundled/TroOnMappingRunMaps|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|SafetyFaults|SafetyHealthy|ReportBrowser|IdentifiedPlants)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree|^IdentifyWithEstimator\.(TripleNoise|IntervalsCover)|^Scoring\.(ACarOnItsOwnMap|AMapShifted)|^ReadOnce\.|^Install\.|^CarProcesses\.'
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${SANITIZE_CXXFLAGS:--O1}" \
   -DCODRIVE_SANITIZE=ON -DCODRIVE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"

@@ -7,7 +7,7 @@ list(APPEND cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOU
 list(REMOVE_ITEM command_sources ${cli_sources})
 # codrive drive and codrive plant serve talk DDS: built with the DDS layer only
 set(car_process_sources car_process.cpp drive_run.cpp plant_run.cpp)
-set(car_process_commands cmd_drive.cpp cmd_plant.cpp)
+set(car_process_commands cmd_drive.cpp cmd_plant.cpp cmd_mission.cpp)
 if(NOT TARGET codrive_dds)
   list(TRANSFORM car_process_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
   list(TRANSFORM car_process_commands PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

@@ -7,7 +7,8 @@
 namespace codrive::app {
 
 void addDriveCommand(CLI::App& root, Action& action) {
-  auto* sub = root.add_subcommand("drive", "run the stack on the wall clock against a car over DDS (the car's computer)");
+  auto* sub =
+      root.add_subcommand("drive", "run the stack on the wall clock against a car over DDS (the car's computer)");
   auto o = std::make_shared<DriveOptions>();
   addDriveOptions(sub, *o);
   sub->callback([&action, o] {

@@ -22,5 +22,6 @@ void addStudyCommand(CLI::App& root, Action& action);
 void addTracksCommand(CLI::App& root, Action& action);
 void addDriveCommand(CLI::App& root, Action& action);
 void addPlantCommand(CLI::App& root, Action& action);
+void addMissionCommand(CLI::App& root, Action& action);
 
 }  // namespace codrive::app

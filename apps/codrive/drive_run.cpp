@@ -22,9 +22,12 @@ namespace {
 deploy::DriveRoles rolesOf(const std::string& roles) {
   deploy::DriveRoles r{false, false};
   for (const std::string& role : CLI::detail::split(roles, ',')) {
-    if (role == "planner") r.planner = true;
-    else if (role == "controller") r.controller = true;
-    else throw InputError("--run", 0, "unknown role '" + role + "' (planner, controller)");
+    if (role == "planner")
+      r.planner = true;
+    else if (role == "controller")
+      r.controller = true;
+    else
+      throw InputError("--run", 0, "unknown role '" + role + "' (planner, controller)");
   }
   return r;
 }
@@ -45,7 +48,10 @@ struct DriveTransport {
 
 nlohmann::json mpcJson(const deploy::DriveResult& r) {
   const sim::TimingStats t = sim::TimingStats::of(r.mpc_solve_s);
-  return {{"solves", t.count}, {"median_ms", t.median_ms}, {"p99_ms", t.p99_ms}, {"max_ms", t.max_ms},
+  return {{"solves", t.count},
+          {"median_ms", t.median_ms},
+          {"p99_ms", t.p99_ms},
+          {"max_ms", t.max_ms},
           {"failures", r.mpc_failures}};
 }
 
@@ -60,10 +66,10 @@ void addDriveOptions(CLI::App* sub, DriveOptions& o) {
                   "or both")
       ->capture_default_str();
   sub->add_option("--profile", o.profile, "the car's actuators: wheel_torques, axle_torques (ADS-DV) or ackermann")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, sim::ActuatorProfile>{
-          {"wheel_torques", sim::ActuatorProfile::kWheelTorques},
-          {"axle_torques", sim::ActuatorProfile::kAxleTorques},
-          {"ackermann", sim::ActuatorProfile::kAckermann}}))
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, sim::ActuatorProfile>{{"wheel_torques", sim::ActuatorProfile::kWheelTorques},
+                                                      {"axle_torques", sim::ActuatorProfile::kAxleTorques},
+                                                      {"ackermann", sim::ActuatorProfile::kAckermann}}))
       ->default_str("wheel_torques");
   sub->add_option("--go", o.go, "auto (as soon as the car's estimate arrives) or topic (the mission topic's go)")
       ->check(CLI::IsMember({"auto", "topic"}))
@@ -110,7 +116,10 @@ nlohmann::json drive(const DriveOptions& o) {
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.wait_s);
   while ((state.receivedCount() == 0 || !go) && std::chrono::steady_clock::now() < give_up)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  nlohmann::json j = {{"process", "drive"}, {"stack", race.stack.name}, {"track", race.track_name}, {"roles", o.roles},
+  nlohmann::json j = {{"process", "drive"},
+                      {"stack", race.stack.name},
+                      {"track", race.track_name},
+                      {"roles", o.roles},
                       {"profile", sim::toString(o.profile)}};
   deploy::DriveResult result;
   if (state.receivedCount() > 0 && go) {
@@ -129,8 +138,8 @@ nlohmann::json drive(const DriveOptions& o) {
   wall.links.push_back(linkLatencyOf(state.topicName(), state.latency()));
   if (targets) wall.links.push_back(linkLatencyOf(targets->topicName(), targets->latency()));
   if (result.take_over_t_s >= 0.0)
-    wall.events.push_back("t = " + std::to_string(result.take_over_t_s) + " s: safety layer took over: " +
-                          result.take_over);
+    wall.events.push_back("t = " + std::to_string(result.take_over_t_s) +
+                          " s: safety layer took over: " + result.take_over);
   j["mission"] = {{"state", result.mission_state}, {"cause", result.mission_cause}, {"laps", result.laps}};
   j["take_over"] = {{"cause", result.take_over}, {"t_s", result.take_over_t_s}};
   j["mpc"] = mpcJson(result);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
 #if CODRIVE_WITH_DDS
   app::addDriveCommand(root, action);
   app::addPlantCommand(root, action);
+  app::addMissionCommand(root, action);
 #endif
   try {
     root.parse(argc, argv);

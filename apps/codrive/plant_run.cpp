@@ -63,7 +63,9 @@ sim::RunSummary servePlant(const PlantServeOptions& o) {
   summary.wall_clock->links.push_back(linkLatencyOf(actuators.topicName(), actuators.latency()));
   report::ensureDirectory(o.out);
   report::writeSummaryJson(summary, o.out + "/summary.json",
-                           {{"process", "plant serve"}, {"laps", o.run.laps}, {"seed", o.run.seed},
+                           {{"process", "plant serve"},
+                            {"laps", o.run.laps},
+                            {"seed", o.run.seed},
                             {"command_timeout_s", o.command_timeout_s}});
   report::writeLogCsv(summary, o.out + "/log.csv");
   return summary;

@@ -39,6 +39,11 @@ class DdsSender final : public sim::Sender<T> {
   std::uint64_t writtenCount() const { return written_; }
   std::uint64_t failedCount() const { return failed_; }
   const std::string& topicName() const { return topic_name_; }
+  /// Waits until every matched reader has acknowledged what was written (a reliable writer),
+  /// at most timeout_s; false when some had not.
+  bool waitForAcks(double timeout_s) const {
+    return dds_wait_for_acks(writer_.get(), static_cast<dds_duration_t>(timeout_s * 1e9)) == DDS_RETCODE_OK;
+  }
   /// Readers this sender's writer has matched (0 before discovery has found one).
   int matchedReaders() const {
     dds_publication_matched_status_t status{};

@@ -21,7 +21,8 @@ static_assert(codrive_msgs_msg_dds__Targets_Constants_CAUSE_STALE_ESTIMATE ==
 static_assert(codrive_msgs_msg_dds__Targets_Constants_CAUSE_ESTIMATE_JUMP == static_cast<int>(TakeOver::kEstimateJump));
 static_assert(codrive_msgs_msg_dds__Targets_Constants_CAUSE_DEPARTS_FROM_PLAN ==
               static_cast<int>(TakeOver::kDepartsFromPlan));
-static_assert(codrive_msgs_msg_dds__Targets_Constants_CAUSE_EMERGENCY_STOP == static_cast<int>(TakeOver::kEmergencyStop));
+static_assert(codrive_msgs_msg_dds__Targets_Constants_CAUSE_EMERGENCY_STOP ==
+              static_cast<int>(TakeOver::kEmergencyStop));
 static_assert(codrive_msgs_msg_dds__Targets_Constants_CAUSE_MISSION_FINISHED ==
               static_cast<int>(TakeOver::kMissionFinished));
 constexpr int kLastTakeOver = codrive_msgs_msg_dds__Targets_Constants_CAUSE_MISSION_FINISHED;

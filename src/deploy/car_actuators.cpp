@@ -18,7 +18,8 @@ CarActuators::CarActuators(const sim::CarParams& car, double timeout_s, Links li
 
 WheelArray CarActuators::wheelTorques(const sim::ActuatorsMessage& m, double vx_mps) const {
   switch (m.profile) {
-    case sim::ActuatorProfile::kWheelTorques: return m.wheel_torque_nm;
+    case sim::ActuatorProfile::kWheelTorques:
+      return m.wheel_torque_nm;
     case sim::ActuatorProfile::kAxleTorques: {
       const double front = 0.5 * m.axle_torque_nm[0], rear = 0.5 * m.axle_torque_nm[1];
       return {front, front, rear, rear};

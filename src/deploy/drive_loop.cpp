@@ -114,7 +114,8 @@ DriveLoop::DriveLoop(const sim::RaceSetup& race, const control::LlcConfig& llc_f
   Parts& p = *parts_;
   const DriveRoles roles = settings.roles;
   if (!roles.planner && !roles.controller) throw std::invalid_argument("DriveLoop: neither planner nor controller");
-  if (roles.controller && !out.actuators) throw std::invalid_argument("DriveLoop: a controller needs an actuator output");
+  if (roles.controller && !out.actuators)
+    throw std::invalid_argument("DriveLoop: a controller needs an actuator output");
   if (roles.planner && !roles.controller && !out.targets)
     throw std::invalid_argument("DriveLoop: a planner alone needs a targets output");
   const model::VehicleParams& vehicle = race.vehicle;
@@ -133,7 +134,8 @@ DriveLoop::DriveLoop(const sim::RaceSetup& race, const control::LlcConfig& llc_f
         settings.laps, race.track->length(), *p.safety,
         MissionComponent::Links{p.mission.addReader(), p.plan.addReader(), p.estimate.addReader(),
                                 out.mission_state ? *out.mission_state : p.no_mission_state});
-    p.record = std::make_unique<drive_parts::PlannerRecord>(p.plan.addReader(), *p.safety, *p.mission_component, p.result);
+    p.record =
+        std::make_unique<drive_parts::PlannerRecord>(p.plan.addReader(), *p.safety, *p.mission_component, p.result);
     p.executor.add(*p.mpc, mpc_period_s, "mpc");
     p.executor.add(*p.mission_component, mpc_period_s, "mission");
     p.executor.add(*p.safety, mpc_period_s, "safety");
@@ -142,16 +144,16 @@ DriveLoop::DriveLoop(const sim::RaceSetup& race, const control::LlcConfig& llc_f
   if (roles.controller) {
     const control::LlcConfig llc_config = sim::withStackAids(llc_file, race.stack.aids);
     const control::LlcVehicle nominal = control::llcVehicleFrom(vehicle);
-    p.llc = std::make_unique<sim::LlcComponent>(
-        sim::stackLlc(race.stack, llc_config, nominal, mpc_period_s),
-        sim::LlcComponent::Links{p.targets->addReader(), p.estimate.addReader(), p.steering, p.torque_request,
-                                 p.llc_report});
-    p.motors = std::make_unique<sim::MotorComponent>(control::withVehicle(llc_config.motor, nominal), nominal.geometry(),
-                                                     kMotorPeriod_s, p.torque_request.addReader(),
+    p.llc = std::make_unique<sim::LlcComponent>(sim::stackLlc(race.stack, llc_config, nominal, mpc_period_s),
+                                                sim::LlcComponent::Links{p.targets->addReader(), p.estimate.addReader(),
+                                                                         p.steering, p.torque_request, p.llc_report});
+    p.motors = std::make_unique<sim::MotorComponent>(control::withVehicle(llc_config.motor, nominal),
+                                                     nominal.geometry(), kMotorPeriod_s, p.torque_request.addReader(),
                                                      p.estimate.addReader(), p.torque_bus, p.motor_report);
-    p.actuators = std::make_unique<ActuatorOutput>(
-        settings.profile, llc_config.full.sampler.delay_shift_s,
-        ActuatorOutput::Links{p.steering.addReader(), p.torque_bus.addReader(), p.targets->addReader(), *out.actuators});
+    p.actuators =
+        std::make_unique<ActuatorOutput>(settings.profile, llc_config.full.sampler.delay_shift_s,
+                                         ActuatorOutput::Links{p.steering.addReader(), p.torque_bus.addReader(),
+                                                               p.targets->addReader(), *out.actuators});
     p.executor.add(*p.llc, kLlcPeriod_s, "llc");
     p.executor.add(*p.motors, kMotorPeriod_s, "motor_controller");
     p.executor.add(*p.actuators, kMotorPeriod_s, "actuator_output");

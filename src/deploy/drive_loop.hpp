@@ -38,8 +38,8 @@ struct DriveSettings {
 
 /// The ends that leave the process (null where this process's roles send nothing there).
 struct DriveOutputs {
-  sim::Sender<sim::ActuatorsMessage>* actuators = nullptr;        ///< controller -> car
-  sim::Sender<sim::TargetsMessage>* targets = nullptr;            ///< planner -> a controller elsewhere
+  sim::Sender<sim::ActuatorsMessage>* actuators = nullptr;         ///< controller -> car
+  sim::Sender<sim::TargetsMessage>* targets = nullptr;             ///< planner -> a controller elsewhere
   sim::Sender<sim::MissionStateMessage>* mission_state = nullptr;  ///< planner -> everyone
 };
 

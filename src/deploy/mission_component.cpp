@@ -54,8 +54,10 @@ void MissionComponent::step(double t_s) {
     message_.cause = sim::toString(cause);
     const VehicleState* est = links_.estimate.receive(t_s);
     const bool stands = est && std::abs(est->vx_mps) < kStandstill_mps;
-    if (!stands) stood_since_s_ = -1.0;
-    else if (stood_since_s_ < 0.0) stood_since_s_ = t_s;
+    if (!stands)
+      stood_since_s_ = -1.0;
+    else if (stood_since_s_ < 0.0)
+      stood_since_s_ = t_s;
     const bool gone = !est || t_s - est->t_s > kCarGoneAfter_s;
     done_ = gone || (stood_since_s_ >= 0.0 && t_s - stood_since_s_ >= kStandstillFor_s);
   }

@@ -79,8 +79,10 @@ class PlantEnd final : public sim::Observer {
     if (!run_.laps().completed() && !actuators_.failsafe()) return false;
     const sim::PlantReport* r = truth_.lastSent();
     const bool stands = r && std::hypot(r->truth.vx_mps, r->truth.vy_mps) < kPlantStandstill_mps;
-    if (!stands) standing_since_s_ = -1.0;
-    else if (standing_since_s_ < 0.0) standing_since_s_ = t_s;
+    if (!stands)
+      standing_since_s_ = -1.0;
+    else if (standing_since_s_ < 0.0)
+      standing_since_s_ = t_s;
     return standing_since_s_ >= 0.0 && t_s - standing_since_s_ >= kPlantStandFor_s;
   }
 
@@ -110,9 +112,11 @@ struct PlantLoop::Parts {
         links(car.delays, sim::MpcDelayMode::kFixed),
         steering(car.delays.steering_s, capacityFor(car.delays.steering_s)),
         commands(car.delays.torque_bus_s, capacityFor(car.delays.torque_bus_s)),
-        estimate([settings](const VehicleState& x) {
-          return x.t_s >= settings.estimate_delay_from_s ? settings.estimate_delay_s : 0.0;
-        }, capacityFor(settings.estimate_delay_s)),
+        estimate(
+            [settings](const VehicleState& x) {
+              return x.t_s >= settings.estimate_delay_from_s ? settings.estimate_delay_s : 0.0;
+            },
+            capacityFor(settings.estimate_delay_s)),
         torque(0.0, 2),
         actuators_in(steering, commands) {}
 
@@ -144,26 +148,25 @@ PlantLoop::PlantLoop(const sim::RaceSetup& referee, const sim::CarParams& car_in
   p.car.sensors.noise_enabled = settings.noise;
   const track::ReferencePath& world = *referee.world.track;
   const Eigen::Vector2d p0 = world.position(0.0);
-  p.estimator = std::make_unique<sim::EstimatorComponent>(p.car.sensors, settings.seed,
-                                                          p.car.delays.sensors_unstamped_s, p.links.sensors, p.estimate);
+  p.estimator = std::make_unique<sim::EstimatorComponent>(
+      p.car.sensors, settings.seed, p.car.delays.sensors_unstamped_s, p.links.sensors, p.estimate);
   p.estimate_out = std::make_unique<plant_parts::EstimateOut>(p.estimate, estimate_out, p.links.estimate);
   p.car_actuators = std::make_unique<CarActuators>(
       p.car, settings.command_timeout_s, CarActuators::Links{p.commands.addReader(), p.links.sensors, p.torque});
-  p.plant = std::make_unique<sim::PlantComponent>(p.car, p0.x(), p0.y(), world.heading(0.0), kPlantPeriod_s,
-                                                  sim::PlantComponent::Links{p.steering.addReader(), p.torque,
-                                                                             p.links.sensors, p.links.truth});
+  p.plant = std::make_unique<sim::PlantComponent>(
+      p.car, p0.x(), p0.y(), world.heading(0.0), kPlantPeriod_s,
+      sim::PlantComponent::Links{p.steering.addReader(), p.torque, p.links.sensors, p.links.truth});
   sim::LoopOptions lo;
   lo.laps = settings.laps;
   lo.noise = settings.noise;
   lo.seed = settings.seed;
   lo.max_time_s = settings.max_time_s;
   lo.scoring = settings.scoring;
-  p.run_observers =
-      std::make_unique<sim::RunObservers>(referee, lo, p.links, sim::SlipBand{}, kPlantPeriod_s, kLogEveryTicks, p.summary);
-  p.scoring = std::make_unique<sim::ScoringObserver>(referee.world,
-                                                     track::BodyFootprint{referee.vehicle.corner_length_m,
-                                                                       referee.vehicle.corner_width_m},
-                                                     p.car.chassis, p.run_observers->laps().monitor(), p.links.truth);
+  p.run_observers = std::make_unique<sim::RunObservers>(referee, lo, p.links, sim::SlipBand{}, kPlantPeriod_s,
+                                                        kLogEveryTicks, p.summary);
+  p.scoring = std::make_unique<sim::ScoringObserver>(
+      referee.world, track::BodyFootprint{referee.vehicle.corner_length_m, referee.vehicle.corner_width_m},
+      p.car.chassis, p.run_observers->laps().monitor(), p.links.truth);
   std::vector<sim::Observer*> observers = p.run_observers->observers();
   observers.push_back(p.scoring.get());
   p.end = std::make_unique<plant_parts::PlantEnd>(observers, *p.run_observers, *p.car_actuators, p.links.truth);

@@ -17,7 +17,8 @@ struct WallClockExecutor::Entry {
   sim::Component* component;
   std::string name;
   std::uint64_t ticks = 0, misses = 0;
-  TimingStats lateness, compute;
+  /// 1 us bins up to 100 ms
+  core::DurationHistogram lateness{1e-6, 100000}, compute{1e-6, 100000};
 };
 
 struct WallClockExecutor::Group {
@@ -28,7 +29,9 @@ struct WallClockExecutor::Group {
 
 namespace {
 
-timespec timespecOf(std::int64_t ns) { return timespec{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)}; }
+timespec timespecOf(std::int64_t ns) {
+  return timespec{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
+}
 
 std::mutex notes_mutex;
 

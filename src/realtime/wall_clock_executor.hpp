@@ -13,23 +13,23 @@
 #include <string>
 #include <vector>
 
+#include "core/duration_histogram.hpp"
 #include "loop/executor.hpp"
-#include "realtime/timing_stats.hpp"
 
 namespace codrive::rt {
 
 struct ThreadSettings {
-  int fifo_priority = 0;   ///< SCHED_FIFO priority of every thread (1..99; 0: the normal scheduler)
-  std::vector<int> cpus;   ///< the threads are pinned in turn to these CPUs (empty: not pinned)
+  int fifo_priority = 0;  ///< SCHED_FIFO priority of every thread (1..99; 0: the normal scheduler)
+  std::vector<int> cpus;  ///< the threads are pinned in turn to these CPUs (empty: not pinned)
 };
 
 struct ComponentTiming {
   std::string name;
   double period_s = 0.0;
-  std::uint64_t ticks = 0;   ///< steps run
-  std::uint64_t misses = 0;  ///< steps that ended after the next release, and releases skipped
-  TimingSummary lateness;    ///< step start after its release
-  TimingSummary compute;     ///< step duration
+  std::uint64_t ticks = 0;         ///< steps run
+  std::uint64_t misses = 0;        ///< steps that ended after the next release, and releases skipped
+  core::DurationSummary lateness;  ///< step start after its release
+  core::DurationSummary compute;   ///< step duration
 };
 
 class WallClockExecutor {

@@ -34,13 +34,20 @@ nlohmann::json scoringJson(const sim::RunSummary& s) {
 }
 
 nlohmann::json wallClockJson(const sim::RealtimeRun& r) {
+  const auto quantiles = [](double p50, double p99, double max) {
+    return nlohmann::json{{"p50", p50}, {"p99", p99}, {"max", max}};
+  };
   nlohmann::json components = nlohmann::json::array(), links = nlohmann::json::array();
   for (const sim::RealtimeComponent& c : r.components)
-    components.push_back({{"name", c.name}, {"period_s", c.period_s}, {"ticks", c.ticks}, {"deadline_misses", c.misses},
-                          {"lateness_s", {{"p50", c.lateness_p50_s}, {"p99", c.lateness_p99_s}, {"max", c.lateness_max_s}}},
-                          {"compute_s", {{"p50", c.compute_p50_s}, {"p99", c.compute_p99_s}, {"max", c.compute_max_s}}}});
+    components.push_back({{"name", c.name},
+                          {"period_s", c.period_s},
+                          {"ticks", c.ticks},
+                          {"deadline_misses", c.misses},
+                          {"lateness_s", quantiles(c.lateness_p50_s, c.lateness_p99_s, c.lateness_max_s)},
+                          {"compute_s", quantiles(c.compute_p50_s, c.compute_p99_s, c.compute_max_s)}});
   for (const sim::LinkLatency& l : r.links)
-    links.push_back({{"name", l.name}, {"messages", l.count}, {"p50_s", l.p50_s}, {"p99_s", l.p99_s}, {"max_s", l.max_s}});
+    links.push_back(
+        {{"name", l.name}, {"messages", l.count}, {"p50_s", l.p50_s}, {"p99_s", l.p99_s}, {"max_s", l.max_s}});
   return {{"process", r.process}, {"components", components}, {"links", links}, {"notes", r.notes},
           {"events", r.events}};
 }

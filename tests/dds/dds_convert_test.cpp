@@ -135,7 +135,7 @@ TEST(DdsConvert, TargetsOfUnequalLengthsOrAnUnknownCauseAreRefused) {
   sample.fm_n._length = 3;
   EXPECT_FALSE(DdsType<sim::TargetsMessage>::fromDds(sample, kConvertClock, out));
   sample.fm_n._length = 4;
-  sample.cause = 8;
+  sample.cause = codrive_msgs_msg_dds__Targets_Constants_CAUSE_MISSION_FINISHED + 1;  // beyond the last
   EXPECT_FALSE(DdsType<sim::TargetsMessage>::fromDds(sample, kConvertClock, out));
   sample.cause = 0;
   sample.header.stamp.nanosec = 1000000000u;

@@ -5,6 +5,7 @@
 #   split     plant + planner + controller as three processes: the laps on track
 #   sigkill   drive killed mid-lap: the car's failsafe brakes it to a stop
 #   stale     the estimate 100 ms late from mid-lap: drive takes over and stops the car on track
+#   estop     drive waits for the go on the mission topic; the emergency stop mid-lap stops the car
 # usage: car_processes_test.sh CODRIVE CASE [TRACK]
 set -euo pipefail
 codrive=$1
@@ -99,6 +100,22 @@ case $case_name in
       's["take_over"]["t_s"] > 5'
     check plant_run/summary.json 'not s["completed"]' 'not s["left_track"]' 's["max_abs_n_excess_m"] == 0' \
       's["final_speed_mps"] < 0.1'
+    ;;
+  estop)
+    plant --laps 3 --out plant_run &
+    plant_pid=$!
+    drive drive_run --laps 3 --go topic &
+    drive_pid=$!
+    for _ in $(seq 1 600); do grep -q "drive ready" drive_run.txt 2>/dev/null && break; sleep 0.1; done
+    "$codrive" mission go "${dds[@]}"
+    sleep 10
+    "$codrive" mission stop "${dds[@]}"
+    wait $drive_pid || true
+    wait $plant_pid || true
+    show plant.txt drive_run.txt
+    check drive_run/summary.json 's["mission"]["state"] == "emergency"' 's["take_over"]["cause"] == "emergency_stop"' \
+      's["take_over"]["t_s"] > 9'
+    check plant_run/summary.json 'not s["completed"]' 'not s["left_track"]' 's["final_speed_mps"] < 0.1'
     ;;
   *)
     echo "unknown case $case_name" >&2

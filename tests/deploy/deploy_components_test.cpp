@@ -124,12 +124,12 @@ struct Mission : ::testing::Test {
   sim::Link<sim::MissionCommandMessage> commands{0.0, 4};
   sim::Link<sim::MissionStateMessage> state{0.0, 16};
   const std::string mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
-  sim::SafetyComponent safety{codrive::testing::bundledVehicle(),
-                              planning::loadEmergencySettings(mpc_file,
-                                                              planning::loadMpcSettings(mpc_file).reinit_after_failures),
-                              track,
-                              {1.0, 0.7},
-                              {estimate, plan, targets}};
+  sim::SafetyComponent safety{
+      codrive::testing::bundledVehicle(),
+      planning::loadEmergencySettings(mpc_file, planning::loadMpcSettings(mpc_file).reinit_after_failures),
+      track,
+      {1.0, 0.7},
+      {estimate, plan, targets}};
   MissionComponent mission{2, track->length(), safety, {commands, mission_plan, mission_estimate, state}};
 
   /// One tick at t_s with the plan starting at s_m and the car at speed vx_mps.

@@ -45,8 +45,9 @@ TEST(SharedLink, ReadersOnOtherThreadsNeverSeeATornMessage) {
     }
   };
   std::thread t1(read, std::ref(r1)), t2(read, std::ref(r2));
+  // send until both readers have read a good many (their threads may start late on a loaded machine)
   Block m;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 20000000 && seen.load() < 20000; ++i) {
     m.values.fill(static_cast<double>(i));
     link.send(1e-6 * i, m);
   }
@@ -54,7 +55,7 @@ TEST(SharedLink, ReadersOnOtherThreadsNeverSeeATornMessage) {
   t1.join();
   t2.join();
   EXPECT_EQ(torn.load(), 0);
-  EXPECT_GT(seen.load(), 0);
+  EXPECT_GE(seen.load(), 20000);
 }
 
 }  // namespace

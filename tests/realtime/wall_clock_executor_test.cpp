@@ -54,7 +54,7 @@ TEST(WallClockExecutor, CountsAStepThatOverrunsItsPeriodAsAMissAndSkipsAhead) {
   executor.add(slow_step, 1e-3, "overrun");
   executor.run(0.1);
   const ComponentTiming timing = executor.timings().at(0);
-  EXPECT_LT(timing.ticks, 50u);           // not run back to back to catch up
+  EXPECT_LT(timing.ticks, 50u);            // not run back to back to catch up
   EXPECT_GT(timing.misses, timing.ticks);  // every tick late, and the skipped releases
   EXPECT_GE(timing.compute.p50_s, 3e-3);
 }
