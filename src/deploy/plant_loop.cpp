@@ -170,10 +170,10 @@ PlantLoop::PlantLoop(const sim::RaceSetup& referee, const sim::CarParams& car_in
   std::vector<sim::Observer*> observers = p.run_observers->observers();
   observers.push_back(p.scoring.get());
   p.end = std::make_unique<plant_parts::PlantEnd>(observers, *p.run_observers, *p.car_actuators, p.links.truth);
-  p.executor.add(*p.estimator, kPlantPeriod_s, "estimator");
-  p.executor.add(*p.estimate_out, kPlantPeriod_s, "estimate_out");
-  p.executor.add(*p.car_actuators, kPlantPeriod_s, "car_actuators");
-  p.executor.add(*p.plant, kPlantPeriod_s, "plant");
+  p.executor.add(*p.estimator, kPlantPeriod_s, "estimator", rt::Overrun::kCatchUp);
+  p.executor.add(*p.estimate_out, kPlantPeriod_s, "estimate_out", rt::Overrun::kCatchUp);
+  p.executor.add(*p.car_actuators, kPlantPeriod_s, "car_actuators", rt::Overrun::kCatchUp);
+  p.executor.add(*p.plant, kPlantPeriod_s, "plant", rt::Overrun::kCatchUp);
   p.executor.observe(*p.end, kPlantPeriod_s);
 }
 

@@ -23,6 +23,7 @@ struct WallClockExecutor::Entry {
 
 struct WallClockExecutor::Group {
   std::int64_t period_ns = 0;
+  Overrun overrun = Overrun::kSkip;
   std::vector<Entry> entries;
   std::vector<sim::Observer*> observers;
 };
@@ -54,15 +55,17 @@ WallClockExecutor::Group& WallClockExecutor::groupOf(double period_s) {
   const auto period_ns = static_cast<std::int64_t>(std::llround(period_s * 1e9));
   for (Group* g : groups_)
     if (g->period_ns == period_ns) return *g;
-  groups_.push_back(new Group{period_ns, {}, {}});
+  groups_.push_back(new Group{period_ns, Overrun::kSkip, {}, {}});
   return *groups_.back();
 }
 
-void WallClockExecutor::add(sim::Component& component, double period_s, std::string name) {
+void WallClockExecutor::add(sim::Component& component, double period_s, std::string name, Overrun overrun) {
   Entry entry;
   entry.component = &component;
   entry.name = std::move(name);
-  groupOf(period_s).entries.push_back(std::move(entry));
+  Group& group = groupOf(period_s);
+  group.entries.push_back(std::move(entry));
+  if (overrun == Overrun::kCatchUp) group.overrun = Overrun::kCatchUp;
 }
 
 void WallClockExecutor::observe(sim::Observer& observer, double period_s) {
@@ -130,7 +133,7 @@ void WallClockExecutor::runGroup(Group& group, std::size_t index) {
     // the next release; one a whole period gone is skipped (a miss of every component)
     std::int64_t next = k + 1;
     const std::int64_t behind = (monotonicNow_ns() - epoch_ns_) / period;
-    if (behind > next) {
+    if (group.overrun == Overrun::kSkip && behind > next) {
       for (Entry& e : group.entries) e.misses += static_cast<std::uint64_t>(behind - next);
       next = behind;
     }

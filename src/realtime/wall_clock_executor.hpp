@@ -7,7 +7,10 @@
 //
 // Deadline accounting per component: a tick misses when its step ends after the next release; a
 // thread that falls a whole period behind skips the releases it missed (each a miss) instead of
-// running them back to back. Lateness is the step's start after its release.
+// running them back to back, as a controller should (a late command is no use). A simulated
+// plant catches up instead (Overrun::kCatchUp): its physics must cover every period of wall
+// time, or its stamps would run ahead of its motion. Lateness is the step's start after its
+// release.
 #include <atomic>
 #include <cstdint>
 #include <string>
@@ -32,6 +35,9 @@ struct ComponentTiming {
   core::DurationSummary compute;   ///< step duration
 };
 
+/// What a rate does when it falls a whole period behind.
+enum class Overrun { kSkip, kCatchUp };
+
 class WallClockExecutor {
  public:
   explicit WallClockExecutor(ThreadSettings settings = {});
@@ -39,7 +45,8 @@ class WallClockExecutor {
   WallClockExecutor(const WallClockExecutor&) = delete;
   WallClockExecutor& operator=(const WallClockExecutor&) = delete;
 
-  void add(sim::Component& component, double period_s, std::string name);
+  /// The rate's overrun policy is kCatchUp if any of its components asks for it.
+  void add(sim::Component& component, double period_s, std::string name, Overrun overrun = Overrun::kSkip);
   /// After every tick of the components of this period, on their thread; true ends the run.
   void observe(sim::Observer& observer, double period_s);
 

@@ -81,9 +81,9 @@ case $case_name in
     plant_pid=$!
     drive drive_run --laps 3 &
     drive_pid=$!
-    # mid-lap: 12 s after the car has started moving
+    # mid-lap, at speed: 8 s after the go
     for _ in $(seq 1 600); do grep -q "drive: go" drive_run.txt 2>/dev/null && break; sleep 0.1; done
-    sleep 12
+    sleep 8
     kill -KILL $drive_pid
     wait $plant_pid || true
     show plant.txt
@@ -91,7 +91,7 @@ case $case_name in
       'any("failsafe" in e for e in s["wall_clock"]["events"])'
     ;;
   stale)
-    plant --laps 3 --out plant_run --estimate-delay 0.1 --estimate-delay-from 15 &
+    plant --laps 3 --out plant_run --estimate-delay 0.1 --estimate-delay-from 10 &
     plant_pid=$!
     drive drive_run --laps 3 || true
     wait $plant_pid || true
@@ -108,13 +108,13 @@ case $case_name in
     drive_pid=$!
     for _ in $(seq 1 600); do grep -q "drive ready" drive_run.txt 2>/dev/null && break; sleep 0.1; done
     "$codrive" mission go "${dds[@]}"
-    sleep 10
+    sleep 7
     "$codrive" mission stop "${dds[@]}"
     wait $drive_pid || true
     wait $plant_pid || true
     show plant.txt drive_run.txt
     check drive_run/summary.json 's["mission"]["state"] == "emergency"' 's["take_over"]["cause"] == "emergency_stop"' \
-      's["take_over"]["t_s"] > 9'
+      's["take_over"]["t_s"] > 6'
     check plant_run/summary.json 'not s["completed"]' 'not s["left_track"]' 's["final_speed_mps"] < 0.1'
     ;;
   *)

@@ -59,6 +59,32 @@ TEST(WallClockExecutor, CountsAStepThatOverrunsItsPeriodAsAMissAndSkipsAhead) {
   EXPECT_GE(timing.compute.p50_s, 3e-3);
 }
 
+/// 20 ms of work once, at its tenth step, then none.
+struct Stall final : sim::Component {
+  void step(double t_s) override {
+    if (++steps == 10) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    times.push_back(t_s);
+  }
+  int steps = 0;
+  std::vector<double> times;
+};
+
+TEST(WallClockExecutor, APlantCatchesUpAfterAStallAControllerSkipsAhead) {
+  Stall plant, controller;
+  WallClockExecutor executor;
+  executor.add(plant, 1e-3, "plant", Overrun::kCatchUp);
+  executor.add(controller, 2e-3, "controller");
+  executor.run(0.1);
+  // the plant steps every release, each period of wall time once: its physics keep up
+  ASSERT_GE(plant.times.size(), 95u);
+  for (std::size_t k = 1; k < plant.times.size(); ++k) EXPECT_NEAR(plant.times[k] - plant.times[k - 1], 1e-3, 1e-9);
+  // the controller skips the releases the stall took (each a miss)
+  bool skipped = false;
+  for (std::size_t k = 1; k < controller.times.size(); ++k) skipped |= controller.times[k] - controller.times[k - 1] > 3e-3;
+  EXPECT_TRUE(skipped);
+  EXPECT_GE(executor.timings().at(1).misses, 8u);
+}
+
 TEST(WallClockExecutor, AnObserverEndsEveryRate) {
   Counter fast, slow;
   StopAt stop(0.05);
