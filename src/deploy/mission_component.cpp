@@ -1,5 +1,6 @@
 #include "deploy/mission_component.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace codrive::deploy {
@@ -44,15 +45,14 @@ void MissionComponent::step(double t_s) {
     last_s_m_ = plan->s_m;
     have_s_ = true;
   }
-  if (laps_wanted_ > 0 && static_cast<int>(message_.laps) >= laps_wanted_)
-    safety_.requestStop(sim::TakeOver::kMissionFinished);
+  const VehicleState* est = links_.estimate.receive(t_s);
+  if (laps_wanted_ > 0 && static_cast<int>(message_.laps) >= laps_wanted_) finish();
 
   const sim::TakeOver cause = safety_.cause();
   if (cause != sim::TakeOver::kNone) {
     message_.state =
         cause == sim::TakeOver::kMissionFinished ? sim::MissionState::kFinished : sim::MissionState::kEmergency;
     message_.cause = sim::toString(cause);
-    const VehicleState* est = links_.estimate.receive(t_s);
     const bool stands = est && std::abs(est->vx_mps) < kStandstill_mps;
     if (!stands)
       stood_since_s_ = -1.0;
@@ -62,6 +62,14 @@ void MissionComponent::step(double t_s) {
     done_ = gone || (stood_since_s_ >= 0.0 && t_s - stood_since_s_ >= kStandstillFor_s);
   }
   if (message_.state != before || t_s - last_publish_s_ >= kPublishEvery_s) publish(t_s);
+}
+
+void MissionComponent::finish() {
+  if (message_.state == sim::MissionState::kDriving) {
+    message_.state = sim::MissionState::kFinished;
+    message_.cause = "laps_done";
+  }
+  if (safety_.stopFitsAhead()) safety_.requestStop(sim::TakeOver::kMissionFinished);
 }
 
 void MissionComponent::publish(double t_s) {

@@ -1,10 +1,11 @@
 #pragma once
 // The mission as the Formula Student rules run it, on the car's computer beside the safety layer
 // (stepped before it on the same thread): driving from the go on, it counts the laps from the
-// plans' arc length on the stack's own track; when the laps are done, or the emergency stop comes,
-// it asks the safety layer for its stop; a take-over of the safety layer's own is an emergency.
-// It is done once the car has stood for standstill_s after a stop (finished or emergency), and
-// publishes its state on every change and once a second.
+// plans' arc length on the stack's own track. When the laps are done the car drives on until a
+// stop can follow the track (SafetyComponent::stopFitsAhead: not into a corner at speed), then
+// asks the safety layer for its stop; the emergency stop asks for it at once; a take-over of the
+// safety layer's own is an emergency. It is done once the car has stood for a second after a
+// stop, and publishes its state on every change and once a second.
 #include <cstdint>
 #include <string>
 
@@ -34,6 +35,8 @@ class MissionComponent final : public sim::Component {
 
  private:
   void publish(double t_s);
+  /// After the laps: the stop, once it can follow the track.
+  void finish();
 
   int laps_wanted_;
   double track_length_m_;

@@ -2,7 +2,8 @@
 # The stack as processes over DDS on the wall clock (codrive plant serve, codrive drive), on a
 # domain and topic prefix of this test's own, on the loopback interface:
 #   laps      plant + drive: the laps on track, the mission finished, the car stopped after them
-#   split     plant + planner + controller as three processes: the laps on track
+#   split     plant + planner + controller as three processes, on the default circuit (its finish
+#             line before a corner: the car drives on until its stop can follow the track)
 #   sigkill   drive killed mid-lap: the car's failsafe brakes it to a stop
 #   stale     the estimate 100 ms late from mid-lap: drive takes over and stops the car on track
 #   estop     drive waits for the go on the mission topic; the emergency stop mid-lap stops the car
@@ -61,6 +62,7 @@ case $case_name in
       's["wall_clock"]["links"][0]["p50_s"] < 0.05'
     ;;
   split)
+    run=(--track default_circuit --noise on --seed 1)
     plant --laps 1 --out plant_run &
     plant_pid=$!
     drive controller_run --laps 1 --run controller &
@@ -69,7 +71,8 @@ case $case_name in
     wait $plant_pid || true
     wait $controller_pid || true
     show plant.txt planner_run.txt controller_run.txt
-    check plant_run/summary.json 's["completed"]' 'not s["left_track"]' 's["final_speed_mps"] < 0.1'
+    check plant_run/summary.json 's["completed"]' 'not s["left_track"]' 's["max_abs_n_excess_m"] == 0' \
+      's["final_speed_mps"] < 0.1'
     check planner_run/summary.json 's["mission"]["state"] == "finished"' \
       'set(c["name"] for c in s["wall_clock"]["components"]) == {"mpc", "mission", "safety"}'
     check controller_run/summary.json \

@@ -3,8 +3,11 @@
 // commands stop, the laps counted from the plans, and the stops the mission asks for.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "deploy/actuator_output.hpp"
 #include "deploy/car_actuators.hpp"
@@ -124,26 +127,55 @@ struct Mission : ::testing::Test {
   sim::Link<sim::MissionCommandMessage> commands{0.0, 4};
   sim::Link<sim::MissionStateMessage> state{0.0, 16};
   const std::string mpc_file = std::string(CODRIVE_DATA_DIR) + "/config/mpc.yaml";
+  /// The shipped safety layer, but blind to estimate jumps: the ticks below move the car in steps
+  /// of metres, as no estimator would.
+  static planning::EmergencySettings emergencyOf(const std::string& mpc_file) {
+    planning::EmergencySettings e =
+        planning::loadEmergencySettings(mpc_file, planning::loadMpcSettings(mpc_file).reinit_after_failures);
+    e.estimate_jump_m = 1e9;
+    return e;
+  }
   sim::SafetyComponent safety{
-      codrive::testing::bundledVehicle(),
-      planning::loadEmergencySettings(mpc_file, planning::loadMpcSettings(mpc_file).reinit_after_failures),
-      track,
-      {1.0, 0.7},
-      {estimate, plan, targets}};
+      codrive::testing::bundledVehicle(), emergencyOf(mpc_file), track, {1.0, 0.7}, {estimate, plan, targets}};
   MissionComponent mission{2, track->length(), safety, {commands, mission_plan, mission_estimate, state}};
 
-  /// One tick at t_s with the plan starting at s_m and the car at speed vx_mps.
+  /// One tick at t_s: the car on the centre line at s_m at speed vx_mps, a plan from there (the
+  /// mission, then the safety layer, as on the car's computer).
   void tick(double t_s, double s_m, double vx_mps = 10.0) {
     sim::PlanMessage m;
     m.t_s = t_s;
     m.ok = true;
     m.s_m = s_m;
+    for (int k = 0; k <= 40; ++k) {
+      m.plan_s_m.push_back(s_m + 0.025 * vx_mps * k);
+      m.plan_n_m.push_back(0.0);
+      m.plan_mu_rad.push_back(0.0);
+      m.targets.t_s.push_back(t_s + 0.025 * k);
+      m.targets.vx_mps.push_back(vx_mps);
+    }
+    m.targets.ax_mps2 = m.targets.r_radps = m.targets.delta_rad = m.targets.ddelta_radps = m.targets.fm_n =
+        m.targets.mtv_nm = std::vector<double>(m.targets.t_s.size(), 0.0);
+    m.vx_mps = vx_mps;
     mission_plan.send(t_s, m);
+    plan.send(t_s, m);
+    const Eigen::Vector2d p = track->position(s_m);
     VehicleState x;
     x.t_s = t_s;
+    x.x_m = p.x();
+    x.y_m = p.y();
+    x.psi_rad = track->heading(s_m);
     x.vx_mps = vx_mps;
     mission_estimate.send(t_s, x);
+    estimate.send(t_s, x);
     mission.step(t_s);
+    safety.step(t_s);
+  }
+  /// The largest v^2 kappa over a stop's braking distance from s_m at vx_mps (8 m/s^2).
+  double stopLateral_mps2(double s_m, double vx_mps) const {
+    double worst = 0.0;
+    for (double ds = 0.0; ds <= vx_mps * vx_mps / 16.0; ds += 0.5)
+      worst = std::max(worst, (vx_mps * vx_mps - 16.0 * ds) * std::abs(track->curvature(s_m + ds)));
+    return worst;
   }
 };
 
@@ -159,13 +191,29 @@ TEST_F(Mission, CountsLapsAndAsksForTheStopWhenTheyAreDone) {
   for (double s = 5.0; s < length; s += 5.0) tick(t += 0.025, s);
   tick(t += 0.025, 1.0);
   EXPECT_EQ(mission.laps(), 2);
-  EXPECT_EQ(safety.cause(), sim::TakeOver::kMissionFinished);
   EXPECT_EQ(mission.state(), sim::MissionState::kFinished);
+  // the car drives on until a stop can follow the track, then stops there
+  double s_stop = 1.0;
+  for (; safety.cause() == sim::TakeOver::kNone && s_stop < 1.0 + length; s_stop += 1.0) tick(t += 0.025, s_stop, 20.0);
+  EXPECT_EQ(safety.cause(), sim::TakeOver::kMissionFinished);
+  EXPECT_LE(stopLateral_mps2(s_stop - 1.0, 20.0), 10.0) << "stopped where the stop fits, at s = " << s_stop;
   EXPECT_FALSE(mission.done()) << "done once the car stands";
-  for (int k = 0; k < 50; ++k) tick(t += 0.025, 2.0, 0.0);
+  for (int k = 0; k < 50; ++k) tick(t += 0.025, s_stop, 0.0);
   EXPECT_TRUE(mission.done());
   EXPECT_EQ(state.lastSent()->state, sim::MissionState::kFinished);
   EXPECT_EQ(state.lastSent()->cause, "mission_finished");
+}
+
+TEST_F(Mission, NoFinishingStopIntoACornerAtSpeed) {
+  // the tightest corner's entry, at 25 m/s: its stop could not follow the track
+  double s_corner = 0.0, kappa_max = 0.0;
+  for (double s = 0.0; s < track->length(); s += 0.5)
+    if (std::abs(track->curvature(s)) > kappa_max) kappa_max = std::abs(track->curvature(s)), s_corner = s;
+  ASSERT_GT(25.0 * 25.0 * kappa_max, 100.0);
+  tick(0.025, s_corner - 10.0, 25.0);
+  EXPECT_FALSE(safety.stopFitsAhead());
+  tick(0.05, s_corner - 9.5, 1.0);  // slow: it fits
+  EXPECT_TRUE(safety.stopFitsAhead());
 }
 
 TEST_F(Mission, TheEmergencyStopIsAnEmergency) {

@@ -57,6 +57,18 @@ double SafetyComponent::continuingExcess_m(const VehicleState& x, double horizon
   return worst;
 }
 
+bool SafetyComponent::stopFitsAhead() const {
+  if (!have_pose_) return false;
+  const planning::EmergencySettings& c = emergency_.settings();
+  const double v2_mps2 = vx_mps_ * vx_mps_;
+  const double distance_m = v2_mps2 / (2.0 * c.decel_mps2);
+  for (double ds = 0.0; ds <= distance_m + 1.0; ds += 0.5) {
+    const double v2_there = std::max(v2_mps2 - 2.0 * c.decel_mps2 * ds, 0.0);
+    if (v2_there * std::abs(track_->curvature(s_m_ + ds)) > c.lateral_accel_mps2) return false;
+  }
+  return true;
+}
+
 void SafetyComponent::setPose(const VehicleState& x) {
   const track::FrenetPose f =
       have_pose_ ? track_->project(x.x_m, x.y_m, x.psi_rad, s_m_) : track_->project(x.x_m, x.y_m, x.psi_rad);

@@ -57,6 +57,10 @@ class SafetyComponent final : public Component {
   void step(double t_s) override;
 
   TakeOver cause() const { return cause_; }
+  /// Whether a stop from the car's pose now stays on the centre line's curvature: over its
+  /// braking distance at decel_mps2, v^2 kappa within lateral_accel_mps2 (a mission that ends
+  /// stops where the stop can follow the track, not into a corner at speed).
+  bool stopFitsAhead() const;
   /// A stop asked for from outside (the mission: its emergency stop, its laps done): taken over
   /// at the next step with that cause, unless it has already taken over. On the step's thread.
   void requestStop(TakeOver cause) {
