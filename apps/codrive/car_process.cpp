@@ -15,10 +15,14 @@ extern "C" void onStopSignal(int) {
 
 }  // namespace
 
-void addCarProcessOptions(CLI::App* sub, CarProcessOptions& o) {
+void addDdsOptions(CLI::App* sub, CarProcessOptions& o) {
   sub->add_option("--domain", o.domain_id, "DDS domain (default: ROS_DOMAIN_ID, else 0)")->check(CLI::Range(0, 232));
   sub->add_option("--topic-prefix", o.topic_prefix, "topics are rt/<prefix><name>, e.g. rt/codrive/state")
       ->capture_default_str();
+}
+
+void addCarProcessOptions(CLI::App* sub, CarProcessOptions& o) {
+  addDdsOptions(sub, o);
   sub->add_option("--rt-priority", o.fifo_priority,
                   "SCHED_FIFO priority of the component threads (1-99; needs CAP_SYS_NICE; 0: normal)")
       ->check(CLI::Range(0, 99));

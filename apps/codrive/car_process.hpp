@@ -23,6 +23,8 @@ struct CarProcessOptions {
 };
 
 void addCarProcessOptions(CLI::App* sub, CarProcessOptions& o);
+/// --domain and --topic-prefix only (a command that only sends a message).
+void addDdsOptions(CLI::App* sub, CarProcessOptions& o);
 dds::DdsConfig ddsConfigOf(const CarProcessOptions& o);
 rt::ThreadSettings threadSettingsOf(const CarProcessOptions& o);
 

@@ -50,9 +50,7 @@ void addMissionCommand(CLI::App& root, Action& action) {
       ->required()
       ->transform(CLI::CheckedTransformer(std::map<std::string, sim::MissionCommand>{
           {"go", sim::MissionCommand::kGo}, {"stop", sim::MissionCommand::kStop}}));
-  sub->add_option("--domain", o->process.domain_id, "DDS domain (default: ROS_DOMAIN_ID, else 0)")
-      ->check(CLI::Range(0, 232));
-  sub->add_option("--topic-prefix", o->process.topic_prefix, "topics are rt/<prefix><name>")->capture_default_str();
+  addDdsOptions(sub, o->process);
   sub->add_option("--wait", o->wait_s, "how long to wait for drive and its acknowledgement [s]")
       ->check(CLI::Range(0.1, 1e4))
       ->capture_default_str();
