@@ -31,6 +31,12 @@ def laps_cell(s):
     return cell + (f" (left the track by {s['max_abs_n_excess_m']:.2f} m)" if s.get("left_track") else "")
 
 
+def label(s):
+    """The track, and the threads' real-time priority where it was asked."""
+    p = s.get("wall_clock", {}).get("threads", {}).get("fifo_priority", 0)
+    return s["track"] + (f", SCHED_FIFO {p}" if p else "")
+
+
 def laps_table(dirs):
     rows, files = [], []
     for d in dirs:
@@ -41,11 +47,11 @@ def laps_table(dirs):
         diff = "-"
         if sim.get("completed") and plant.get("completed"):
             diff = f"{100.0 * (plant['best_lap_s'] - sim['best_lap_s']) / sim['best_lap_s']:+.2f} %"
-        rows.append([sim["track"], len(plant.get("laps", [])), laps_cell(sim), laps_cell(plant), diff,
+        rows.append([label(drive), len(plant.get("laps", [])), laps_cell(sim), laps_cell(plant), diff,
                      f"{drive['mission']['state']} ({drive['mission']['cause']})", drive["take_over"]["cause"]])
     header = ["track", "laps", "in-process: best / mean", "over DDS: best / mean", "best lap over DDS",
               "mission", "safety layer"]
-    extra = "sensor noise on, seed 1; MPC delay fixed at 5 ms in both; loopback, no real-time priority"
+    extra = "sensor noise on, seed 1; MPC delay fixed at 5 ms in both; loopback"
     return doc_block.stamp(doc_block.file_date(files), extra=extra) + "\n\n" + doc_block.table(header, rows)
 
 
@@ -61,12 +67,12 @@ def timing_table(dirs):
             files.append(path)
             w = s["wall_clock"]
             for comp in w["components"]:
-                rows.append([s["track"], w["process"], comp["name"], f"{1.0 / comp['period_s']:.0f} Hz", comp["ticks"],
+                rows.append([label(s), w["process"], comp["name"], f"{1.0 / comp['period_s']:.0f} Hz", comp["ticks"],
                              comp["deadline_misses"], ms(comp["lateness_s"]["p50"]), ms(comp["lateness_s"]["p99"]),
                              ms(comp["lateness_s"]["max"]), ms(comp["compute_s"]["p50"]), ms(comp["compute_s"]["p99"]),
                              ms(comp["compute_s"]["max"])])
             for link in w["links"]:
-                rows.append([s["track"], w["process"], f"link {link['name']}", "", link["messages"], "",
+                rows.append([label(s), w["process"], f"link {link['name']}", "", link["messages"], "",
                              ms(link["p50_s"]), ms(link["p99_s"]), ms(link["max_s"]), "", "", ""])
     header = ["track", "process", "component or link", "rate", "ticks / messages", "deadline misses",
               "lateness (latency) p50 ms", "p99 ms", "max ms", "compute p50 ms", "p99 ms", "max ms"]

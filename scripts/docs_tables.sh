@@ -4,7 +4,7 @@
 # block in place (docs/results.md, docs/performance.md); the runs' stderr goes to OUT/stderr.log.
 # Needs a build with the benchmarks (bash scripts/build.sh -DCODRIVE_BUILD_BENCH=ON).
 #   bash scripts/docs_tables.sh [PART...]    PART: laps tro maneuver bench study car (default: all)
-# On 2 cores: laps 2 min, tro and maneuver under 1 min, bench a few minutes, study 10 min, car 5 min
+# On 2 cores: laps 2 min, tro and maneuver under 1 min, bench a few minutes, study 10 min, car 8 min
 # (real time)
 # quiet (20 min under load). Run it on a quiet machine: the timings and, through MPC-Curv's time budget, the
 # closed-loop results depend on the load.
@@ -84,11 +84,15 @@ for part in "${parts[@]}"; do
     car)  # the stack as two processes over DDS on the wall clock beside the in-process loop, 5 laps
       export CYCLONEDDS_URI='<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface name="lo"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><Peers><Peer address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>'
       dirs=()
-      for t in default_circuit fsg2019_cones; do
-        d="$out/car_$t"
+      # each track on the normal scheduler, FSG 2019 also with real-time priority (the car above its computer)
+      for run in default_circuit:0:0 fsg2019_cones:0:0 fsg2019_cones:60:50; do
+        IFS=: read -r t plant_prio drive_prio <<< "$run"
+        d="$out/car_${t}_fifo$drive_prio"
         allow3 "$codrive" simulate --track "$t" --laps 5 --mpc-delay fixed --out "$d/simulate" 2>>"$out/stderr.log"
-        "$codrive" plant serve --track "$t" --laps 5 --domain 77 --out "$d/plant" 2>>"$out/stderr.log" &
-        allow3 "$codrive" drive --track "$t" --laps 5 --mpc-delay fixed --domain 77 --out "$d/drive" 2>>"$out/stderr.log"
+        "$codrive" plant serve --track "$t" --laps 5 --domain 77 --rt-priority "$plant_prio" --out "$d/plant" \
+          2>>"$out/stderr.log" &
+        allow3 "$codrive" drive --track "$t" --laps 5 --mpc-delay fixed --domain 77 --rt-priority "$drive_prio" \
+          --out "$d/drive" 2>>"$out/stderr.log"
         wait $! || true
         dirs+=("$d")
       done

@@ -133,6 +133,8 @@ nlohmann::json drive(const DriveOptions& o) {
   }
   sim::RealtimeRun wall;
   wall.process = "drive";
+  wall.fifo_priority = settings.threads.fifo_priority;
+  wall.cpus = settings.threads.cpus;
   wall.components = deploy::realtimeComponents(result.components);
   wall.notes = result.notes;
   wall.links.push_back(linkLatencyOf(state.topicName(), state.latency()));

@@ -198,6 +198,8 @@ sim::RunSummary PlantLoop::run(std::int64_t epoch_monotonic_ns) {
   p.run_observers->writeTo(sum, t_end);
   sim::RealtimeRun wall;
   wall.process = "plant serve";
+  wall.fifo_priority = p.settings.threads.fifo_priority;
+  wall.cpus = p.settings.threads.cpus;
   wall.components = realtimeComponents(p.executor.timings());
   wall.notes = p.executor.notes();
   if (p.car_actuators->failsafe()) {

@@ -121,6 +121,8 @@ struct LinkLatency {
 /// A process of the stack on the wall clock (codrive drive, codrive plant serve).
 struct RealtimeRun {
   std::string process;
+  int fifo_priority = 0;  ///< the component threads' SCHED_FIFO priority as asked (0: the normal scheduler)
+  std::vector<int> cpus;  ///< the CPUs they were pinned to (empty: not pinned)
   std::vector<RealtimeComponent> components;
   std::vector<LinkLatency> links;
   std::vector<std::string> notes;   ///< what the system did not grant (priority, affinity)

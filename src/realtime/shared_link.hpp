@@ -1,9 +1,10 @@
 #pragma once
 // A link between components on different threads (or fed by a transport's receive thread): one
 // sender, any number of readers added before the run, each with its own Link (link.hpp) behind a
-// mutex, so every reader sees the link's latency on its own clock and a copy of the message that
-// no other thread touches. Sending locks each reader's end in turn; receiving locks only the
-// reader's own. Copying a message into a reader's copy of the same size does not allocate.
+// mutex with priority inheritance (pi_mutex.hpp), so every reader sees the link's latency on its
+// own clock and a copy of the message that no other thread touches. Sending locks each reader's
+// end in turn; receiving locks only the reader's own. Copying a message into a reader's copy of
+// the same size does not allocate.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -12,6 +13,7 @@
 
 #include "loop/link.hpp"
 #include "loop/link_ends.hpp"
+#include "realtime/pi_mutex.hpp"
 
 namespace codrive::rt {
 
@@ -33,14 +35,14 @@ class SharedLink final : public sim::Sender<T> {
 
   void send(double t_s, const T& value) override {
     for (auto& end : ends_) {
-      std::lock_guard<std::mutex> lock(end->mutex);
+      std::lock_guard<PiMutex> lock(end->mutex);
       end->link.send(t_s, value);
     }
   }
   void prime(const T& value) override {
     primed_ = std::make_unique<T>(value);
     for (auto& end : ends_) {
-      std::lock_guard<std::mutex> lock(end->mutex);
+      std::lock_guard<PiMutex> lock(end->mutex);
       end->link.prime(value);
     }
   }
@@ -49,7 +51,7 @@ class SharedLink final : public sim::Sender<T> {
   struct End final : sim::Receiver<T> {
     explicit End(sim::Link<T> l) : link(std::move(l)) {}
     const T* receive(double t_s) override {
-      std::lock_guard<std::mutex> lock(mutex);
+      std::lock_guard<PiMutex> lock(mutex);
       const T* newest = link.receive(t_s);
       delivered = link.deliveredCount();
       if (!newest) return nullptr;
@@ -58,7 +60,7 @@ class SharedLink final : public sim::Sender<T> {
     }
     std::uint64_t deliveredCount() const override { return delivered; }
 
-    std::mutex mutex;
+    PiMutex mutex;
     sim::Link<T> link;
     T copy{};
     std::uint64_t delivered = 0;  // as of this reader's last receive (read on its own thread)

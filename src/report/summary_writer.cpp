@@ -48,7 +48,11 @@ nlohmann::json wallClockJson(const sim::RealtimeRun& r) {
   for (const sim::LinkLatency& l : r.links)
     links.push_back(
         {{"name", l.name}, {"messages", l.count}, {"p50_s", l.p50_s}, {"p99_s", l.p99_s}, {"max_s", l.max_s}});
-  return {{"process", r.process}, {"components", components}, {"links", links}, {"notes", r.notes},
+  return {{"process", r.process},
+          {"threads", {{"fifo_priority", r.fifo_priority}, {"cpus", r.cpus}}},
+          {"components", components},
+          {"links", links},
+          {"notes", r.notes},
           {"events", r.events}};
 }
 
