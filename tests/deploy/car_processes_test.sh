@@ -14,9 +14,8 @@ case_name=$2
 track=${3:-fsg2019_cones}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/car_processes.XXXXXX")
 cleanup() {
-  local pids
-  pids=$(jobs -p)
-  [ -n "$pids" ] && kill $pids 2>/dev/null || true
+  # every codrive of this test has its topic prefix on its command line
+  pkill -f -- "--topic-prefix codrive_test_$$/" 2>/dev/null || true
   wait 2>/dev/null || true
   rm -rf "$tmp"
 }
@@ -82,7 +81,8 @@ case $case_name in
   sigkill)
     plant --laps 3 --out plant_run &
     plant_pid=$!
-    drive drive_run --laps 3 &
+    # started directly, so that $! is codrive's own pid (not a subshell's)
+    "$codrive" drive "${run[@]}" "${dds[@]}" --out drive_run --laps 3 > drive_run.txt 2>&1 &
     drive_pid=$!
     # mid-lap, at speed: 8 s after the go
     for _ in $(seq 1 600); do grep -q "drive: go" drive_run.txt 2>/dev/null && break; sleep 0.1; done
