@@ -119,7 +119,11 @@ DriveLoop::DriveLoop(const sim::RaceSetup& race, const control::LlcConfig& llc_f
   if (roles.planner && !roles.controller && !out.targets)
     throw std::invalid_argument("DriveLoop: a planner alone needs a targets output");
   const model::VehicleParams& vehicle = race.vehicle;
-  const planning::MpcSettings mpc_settings = sim::stackMpc(race);
+  // a car whose motors cannot vector torque (axle torques, or its own speed control): MPC-Curv
+  // plans without M_tv and the LLC's split falls back to the load-proportional one (no yaw moment)
+  const bool torque_vectoring = settings.profile == sim::ActuatorProfile::kWheelTorques;
+  planning::MpcSettings mpc_settings = sim::stackMpc(race);
+  mpc_settings.torque_vectoring = mpc_settings.torque_vectoring && torque_vectoring;
   const double mpc_period_s = 1.0 / mpc_settings.rate_hz;
   p.targets = targetsLink(settings.mpc_delay, mpc_settings.computation_delay_s);
 
@@ -142,7 +146,8 @@ DriveLoop::DriveLoop(const sim::RaceSetup& race, const control::LlcConfig& llc_f
     p.executor.observe(*p.record, mpc_period_s);
   }
   if (roles.controller) {
-    const control::LlcConfig llc_config = sim::withStackAids(llc_file, race.stack.aids);
+    control::LlcConfig llc_config = sim::withStackAids(llc_file, race.stack.aids);
+    if (!torque_vectoring) llc_config.full.yaw.kp_nm_per_radps = llc_config.baseline.yaw.kp_nm_per_radps = 0.0;
     const control::LlcVehicle nominal = control::llcVehicleFrom(vehicle);
     p.llc = std::make_unique<sim::LlcComponent>(sim::stackLlc(race.stack, llc_config, nominal, mpc_period_s),
                                                 sim::LlcComponent::Links{p.targets->addReader(), p.estimate.addReader(),

@@ -7,6 +7,7 @@
 #   sigkill   drive killed mid-lap: the car's failsafe brakes it to a stop
 #   stale     the estimate 100 ms late from mid-lap: drive takes over and stops the car on track
 #   estop     drive waits for the go on the mission topic; the emergency stop mid-lap stops the car
+#   profiles  a lap with axle torques (no torque vectoring) and one with speed and steering, at once
 # usage: car_processes_test.sh CODRIVE CASE [TRACK]
 set -euo pipefail
 codrive=$1
@@ -15,7 +16,7 @@ track=${3:-fsg2019_cones}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/car_processes.XXXXXX")
 cleanup() {
   # every codrive of this test has its topic prefix on its command line
-  pkill -f -- "--topic-prefix codrive_test_$$/" 2>/dev/null || true
+  pkill -f -- "--topic-prefix codrive_test_$$" 2>/dev/null || true
   wait 2>/dev/null || true
   rm -rf "$tmp"
 }
@@ -119,6 +120,20 @@ case $case_name in
     check drive_run/summary.json 's["mission"]["state"] == "emergency"' 's["take_over"]["cause"] == "emergency_stop"' \
       's["take_over"]["t_s"] > 6'
     check plant_run/summary.json 'not s["completed"]' 'not s["left_track"]' 's["final_speed_mps"] < 0.1'
+    ;;
+  profiles)
+    for profile in axle_torques ackermann; do
+      p=(--domain $((10 + $$ % 200)) --topic-prefix "codrive_test_$$_$profile/")
+      "$codrive" plant serve "${run[@]}" "${p[@]}" --laps 1 --out "plant_$profile" > "plant_$profile.txt" 2>&1 &
+      "$codrive" drive "${run[@]}" "${p[@]}" --laps 1 --profile "$profile" --out "drive_$profile" \
+        > "drive_$profile.txt" 2>&1 &
+    done
+    wait || true
+    show plant_*.txt drive_*.txt
+    for profile in axle_torques ackermann; do
+      check "plant_$profile/summary.json" 's["completed"]' 'not s["left_track"]' 's["final_speed_mps"] < 0.1'
+      check "drive_$profile/summary.json" 's["mission"]["state"] == "finished"' "s[\"profile\"] == \"$profile\""
+    done
     ;;
   *)
     echo "unknown case $case_name" >&2
