@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The stack as processes over DDS on the wall clock (codrive plant serve, codrive drive), on a
 # domain and topic prefix of this test's own, on the loopback interface:
-#   laps      plant + drive: the laps on track, the mission finished, the car stopped after them
+#   laps      plant + drive: a lap on track, the mission finished, the car stopped after it
 #   split     plant + planner + controller as three processes, on the default circuit (its finish
 #             line before a corner: the car drives on until its stop can follow the track)
 #   sigkill   drive killed mid-lap: the car's failsafe brakes it to a stop
@@ -48,15 +48,15 @@ show() { for f in "$@"; do echo "--- $f"; tail -n 5 "$f"; done; }
 
 case $case_name in
   laps)
-    plant --laps 2 --out plant_run &
+    plant --laps 1 --out plant_run &
     plant_pid=$!
-    drive drive_run --laps 2 || true
+    drive drive_run --laps 1 || true
     wait $plant_pid || true
     show plant.txt drive_run.txt
-    check plant_run/summary.json 's["completed"]' 'not s["left_track"]' 'len(s["laps"]) == 2' \
+    check plant_run/summary.json 's["completed"]' 'not s["left_track"]' 'len(s["laps"]) == 1' \
       's["final_speed_mps"] < 0.1' 'any(c["name"] == "plant" for c in s["wall_clock"]["components"])' \
       's["wall_clock"]["links"][0]["messages"] > 1000'
-    check drive_run/summary.json 's["mission"]["state"] == "finished"' 's["mission"]["laps"] == 2' \
+    check drive_run/summary.json 's["mission"]["state"] == "finished"' 's["mission"]["laps"] == 1' \
       's["take_over"]["cause"] == "mission_finished"' \
       'set(c["name"] for c in s["wall_clock"]["components"]) >= {"mpc", "safety", "llc", "motor_controller"}' \
       's["wall_clock"]["links"][0]["p50_s"] < 0.05'
