@@ -11,10 +11,10 @@
     nonlinear MPC in curvilinear coordinates, low-level and motor control, and a four-wheel
     vehicle simulator to run them in closed loop.
   </description>
-  <!-- The repository holds no licence or maintainer yet: the placeholders of ros2 pkg create,
-       until they are decided. -->
-  <maintainer email="user@todo.todo">codrive maintainers</maintainer>
-  <license>TODO: License declaration</license>
+  <!-- The repository grants no licence (it holds no LICENSE file): the sources are all rights
+       reserved until one is chosen; the bundled tracks keep their own (data/tracks/licenses). -->
+  <maintainer email="maintainers@codrive.invalid">codrive maintainers</maintainer>
+  <license>Proprietary</license>
 
   <buildtool_depend>cmake</buildtool_depend>
   <buildtool_depend>pkg-config</buildtool_depend>

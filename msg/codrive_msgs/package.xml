@@ -7,7 +7,7 @@
     The messages codrive's processes exchange over DDS (the estimate, the LLC's targets, the
     actuator commands, the mission): topics rt/codrive/..., docs/deployment.md of codrive.
   </description>
-  <maintainer email="maintainers@codrive.example.org">codrive maintainers</maintainer>
+  <maintainer email="maintainers@codrive.invalid">codrive maintainers</maintainer>
   <license>Proprietary</license>
 
   <buildtool_depend>ament_cmake</buildtool_depend>
