@@ -23,11 +23,15 @@
 # And the installed package's test (Install.*): its consumer, built without the sanitizers, cannot
 # link the instrumented libraries. And the processes over DDS (CarProcesses.*): laps in real time,
 # a minute each; their parts (the wall-clock executor, the shared link, the DDS layer, the deploy
-# components) are tested here on their own.
+# components) are tested here on their own. And, for CI's time, the scan of the sources for file
+# access (FileAccess.*: reads text, no build changes it), the TRO of every centre line driven the
+# other way (TroSharedTracks.CentreLinesDrivenTheOtherWay*: the same solves as the TRO tests kept)
+# and the identification that refuses a worse fit (Cli.IdentifyRefusesAFit*: the fit of the
+# identification tests kept).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-long_closed_loop='^(FullStackOnCar|Bundled/FullStackOnAMappingRunsMap|Bundled/TroOnMappingRunMaps|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|SafetyFaults|SafetyHealthy|ReportBrowser|IdentifiedPlants)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree|^IdentifyWithEstimator\.(TripleNoise|IntervalsCover)|^Scoring\.(ACarOnItsOwnMap|AMapShifted)|^ReadOnce\.|^Install\.|^CarProcesses\.'
+long_closed_loop='^(FullStackOnCar|Bundled/FullStackOnAMappingRunsMap|Bundled/TroOnMappingRunMaps|BaselineOnCar|StudyCli|StudySlurm|EmergencyStop|SafetyFaults|SafetyHealthy|ReportBrowser|IdentifiedPlants)\.|^MpcDefaultTrack\.(FiveLaps|ConvergedSqpEqualsIpopt)|^Cli\.SimulateSummary|MpcQpDump|TroSolversAgree|^IdentifyWithEstimator\.(TripleNoise|IntervalsCover)|^Scoring\.(ACarOnItsOwnMap|AMapShifted)|^ReadOnce\.|^Install\.|^CarProcesses\.|^FileAccess\.|^TroSharedTracks\.CentreLinesDrivenTheOtherWay|^Cli\.IdentifyRefusesAFit'
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${SANITIZE_CXXFLAGS:--O1}" \
   -DCODRIVE_SANITIZE=ON -DCODRIVE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"
