@@ -47,8 +47,12 @@ void CarActuators::step(double t_s) {
   if (failsafe_) {
     out.torque_nm.fill(-torque_max_nm_);
   } else if (m) {
-    const VehicleState* truth = links_.truth.receive(t_s);
-    out.torque_nm = wheelTorques(*m, truth ? truth->vx_mps : 0.0);
+    // the speed the wheels show (their mean times the radius), not the body's true speed
+    const VehicleState* sensed = links_.sensors.receive(t_s);
+    double wheel_speed_mps = 0.0;
+    if (sensed)
+      for (double omega : sensed->omega_radps) wheel_speed_mps += 0.25 * omega * wheel_radius_m_;
+    out.torque_nm = wheelTorques(*m, wheel_speed_mps);
   }
   links_.torque.send(t_s, out);
 }

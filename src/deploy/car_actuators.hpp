@@ -1,7 +1,8 @@
 #pragma once
 // The car's side of the actuator command (plant serve, on the plant's thread before the plant):
 // the newest command, after the torque bus, as the car's wheel torques in its profile (axle
-// torques split equally left and right; Ackermann through the car's own speed control), and the
+// torques split equally left and right; Ackermann through the car's own speed control on its
+// wheel speeds, as a car's own controller measures them), and the
 // car's own failsafe: once a first command has come, a gap of more than timeout_s without a new
 // one is a lost computer, and the car brakes with full regenerative torque (the motors' limit,
 // fading at standstill as the powertrain does), steering held, until the run ends. The failsafe
@@ -20,7 +21,7 @@ class CarActuators final : public sim::Component {
  public:
   struct Links {
     sim::Receiver<sim::ActuatorsMessage>& actuators;  ///< after the torque bus
-    sim::Receiver<VehicleState>& truth;               ///< the car's own speed (its speed control)
+    sim::Receiver<VehicleState>& sensors;             ///< the car's sensors: its wheel speeds (speed control)
     sim::Sender<sim::TorqueMessage>& torque;          ///< to the plant's motors
   };
   CarActuators(const sim::CarParams& car, double timeout_s, Links links);

@@ -34,8 +34,6 @@ timespec timespecOf(std::int64_t ns) {
   return timespec{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
 }
 
-std::mutex notes_mutex;
-
 }  // namespace
 
 std::int64_t monotonicNow_ns() {
@@ -46,16 +44,14 @@ std::int64_t monotonicNow_ns() {
 
 WallClockExecutor::WallClockExecutor(ThreadSettings settings) : settings_(std::move(settings)) {}
 
-WallClockExecutor::~WallClockExecutor() {
-  for (Group* g : groups_) delete g;
-}
+WallClockExecutor::~WallClockExecutor() = default;
 
 WallClockExecutor::Group& WallClockExecutor::groupOf(double period_s) {
   if (!(period_s > 0.0)) throw std::invalid_argument("WallClockExecutor: a period must be positive");
   const auto period_ns = static_cast<std::int64_t>(std::llround(period_s * 1e9));
-  for (Group* g : groups_)
+  for (const auto& g : groups_)
     if (g->period_ns == period_ns) return *g;
-  groups_.push_back(new Group{period_ns, Overrun::kSkip, {}, {}});
+  groups_.push_back(std::make_unique<Group>(Group{period_ns, Overrun::kSkip, {}, {}}));
   return *groups_.back();
 }
 
@@ -90,25 +86,30 @@ double WallClockExecutor::run(double max_duration_s, std::int64_t epoch_monotoni
   return 1e-9 * static_cast<double>(std::min(monotonicNow_ns(), end_ns_) - epoch_ns_);
 }
 
-void WallClockExecutor::runGroup(Group& group, std::size_t index) {
+void WallClockExecutor::note(std::string text) {
+  std::lock_guard<std::mutex> lock(notes_mutex_);
+  notes_.push_back(std::move(text));
+}
+
+void WallClockExecutor::applyThreadSettings(std::size_t index) {
   if (settings_.fifo_priority > 0) {
     sched_param param{};
     param.sched_priority = settings_.fifo_priority;
-    if (const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param)) {
-      std::lock_guard<std::mutex> lock(notes_mutex);
-      notes_.push_back("SCHED_FIFO priority " + std::to_string(settings_.fifo_priority) + " not granted (" +
-                       std::strerror(err) + "): the normal scheduler runs the threads");
-    }
+    if (const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param))
+      note("SCHED_FIFO priority " + std::to_string(settings_.fifo_priority) + " not granted (" + std::strerror(err) +
+           "): the normal scheduler runs the threads");
   }
   if (!settings_.cpus.empty()) {
     cpu_set_t set;
     CPU_ZERO(&set);
     CPU_SET(settings_.cpus[index % settings_.cpus.size()], &set);
-    if (const int err = pthread_setaffinity_np(pthread_self(), sizeof(set), &set)) {
-      std::lock_guard<std::mutex> lock(notes_mutex);
-      notes_.push_back("CPU affinity not granted (" + std::string(std::strerror(err)) + ")");
-    }
+    if (const int err = pthread_setaffinity_np(pthread_self(), sizeof(set), &set))
+      note("CPU affinity not granted (" + std::string(std::strerror(err)) + ")");
   }
+}
+
+void WallClockExecutor::runGroup(Group& group, std::size_t index) {
+  applyThreadSettings(index);
   const std::int64_t period = group.period_ns;
   const std::int64_t first_k = (start_ns_ - epoch_ns_ + period - 1) / period;
   const std::int64_t end_k = (end_ns_ - epoch_ns_) / period;
@@ -144,7 +145,7 @@ void WallClockExecutor::runGroup(Group& group, std::size_t index) {
 
 std::vector<ComponentTiming> WallClockExecutor::timings() const {
   std::vector<ComponentTiming> out;
-  for (const Group* g : groups_)
+  for (const auto& g : groups_)
     for (const Entry& e : g->entries)
       out.push_back({e.name, 1e-9 * static_cast<double>(g->period_ns), e.ticks, e.misses, e.lateness.summary(),
                      e.compute.summary()});

@@ -13,6 +13,8 @@
 // release.
 #include <atomic>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -66,11 +68,15 @@ class WallClockExecutor {
   struct Entry;
   struct Group;
   void runGroup(Group& group, std::size_t index);
+  /// The calling thread's priority and CPU as the settings ask; a note where not granted.
+  void applyThreadSettings(std::size_t index);
+  void note(std::string text);
   Group& groupOf(double period_s);
 
   ThreadSettings settings_;
-  std::vector<Group*> groups_;
+  std::vector<std::unique_ptr<Group>> groups_;
   std::vector<std::string> notes_;
+  std::mutex notes_mutex_;  // the threads note while they start
   std::atomic<bool> stop_{false};
   std::int64_t epoch_ns_ = 0, start_ns_ = 0, end_ns_ = 0;
 };

@@ -24,10 +24,10 @@ namespace {
 
 struct CarSide : ::testing::Test {
   sim::Link<sim::ActuatorsMessage> commands{0.0, 4};
-  sim::Link<VehicleState> truth{0.0, 2};
+  sim::Link<VehicleState> sensors{0.0, 2};
   sim::Link<sim::TorqueMessage> torque{0.0, 4};
   const sim::CarParams& car = sim::test::defaultCar();
-  CarActuators actuators{car, 0.1, {commands, truth, torque}};
+  CarActuators actuators{car, 0.1, {commands, sensors, torque}};
 
   WheelArray stepAt(double t_s) {
     actuators.step(t_s);
@@ -50,15 +50,15 @@ TEST_F(CarSide, ClosesASpeedErrorWithItsOwnSpeedControl) {
   sim::ActuatorsMessage m;
   m.profile = sim::ActuatorProfile::kAckermann;
   m.speed_mps = 12.0;
-  VehicleState x;
-  x.vx_mps = 10.0;
-  truth.send(0.0, x);
+  VehicleState x;  // the car's own controller knows its wheel speeds
+  x.omega_radps.fill(10.0 / car.wheels.radius_m);
+  sensors.send(0.0, x);
   commands.send(0.0, m);
   const WheelArray slower = stepAt(0.0);
   EXPECT_GT(slower[kFL], 0.0);  // below the asked speed: drive
   EXPECT_EQ(slower[kFL], slower[kRR]);
-  x.vx_mps = 14.0;
-  truth.send(0.001, x);
+  x.omega_radps.fill(14.0 / car.wheels.radius_m);
+  sensors.send(0.001, x);
   commands.send(0.001, m);
   EXPECT_LT(stepAt(0.001)[kRL], 0.0);  // above it: brake
 }
